@@ -1,0 +1,60 @@
+cmake_minimum_required(VERSION 3.20)
+project(topogrid VERSION 0.1.0 LANGUAGES C CXX)
+
+# topogrid: occupancy grid -> vector distance map -> skeleton -> graph.
+# The same tree builds the host tools and tests (preset `host`, `host-debug`) and the
+# bare-metal firmware images (presets `cortex-m0plus`, `cortex-m4`, `cortex-m7`, `rv32`).
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+set(CMAKE_C_STANDARD 99)
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+get_directory_property(topogrid_has_parent PARENT_DIRECTORY)
+if(topogrid_has_parent)
+  set(topogrid_is_top OFF)
+else()
+  set(topogrid_is_top ON)
+endif()
+
+option(TOPOGRID_BUILD_TESTS "Build the tests" ${topogrid_is_top})
+option(TOPOGRID_BUILD_HOST "Build the host port (command line, map readers)" ${topogrid_is_top})
+option(TOPOGRID_SANITIZE "Build everything with ASan and UBSan" OFF)
+
+if(CMAKE_CROSSCOMPILING)
+  set(TOPOGRID_BUILD_HOST OFF)
+endif()
+
+if(TOPOGRID_SANITIZE)
+  add_compile_options(-fsanitize=address,undefined -fno-sanitize-recover=undefined -fno-omit-frame-pointer)
+  add_link_options(-fsanitize=address,undefined)
+endif()
+
+set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
+
+# The rules of core/ (design.md): warnings as errors, no exceptions, no RTTI.
+add_library(topogrid_rules INTERFACE)
+target_compile_options(topogrid_rules INTERFACE
+  -Wall -Wextra -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
+  $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
+
+add_subdirectory(core)
+
+if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt)
+  add_subdirectory(port/host)
+endif()
+if(CMAKE_CROSSCOMPILING AND EXISTS ${PROJECT_SOURCE_DIR}/port/CMakeLists.txt)
+  add_subdirectory(port)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/hls/CMakeLists.txt AND NOT CMAKE_CROSSCOMPILING)
+  add_subdirectory(hls)
+endif()
+if(EXISTS ${PROJECT_SOURCE_DIR}/bench/CMakeLists.txt)
+  add_subdirectory(bench)
+endif()
+
+if(TOPOGRID_BUILD_TESTS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()

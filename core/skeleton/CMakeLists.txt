@@ -1,0 +1,17 @@
+# topogrid::core — steps 1-5. Freestanding: only <stdint.h> and <stddef.h>, no heap, no float.
+add_library(topogrid_core STATIC
+  src/status.cpp
+  src/workspace.cpp
+  src/filter.cpp
+  src/wavefront.cpp
+  src/vedm.cpp
+  src/edge.cpp)
+add_library(topogrid::core ALIAS topogrid_core)
+target_include_directories(topogrid_core PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_compile_options(topogrid_core PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
+if(CMAKE_CROSSCOMPILING)
+  target_compile_options(topogrid_core PRIVATE -ffreestanding)
+endif()
+set_target_properties(topogrid_core PROPERTIES OUTPUT_NAME topogrid_core)

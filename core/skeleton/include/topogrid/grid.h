@@ -1,0 +1,55 @@
+#ifndef TOPOGRID_GRID_H
+#define TOPOGRID_GRID_H
+// The input: a row-major occupancy grid the caller owns (row 0 at the top, x = column), read
+// through step 2's binarization on the fly; no binary copy is ever stored.
+//
+// Cell values are log-odds (int8 or int16; occupied above the threshold, default 0) or
+// nav_msgs/OccupancyGrid percentages (int8: -1 unknown, 0..100; threshold 50).
+#include <stdint.h>
+
+namespace topogrid {
+
+template <typename V>
+struct grid_view {
+  const V* cells = nullptr;
+  int32_t width = 0;
+  int32_t height = 0;
+  int32_t stride = 0;  // cells from one row to the next; 0 means width
+  V at(int32_t x, int32_t y) const { return cells[y * (stride ? stride : width) + x]; }
+};
+
+enum class unknown_policy : uint8_t { free, occupied };
+
+// Step 2. A cell is occupied when its value is above `threshold`; a cell equal to
+// `unknown_value` (when `has_unknown`) follows `unknown` instead.
+struct binarize_params {
+  int16_t threshold = 0;
+  bool has_unknown = false;
+  int16_t unknown_value = -1;
+  unknown_policy unknown = unknown_policy::free;
+};
+
+// Presets for the two encodings firmware meets most.
+inline binarize_params log_odds_binarization(int16_t threshold = 0) {
+  binarize_params b;
+  b.threshold = threshold;
+  return b;
+}
+inline binarize_params occupancy_grid_binarization(unknown_policy unknown = unknown_policy::free,
+                                                   int16_t threshold_percent = 50) {
+  binarize_params b;
+  b.threshold = threshold_percent;
+  b.has_unknown = true;
+  b.unknown_value = -1;
+  b.unknown = unknown;
+  return b;
+}
+
+inline bool is_occupied(int32_t value, const binarize_params& b) {
+  if (b.has_unknown && value == b.unknown_value) return b.unknown == unknown_policy::occupied;
+  return value > b.threshold;
+}
+
+}  // namespace topogrid
+
+#endif

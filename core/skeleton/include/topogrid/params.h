@@ -1,0 +1,25 @@
+#ifndef TOPOGRID_PARAMS_H
+#define TOPOGRID_PARAMS_H
+// Parameters of steps 2-5. Lengths that may be fractional are in half pixels, so that the
+// tests stay in integers (design.md: "half pixels are handled by doubling coordinates").
+#include <stdint.h>
+
+#include "topogrid/grid.h"
+
+namespace topogrid {
+
+constexpr uint32_t max_half_px = 65535;  // largest 2D and 2L: squares stay within uint32
+
+struct skeleton_params {
+  int32_t origin_x = 0;        // wavefront origin (pixel); must be a free pixel of the grid
+  int32_t origin_y = 0;
+  int32_t range_px = 0;        // Euclidean range r in pixels (1 .. max_side)
+  uint32_t robot_half_px = 0;  // 2D: the robot size D in half pixels (2 .. max_half_px)
+  uint32_t egvg_half_px = 0;   // 2L for the Extended GVG; 0 = plain GVG (L = infinity)
+  bool all_occupied = false;   // step 3' instead of the wavefront
+  binarize_params binarize;
+};
+
+}  // namespace topogrid
+
+#endif
