@@ -1,0 +1,183 @@
+#ifndef TOPOGRID_GRAPH_H
+#define TOPOGRID_GRAPH_H
+// The bounded-pool graph module: steps 6-10 of the paper, from the edge pixels the core left in
+// a workspace (step 5) to a graph of places (vertices) and passages (edges).
+//
+//   step 6   keep the skeleton component nearest the origin, the largest one, or all
+//   step 7   vertex pixels: edge crossings on a closed contour, plus the 7-of-8 rule
+//   step 8   clustering of vertex pixels (L1 <= 3, or <= 4 off-axis), centres, zones
+//   step 9   edge segments between exactly two distinct clusters; the rest is pruned
+//   step 10  degrees, optional merging of chains of degree-2 vertices, counts
+//
+// Same rules as the core: no heap, no float, no recursion; all storage is the caller's
+// (graph_pools). A full pool never overflows: build_graph returns status::truncated and the
+// graph it leaves is valid (every edge's a and b name an existing vertex, every pixel range
+// lies inside the pixel pool), only incomplete.
+//
+// Units: pixel coordinates (x = column, y = row, row 0 at the top), positions and lengths in
+// 1/16 pixel (suffix _q4: value / 16.0 gives pixels), clearances as squared pixel distances
+// (suffix 2: sqrt(value) gives pixels). The host converts; the targets never need a float.
+#include <stddef.h>
+#include <stdint.h>
+
+#include "topogrid/status.h"
+#include "topogrid/workspace.h"
+
+namespace topogrid {
+
+constexpr uint32_t graph_q4_one = 16;  // 1 pixel in the _q4 unit
+
+// A place: a cluster of vertex pixels.
+struct graph_vertex {
+  int32_t x_q4;         // centre = mean of the cluster's vertex pixels, in 1/16 px (rounded)
+  int32_t y_q4;
+  uint32_t clearance2;  // squared distance (px^2) to the nearest obstacle at the centre pixel
+                        // (or at the cluster's vertex pixel nearest the centre when the centre
+                        // pixel was not reached by the wavefront)
+  uint32_t pixel_count; // vertex pixels in the cluster (step 7's detections, before zones)
+  uint32_t degree;      // edges ending here (an edge from v to v would count twice; there are none)
+};
+
+// A pixel of an edge's chain. Grid sides are at most 32767, so 16 bits hold a coordinate.
+struct graph_pixel {
+  uint16_t x;
+  uint16_t y;
+};
+
+// A passage between two distinct vertices.
+struct graph_edge {
+  uint32_t a;               // vertex ids (index into graph_pools::vertices), a != b
+  uint32_t b;
+  uint32_t length_q4;       // centre of a -> chain -> centre of b, in 1/16 px (see graph.cpp)
+  uint32_t min_clearance2;  // min over the chain's pixels of the squared clearance (px^2):
+                            // the narrowest point of the passage
+  uint32_t first_pixel;     // the chain: pixels[first_pixel .. first_pixel + pixel_count),
+  uint32_t pixel_count;     // ordered from a to b, 8-connected, without the vertex zones
+};
+
+// Work storage of step 8 (one entry per vertex pixel, plus one per cluster centre).
+struct graph_vertex_pixel {
+  uint32_t key;   // y * width + x
+  uint32_t link;  // union-find parent during clustering, then the cluster id
+};
+
+// Work storage of steps 8 and 10 (one entry per vertex).
+struct graph_cluster_work {
+  int64_t sum_x;
+  int64_t sum_y;
+  uint32_t edge0;  // step 10: the first two edges met at this vertex (for merging chains)
+  uint32_t edge1;
+  uint32_t link;   // step 10: union-find parent for counting graph components
+  uint32_t spare;
+};
+
+// Work storage of steps 6 and 9: the flood-fill queue. Step 9 keeps a whole edge segment in
+// it, so it must hold the largest segment (a long corridor: about its length times its width).
+struct graph_queue_item {
+  uint16_t x;
+  uint16_t y;
+  uint32_t parent;  // index of the item it was reached from (step 9's path back to vertex a)
+};
+
+// The caller's pools. Capacities are counts of elements. `clusters` has max_vertices entries.
+struct graph_pools {
+  graph_vertex* vertices = nullptr;
+  uint32_t max_vertices = 0;
+  graph_edge* edges = nullptr;
+  uint32_t max_edges = 0;
+  graph_pixel* pixels = nullptr;
+  uint32_t max_pixels = 0;
+  graph_vertex_pixel* vertex_pixels = nullptr;
+  uint32_t max_vertex_pixels = 0;
+  graph_cluster_work* clusters = nullptr;  // max_vertices entries
+  graph_queue_item* queue = nullptr;
+  uint32_t max_queue = 0;
+};
+
+// Bytes of pool storage a configuration needs (to size a static buffer or a linker section).
+constexpr size_t graph_pool_bytes(size_t max_vertices, size_t max_edges, size_t max_pixels,
+                                  size_t max_vertex_pixels, size_t max_queue) {
+  return max_vertices * (sizeof(graph_vertex) + sizeof(graph_cluster_work)) +
+         max_edges * sizeof(graph_edge) + max_pixels * sizeof(graph_pixel) +
+         max_vertex_pixels * sizeof(graph_vertex_pixel) + max_queue * sizeof(graph_queue_item);
+}
+
+// Pools that own their storage, for firmware that knows its budget at compile time:
+//   static topogrid::static_graph_pools<256, 512, 8192, 2048, 2048> pools;
+//   topogrid::graph_pools p = pools.view();
+template <uint32_t MaxVertices, uint32_t MaxEdges, uint32_t MaxPixels, uint32_t MaxVertexPixels,
+          uint32_t MaxQueue>
+struct static_graph_pools {
+  static_assert(MaxVertices > 0 && MaxEdges > 0 && MaxPixels > 0 && MaxVertexPixels > 0 &&
+                    MaxQueue > 0,
+                "every pool needs at least one element");
+  graph_vertex vertices[MaxVertices];
+  graph_cluster_work clusters[MaxVertices];
+  graph_edge edges[MaxEdges];
+  graph_pixel pixels[MaxPixels];
+  graph_vertex_pixel vertex_pixels[MaxVertexPixels];
+  graph_queue_item queue[MaxQueue];
+  static constexpr size_t bytes =
+      graph_pool_bytes(MaxVertices, MaxEdges, MaxPixels, MaxVertexPixels, MaxQueue);
+  graph_pools view() {
+    graph_pools p;
+    p.vertices = vertices;
+    p.max_vertices = MaxVertices;
+    p.clusters = clusters;
+    p.edges = edges;
+    p.max_edges = MaxEdges;
+    p.pixels = pixels;
+    p.max_pixels = MaxPixels;
+    p.vertex_pixels = vertex_pixels;
+    p.max_vertex_pixels = MaxVertexPixels;
+    p.queue = queue;
+    p.max_queue = MaxQueue;
+    return p;
+  }
+};
+
+// Step 6.
+enum class keep_mode : uint8_t {
+  all,      // every skeleton component
+  nearest,  // the component with a pixel nearest the origin (smallest squared distance)
+  largest,  // the component with the most pixels (ties: the one met first in raster order)
+};
+
+struct graph_params {
+  keep_mode keep = keep_mode::nearest;
+  bool merge_degree2 = false;  // step 10: replace chains through degree-2 vertices by one edge
+};
+
+// What build_graph found, and how much of each pool it used (to size pools for a map).
+struct graph_result {
+  uint32_t vertex_count = 0;
+  uint32_t edge_count = 0;
+  uint32_t pixel_count = 0;         // pixels used in the pixel pool
+  uint32_t components = 0;          // connected components of the graph (vertices and edges)
+  uint32_t cycles = 0;              // independent cycles: edges - vertices + components
+  uint32_t skeleton_components = 0; // step 6: 8-connected components of edge pixels
+  uint32_t kept_pixels = 0;         // step 6: edge pixels in the kept component(s)
+  uint32_t vertex_pixels = 0;       // step 7: detected vertex pixels
+  uint32_t segments = 0;            // step 9: edge segments found
+  uint32_t pruned_dangling = 0;     // step 9: segments touching no cluster or only one at one end
+  uint32_t pruned_self_loops = 0;   // step 9: segments touching one cluster at two places
+  uint32_t pruned_multi = 0;        // step 9: segments touching three or more clusters
+  uint32_t merged_vertices = 0;     // step 10: degree-2 vertices removed by merging
+  uint32_t vertex_pixels_used = 0;  // peak use of pools.vertex_pixels
+  uint32_t queue_used = 0;          // peak use of pools.queue
+  bool truncated = false;           // a pool was full: the graph is valid but incomplete
+};
+
+// Steps 6-10 on a workspace that went through step 5 (otherwise status::not_ready). Uses the
+// graph bits (4-7) of the workspace's flags and clears them first, so it can run again; the
+// core's bits and the vectors are left as they were. Afterwards flag::graph_keep marks the
+// kept skeleton pixels, flag::graph_vertex the vertex pixels (and cluster centres) and
+// flag::graph_zone the zones. Returns ok, truncated, bad_argument (null or empty pools) or
+// not_ready. Instantiated for T = int16_t and int8_t.
+template <typename T>
+status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools,
+                   graph_result& result);
+
+}  // namespace topogrid
+
+#endif
