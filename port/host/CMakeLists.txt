@@ -1,0 +1,17 @@
+# The host port: map readers (map_server YAML, PGM, PNG, raw grids), the atomic file writer,
+# and the `topogrid` command. Host code: the C++ standard library and Debian's libraries.
+find_package(PkgConfig REQUIRED)
+find_package(PNG REQUIRED)
+find_package(yaml-cpp REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+
+add_library(topogrid_host STATIC
+  src/file_bytes.cpp
+  src/atomic_file.cpp
+  src/pgm.cpp
+  src/png.cpp
+  src/occupancy.cpp
+  src/map_files.cpp)
+target_include_directories(topogrid_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(topogrid_host PUBLIC PNG::PNG PRIVATE yaml-cpp)
+target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)

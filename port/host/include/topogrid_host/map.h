@@ -1,0 +1,99 @@
+#ifndef TOPOGRID_HOST_MAP_H
+#define TOPOGRID_HOST_MAP_H
+// Occupancy maps as the host reads them: ROS map_server YAML + image, plain PGM/PNG images,
+// and raw grids. Every reader gives nav_msgs/OccupancyGrid values (-1 unknown, 0..100) in
+// IMAGE row order: row 0 is the top of the picture (design.md: y down). The world frame of a
+// YAML map follows map_server: the origin is the lower-left corner of the lower-left pixel.
+//
+// Pixel -> occupancy follows Nav2's map_io (nav2_map_server/src/map_io.cpp):
+//   shade = mean of the colour channels / maxval (grey counts as three equal channels; in
+//           trinary mode an alpha channel, opaque = maxval, joins the mean as a fourth);
+//   occ   = negate ? shade : 1 - shade;
+//   trinary: occupied_thresh < occ -> 100, occ < free_thresh -> 0, otherwise -1;
+//   scale:   not fully opaque -> -1, then as trinary, and in between
+//            rint((occ - free) / (occupied - free) * 100);
+//   raw:     round(shade * 255) when it lies in 0..100, otherwise -1 (negate ignored).
+// The comparisons are strict (Nav2), not ROS 1's >= / <=: a pixel exactly at a threshold is
+// unknown. They are made on the integer numerator, (channels * maxval - sum) against
+// threshold * channels * maxval, so that "exactly at the threshold" does not depend on how
+// 1 - shade rounds.
+#include <stdint.h>
+
+#include <optional>
+#include <string>
+#include <vector>
+
+#include "topogrid_host/image.h"
+#include "topogrid_host/result.h"
+
+namespace topogrid_host {
+
+enum class map_mode { trinary, scale, raw };
+
+struct map_interpretation {
+  map_mode mode = map_mode::trinary;
+  bool negate = false;
+  double occupied_thresh = 0.65;  // ROS 1 map_saver defaults, also used for plain images
+  double free_thresh = 0.196;
+};
+
+const char* map_mode_name(map_mode m);
+
+struct world_point {
+  double x, y;
+};
+
+struct occupancy_map {
+  int32_t width = 0;
+  int32_t height = 0;
+  std::vector<int8_t> cells;  // width*height, row 0 = top of the image
+  std::optional<double> resolution;  // metres per pixel; none for a plain image or raw grid
+  double origin_x = 0, origin_y = 0, origin_yaw = 0;  // map_server origin (yaw is carried, not applied)
+  map_interpretation interpretation;
+  std::string image_path;  // the file the cells came from
+
+  int8_t at(int32_t col, int32_t row) const {
+    return cells[static_cast<size_t>(row) * static_cast<size_t>(width) + static_cast<size_t>(col)];
+  }
+  bool has_world() const { return resolution.has_value(); }
+  // World coordinates of a (possibly fractional) pixel position whose integer values are
+  // pixel centres: x = origin_x + (col + 0.5) * res, y = origin_y + (height - row - 0.5) * res.
+  world_point pixel_to_world(double col, double row) const;
+  // The pixel that contains a world point (floor, so points left of the origin give -1, ...).
+  void world_to_pixel(double wx, double wy, int64_t& col, int64_t& row) const;
+};
+
+// Turns decoded image pixels into OccupancyGrid values.
+std::vector<int8_t> image_to_occupancy(const image& img, const map_interpretation& how);
+
+// A map_server YAML: image (absolute or relative to the YAML's folder), resolution, origin
+// [x, y, yaw] (required), negate (0/1 or a bool), occupied_thresh, free_thresh (default
+// 0.65 / 0.196 when absent), mode (trinary by default).
+result<occupancy_map> read_yaml_map(const std::string& yaml_path);
+// A PGM or PNG with no YAML: trinary, negate 0, thresholds 0.65 / 0.196, no resolution.
+result<occupancy_map> read_plain_image_map(const std::string& image_path);
+// Dispatches on the extension: .yaml/.yml, otherwise a plain image.
+result<occupancy_map> read_map(const std::string& path);
+
+// Raw grids: exactly width*height cells, no header.
+enum class row_order { bottom_up, top_down };
+// nav_msgs/OccupancyGrid data: int8, -1 or 0..100 (anything else is an error). Its rows run
+// from the world origin up (OccupancyGrid convention), so by default they are flipped into
+// image order.
+result<occupancy_map> read_raw_occupancy_grid(const std::string& path, int32_t width, int32_t height,
+                                              row_order order = row_order::bottom_up);
+
+// Log-odds grids (int8 or int16 little-endian), kept as int16 for the core's log-odds
+// binarization (occupied above 0). Rows are taken as image rows (top first) by default.
+struct log_odds_map {
+  int32_t width = 0;
+  int32_t height = 0;
+  std::vector<int16_t> cells;
+};
+enum class log_odds_type { int8, int16 };
+result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, int32_t height, log_odds_type type,
+                                       row_order order = row_order::top_down);
+
+}  // namespace topogrid_host
+
+#endif
