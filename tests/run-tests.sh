@@ -1,0 +1,41 @@
+#!/usr/bin/env bash
+# The README's test command: installs what is missing, then builds and runs every test suite:
+# host (Release), host-debug (ASan + UBSan), and the four bare-metal targets under QEMU.
+#   tests/run-tests.sh            everything
+#   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ...)
+set -uo pipefail
+cd "$(dirname "$0")/.."
+
+presets=("$@")
+[[ ${#presets[@]} -gt 0 ]] || presets=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32)
+
+toolchains/install-deps.sh base cross fpga analysis || exit 1
+
+passed=0 failed=0 failed_presets=()
+for preset in "${presets[@]}"; do
+  echo "=== preset $preset"
+  mkdir -p build
+  log="build/$preset.log"
+  if ! { cmake --preset "$preset" && cmake --build --preset "$preset"; } >"$log" 2>&1; then
+    tail -n 40 "$log"
+    echo "preset $preset: build FAILED (log: $log)"
+    failed=$((failed + 1)); failed_presets+=("$preset:build")
+    continue
+  fi
+  out=$(ctest --test-dir "build/$preset" --output-on-failure 2>&1)
+  rc=$?
+  echo "$out" | tail -n 60
+  p=$(echo "$out" | sed -nE 's/.* ([0-9]+) tests failed out of ([0-9]+).*/\2 \1/p' | tail -n 1)
+  if [[ -n "$p" ]]; then
+    read -r total bad <<<"$p"
+    passed=$((passed + total - bad)); failed=$((failed + bad))
+  elif [[ $rc -ne 0 ]]; then
+    failed=$((failed + 1))
+  fi
+  [[ $rc -eq 0 ]] || failed_presets+=("$preset")
+done
+
+echo
+[[ ${#failed_presets[@]} -eq 0 ]] || echo "failed: ${failed_presets[*]}"
+echo "$passed passed, $failed failed"
+[[ $failed -eq 0 && ${#failed_presets[@]} -eq 0 ]]

@@ -1,0 +1,42 @@
+#!/usr/bin/env bash
+# Installs the Debian packages a part of topogrid needs, only those missing.
+#   toolchains/install-deps.sh [base] [cross] [fpga] [analysis]    (default: base)
+#   base      host build, tests and the command line
+#   cross     arm-none-eabi and riscv64-unknown-elf compilers, QEMU for the target tests
+#   fpga      Verilator, Yosys, nextpnr-ice40 and icestorm for hls/
+#   analysis  clang (sanitizers, libFuzzer), clang-tidy, cppcheck, valgrind
+set -euo pipefail
+
+declare -A profile=(
+  [base]="cmake make g++ pkg-config python3 cpputest libyaml-cpp-dev nlohmann-json3-dev libpng-dev"
+  [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
+  [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
+  [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
+)
+
+wanted=()
+for p in "${@:-base}"; do
+  [[ -n "${profile[$p]:-}" ]] || { echo "install-deps: unknown profile '$p'" >&2; exit 2; }
+  wanted+=(${profile[$p]})
+done
+
+missing=()
+for pkg in "${wanted[@]}"; do
+  dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
+done
+[[ ${#missing[@]} -eq 0 ]] && exit 0
+
+echo "install-deps: installing ${missing[*]}"
+sudo_cmd=()
+[[ $(id -u) -eq 0 ]] || sudo_cmd=(sudo)
+# apt holds a global lock: wait for another install to finish rather than fail at once.
+for attempt in 1 2 3 4 5 6; do
+  if "${sudo_cmd[@]}" apt-get update -qq && DEBIAN_FRONTEND=noninteractive "${sudo_cmd[@]}" \
+       apt-get install -y -qq --no-install-recommends "${missing[@]}"; then
+    exit 0
+  fi
+  echo "install-deps: apt-get failed (attempt $attempt), retrying in 20 s" >&2
+  sleep 20
+done
+echo "install-deps: could not install ${missing[*]}" >&2
+exit 1
