@@ -1,0 +1,162 @@
+#include "frame_cases.h"
+
+#include <stdio.h>
+
+#include <fstream>
+#include <random>
+
+#include "topogrid/steps.h"
+
+namespace hls_check {
+namespace {
+
+// Runs steps 3-4 of the core and keeps the zone box.
+frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, int gw, int gh,
+                    const topogrid::skeleton_params& p) {
+  frame_case c;
+  c.name = name;
+  std::vector<topogrid::cell<int16_t>> cells(static_cast<size_t>(gw) * static_cast<size_t>(gh));
+  topogrid::workspace<int16_t> ws;
+  topogrid::grid_view<int8_t> view;
+  view.cells = grid.data();
+  view.width = gw;
+  view.height = gh;
+  if (topogrid::workspace_init(ws, cells.data(), cells.size(), gw, gh) != topogrid::status::ok ||
+      topogrid::wavefront(view, p, ws) != topogrid::status::ok) {
+    return c;  // w == 0: the caller reports it
+  }
+  // The kernel's input is what step 3 leaves; step 4 then overwrites dx, dy in place.
+  c.w = ws.box.width();
+  c.h = ws.box.height();
+  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
+    for (int x = ws.box.x0; x <= ws.box.x1; ++x)
+      c.classes.push_back(static_cast<uint8_t>(ws.at(x, y).flags & (topogrid::flag::reached | topogrid::flag::seed)));
+  if (topogrid::vector_distance_map(ws) != topogrid::status::ok) {
+    c.w = 0;
+    return c;
+  }
+  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
+    for (int x = ws.box.x0; x <= ws.box.x1; ++x) {
+      c.dx.push_back(ws.at(x, y).dx);
+      c.dy.push_back(ws.at(x, y).dy);
+    }
+  return c;
+}
+
+topogrid::skeleton_params base_params(int origin_x, int origin_y, int range) {
+  topogrid::skeleton_params p;
+  p.origin_x = origin_x;
+  p.origin_y = origin_y;
+  p.range_px = range;
+  p.robot_half_px = 2;
+  return p;
+}
+
+bool read_pgm(const std::string& path, int& w, int& h, std::vector<uint8_t>& pixels) {
+  std::ifstream f(path, std::ios::binary);
+  std::string magic;
+  f >> magic;
+  if (magic != "P5") return false;
+  int fields[3];
+  for (int i = 0; i < 3; ++i) {
+    f >> std::ws;
+    while (f.peek() == '#') {
+      std::string comment;
+      std::getline(f, comment);
+      f >> std::ws;
+    }
+    f >> fields[i];
+  }
+  f.get();  // the single whitespace after maxval
+  w = fields[0];
+  h = fields[1];
+  if (!f || w < 1 || h < 1 || fields[2] != 255) return false;
+  pixels.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
+  f.read(reinterpret_cast<char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
+  return static_cast<bool>(f);
+}
+
+}  // namespace
+
+frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied) {
+  std::mt19937 rng(seed);
+  const int gw = std::uniform_int_distribution<int>(1, max_w)(rng);
+  const int gh = std::uniform_int_distribution<int>(1, max_h)(rng);
+  std::vector<int8_t> grid(static_cast<size_t>(gw) * static_cast<size_t>(gh));
+  std::uniform_int_distribution<int> percent(0, 99);
+  for (int8_t& v : grid) v = percent(rng) < occupied_percent ? 50 : -50;  // log-odds, threshold 0
+  const int ox = std::uniform_int_distribution<int>(0, gw - 1)(rng);
+  const int oy = std::uniform_int_distribution<int>(0, gh - 1)(rng);
+  grid[static_cast<size_t>(oy) * static_cast<size_t>(gw) + static_cast<size_t>(ox)] = -50;
+  // A range that sometimes cuts the grid, sometimes covers it.
+  const int range = std::uniform_int_distribution<int>(1, gw + gh)(rng);
+  topogrid::skeleton_params p = base_params(ox, oy, range);
+  p.all_occupied = all_occupied;
+  char name[96];
+  snprintf(name, sizeof name, "random seed %u %dx%d occ %d%% %s", seed, gw, gh, occupied_percent,
+           all_occupied ? "all_occupied" : "wavefront");
+  return run_core(name, grid, gw, gh, p);
+}
+
+bool map_crop_case(const std::string& pgm_path, int x0, int y0, int w, int h, frame_case& out) {
+  int mw = 0, mh = 0;
+  std::vector<uint8_t> pixels;
+  if (!read_pgm(pgm_path, mw, mh, pixels) || x0 + w > mw || y0 + h > mh) return false;
+  std::vector<int8_t> grid(static_cast<size_t>(w) * static_cast<size_t>(h));
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      const uint8_t v = pixels[static_cast<size_t>(y0 + y) * static_cast<size_t>(mw) + static_cast<size_t>(x0 + x)];
+      grid[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = v == 205 ? -1 : (v < 128 ? 100 : 0);
+    }
+  // The free pixel nearest the centre (L1), as a robot position.
+  int best = -1, ox = 0, oy = 0;
+  for (int y = 0; y < h; ++y)
+    for (int x = 0; x < w; ++x) {
+      if (grid[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] != 0) continue;
+      const int d = abs(x - w / 2) + abs(y - h / 2);
+      if (best < 0 || d < best) {
+        best = d;
+        ox = x;
+        oy = y;
+      }
+    }
+  topogrid::skeleton_params p = base_params(ox, oy, w + h);
+  p.all_occupied = best < 0;
+  p.binarize = topogrid::occupancy_grid_binarization(topogrid::unknown_policy::free);
+  const size_t slash = pgm_path.find_last_of('/');
+  char name[160];
+  snprintf(name, sizeof name, "%s crop (%d,%d) %dx%d", pgm_path.substr(slash + 1).c_str(), x0, y0, w, h);
+  out = run_core(name, grid, w, h, p);
+  return out.w > 0;
+}
+
+std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, const std::string& maps_dir) {
+  std::vector<frame_case> cases;
+  static const int occupancy[] = {0, 3, 10, 30, 60, 95};
+  for (int i = 0; i < random_count; ++i) {
+    cases.push_back(random_case(1000u + static_cast<uint32_t>(i), max_w, max_h, occupancy[i % 6], i % 3 == 0));
+  }
+  static const char* maps[] = {"aces3_austin", "aws_small_house", "intel_lab", "mit_csail",
+                               "nav2_depot", "nav2_warehouse", "tb3_world", "willow_garage"};
+  for (const char* m : maps) {
+    int mw = 0, mh = 0;
+    std::vector<uint8_t> pixels;
+    const std::string path = maps_dir + "/" + m + ".pgm";
+    if (!read_pgm(path, mw, mh, pixels)) {
+      frame_case missing;
+      missing.name = path + " (unreadable)";
+      cases.push_back(missing);
+      continue;
+    }
+    const int w = mw < max_w ? mw : max_w, h = mh < max_h ? mh : max_h;
+    // Three crops along the diagonal: the middle of a map holds the most structure.
+    for (int k = 1; k <= 3; ++k) {
+      frame_case c;
+      if (!map_crop_case(path, (mw - w) * k / 4, (mh - h) * k / 4, w, h, c)) c.name = path + " (crop failed)";
+      cases.push_back(c);
+    }
+  }
+  return cases;
+}
+
+}  // namespace hls_check

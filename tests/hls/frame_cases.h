@@ -1,0 +1,41 @@
+#ifndef TOPOGRID_TESTS_HLS_FRAME_CASES_H
+#define TOPOGRID_TESTS_HLS_FRAME_CASES_H
+// Frames for checking the HLS kernel and the RTL against the core: each case is the zone box
+// of one core run (step 3 then step 4, int16 mode), given as the kernel's input (the class of
+// every pixel) and the core's vectors. Shared by the C-simulation test and the Verilator bench.
+#include <stdint.h>
+
+#include <string>
+#include <vector>
+
+namespace hls_check {
+
+struct frame_case {
+  std::string name;
+  int w = 0;
+  int h = 0;
+  std::vector<uint8_t> classes;  // flags & 3 per pixel, rows top to bottom
+  std::vector<int16_t> dx, dy;   // the core's vectors, same order; -32768 = no vector
+  // Index of the pixel the kernel emits as its i-th output (rows bottom to top).
+  size_t output_pixel(size_t i) const {
+    const size_t row = static_cast<size_t>(h) - 1 - i / static_cast<size_t>(w);
+    return row * static_cast<size_t>(w) + i % static_cast<size_t>(w);
+  }
+};
+
+// A random log-odds grid of at most max_w x max_h cells with the given occupied share (percent),
+// through step 3' (all_occupied) or the wavefront from a random free origin.
+frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied);
+
+// A w x h crop of a P5 PGM map (0 occupied, 205 unknown, 254 free; unknown is free), the
+// wavefront started at the free pixel nearest the crop's centre (step 3' if there is none).
+// Returns false when the file cannot be read or the crop does not fit.
+bool map_crop_case(const std::string& pgm_path, int x0, int y0, int w, int h, frame_case& out);
+
+// The standard set: random grids of every shape up to max_w x max_h, plus crops of every map
+// in maps_dir. `random_count` random cases.
+std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, const std::string& maps_dir);
+
+}  // namespace hls_check
+
+#endif

@@ -1,0 +1,91 @@
+// C simulation of the HLS kernel (hls/include/topogrid_hls/vedm_hls.h): its vectors must equal
+// the core's step 4 bit for bit, on random grids and on crops of the bundled maps.
+#include <memory>
+#include <string>
+
+#include "CppUTest/CommandLineTestRunner.h"
+#include "CppUTest/TestHarness.h"
+#include "frame_cases.h"
+#include "topogrid_hls/vedm_hls.h"
+
+namespace {
+
+using topogrid_hls::top_max_h;
+using topogrid_hls::top_max_w;
+
+struct kernel_io {
+  topogrid_hls::top_in_stream in;
+  topogrid_hls::top_out_stream out;
+  topogrid_hls::vec16 frame[top_max_w * top_max_h];
+};
+
+enum class entry { frame_template, top_level };
+
+// Streams one case through the kernel; returns "" or a description of the first difference.
+std::string run_and_compare(const hls_check::frame_case& c, entry how) {
+  if (c.w == 0) return c.name + ": the core run failed";
+  std::unique_ptr<kernel_io> io(new kernel_io());
+  for (uint8_t k : c.classes) io->in.write(k);
+  if (how == entry::top_level) {
+    topogrid_hls::vedm_top(io->in, io->out, c.w, c.h);
+  } else {
+    topogrid_hls::vedm_frame<top_max_w, top_max_h>(io->in, io->out, io->frame, c.w, c.h);
+  }
+  const size_t n = c.classes.size();
+  if (!io->in.empty() || io->out.size() != n || io->in.misuse() || io->out.misuse())
+    return c.name + ": the kernel did not read and write exactly one word per pixel";
+  for (size_t i = 0; i < n; ++i) {
+    const topogrid_hls::vec16 v = io->out.read();
+    const size_t p = c.output_pixel(i);
+    if (v.dx != c.dx[p] || v.dy != c.dy[p]) {
+      return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
+             std::to_string(p / static_cast<size_t>(c.w)) + ") kernel (" + std::to_string(v.dx) + "," +
+             std::to_string(v.dy) + ") core (" + std::to_string(c.dx[p]) + "," + std::to_string(c.dy[p]) + ")";
+    }
+  }
+  return "";
+}
+
+size_t vectors_in(const hls_check::frame_case& c) {
+  size_t k = 0;
+  for (int16_t d : c.dx) k += d != topogrid_hls::none;
+  return k;
+}
+
+}  // namespace
+
+TEST_GROUP(vedm_hls){};
+
+TEST(vedm_hls, matches_core_on_random_grids_and_map_crops) {
+  const auto cases = hls_check::standard_cases(top_max_w, top_max_h, 60, TOPOGRID_MAPS_DIR);
+  size_t vectors = 0;
+  for (const auto& c : cases) {
+    const std::string diff = run_and_compare(c, entry::frame_template);
+    if (!diff.empty()) FAIL(diff.c_str());
+    vectors += vectors_in(c);
+  }
+  CHECK(cases.size() >= 60 + 8 * 3);
+  CHECK(vectors > 100000);  // the comparison is not vacuous
+}
+
+TEST(vedm_hls, top_level_matches_core) {
+  for (uint32_t seed = 1; seed <= 6; ++seed) {
+    const auto c = hls_check::random_case(seed, top_max_w, top_max_h, 8, seed % 2 == 0);
+    const std::string diff = run_and_compare(c, entry::top_level);
+    if (!diff.empty()) FAIL(diff.c_str());
+  }
+}
+
+TEST(vedm_hls, thin_and_tiny_frames) {
+  static const int shapes[][2] = {{1, 1}, {1, 2}, {2, 1}, {1, 40}, {40, 1}, {2, 2}, {3, 128}, {128, 3}};
+  uint32_t seed = 500;
+  for (const auto& s : shapes) {
+    for (int occ = 5; occ <= 65; occ += 30) {
+      const auto c = hls_check::random_case(seed++, s[0], s[1], occ, seed % 2 == 0);
+      const std::string diff = run_and_compare(c, entry::frame_template);
+      if (!diff.empty()) FAIL(diff.c_str());
+    }
+  }
+}
+
+int main(int argc, char** argv) { return CommandLineTestRunner::RunAllTests(argc, argv); }
