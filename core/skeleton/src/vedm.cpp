@@ -15,7 +15,7 @@ namespace {
 template <typename T>
 class vedm_pass {
  public:
-  explicit vedm_pass(workspace<T>& ws) : ws_(ws), box_(ws.box) {}
+  explicit vedm_pass(workspace<T>& ws) : ws_(ws), box_(ws.box), last_(ws.box.width() - 1) {}
 
   void init() {
     const T none = coord_traits<T>::none;
@@ -31,55 +31,58 @@ class vedm_pass {
 
   void forward() {
     for (int32_t y = box_.y0; y <= box_.y1; ++y) {
-      const bool up = y > box_.y0;
-      for (int32_t x = box_.x0; x <= box_.x1; ++x) {
-        if (!updatable(x, y)) continue;
-        best_vector b = current(x, y);
-        if (x > box_.x0) take(b, x - 1, y, -1, 0);
+      cell<T>* row = &ws_.at(box_.x0, y);
+      const cell<T>* up = y > box_.y0 ? &ws_.at(box_.x0, y - 1) : nullptr;
+      // Left to right from W, NW, N, NE (the first and last columns lack some of them).
+      for (int32_t i = 0; i <= last_; ++i) {
+        if (!(row[i].flags & flag::reached)) continue;
+        best_vector b = current(row[i]);
+        if (i > 0) take(b, row[i - 1], -1, 0);
         if (up) {
-          if (x > box_.x0) take(b, x - 1, y - 1, -1, -1);
-          take(b, x, y - 1, 0, -1);
-          if (x < box_.x1) take(b, x + 1, y - 1, 1, -1);
+          if (i > 0) take(b, up[i - 1], -1, -1);
+          take(b, up[i], 0, -1);
+          if (i < last_) take(b, up[i + 1], 1, -1);
         }
-        store(x, y, b);
+        store(row[i], b);
       }
-      for (int32_t x = box_.x1 - 1; x >= box_.x0; --x) {
-        if (!updatable(x, y)) continue;
-        best_vector b = current(x, y);
-        take(b, x + 1, y, 1, 0);
-        store(x, y, b);
+      // Right to left from E.
+      for (int32_t i = last_ - 1; i >= 0; --i) {
+        if (!(row[i].flags & flag::reached)) continue;
+        best_vector b = current(row[i]);
+        take(b, row[i + 1], 1, 0);
+        store(row[i], b);
       }
     }
   }
 
   void backward() {
     for (int32_t y = box_.y1; y >= box_.y0; --y) {
-      const bool down = y < box_.y1;
-      for (int32_t x = box_.x1; x >= box_.x0; --x) {
-        if (!updatable(x, y)) continue;
-        best_vector b = current(x, y);
-        if (x < box_.x1) take(b, x + 1, y, 1, 0);
+      cell<T>* row = &ws_.at(box_.x0, y);
+      const cell<T>* down = y < box_.y1 ? &ws_.at(box_.x0, y + 1) : nullptr;
+      // Right to left from E, SW, S, SE.
+      for (int32_t i = last_; i >= 0; --i) {
+        if (!(row[i].flags & flag::reached)) continue;
+        best_vector b = current(row[i]);
+        if (i < last_) take(b, row[i + 1], 1, 0);
         if (down) {
-          if (x > box_.x0) take(b, x - 1, y + 1, -1, 1);
-          take(b, x, y + 1, 0, 1);
-          if (x < box_.x1) take(b, x + 1, y + 1, 1, 1);
+          if (i > 0) take(b, down[i - 1], -1, 1);
+          take(b, down[i], 0, 1);
+          if (i < last_) take(b, down[i + 1], 1, 1);
         }
-        store(x, y, b);
+        store(row[i], b);
       }
-      for (int32_t x = box_.x0 + 1; x <= box_.x1; ++x) {
-        if (!updatable(x, y)) continue;
-        best_vector b = current(x, y);
-        take(b, x - 1, y, -1, 0);
-        store(x, y, b);
+      // Left to right from W.
+      for (int32_t i = 1; i <= last_; ++i) {
+        if (!(row[i].flags & flag::reached)) continue;
+        best_vector b = current(row[i]);
+        take(b, row[i - 1], -1, 0);
+        store(row[i], b);
       }
     }
   }
 
  private:
-  bool updatable(int32_t x, int32_t y) const { return (ws_.at(x, y).flags & flag::reached) != 0; }
-
-  best_vector current(int32_t x, int32_t y) const {
-    const cell<T>& c = ws_.at(x, y);
+  static best_vector current(const cell<T>& c) {
     best_vector b;
     if (c.dx == coord_traits<T>::none) {
       b.x = b.y = 0;
@@ -92,21 +95,20 @@ class vedm_pass {
     return b;
   }
 
-  void take(best_vector& b, int32_t nx, int32_t ny, int32_t ox, int32_t oy) const {
-    const cell<T>& n = ws_.at(nx, ny);
+  static void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
     if (n.dx == coord_traits<T>::none) return;
     relax(b, n.dx, n.dy, ox, oy);
   }
 
-  void store(int32_t x, int32_t y, const best_vector& b) {
+  static void store(cell<T>& c, const best_vector& b) {
     if (b.n2 == UINT32_MAX) return;
-    cell<T>& c = ws_.at(x, y);
     c.dx = static_cast<T>(b.x);  // |b.x| < box width <= coord_traits<T>::max_box
     c.dy = static_cast<T>(b.y);
   }
 
   workspace<T>& ws_;
   const zone_box box_;
+  const int32_t last_;  // index of the box's last column within a row
 };
 
 }  // namespace

@@ -28,49 +28,70 @@ inline void mark_seed(cell<T>& c, workspace<T>& ws) {
   ++ws.seeds;
 }
 
-// 8-neighbourhood, 4-neighbours first; `straight` tells which ones the wavefront may cross.
-constexpr int8_t nbr_dx[8] = {1, -1, 0, 0, 1, 1, -1, -1};
-constexpr int8_t nbr_dy[8] = {0, 0, 1, -1, 1, -1, 1, -1};
-constexpr int nbr_straight = 4;
+// Appends the free pixel (nx, ny) to the FIFO when it is new and inside the range disk.
+// Occupied pixels are left for mark_seeds: they never enter the FIFO.
+template <typename T, typename V>
+inline void visit(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws, int32_t nx, int32_t ny,
+                  int32_t& tx, int32_t& ty) {
+  cell<T>& n = ws.at(nx, ny);
+  if (n.flags & flag::reached) return;
+  const int32_t ddx = nx - p.origin_x, ddy = ny - p.origin_y;
+  if (ddx * ddx + ddy * ddy > p.range_px * p.range_px) return;
+  if (is_occupied(grid.at(nx, ny), p.binarize)) return;
+  n.flags = flag::reached;
+  n.dx = coord_traits<T>::none;
+  cell<T>& tail = ws.at(tx, ty);
+  tail.dx = static_cast<T>(nx - ws.box.x0);  // the link, relative to the box: fits in T
+  tail.dy = static_cast<T>(ny - ws.box.y0);
+  tx = nx;
+  ty = ny;
+  ++ws.reached;
+}
 
+// Breadth-first through 4-neighbours: in open space its passes are the growing L1 rings.
 template <typename T, typename V>
 void breadth_first(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
-  const T none = coord_traits<T>::none;
-  const int32_t r2 = p.range_px * p.range_px;
   const zone_box& box = ws.box;
   int32_t hx = p.origin_x, hy = p.origin_y;  // FIFO head
   int32_t tx = hx, ty = hy;                  // FIFO tail
-  cell<T>& origin = ws.at(hx, hy);
-  origin.flags = flag::reached;
+  ws.at(hx, hy).flags = flag::reached;
   ws.reached = 1;
   for (;;) {
-    for (int k = 0; k < 8; ++k) {
-      const int32_t nx = hx + nbr_dx[k], ny = hy + nbr_dy[k];
-      if (!box.contains(nx, ny)) continue;  // the box holds the grid and the range disk + 1
-      cell<T>& n = ws.at(nx, ny);
-      if (n.flags & (flag::reached | flag::seed)) continue;
-      if (is_occupied(grid.at(nx, ny), p.binarize)) {
-        mark_seed(n, ws);
-        continue;
-      }
-      if (k >= nbr_straight) continue;
-      const int32_t ddx = nx - p.origin_x, ddy = ny - p.origin_y;
-      if (ddx * ddx + ddy * ddy > r2) continue;
-      n.flags = flag::reached;
-      n.dx = none;
-      cell<T>& tail = ws.at(tx, ty);
-      tail.dx = static_cast<T>(nx - box.x0);  // link, relative to the box: fits in T
-      tail.dy = static_cast<T>(ny - box.y0);
-      tx = nx;
-      ty = ny;
-      ++ws.reached;
-    }
+    // The box holds the grid's part of the range disk plus one pixel, so these tests are the
+    // grid border's.
+    if (hx < box.x1) visit(grid, p, ws, hx + 1, hy, tx, ty);
+    if (hx > box.x0) visit(grid, p, ws, hx - 1, hy, tx, ty);
+    if (hy < box.y1) visit(grid, p, ws, hx, hy + 1, tx, ty);
+    if (hy > box.y0) visit(grid, p, ws, hx, hy - 1, tx, ty);
     // Pop only now: while the head is also the tail, its link is written above.
     const cell<T>& head = ws.at(hx, hy);
-    if (head.dx == none) break;
+    if (head.dx == coord_traits<T>::none) break;
     const int32_t next_x = box.x0 + head.dx, next_y = box.y0 + head.dy;
     hx = next_x;
     hy = next_y;
+  }
+}
+
+// The seeds: occupied pixels with a reached 8-neighbour, found by one raster pass over the box
+// (cheaper than testing the 8 neighbours of every pixel the FIFO pops).
+template <typename T, typename V>
+void mark_seeds(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
+  const zone_box& box = ws.box;
+  for (int32_t y = box.y0; y <= box.y1; ++y) {
+    const int32_t ya = y > box.y0 ? y - 1 : y, yb = y < box.y1 ? y + 1 : y;
+    for (int32_t x = box.x0; x <= box.x1; ++x) {
+      cell<T>& c = ws.at(x, y);
+      if (c.flags & flag::reached) continue;
+      const int32_t xa = x > box.x0 ? x - 1 : x, xb = x < box.x1 ? x + 1 : x;
+      bool next_to_zone = false;
+      for (int32_t j = ya; j <= yb && !next_to_zone; ++j)
+        for (int32_t i = xa; i <= xb; ++i)
+          if (ws.at(i, j).flags & flag::reached) {
+            next_to_zone = true;
+            break;
+          }
+      if (next_to_zone && is_occupied(grid.at(x, y), p.binarize)) mark_seed(c, ws);
+    }
   }
 }
 
@@ -130,6 +151,7 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
   } else {
     if (is_occupied(grid.at(p.origin_x, p.origin_y), p.binarize)) return status::origin_occupied;
     breadth_first(grid, p, ws);
+    mark_seeds(grid, p, ws);
   }
   ws.stage = 3;
   return status::ok;
