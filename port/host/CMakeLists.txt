@@ -15,3 +15,16 @@ add_library(topogrid_host STATIC
 target_include_directories(topogrid_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
 target_link_libraries(topogrid_host PUBLIC PNG::PNG PRIVATE yaml-cpp)
 target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)
+
+# The command: steps 1-5 from the core, 6-10 from the graph module (core/graph).
+add_library(topogrid_cli STATIC
+  src/cli_options.cpp
+  src/pipeline.cpp
+  src/graph_json.cpp
+  src/pictures.cpp)
+target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)
+
+add_executable(topogrid src/main.cpp)
+target_link_libraries(topogrid PRIVATE topogrid_cli)
+target_compile_options(topogrid PRIVATE -Wall -Wextra -Wshadow -Werror)

@@ -109,25 +109,27 @@ result<image> read_png(const std::string& path) {
 
 namespace {
 
-std::string write_png(const std::string& path, int32_t width, int32_t height, int color_type, int channels,
-                      const std::vector<uint8_t>& pixels) {
-  if (width < 1 || height < 1 || pixels.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels))
-    return path + ": bad picture size";
+// Encodes to memory; "" and the bytes, or the problem.
+std::string encode_png(int32_t width, int32_t height, int color_type, int channels, const std::vector<uint8_t>& pixels,
+                       std::string& encoded) {
+  if (width < 1 || height < 1 ||
+      pixels.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels))
+    return "bad picture size";
   png_context ctx;
-  std::string encoded;
   ctx.output = &encoded;
   std::vector<png_const_bytep> rows(static_cast<size_t>(height));
-  for (int32_t y = 0; y < height; ++y) rows[static_cast<size_t>(y)] = pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(width) * static_cast<size_t>(channels);
+  for (int32_t y = 0; y < height; ++y)
+    rows[static_cast<size_t>(y)] = pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(width) * static_cast<size_t>(channels);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, on_png_error, on_png_warning);
-  if (!png) return path + ": libpng cannot start";
+  if (!png) return "libpng cannot start";
   png_infop info = png_create_info_struct(png);
   if (!info) {
     png_destroy_write_struct(&png, nullptr);
-    return path + ": libpng cannot start";
+    return "libpng cannot start";
   }
   if (setjmp(png_jmpbuf(png))) {
     png_destroy_write_struct(&png, &info);
-    return path + ": PNG encoding failed: " + ctx.message;
+    return "PNG encoding failed: " + ctx.message;
   }
   png_set_write_fn(png, &ctx, write_to_memory, flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
@@ -136,10 +138,25 @@ std::string write_png(const std::string& path, int32_t width, int32_t height, in
   png_write_rows(png, const_cast<png_bytepp>(rows.data()), static_cast<png_uint_32>(height));
   png_write_end(png, nullptr);
   png_destroy_write_struct(&png, &info);
+  return "";
+}
+
+std::string write_png(const std::string& path, int32_t width, int32_t height, int color_type, int channels,
+                      const std::vector<uint8_t>& pixels) {
+  std::string encoded;
+  const std::string problem = encode_png(width, height, color_type, channels, pixels, encoded);
+  if (!problem.empty()) return path + ": " + problem;
   return write_file_atomically(path, encoded);
 }
 
 }  // namespace
+
+result<std::string> encode_png_rgb(int32_t width, int32_t height, const std::vector<uint8_t>& rgb) {
+  std::string encoded;
+  const std::string problem = encode_png(width, height, PNG_COLOR_TYPE_RGB, 3, rgb, encoded);
+  if (!problem.empty()) return result<std::string>::failure(problem);
+  return result<std::string>::success(std::move(encoded));
+}
 
 std::string write_png_rgb(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& rgb) {
   return write_png(path, width, height, PNG_COLOR_TYPE_RGB, 3, rgb);

@@ -39,6 +39,8 @@ result<image> read_png(const std::string& path);
 // By extension (.pgm / .png, any case); otherwise by the file's first bytes.
 result<image> read_image(const std::string& path);
 
+// 8-bit RGB, row-major, 3 bytes per pixel, encoded in memory (the SVG embeds it).
+result<std::string> encode_png_rgb(int32_t width, int32_t height, const std::vector<uint8_t>& rgb);
 // 8-bit RGB, row-major, 3 bytes per pixel, written atomically. Returns "" or the error line.
 std::string write_png_rgb(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& rgb);
 // 8-bit greyscale (tests build PNG maps with it).

@@ -1,0 +1,41 @@
+#ifndef TOPOGRID_HOST_OUTPUTS_H
+#define TOPOGRID_HOST_OUTPUTS_H
+// What `topogrid` writes: the graph JSON and the vEDM dump (design.md contracts), and the
+// pictures (SVG with an embedded PNG raster, and PNG).
+#include <string>
+#include <vector>
+
+#include "topogrid_host/cli_options.h"
+#include "topogrid_host/map.h"
+#include "topogrid_host/pipeline.h"
+
+namespace topogrid_host {
+
+// "The graph JSON" of design.md, plus: wx/wy (YAML maps), "pixel_offset", "origin_default",
+// "map" and "skeleton" counts. Pretty-printed, ends with a newline.
+std::string graph_json(const occupancy_map& map, const cli_options& options, const pipeline_output& run);
+
+// "TGVEDM1\n", "W H\n", then W*H little-endian int16 pairs (dx, dy), row-major;
+// (-32768, -32768) where no vector was computed.
+std::string vedm_dump(const pipeline_output& run);
+
+// The picture as RGB pixels, `scale` picture pixels per map pixel: map in grey, reached zone
+// tinted, seeds, skeleton pixels, graph edges, vertices coloured by degree, origin marked.
+struct picture {
+  int32_t width = 0, height = 0, scale = 1;
+  std::vector<uint8_t> rgb;
+};
+// Only the map layers (grey map, zone, seeds, skeleton): the SVG draws the graph as vectors.
+picture render_raster(const occupancy_map& map, const pipeline_output& run, int32_t scale);
+picture render_png_picture(const occupancy_map& map, const pipeline_output& run);
+std::string svg_picture(const occupancy_map& map, const pipeline_output& run);
+
+// The colour of a vertex of a given degree (shared by the PNG and the SVG legend).
+struct rgb8 {
+  uint8_t r, g, b;
+};
+rgb8 degree_colour(uint32_t degree);
+
+}  // namespace topogrid_host
+
+#endif

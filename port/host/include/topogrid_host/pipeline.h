@@ -1,0 +1,63 @@
+#ifndef TOPOGRID_HOST_PIPELINE_H
+#define TOPOGRID_HOST_PIPELINE_H
+// One run of the pipeline on a loaded map: the options turned into pixel parameters, steps
+// 1-5 of the core in int16 mode, steps 6-10 of the graph module, and the per-step times.
+#include <stdint.h>
+
+#include <string>
+#include <vector>
+
+#include "topogrid/graph.h"
+#include "topogrid/params.h"
+#include "topogrid/workspace.h"
+#include "topogrid_host/cli_options.h"
+#include "topogrid_host/map.h"
+#include "topogrid_host/result.h"
+
+namespace topogrid_host {
+
+// Lengths given in pixels (possibly fractional) -> the core's half pixels, rounded UP to the
+// next half pixel: a robot of 2.3 px counts as 2.5 px, never smaller than it is.
+uint32_t length_to_half_px(double px);
+
+struct step_times_us {
+  int64_t filter = 0;     // step 1 (0 when off)
+  int64_t wavefront = 0;  // step 3 / 3' (binarization, step 2, is inside it)
+  int64_t vedm = 0;       // step 4
+  int64_t edges = 0;      // step 5
+  int64_t graph = 0;      // steps 6-10
+};
+
+struct pipeline_output {
+  pipeline_output() = default;
+  pipeline_output(pipeline_output&&) = default;
+  pipeline_output& operator=(pipeline_output&&) = default;
+  pipeline_output(const pipeline_output&) = delete;
+  pipeline_output& operator=(const pipeline_output&) = delete;
+
+  topogrid::skeleton_params params;
+  bool origin_was_default = false;
+  topogrid::graph_params graph_params;
+  std::vector<int8_t> cells;  // the grid the steps saw (after step 1)
+  std::vector<topogrid::cell<int16_t>> storage;
+  topogrid::workspace<int16_t> ws;  // points into storage (a move keeps the buffer)
+  std::vector<topogrid::graph_vertex> vertices;
+  std::vector<topogrid::graph_edge> edges;
+  std::vector<topogrid::graph_pixel> pixels;
+  topogrid::graph_result graph;
+  bool truncated = false;
+  step_times_us times;
+};
+
+// Errors are one line "MAP: problem".
+result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options);
+
+// The default origin: the free pixel nearest the grid centre, preferring known-free cells
+// (0..50) to unknown ones counted free. Ties go to the first in raster order. False when no
+// pixel is free.
+bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
+                    const topogrid::binarize_params& b, int32_t& x, int32_t& y);
+
+}  // namespace topogrid_host
+
+#endif

@@ -1,0 +1,218 @@
+#include "topogrid_host/pipeline.h"
+
+#include <math.h>
+
+#include <chrono>
+
+#include "topogrid/status.h"
+#include "topogrid/steps.h"
+
+namespace topogrid_host {
+namespace {
+
+using clock_type = std::chrono::steady_clock;
+
+int64_t micros_since(clock_type::time_point start) {
+  return std::chrono::duration_cast<std::chrono::microseconds>(clock_type::now() - start).count();
+}
+
+// Metres or pixels (as the options say) -> pixels.
+double to_px(double length, const occupancy_map& map, const cli_options& o) {
+  if (map.has_world() && !o.lengths_in_px) return length / *map.resolution;
+  return length;
+}
+
+struct pipeline_problem {
+  std::string what;
+};
+
+std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p, const occupancy_map& map) {
+  using topogrid::status;
+  switch (s) {
+    case status::origin_outside:
+      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is outside the grid";
+    case status::origin_occupied:
+      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is an occupied pixel";
+    case status::bad_robot_size: return "robot size out of range (1 .. 32767 px)";
+    case status::bad_range: return "range out of range";
+    case status::zone_too_large: return "the zone the wavefront can reach is too large for the int16 workspace";
+    case status::bad_size: return "grid size " + std::to_string(map.width) + "x" + std::to_string(map.height) + " out of range";
+    default: return std::string("core error: ") + topogrid::status_name(s);
+  }
+}
+
+void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+  topogrid::grid_view<int8_t> view;
+  view.width = map.width;
+  view.height = map.height;
+  std::vector<int8_t> scratch(out.cells.size());
+  if (o.median) {
+    view.cells = out.cells.data();
+    const topogrid::status s = topogrid::median_filter(view, scratch.data(), o.median);
+    if (s != topogrid::status::ok) throw pipeline_problem{std::string("median filter: ") + topogrid::status_name(s)};
+    out.cells.swap(scratch);
+  }
+  if (o.smooth) {
+    view.cells = out.cells.data();
+    const topogrid::status s = topogrid::binomial_smooth(view, scratch.data(), o.smooth, out.params.binarize);
+    if (s != topogrid::status::ok) throw pipeline_problem{std::string("smoothing: ") + topogrid::status_name(s)};
+    out.cells.swap(scratch);
+  }
+}
+
+void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+  int64_t x = 0, y = 0;
+  if (o.origin_world) {
+    if (!map.has_world()) throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
+    map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
+  } else if (o.origin_px) {
+    x = static_cast<int64_t>(o.origin_px->x);
+    y = static_cast<int64_t>(o.origin_px->y);
+  } else {
+    int32_t dx = 0, dy = 0;
+    if (!default_origin(out.cells, map.width, map.height, out.params.binarize, dx, dy))
+      throw pipeline_problem{"no free pixel for the wavefront origin"};
+    out.params.origin_x = dx;
+    out.params.origin_y = dy;
+    out.origin_was_default = true;
+    return;
+  }
+  if (x < 0 || y < 0 || x >= map.width || y >= map.height)
+    throw pipeline_problem{"origin (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
+                           std::to_string(map.width) + "x" + std::to_string(map.height) + " grid"};
+  out.params.origin_x = static_cast<int32_t>(x);
+  out.params.origin_y = static_cast<int32_t>(y);
+}
+
+void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+  const double robot_px = to_px(*o.robot_radius, map, o);
+  if (robot_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--robot-radius is over the limit"};
+  out.params.robot_half_px = length_to_half_px(robot_px);
+  if (out.params.robot_half_px < 2)
+    throw pipeline_problem{"--robot-radius is under one pixel (" + std::to_string(robot_px) + " px)"};
+  if (o.egvg) {
+    const double l_px = to_px(*o.egvg, map, o);
+    if (l_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--egvg is over the limit"};
+    out.params.egvg_half_px = length_to_half_px(l_px);
+  }
+  double range_px = o.range ? to_px(*o.range, map, o) : static_cast<double>(map.width < map.height ? map.width : map.height);
+  range_px = ceil(range_px - 1e-9);
+  if (range_px < 1) throw pipeline_problem{"--range is under one pixel"};
+  // A range past the largest grid side reaches no further: clamp instead of refusing.
+  out.params.range_px = range_px > topogrid::max_side ? topogrid::max_side : static_cast<int32_t>(range_px);
+}
+
+void run_graph(pipeline_output& out) {
+  // Pools sized from the skeleton: no list can hold more entries than there are edge pixels
+  // (plus slack for the vertex-cluster centres), so truncation means a bug, not a full pool.
+  const uint32_t n = out.ws.edges + 16u;
+  out.vertices.resize(n);
+  out.edges.resize(2u * n);
+  out.pixels.resize(n);
+  std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2u * n);
+  std::vector<topogrid::graph_cluster_work> clusters(n);
+  std::vector<topogrid::graph_queue_item> queue(n);
+  topogrid::graph_pools pools;
+  pools.vertices = out.vertices.data();
+  pools.max_vertices = n;
+  pools.clusters = clusters.data();
+  pools.edges = out.edges.data();
+  pools.max_edges = 2u * n;
+  pools.pixels = out.pixels.data();
+  pools.max_pixels = n;
+  pools.vertex_pixels = vertex_pixels.data();
+  pools.max_vertex_pixels = 2u * n;
+  pools.queue = queue.data();
+  pools.max_queue = n;
+  const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
+  if (s == topogrid::status::truncated) {
+    out.truncated = true;
+  } else if (s != topogrid::status::ok) {
+    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s)};
+  }
+  out.vertices.resize(out.graph.vertex_count);
+  out.edges.resize(out.graph.edge_count);
+  out.pixels.resize(out.graph.pixel_count);
+}
+
+}  // namespace
+
+uint32_t length_to_half_px(double px) {
+  // The small tolerance keeps 0.25 m / 0.05 m = 5.000000000000001 px at 10 half pixels.
+  const double half = ceil(2.0 * px - 1e-9);
+  return half <= 0 ? 0u : static_cast<uint32_t>(half);
+}
+
+bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
+                    int32_t& ox, int32_t& oy) {
+  // Distances from the centre in doubled coordinates, so the centre of an even side is exact.
+  bool found = false;
+  bool found_known = false;
+  int64_t best = 0;
+  for (int32_t y = 0; y < height; ++y) {
+    for (int32_t x = 0; x < width; ++x) {
+      const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+      if (topogrid::is_occupied(v, b)) continue;
+      const bool known = !(b.has_unknown && v == b.unknown_value);
+      if (found_known && !known) continue;
+      const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
+      const int64_t d = dx * dx + dy * dy;
+      if (!found || (known && !found_known) || d < best) {
+        found = true;
+        found_known = found_known || known;
+        best = d;
+        ox = x;
+        oy = y;
+      }
+    }
+  }
+  return found;
+}
+
+result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
+  using R = result<pipeline_output>;
+  pipeline_output out;
+  try {
+    out.params.binarize = topogrid::occupancy_grid_binarization(o.unknown);
+    out.params.all_occupied = o.all_occupied;
+    out.graph_params.keep = o.keep;
+    out.cells = map.cells;
+    resolve_lengths(out, map, o);
+
+    const auto t1 = clock_type::now();
+    apply_filters(out, map, o);
+    if (o.median || o.smooth) out.times.filter = micros_since(t1);
+
+    choose_origin(out, map, o);
+
+    out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+    topogrid::status s = topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+    topogrid::grid_view<int8_t> grid;
+    grid.cells = out.cells.data();
+    grid.width = map.width;
+    grid.height = map.height;
+
+    auto t = clock_type::now();
+    s = topogrid::wavefront(grid, out.params, out.ws);
+    out.times.wavefront = micros_since(t);
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+    t = clock_type::now();
+    s = topogrid::vector_distance_map(out.ws);
+    out.times.vedm = micros_since(t);
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+    t = clock_type::now();
+    s = topogrid::edge_test(out.ws, out.params);
+    out.times.edges = micros_since(t);
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+
+    t = clock_type::now();
+    run_graph(out);
+    out.times.graph = micros_since(t);
+  } catch (const pipeline_problem& p) {
+    return R::failure(o.map_path + ": " + p.what);
+  }
+  return R::success(std::move(out));
+}
+
+}  // namespace topogrid_host
