@@ -1,0 +1,13 @@
+# topogrid::graph — steps 6-10, the bounded-pool module. Same rules as the core: freestanding,
+# no heap, no float; all storage comes from the caller (graph_pools).
+add_library(topogrid_graph STATIC src/graph.cpp)
+add_library(topogrid::graph ALIAS topogrid_graph)
+target_include_directories(topogrid_graph PUBLIC
+  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
+  $<INSTALL_INTERFACE:include>)
+target_link_libraries(topogrid_graph PUBLIC topogrid_core)
+target_compile_options(topogrid_graph PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
+if(CMAKE_CROSSCOMPILING)
+  target_compile_options(topogrid_graph PRIVATE -ffreestanding)
+endif()
+set_target_properties(topogrid_graph PROPERTIES OUTPUT_NAME topogrid_graph)

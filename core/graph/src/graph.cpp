@@ -1,0 +1,710 @@
+// Steps 6-10: from the core's edge pixels to a graph. See graph.h for the contract.
+//
+// Choices where the paper leaves room (also in core/graph/README.md):
+// - "Skeleton pixel" = an edge pixel (flag::edge) of the kept component(s) (flag::graph_keep).
+// - Step 7's contour is the ring of the 16 pixels at Chebyshev distance 2. It is 4-connected,
+//   so an 8-connected edge cannot cross it without putting a pixel on it; the crossings are the
+//   runs of skeleton pixels along the ring. A pixel is a vertex unless there are exactly two
+//   runs: one run is an end, three or more a junction, and zero a lone blob of skeleton (a
+//   round room: a place with no passage) or a ring full of skeleton (a wide blob).
+// - Step 8 joins vertex pixels at L1 <= 3, or L1 = 4 off the row and column, with a union-find
+//   whose pairs come from a 41-pixel window read in the flags image: linear in practice.
+// - Step 9: a segment touches a cluster when one of its pixels is 8-adjacent to a skeleton
+//   pixel of the cluster's vertex pixels or zone. Segments touching no cluster or a single one
+//   (a spur whose far end is not a vertex, or a loop from a vertex to itself, as the paper says)
+//   are pruned and counted. A segment touching k >= 3 clusters (the second clustering rule
+//   broken) gives k - 1 edges from the first cluster it touches, so that the graph stays connected.
+// - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
+//   round(d * 2896 / 128)), plus the straight-line distances from the centre of a to the first
+//   pixel and from the last pixel to the centre of b (integer square root), all in 1/16 px.
+#include "topogrid/graph.h"
+
+namespace topogrid {
+namespace {
+
+constexpr uint32_t none_id = 0xFFFFFFFFu;
+constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::graph_mark | flag::graph_keep;
+
+// The contour of step 7, in order around the pixel.
+constexpr int8_t ring_dx[16] = {-2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1, -2, -2, -2, -2};
+constexpr int8_t ring_dy[16] = {-2, -2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1};
+constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
+constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+// The pixel and its 4-neighbours: the zone of L1 radius 1.
+constexpr int8_t l1_dx[5] = {0, -1, 1, 0, 0};
+constexpr int8_t l1_dy[5] = {0, 0, 0, -1, 1};
+
+inline uint32_t round_div_u64(uint64_t a, uint64_t n) { return static_cast<uint32_t>((2u * a + n) / (2u * n)); }
+
+inline uint32_t isqrt64(uint64_t v) {
+  uint64_t r = 0;
+  uint64_t bit = uint64_t(1) << 62;
+  while (bit > v) bit >>= 2;
+  while (bit != 0) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<uint32_t>(r);
+}
+
+// Sorts work entries by key (heapsort: no recursion, no extra storage).
+void sort_by_key(graph_vertex_pixel* a, uint32_t n) {
+  if (n < 2) return;
+  auto sift = [a](uint32_t root, uint32_t end) {
+    while (2u * root + 1u < end) {
+      uint32_t child = 2u * root + 1u;
+      if (child + 1u < end && a[child + 1u].key > a[child].key) ++child;
+      if (a[root].key >= a[child].key) return;
+      const graph_vertex_pixel t = a[root];
+      a[root] = a[child];
+      a[child] = t;
+      root = child;
+    }
+  };
+  for (uint32_t i = n / 2u; i-- > 0;) sift(i, n);
+  for (uint32_t end = n - 1u; end > 0; --end) {
+    const graph_vertex_pixel t = a[0];
+    a[0] = a[end];
+    a[end] = t;
+    sift(0, end);
+  }
+}
+
+// Union-find whose parents always have a smaller index than their children.
+uint32_t find_root(graph_vertex_pixel* e, uint32_t i) {
+  while (e[i].link != i) {
+    e[i].link = e[e[i].link].link;  // path halving
+    i = e[i].link;
+  }
+  return i;
+}
+
+template <typename T>
+class builder {
+ public:
+  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
+      : ws_(ws), params_(params), pools_(pools), res_(res) {}
+
+  void run() {
+    clear_graph_bits();
+    keep_components();       // step 6
+    detect_vertices();       // step 7
+    cluster_vertices();      // step 8
+    extract_edges();         // step 9
+    finish_graph();          // step 10
+    clear_bits(flag::graph_mark);
+  }
+
+ private:
+  using flags_t = typename coord_traits<T>::flags_type;
+
+  workspace<T>& ws_;
+  const graph_params& params_;
+  const graph_pools& pools_;
+  graph_result& res_;
+  uint32_t vertex_pixel_count_ = 0;  // step 7's pixels in pools.vertex_pixels (before centres)
+  uint32_t lookup_count_ = 0;        // entries sorted for cluster_at (vertex pixels + centres)
+
+  // ---- pixel helpers ----
+  uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
+  void set(int32_t x, int32_t y, uint8_t bits) {
+    cell<T>& c = ws_.at(x, y);
+    c.flags = static_cast<flags_t>(c.flags | bits);
+  }
+  void unset(int32_t x, int32_t y, uint8_t bits) {
+    cell<T>& c = ws_.at(x, y);
+    c.flags = static_cast<flags_t>(c.flags & static_cast<flags_t>(~bits));
+  }
+  bool skeleton(int32_t x, int32_t y) const {
+    return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
+  }
+  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
+  bool free_segment_pixel(int32_t x, int32_t y) const {
+    const uint8_t f = flags(x, y);
+    return (f & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep) &&
+           (f & (flag::graph_vertex | flag::graph_zone | flag::graph_mark)) == 0;
+  }
+  uint32_t clearance2(int32_t x, int32_t y) const {
+    const cell<T>& c = ws_.at(x, y);
+    if (c.dx == coord_traits<T>::none) return 0;
+    const int32_t dx = c.dx;
+    const int32_t dy = c.dy;
+    return static_cast<uint32_t>(dx * dx + dy * dy);
+  }
+  uint32_t key(int32_t x, int32_t y) const {
+    return static_cast<uint32_t>(y) * static_cast<uint32_t>(ws_.width) + static_cast<uint32_t>(x);
+  }
+  int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width)); }
+  int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width)); }
+
+  void clear_bits(uint8_t bits) {
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y)
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) unset(x, y, bits);
+  }
+  void clear_graph_bits() { clear_bits(graph_bits); }
+
+  void note_queue(uint32_t n) {
+    if (n > res_.queue_used) res_.queue_used = n;
+  }
+
+  // ---- step 6 ----
+  struct component {
+    uint32_t pixels;
+    uint32_t nearest2;
+  };
+
+  // Flood fill through 8-connected edge pixels lacking `bit`, setting it. The queue is a ring:
+  // it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
+  // unmarked (they will look like another component) and the result is marked truncated.
+  component fill(int32_t sx, int32_t sy, uint8_t bit) {
+    component comp = {0, 0xFFFFFFFFu};
+    graph_queue_item* q = pools_.queue;
+    const uint32_t cap = pools_.max_queue;
+    uint32_t head = 0, size = 0;
+    auto push = [&](int32_t x, int32_t y) {
+      if (size == cap) {
+        res_.truncated = true;
+        return;
+      }
+      set(x, y, bit);
+      q[(head + size) % cap] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+      ++size;
+      note_queue(size);
+    };
+    push(sx, sy);
+    while (size != 0) {
+      const graph_queue_item it = q[head];
+      head = (head + 1u) % cap;
+      --size;
+      ++comp.pixels;
+      const int32_t ox = static_cast<int32_t>(it.x) - ws_.origin_x;
+      const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
+      const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
+      if (d2 < comp.nearest2) comp.nearest2 = d2;
+      for (int k = 0; k < 8; ++k) {
+        const int32_t nx = it.x + n8_dx[k];
+        const int32_t ny = it.y + n8_dy[k];
+        const uint8_t f = flags(nx, ny);
+        if ((f & flag::edge) && !(f & bit)) push(nx, ny);
+      }
+    }
+    return comp;
+  }
+
+  void keep_components() {
+    int32_t best_x = -1, best_y = -1;
+    component best = {0, 0xFFFFFFFFu};
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
+        const uint8_t f = flags(x, y);
+        if (!(f & flag::edge) || (f & flag::graph_mark)) continue;
+        const component c = fill(x, y, flag::graph_mark);
+        ++res_.skeleton_components;
+        const bool better = params_.keep == keep_mode::largest ? c.pixels > best.pixels
+                                                               : c.nearest2 < best.nearest2;
+        if (best_x < 0 || better) {
+          best = c;
+          best_x = x;
+          best_y = y;
+        }
+      }
+    }
+    if (params_.keep == keep_mode::all) {
+      for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y)
+        for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x)
+          if (flags(x, y) & flag::edge) {
+            set(x, y, flag::graph_keep);
+            ++res_.kept_pixels;
+          }
+    } else if (best_x >= 0) {
+      res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+    }
+    clear_bits(flag::graph_mark);
+  }
+
+  // ---- step 7 ----
+  void detect_vertices() {
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
+        if (!skeleton(x, y)) continue;
+        uint32_t runs = 0;
+        bool prev = skeleton(x + ring_dx[15], y + ring_dy[15]);
+        for (int k = 0; k < 16; ++k) {
+          const bool on = skeleton(x + ring_dx[k], y + ring_dy[k]);
+          if (on && !prev) ++runs;
+          prev = on;
+        }
+        if (runs != 2) set(x, y, flag::graph_vertex);
+        uint32_t neighbours = 0;
+        for (int k = 0; k < 8; ++k)
+          if (skeleton(x + n8_dx[k], y + n8_dy[k])) ++neighbours;
+        if (neighbours >= 7) {  // an edge locally wider than two pixels
+          set(x, y, flag::graph_vertex);
+          for (int k = 0; k < 8; ++k)
+            if (skeleton(x + n8_dx[k], y + n8_dy[k])) set(x + n8_dx[k], y + n8_dy[k], flag::graph_vertex);
+        }
+      }
+    }
+  }
+
+  // ---- step 8 ----
+  // Index of the vertex pixel with this key among the first n entries (sorted), or none_id.
+  uint32_t find_key(uint32_t k, uint32_t n) const {
+    uint32_t lo = 0, hi = n;
+    const graph_vertex_pixel* e = pools_.vertex_pixels;
+    while (lo < hi) {
+      const uint32_t mid = lo + (hi - lo) / 2u;
+      if (e[mid].key < k)
+        lo = mid + 1u;
+      else
+        hi = mid;
+    }
+    return (lo < n && e[lo].key == k) ? lo : none_id;
+  }
+
+  void mark_zone(int32_t x, int32_t y) {
+    for (int k = 0; k < 5; ++k)
+      if (ws_.box.contains(x + l1_dx[k], y + l1_dy[k])) set(x + l1_dx[k], y + l1_dy[k], flag::graph_zone);
+  }
+
+  void cluster_vertices() {
+    graph_vertex_pixel* e = pools_.vertex_pixels;
+    uint32_t n = 0;
+    // Collect in raster order, so the entries are sorted by key.
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
+        if (!(flags(x, y) & flag::graph_vertex)) continue;
+        ++res_.vertex_pixels;
+        if (n == pools_.max_vertex_pixels) {
+          unset(x, y, flag::graph_vertex);  // not clustered: it stays a plain skeleton pixel
+          res_.truncated = true;
+          continue;
+        }
+        e[n] = graph_vertex_pixel{key(x, y), n};
+        ++n;
+      }
+    }
+    vertex_pixel_count_ = n;
+    // Join each pixel with the earlier ones (in raster order) in its clustering window.
+    for (uint32_t i = 0; i < n; ++i) {
+      const int32_t x = key_x(e[i].key), y = key_y(e[i].key);
+      for (int32_t dy = -4; dy <= 0; ++dy) {
+        const int32_t ady = -dy;
+        const int32_t reach = 4 - ady;
+        for (int32_t dx = -reach; dx <= (dy == 0 ? -1 : reach); ++dx) {
+          const int32_t adx = dx < 0 ? -dx : dx;
+          if ((dx == 0 && ady == 4) || (dy == 0 && adx == 4)) continue;  // on-axis: L1 <= 3 only
+          if (!(flags(x + dx, y + dy) & flag::graph_vertex)) continue;
+          const uint32_t j = find_key(key(x + dx, y + dy), n);
+          if (j == none_id) continue;
+          const uint32_t ri = find_root(e, i), rj = find_root(e, j);
+          if (ri < rj)
+            e[rj].link = ri;
+          else if (rj < ri)
+            e[ri].link = rj;
+        }
+      }
+    }
+    // Cluster ids in order of each cluster's first pixel. Parents are earlier, so after one
+    // in-order pass every parent is a root, and a root's id is set before its children read it.
+    for (uint32_t i = 0; i < n; ++i) e[i].link = e[e[i].link].link;
+    uint32_t clusters = 0;
+    for (uint32_t i = 0; i < n; ++i) {
+      if (e[i].link == i) {
+        if (clusters < pools_.max_vertices) {
+          e[i].link = clusters++;
+        } else {
+          e[i].link = none_id;
+          res_.truncated = true;
+        }
+      } else {
+        e[i].link = e[e[i].link].link;
+      }
+    }
+    res_.vertex_count = clusters;
+    // Centres by mean.
+    for (uint32_t c = 0; c < clusters; ++c) {
+      pools_.clusters[c] = graph_cluster_work{0, 0, none_id, none_id, c, 0xFFFFFFFFu};
+      pools_.vertices[c] = graph_vertex{0, 0, 0, 0, 0};
+    }
+    for (uint32_t i = 0; i < n; ++i) {
+      if (e[i].link == none_id) continue;
+      graph_cluster_work& w = pools_.clusters[e[i].link];
+      w.sum_x += key_x(e[i].key);
+      w.sum_y += key_y(e[i].key);
+      ++pools_.vertices[e[i].link].pixel_count;
+    }
+    uint32_t total = n;
+    for (uint32_t c = 0; c < clusters; ++c) {
+      graph_vertex& v = pools_.vertices[c];
+      const graph_cluster_work& w = pools_.clusters[c];
+      const uint64_t sx = static_cast<uint64_t>(w.sum_x), sy = static_cast<uint64_t>(w.sum_y);
+      v.x_q4 = static_cast<int32_t>(round_div_u64(sx * graph_q4_one, v.pixel_count));
+      v.y_q4 = static_cast<int32_t>(round_div_u64(sy * graph_q4_one, v.pixel_count));
+      const int32_t cx = static_cast<int32_t>(round_div_u64(sx, v.pixel_count));
+      const int32_t cy = static_cast<int32_t>(round_div_u64(sy, v.pixel_count));
+      // The centre belongs to its cluster (paper): a vertex pixel with a zone, findable by key.
+      if (total < pools_.max_vertex_pixels) {
+        e[total++] = graph_vertex_pixel{key(cx, cy), c};
+        set(cx, cy, flag::graph_vertex);
+        mark_zone(cx, cy);
+      } else {
+        res_.truncated = true;
+      }
+      v.clearance2 = (flags(cx, cy) & flag::reached) ? clearance2(cx, cy) : none_id;
+    }
+    for (uint32_t i = 0; i < n; ++i)
+      if (e[i].link != none_id) mark_zone(key_x(e[i].key), key_y(e[i].key));
+    // A centre that was not reached: the clearance of the cluster's pixel nearest to it.
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t c = e[i].link;
+      if (c == none_id || pools_.vertices[c].clearance2 != none_id) continue;
+      const int32_t ddx = key_x(e[i].key) * 16 - pools_.vertices[c].x_q4;
+      const int32_t ddy = key_y(e[i].key) * 16 - pools_.vertices[c].y_q4;
+      const uint32_t d2 = static_cast<uint32_t>(ddx * ddx + ddy * ddy);
+      graph_cluster_work& w = pools_.clusters[c];
+      if (d2 < w.spare) {
+        w.spare = d2;
+        w.edge1 = e[i].key;  // edge0/edge1 are free until step 10
+      }
+    }
+    for (uint32_t c = 0; c < clusters; ++c) {
+      graph_vertex& v = pools_.vertices[c];
+      graph_cluster_work& w = pools_.clusters[c];
+      if (v.clearance2 == none_id) v.clearance2 = clearance2(key_x(w.edge1), key_y(w.edge1));
+      w.edge1 = none_id;
+      w.spare = 0;
+    }
+    lookup_count_ = total;
+    sort_by_key(e, total);
+    res_.vertex_pixels_used = total;
+  }
+
+  // Cluster of a vertex or zone pixel (zone pixels lie at L1 1 from a vertex pixel or centre).
+  uint32_t cluster_at(int32_t x, int32_t y) const {
+    for (int k = 0; k < 5; ++k) {
+      const int32_t nx = x + l1_dx[k], ny = y + l1_dy[k];
+      if (!(flags(nx, ny) & flag::graph_vertex)) continue;
+      const uint32_t i = find_key(key(nx, ny), lookup_count_);
+      if (i != none_id && pools_.vertex_pixels[i].link != none_id) return pools_.vertex_pixels[i].link;
+    }
+    return none_id;
+  }
+
+  // ---- step 9 ----
+  static constexpr int max_touched = 8;
+  struct touched_set {
+    uint32_t ids[max_touched];
+    int count = 0;
+    bool overflow = false;
+    bool has(uint32_t c) const {
+      for (int i = 0; i < count; ++i)
+        if (ids[i] == c) return true;
+      return false;
+    }
+    void add(uint32_t c) {
+      if (has(c)) return;
+      if (count == max_touched)
+        overflow = true;
+      else
+        ids[count++] = c;
+    }
+  };
+
+  // Calls f(cluster) for every cluster a skeleton neighbour of (x, y) belongs to.
+  template <typename F>
+  void for_touched(int32_t x, int32_t y, F f) const {
+    for (int k = 0; k < 8; ++k) {
+      const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
+      const uint8_t fl = flags(nx, ny);
+      if ((fl & (flag::edge | flag::graph_keep)) != (flag::edge | flag::graph_keep)) continue;
+      if (!(fl & (flag::graph_vertex | flag::graph_zone))) continue;
+      const uint32_t c = cluster_at(nx, ny);
+      if (c != none_id) f(c);
+    }
+  }
+  bool touches(int32_t x, int32_t y, uint32_t cluster) const {
+    bool hit = false;
+    for_touched(x, y, [&](uint32_t c) { hit = hit || c == cluster; });
+    return hit;
+  }
+
+  // Breadth-first fill of one segment from the first `sources` items already in the queue
+  // (marked, parent = themselves). Returns the segment's size, or none_id if the queue is full.
+  template <typename Visit>
+  uint32_t grow(uint32_t sources, Visit visit) {
+    graph_queue_item* q = pools_.queue;
+    uint32_t tail = sources;
+    for (uint32_t head = 0; head < tail; ++head) {
+      const graph_queue_item it = q[head];
+      visit(head);
+      for (int k = 0; k < 8; ++k) {
+        const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+        if (!free_segment_pixel(nx, ny)) continue;
+        if (tail == pools_.max_queue) return none_id;
+        set(nx, ny, flag::graph_mark);
+        q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+      }
+    }
+    note_queue(tail);
+    return tail;
+  }
+
+  void extract_edges() {
+    graph_queue_item* q = pools_.queue;
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
+        if (!free_segment_pixel(x, y)) continue;
+        ++res_.segments;
+        // Pass 1: the whole segment and the clusters it touches.
+        set(x, y, flag::graph_mark);
+        q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+        touched_set touched;
+        const uint32_t size = grow(1, [&](uint32_t i) {
+          for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); });
+        });
+        if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
+          res_.truncated = true;
+          continue;
+        }
+        if (touched.count == 0) {
+          ++res_.pruned_dangling;
+          continue;
+        }
+        if (touched.count == 1) {
+          ++res_.pruned_self_loops;
+          continue;
+        }
+        if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
+        // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
+        // touches another cluster ends the shortest chain to it.
+        const uint32_t a = touched.ids[0];
+        uint32_t sources = 0;
+        for (uint32_t i = 0; i < size; ++i) {
+          unset(q[i].x, q[i].y, flag::graph_mark);
+          if (touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
+        }
+        for (uint32_t i = 0; i < sources; ++i) {
+          q[i].parent = i;
+          set(q[i].x, q[i].y, flag::graph_mark);
+        }
+        bool done[max_touched] = {};
+        grow(sources, [&](uint32_t i) {
+          for_touched(q[i].x, q[i].y, [&](uint32_t c) {
+            for (int t = 1; t < touched.count; ++t) {
+              if (done[t] || touched.ids[t] != c) continue;
+              done[t] = true;
+              add_edge(a, c, i);
+            }
+          });
+        });
+      }
+    }
+  }
+
+  uint32_t centre_gap_q4(uint32_t v, const graph_pixel& p) const {
+    const int64_t dx = static_cast<int64_t>(p.x) * 16 - pools_.vertices[v].x_q4;
+    const int64_t dy = static_cast<int64_t>(p.y) * 16 - pools_.vertices[v].y_q4;
+    return isqrt64(static_cast<uint64_t>(dx * dx + dy * dy));
+  }
+
+  // The chain from the queue item `end` (touching b) back to a source (touching a).
+  void add_edge(uint32_t a, uint32_t b, uint32_t end) {
+    const graph_queue_item* q = pools_.queue;
+    uint32_t count = 1;
+    for (uint32_t i = end; q[i].parent != i; i = q[i].parent) ++count;
+    if (res_.edge_count == pools_.max_edges || pools_.max_pixels - res_.pixel_count < count) {
+      res_.truncated = true;
+      return;
+    }
+    graph_edge& e = pools_.edges[res_.edge_count++];
+    e.a = a;
+    e.b = b;
+    e.first_pixel = res_.pixel_count;
+    e.pixel_count = count;
+    e.min_clearance2 = 0xFFFFFFFFu;
+    uint32_t straight = 0, diagonal = 0;
+    uint32_t i = end;
+    for (uint32_t k = count; k-- > 0; i = q[i].parent) {
+      pools_.pixels[e.first_pixel + k] = graph_pixel{q[i].x, q[i].y};
+      const uint32_t c2 = clearance2(q[i].x, q[i].y);
+      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+      if (q[i].parent != i) {
+        const graph_queue_item& p = q[q[i].parent];
+        if (p.x != q[i].x && p.y != q[i].y)
+          ++diagonal;
+        else
+          ++straight;
+      }
+    }
+    res_.pixel_count += count;
+    const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
+    const uint64_t len = chain + centre_gap_q4(a, pools_.pixels[e.first_pixel]) +
+                         centre_gap_q4(b, pools_.pixels[e.first_pixel + count - 1u]);
+    e.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+  }
+
+  // ---- step 10 ----
+  void count_degrees() {
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+      pools_.vertices[v].degree = 0;
+      pools_.clusters[v].edge0 = pools_.clusters[v].edge1 = none_id;
+    }
+    for (uint32_t i = 0; i < res_.edge_count; ++i) {
+      const graph_edge& e = pools_.edges[i];
+      if (e.a == none_id) continue;
+      const uint32_t ends[2] = {e.a, e.b};
+      for (uint32_t v : ends) {
+        graph_cluster_work& w = pools_.clusters[v];
+        if (w.edge0 == none_id)
+          w.edge0 = i;
+        else if (w.edge1 == none_id)
+          w.edge1 = i;
+        ++pools_.vertices[v].degree;
+      }
+    }
+  }
+
+  // Copies an edge's chain to the pixel pool's free end, oriented to start at vertex `from`.
+  void append_chain(const graph_edge& e, uint32_t from) {
+    for (uint32_t k = 0; k < e.pixel_count; ++k) {
+      const uint32_t src = e.a == from ? e.first_pixel + k : e.first_pixel + e.pixel_count - 1u - k;
+      pools_.pixels[res_.pixel_count++] = pools_.pixels[src];
+    }
+  }
+
+  // Replaces the two edges at degree-2 vertex v (u - v - w, u != w) by one edge u - w.
+  bool merge_at(uint32_t v) {
+    graph_cluster_work& wv = pools_.clusters[v];
+    graph_edge& e1 = pools_.edges[wv.edge0];
+    graph_edge& e2 = pools_.edges[wv.edge1];
+    const uint32_t u = e1.a == v ? e1.b : e1.a;
+    const uint32_t w = e2.a == v ? e2.b : e2.a;
+    if (u == w) return false;  // would make a loop u - u: keep the cycle visible
+    const uint32_t need = e1.pixel_count + 1u + e2.pixel_count;
+    if (pools_.max_pixels - res_.pixel_count < need) {
+      res_.truncated = true;
+      return false;
+    }
+    const uint32_t first = res_.pixel_count;
+    append_chain(e1, u);
+    const graph_vertex& c = pools_.vertices[v];
+    pools_.pixels[res_.pixel_count++] =
+        graph_pixel{static_cast<uint16_t>((c.x_q4 + 8) / 16), static_cast<uint16_t>((c.y_q4 + 8) / 16)};
+    append_chain(e2, v);
+    e1.a = u;
+    e1.b = w;
+    e1.first_pixel = first;
+    e1.pixel_count = need;
+    e1.length_q4 = e1.length_q4 + e2.length_q4;
+    if (e2.min_clearance2 < e1.min_clearance2) e1.min_clearance2 = e2.min_clearance2;
+    const uint32_t gone = wv.edge1;
+    e2.a = e2.b = none_id;
+    graph_cluster_work& ww = pools_.clusters[w];
+    if (ww.edge0 == gone) ww.edge0 = wv.edge0;
+    if (ww.edge1 == gone) ww.edge1 = wv.edge0;
+    pools_.vertices[v].degree = 0;
+    wv.link = none_id;  // removed
+    return true;
+  }
+
+  void merge_degree2() {
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+      const graph_cluster_work& w = pools_.clusters[v];
+      if (pools_.vertices[v].degree != 2 || w.edge1 == none_id) continue;
+      if (merge_at(v)) ++res_.merged_vertices;
+    }
+    // Renumber the vertices that are left, then drop the removed edges.
+    uint32_t nv = 0;
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+      if (pools_.clusters[v].link == none_id) continue;
+      pools_.clusters[v].link = nv;
+      pools_.vertices[nv] = pools_.vertices[v];
+      ++nv;
+    }
+    uint32_t ne = 0;
+    for (uint32_t i = 0; i < res_.edge_count; ++i) {
+      graph_edge e = pools_.edges[i];
+      if (e.a == none_id) continue;
+      e.a = pools_.clusters[e.a].link;
+      e.b = pools_.clusters[e.b].link;
+      pools_.edges[ne++] = e;
+    }
+    res_.vertex_count = nv;
+    res_.edge_count = ne;
+    compact_pixels();
+  }
+
+  // Moves the live chains down over the ones merging left behind, in order of position, using
+  // the vertex-pixel pool (free after step 9) to sort them. Skipped if that pool is too small.
+  void compact_pixels() {
+    if (res_.edge_count > pools_.max_vertex_pixels) return;
+    graph_vertex_pixel* order = pools_.vertex_pixels;
+    for (uint32_t i = 0; i < res_.edge_count; ++i) order[i] = graph_vertex_pixel{pools_.edges[i].first_pixel, i};
+    sort_by_key(order, res_.edge_count);
+    uint32_t used = 0;
+    for (uint32_t k = 0; k < res_.edge_count; ++k) {
+      graph_edge& e = pools_.edges[order[k].link];
+      for (uint32_t p = 0; p < e.pixel_count; ++p) pools_.pixels[used + p] = pools_.pixels[e.first_pixel + p];
+      e.first_pixel = used;
+      used += e.pixel_count;
+    }
+    res_.pixel_count = used;
+  }
+
+  void count_components() {
+    graph_cluster_work* w = pools_.clusters;
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].link = v;
+    auto root = [w](uint32_t v) {
+      while (w[v].link != v) {
+        w[v].link = w[w[v].link].link;
+        v = w[v].link;
+      }
+      return v;
+    };
+    uint32_t components = res_.vertex_count;
+    for (uint32_t i = 0; i < res_.edge_count; ++i) {
+      const uint32_t ra = root(pools_.edges[i].a), rb = root(pools_.edges[i].b);
+      if (ra == rb) continue;
+      w[ra < rb ? rb : ra].link = ra < rb ? ra : rb;
+      --components;
+    }
+    res_.components = components;
+    res_.cycles = res_.edge_count + components - res_.vertex_count;
+  }
+
+  void finish_graph() {
+    count_degrees();
+    if (params_.merge_degree2) {
+      merge_degree2();
+      count_degrees();
+    }
+    count_components();
+  }
+};
+
+}  // namespace
+
+template <typename T>
+status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& result) {
+  result = graph_result();
+  if (ws.cells == nullptr) return status::bad_argument;
+  if (pools.vertices == nullptr || pools.edges == nullptr || pools.pixels == nullptr ||
+      pools.vertex_pixels == nullptr || pools.clusters == nullptr || pools.queue == nullptr ||
+      pools.max_vertices == 0 || pools.max_edges == 0 || pools.max_pixels == 0 ||
+      pools.max_vertex_pixels == 0 || pools.max_queue == 0)
+    return status::bad_argument;
+  if (ws.stage < 5) return status::not_ready;
+  builder<T>(ws, params, pools, result).run();
+  return result.truncated ? status::truncated : status::ok;
+}
+
+template status build_graph<int16_t>(workspace<int16_t>&, const graph_params&, const graph_pools&, graph_result&);
+template status build_graph<int8_t>(workspace<int8_t>&, const graph_params&, const graph_pools&, graph_result&);
+
+}  // namespace topogrid
