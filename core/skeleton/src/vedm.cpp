@@ -3,9 +3,13 @@
 // come only from pixels that already hold a vector, so nothing propagates through pixels the
 // wavefront did not reach.
 //
-// Order (the HLS kernel follows it exactly):
+// Order (the HLS kernel follows it exactly; with strict-less replacement it fixes the result):
 //   forward,  rows top to bottom:  left to right from W, NW, N, NE; then right to left from E
 //   backward, rows bottom to top:  right to left from E, SW, S, SE; then left to right from W
+//
+// Each row is swept twice. The neighbour along the sweep is the pixel just finished, so its
+// vector and squared norm stay in registers and the candidate's norm is updated, not
+// recomputed: this serial chain is what bounds the speed of the pass.
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
@@ -13,103 +17,67 @@ namespace topogrid {
 namespace {
 
 template <typename T>
-class vedm_pass {
- public:
-  explicit vedm_pass(workspace<T>& ws) : ws_(ws), box_(ws.box), last_(ws.box.width() - 1) {}
+inline best_vector load(const cell<T>& c) {
+  best_vector b;
+  if (c.dx == coord_traits<T>::none) {
+    b.x = b.y = 0;
+    b.n2 = UINT32_MAX;
+  } else {
+    b.x = c.dx;
+    b.y = c.dy;
+    b.n2 = norm2(c.dx, c.dy);
+  }
+  return b;
+}
 
-  void init() {
-    const T none = coord_traits<T>::none;
-    for (int32_t y = box_.y0; y <= box_.y1; ++y) {
-      cell<T>* row = &ws_.at(box_.x0, y);
-      for (int32_t i = 0, n = box_.width(); i < n; ++i) {
-        const bool seed = (row[i].flags & flag::seed) != 0;
-        row[i].dx = seed ? 0 : none;
-        row[i].dy = seed ? 0 : none;
-      }
+template <typename T>
+inline void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
+  if (n.dx != coord_traits<T>::none) relax(b, n.dx, n.dy, ox, oy);
+}
+
+// One sweep along a row, in direction dir (+1 left to right, -1 right to left). Candidates, in
+// order: the previous pixel of the sweep (offset -dir, 0), then, when `other` is a row above
+// or below (offset oy), its pixels at offsets -1, 0, +1.
+template <typename T>
+void sweep(cell<T>* row, int32_t last, int32_t dir, const cell<T>* other, int32_t oy) {
+  best_vector chain;  // the previous pixel's final vector
+  chain.x = chain.y = 0;
+  chain.n2 = UINT32_MAX;
+  const int32_t ox = -dir;
+  const int32_t end = dir > 0 ? last + 1 : -1;
+  for (int32_t i = dir > 0 ? 0 : last; i != end; i += dir) {
+    cell<T>& c = row[i];
+    if (!(c.flags & flag::reached)) {  // a seed or an unreached pixel: fixed, passes on its own
+      chain = load(c);
+      continue;
+    }
+    best_vector b = load(c);
+    if (chain.n2 != UINT32_MAX) relax_along_row(b, chain, ox);
+    if (other) {
+      if (i > 0) take(b, other[i - 1], -1, oy);
+      take(b, other[i], 0, oy);
+      if (i < last) take(b, other[i + 1], 1, oy);
+    }
+    if (b.n2 != UINT32_MAX) {
+      c.dx = static_cast<T>(b.x);  // |b.x| < box width <= coord_traits<T>::max_box
+      c.dy = static_cast<T>(b.y);
+    }
+    chain = b;
+  }
+}
+
+template <typename T>
+void init(workspace<T>& ws) {
+  const T none = coord_traits<T>::none;
+  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
+    cell<T>* row = &ws.at(ws.box.x0, y);
+    for (int32_t i = 0, n = ws.box.width(); i < n; ++i) {
+      const bool seed = (row[i].flags & flag::seed) != 0;
+      row[i].dx = seed ? 0 : none;
+      row[i].dy = seed ? 0 : none;
     }
   }
-
-  void forward() {
-    for (int32_t y = box_.y0; y <= box_.y1; ++y) {
-      cell<T>* row = &ws_.at(box_.x0, y);
-      const cell<T>* up = y > box_.y0 ? &ws_.at(box_.x0, y - 1) : nullptr;
-      // Left to right from W, NW, N, NE (the first and last columns lack some of them).
-      for (int32_t i = 0; i <= last_; ++i) {
-        if (!(row[i].flags & flag::reached)) continue;
-        best_vector b = current(row[i]);
-        if (i > 0) take(b, row[i - 1], -1, 0);
-        if (up) {
-          if (i > 0) take(b, up[i - 1], -1, -1);
-          take(b, up[i], 0, -1);
-          if (i < last_) take(b, up[i + 1], 1, -1);
-        }
-        store(row[i], b);
-      }
-      // Right to left from E.
-      for (int32_t i = last_ - 1; i >= 0; --i) {
-        if (!(row[i].flags & flag::reached)) continue;
-        best_vector b = current(row[i]);
-        take(b, row[i + 1], 1, 0);
-        store(row[i], b);
-      }
-    }
-  }
-
-  void backward() {
-    for (int32_t y = box_.y1; y >= box_.y0; --y) {
-      cell<T>* row = &ws_.at(box_.x0, y);
-      const cell<T>* down = y < box_.y1 ? &ws_.at(box_.x0, y + 1) : nullptr;
-      // Right to left from E, SW, S, SE.
-      for (int32_t i = last_; i >= 0; --i) {
-        if (!(row[i].flags & flag::reached)) continue;
-        best_vector b = current(row[i]);
-        if (i < last_) take(b, row[i + 1], 1, 0);
-        if (down) {
-          if (i > 0) take(b, down[i - 1], -1, 1);
-          take(b, down[i], 0, 1);
-          if (i < last_) take(b, down[i + 1], 1, 1);
-        }
-        store(row[i], b);
-      }
-      // Left to right from W.
-      for (int32_t i = 1; i <= last_; ++i) {
-        if (!(row[i].flags & flag::reached)) continue;
-        best_vector b = current(row[i]);
-        take(b, row[i - 1], -1, 0);
-        store(row[i], b);
-      }
-    }
-  }
-
- private:
-  static best_vector current(const cell<T>& c) {
-    best_vector b;
-    if (c.dx == coord_traits<T>::none) {
-      b.x = b.y = 0;
-      b.n2 = UINT32_MAX;
-    } else {
-      b.x = c.dx;
-      b.y = c.dy;
-      b.n2 = norm2(c.dx, c.dy);
-    }
-    return b;
-  }
-
-  static void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
-    if (n.dx == coord_traits<T>::none) return;
-    relax(b, n.dx, n.dy, ox, oy);
-  }
-
-  static void store(cell<T>& c, const best_vector& b) {
-    if (b.n2 == UINT32_MAX) return;
-    c.dx = static_cast<T>(b.x);  // |b.x| < box width <= coord_traits<T>::max_box
-    c.dy = static_cast<T>(b.y);
-  }
-
-  workspace<T>& ws_;
-  const zone_box box_;
-  const int32_t last_;  // index of the box's last column within a row
-};
+}
 
 }  // namespace
 
@@ -117,10 +85,19 @@ template <typename T>
 status vector_distance_map(workspace<T>& ws) {
   if (ws.cells == nullptr) return status::bad_argument;
   if (ws.stage < 3) return status::not_ready;
-  vedm_pass<T> pass(ws);
-  pass.init();
-  pass.forward();
-  pass.backward();
+  init(ws);
+  const zone_box& box = ws.box;
+  const int32_t last = box.width() - 1;
+  for (int32_t y = box.y0; y <= box.y1; ++y) {
+    cell<T>* row = &ws.at(box.x0, y);
+    sweep(row, last, +1, y > box.y0 ? row - ws.width : nullptr, -1);
+    sweep<T>(row, last, -1, nullptr, 0);
+  }
+  for (int32_t y = box.y1; y >= box.y0; --y) {
+    cell<T>* row = &ws.at(box.x0, y);
+    sweep(row, last, -1, y < box.y1 ? row + ws.width : nullptr, 1);
+    sweep<T>(row, last, +1, nullptr, 0);
+  }
   ws.stage = 4;
   return status::ok;
 }

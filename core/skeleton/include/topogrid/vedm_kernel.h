@@ -26,11 +26,22 @@ inline void relax(best_vector& best, int32_t nx, int32_t ny, int32_t ox, int32_t
   const int32_t cx = nx + ox;
   const int32_t cy = ny + oy;
   const uint32_t cn = norm2(cx, cy);
-  if (cn < best.n2) {
-    best.x = cx;
-    best.y = cy;
-    best.n2 = cn;
-  }
+  // Selects rather than a branch: the outcome is data dependent and mispredicts often.
+  const bool better = cn < best.n2;
+  best.x = better ? cx : best.x;
+  best.y = better ? cy : best.y;
+  best.n2 = better ? cn : best.n2;
+}
+
+// The same update for the neighbour along the row being swept (offset (ox, 0), ox = +-1),
+// whose vector and squared norm are at hand: |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1.
+// Equal to relax(best, prev.x, prev.y, ox, 0), with no multiplication on the serial chain.
+inline void relax_along_row(best_vector& best, const best_vector& prev, int32_t ox) {
+  const uint32_t cn = prev.n2 + 1u + static_cast<uint32_t>(2 * ox * prev.x);  // exact modulo 2^32
+  const bool better = cn < best.n2;
+  best.x = better ? prev.x + ox : best.x;
+  best.y = better ? prev.y : best.y;
+  best.n2 = better ? cn : best.n2;
 }
 
 }  // namespace topogrid
