@@ -1,0 +1,124 @@
+# Target tests (cross presets only): firmware images run under QEMU, compared with the same
+# firmware source built for the host; the no-heap link check; the symbol rules check.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
+
+set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
+set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
+file(GLOB core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
+set(robot_half_px 10)  # D = 5 px
+
+set(firmware_libraries topogrid_core)
+set(graph_sources)
+set(graph_include)
+if(TARGET topogrid_graph)
+  list(APPEND firmware_libraries topogrid_graph)
+  file(GLOB graph_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp)
+  set(graph_include -I${PROJECT_SOURCE_DIR}/core/graph/include)
+endif()
+
+# topogrid_target_image(<name> MODE int16|int8 MAX_W <w> MAX_H <h> POOLS <v,e,px,vpx,queue>
+#                       [RAM_BUDGET <bytes>] [STACK_SIZE <bytes>] CASES <name:pgm:x0:y0:w:h:range>...)
+# Builds fw_<name>.elf for the board and host_<name> for the host from the same sources, runs
+# the host one at build time into <name>.expected, and adds the ctest target.<name>.
+function(topogrid_target_image name)
+  cmake_parse_arguments(img "" "MODE;MAX_W;MAX_H;POOLS;RAM_BUDGET;STACK_SIZE" "CASES" ${ARGN})
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/${name}_maps.cpp)
+  set(case_files)
+  foreach(c ${img_CASES})
+    string(REPLACE ":" ";" parts "${c}")
+    list(GET parts 1 pgm)
+    list(APPEND case_files ${maps}/${pgm})
+  endforeach()
+  add_custom_command(OUTPUT ${gen}
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py --out ${gen}
+            --map-dir ${maps} --robot-half-px ${robot_half_px} ${img_CASES}
+    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py ${case_files}
+    COMMENT "Embedding the maps of ${name}")
+
+  set(defs TOPOGRID_FW_MAX_W=${img_MAX_W} TOPOGRID_FW_MAX_H=${img_MAX_H})
+  if(img_MODE STREQUAL "int8")
+    list(APPEND defs TOPOGRID_FW_INT8=1)
+  endif()
+  if(TARGET topogrid_graph)
+    list(APPEND defs TOPOGRID_FW_GRAPH=1 "TOPOGRID_FW_POOLS=${img_POOLS}")
+  endif()
+
+  set(fw fw_${name})
+  set(budget)
+  if(img_RAM_BUDGET)
+    list(APPEND budget RAM_BUDGET ${img_RAM_BUDGET})
+  endif()
+  if(img_STACK_SIZE)
+    list(APPEND budget STACK_SIZE ${img_STACK_SIZE})
+  endif()
+  topogrid_add_firmware(${fw} SOURCES firmware_main.cpp ${gen} LIBRARIES ${firmware_libraries} ${budget})
+  target_include_directories(${fw} PRIVATE ${CMAKE_CURRENT_SOURCE_DIR})
+  target_compile_definitions(${fw} PRIVATE ${defs})
+  target_compile_options(${fw} PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS> -ffreestanding)
+
+  # The host build of the same firmware: the reference output.
+  set(host ${CMAKE_CURRENT_BINARY_DIR}/host_${name})
+  set(expected ${CMAKE_CURRENT_BINARY_DIR}/${name}.expected)
+  set(host_defs)
+  foreach(d ${defs})
+    list(APPEND host_defs -D${d})
+  endforeach()
+  add_custom_command(OUTPUT ${host}
+    COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs}
+            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include
+            -I${PROJECT_SOURCE_DIR}/port/include ${graph_include}
+            ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/host_port.cpp
+            ${gen} ${core_sources} ${graph_sources} -o ${host}
+    DEPENDS firmware_main.cpp host_port.cpp firmware_case.h ${gen} ${core_sources} ${graph_sources}
+    COMMENT "Building the host reference of ${name}")
+  add_custom_command(OUTPUT ${expected}
+    COMMAND ${host} > ${expected}
+    DEPENDS ${host}
+    COMMENT "Running the host reference of ${name}")
+  add_custom_target(${name}_reference ALL DEPENDS ${expected})
+
+  add_test(NAME target.${name}
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/run_and_compare.sh ${expected} 600
+            ${CMAKE_CURRENT_BINARY_DIR}/${name}.qemu.log ${TOPOGRID_QEMU_COMMAND} $<TARGET_FILE:${fw}>)
+  set_tests_properties(target.${name} PROPERTIES TIMEOUT 900 LABELS target)
+endfunction()
+
+# (a) int16 mode: crops near 300 x 300 of two real maps.
+topogrid_target_image(int16_300 MODE int16 MAX_W 300 MAX_H 300 POOLS "256,512,8192,2048,4096"
+  CASES intel_lab_300:intel_lab.pgm:128:176:300:300:150
+        nav2_depot_300:nav2_depot.pgm:152:4:300:300:150)
+# (b) int8 mode: 128 x 128 crops, linked with a 64 KiB RAM budget (data + bss + stack):
+# workspace 48 KiB, graph pools under 12 KiB, stack 3 KiB.
+topogrid_target_image(int8_128 MODE int8 MAX_W 128 MAX_H 128 POOLS "48,96,768,192,320"
+                      RAM_BUDGET 65536 STACK_SIZE 3072
+  CASES house_128:aws_small_house.pgm:288:208:128:128:90
+        intel_lab_128:intel_lab.pgm:224:576:128:128:90)
+
+# The rules of issue 2 on the built archives: no soft-float helpers, heap or exception
+# machinery. The negative control runs the same script on an object that uses float and
+# malloc, and requires it to fail naming malloc (and, without an FPU, a soft-float helper).
+set(check_symbols ${CMAKE_CURRENT_SOURCE_DIR}/check-symbols.sh)
+set(rule_archives $<TARGET_FILE:topogrid_core>)
+if(TARGET topogrid_graph)
+  list(APPEND rule_archives $<TARGET_FILE:topogrid_graph>)
+endif()
+add_test(NAME target.rules_symbols COMMAND sh ${check_symbols} ${CMAKE_NM} ${rule_archives})
+
+add_library(topogrid_rules_probe STATIC rules_probe.cpp)
+set(expect_flagged "malloc")
+if(TOPOGRID_TARGET STREQUAL "cortex-m0plus")
+  set(expect_flagged "__aeabi_fmul")
+endif()
+add_test(NAME target.rules_symbols_negative
+  COMMAND sh -c "sh \"$0\" \"$1\" \"$2\" >\"$3\"; rc=$?; cat \"$3\"; [ $rc -eq 1 ] && grep -q '^  malloc$' \"$3\" && grep -q \"^  $4\$\" \"$3\""
+          ${check_symbols} ${CMAKE_NM} $<TARGET_FILE:topogrid_rules_probe>
+          ${CMAKE_CURRENT_BINARY_DIR}/rules_probe.out ${expect_flagged})
+
+# No heap: linking an image that calls malloc must fail on an undefined reference.
+topogrid_add_firmware(fw_heap_probe SOURCES heap_probe.cpp)
+set_target_properties(fw_heap_probe PROPERTIES EXCLUDE_FROM_ALL TRUE)
+add_test(NAME target.no_heap_link
+  COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target fw_heap_probe)
+set_tests_properties(target.no_heap_link PROPERTIES
+  PASS_REGULAR_EXPRESSION "undefined reference to .malloc.")
