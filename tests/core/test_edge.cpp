@@ -153,3 +153,65 @@ TEST(EdgeTest, RecomputesForAnotherRobotSizeWithoutStepsThreeAndFour) {
   LONGS_EQUAL(0, static_cast<long>(w.ws.edges));
   LONGS_EQUAL(0, static_cast<long>(edges_of(w.ws).xy.size()));
 }
+
+TEST(EdgeTest, EdgesRunToTheGridBorderWhichIsNotAnObstacle) {
+  // A corridor 12 px wide whose ends leave the grid: outside the grid is unknown, not a wall,
+  // so the edge runs from border to border and no edge bends towards the ends.
+  drawn_grid g(80, 14);
+  g.rect(0, 0, 79, 0, kWall);
+  g.rect(0, 13, 79, 13, kWall);
+  owned_workspace<int16_t> w(g.width, g.height);
+  skeleton_of(g, params_at(40, 6, 200, kD5), w);
+  const edge_pixels e = edges_of(w.ws);
+  LONGS_EQUAL(1, e.components());
+  bool at_left = false, at_right = false;
+  for (const auto& p : e.xy) {
+    at_left |= p.first == 0;
+    at_right |= p.first >= 78;
+    CHECK_TRUE(p.second == 6 || p.second == 7);
+  }
+  CHECK_TRUE(at_left && at_right);
+}
+
+// The M' test when the average pixel (the midpoint of the two seeds) lies outside the reached
+// zone: no evidence against the passage, so the edge stays. Vectors are set by hand.
+TEST_GROUP(AveragePixel) {
+  owned_workspace<int16_t>* w = nullptr;
+  void setup() override {
+    w = new owned_workspace<int16_t>(40, 40);
+    topogrid::workspace<int16_t>& ws = w->ws;
+    ws.box = {0, 0, 39, 39};
+    for (auto& c : w->storage) {
+      c.dx = c.dy = coord_traits<int16_t>::none;
+      c.flags = 0;
+    }
+    // p = (20, 20): V(p) = (-6, -6); right neighbour: (-6, 6). M = 12, seeds at (14, 14) and
+    // (15, 26): their midpoint (14.5, 20) rounds half up to pixel (15, 20).
+    set(20, 20, -6, -6, flag::reached);
+    set(21, 20, -6, 6, flag::reached);
+    ws.stage = 4;
+  }
+  void teardown() override { delete w; }
+  void set(int32_t x, int32_t y, int16_t dx, int16_t dy, uint8_t f) {
+    cell<int16_t>& c = w->ws.at(x, y);
+    c.dx = dx;
+    c.dy = dy;
+    c.flags = f;
+  }
+  bool edge_at_p() {
+    LONGS_EQUAL(0, static_cast<int>(edge_test(w->ws, params_at(20, 20, 30, kD5))));
+    return (w->ws.at(20, 20).flags & flag::edge) != 0;
+  }
+};
+
+TEST(AveragePixel, OutsideTheZoneTheEdgeStays) { CHECK_TRUE(edge_at_p()); }
+
+TEST(AveragePixel, CloseToAWallTheEdgeGoes) {
+  set(15, 20, 0, 2, flag::reached);  // M' = 2 < D = 5
+  CHECK_FALSE(edge_at_p());
+}
+
+TEST(AveragePixel, FarFromWallsTheEdgeStays) {
+  set(15, 20, 5, 0, flag::reached);  // M' = 5 >= D
+  CHECK_TRUE(edge_at_p());
+}
