@@ -120,14 +120,12 @@ static bool ends_with_ci(const std::string& s, const char* suffix) {
 result<image> read_image(const std::string& path) {
   if (ends_with_ci(path, ".png")) return read_png(path);
   if (ends_with_ci(path, ".pgm")) return read_pgm(path);
-  // Unknown extension: look at the magic bytes.
-  FILE* f = fopen(path.c_str(), "rb");
-  if (!f) return read_pgm(path);  // gives the usual "no such file" line
-  unsigned char magic[2] = {0, 0};
-  const size_t n = fread(magic, 1, 2, f);
-  fclose(f);
-  if (n == 2 && magic[0] == 0x89 && magic[1] == 'P') return read_png(path);
-  if (n == 2 && magic[0] == 'P') return read_pgm(path);
+  // Unknown extension: look at the magic bytes (read_file_bytes gives missing-file errors).
+  const result<std::string> bytes = read_file_bytes(path);
+  if (!bytes.ok()) return result<image>::failure(bytes.error);
+  const std::string& b = bytes.value;
+  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0x89 && b[1] == 'P') return read_png(path);
+  if (b.size() >= 2 && b[0] == 'P') return read_pgm(path);
   return result<image>::failure(file_error(path, "unknown image format (expected PGM or PNG)"));
 }
 

@@ -70,7 +70,9 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
     y = static_cast<int64_t>(o.origin_px->y);
   } else {
     int32_t dx = 0, dy = 0;
-    if (!default_origin(out.cells, map.width, map.height, out.params.binarize, dx, dy))
+    // The robot's square: side 2 * ceil(D) + 1 pixels around the origin, all known free.
+    const int32_t k = static_cast<int32_t>((out.params.robot_half_px + 1) / 2);
+    if (!default_origin(out.cells, map.width, map.height, out.params.binarize, k, dx, dy))
       throw pipeline_problem{"no free pixel for the wavefront origin"};
     out.params.origin_x = dx;
     out.params.origin_y = dy;
@@ -144,29 +146,50 @@ uint32_t length_to_half_px(double px) {
 }
 
 bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
-                    int32_t& ox, int32_t& oy) {
-  // Distances from the centre in doubled coordinates, so the centre of an even side is exact.
-  bool found = false;
-  bool found_known = false;
-  int64_t best = 0;
+                    int32_t half_side, int32_t& ox, int32_t& oy) {
+  // blocked(x, y): not a known-free pixel. A summed-area table of it tells in O(1) whether
+  // the (2k+1) x (2k+1) square around a pixel is all known-free.
+  const size_t w1 = static_cast<size_t>(width) + 1;
+  std::vector<uint32_t> sat(w1 * (static_cast<size_t>(height) + 1), 0);
   for (int32_t y = 0; y < height; ++y) {
+    uint32_t row = 0;
     for (int32_t x = 0; x < width; ++x) {
       const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-      if (topogrid::is_occupied(v, b)) continue;
-      const bool known = !(b.has_unknown && v == b.unknown_value);
-      if (found_known && !known) continue;
-      const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
-      const int64_t d = dx * dx + dy * dy;
-      if (!found || (known && !found_known) || d < best) {
-        found = true;
-        found_known = found_known || known;
-        best = d;
-        ox = x;
-        oy = y;
-      }
+      row += (topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value)) ? 1u : 0u;
+      sat[(static_cast<size_t>(y) + 1) * w1 + static_cast<size_t>(x) + 1] = sat[static_cast<size_t>(y) * w1 + static_cast<size_t>(x) + 1] + row;
     }
   }
-  return found;
+  auto square_is_free = [&](int32_t x, int32_t y, int32_t k) {
+    if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
+    const size_t x0 = static_cast<size_t>(x - k), y0 = static_cast<size_t>(y - k);
+    const size_t x1 = static_cast<size_t>(x + k + 1), y1 = static_cast<size_t>(y + k + 1);
+    return sat[y1 * w1 + x1] - sat[y0 * w1 + x1] - sat[y1 * w1 + x0] + sat[y0 * w1 + x0] == 0;
+  };
+  // Distances from the centre in doubled coordinates, so the centre of an even side is exact.
+  // Try the robot's square first, then a single known-free pixel, then any pixel counted free.
+  for (int pass = 0; pass < 3; ++pass) {
+    bool found = false;
+    int64_t best = 0;
+    for (int32_t y = 0; y < height; ++y) {
+      for (int32_t x = 0; x < width; ++x) {
+        const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+        const bool ok = pass == 0 ? square_is_free(x, y, half_side)
+                      : pass == 1 ? square_is_free(x, y, 0)
+                                  : !topogrid::is_occupied(v, b);
+        if (!ok) continue;
+        const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
+        const int64_t d = dx * dx + dy * dy;
+        if (!found || d < best) {
+          found = true;
+          best = d;
+          ox = x;
+          oy = y;
+        }
+      }
+    }
+    if (found) return true;
+  }
+  return false;
 }
 
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {

@@ -52,11 +52,13 @@ struct pipeline_output {
 // Errors are one line "MAP: problem".
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options);
 
-// The default origin: the free pixel nearest the grid centre, preferring known-free cells
-// (0..50) to unknown ones counted free. Ties go to the first in raster order. False when no
-// pixel is free.
+// The default origin: the free pixel nearest the grid centre where the robot fits, i.e. whose
+// (2k+1) x (2k+1) square (k = D rounded up) is all known free (0..50), so that a speck of
+// free noise in a wall is not chosen; failing that, the known-free pixel nearest the centre;
+// failing that, any pixel the unknown policy counts free. Ties: first in raster order.
+// False when no pixel is free.
 bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
-                    const topogrid::binarize_params& b, int32_t& x, int32_t& y);
+                    const topogrid::binarize_params& b, int32_t half_side, int32_t& x, int32_t& y);
 
 }  // namespace topogrid_host
 

@@ -1,0 +1,19 @@
+# Host port tests: map readers, bad inputs, coordinates, the command line (the built binary),
+# and end to end on the bundled maps (and the GPL maps in ../shared/maps, read in place).
+add_executable(host_tests
+  main.cpp
+  test_map_readers.cpp
+  test_bad_inputs.cpp
+  test_coordinates.cpp
+  test_cli.cpp
+  test_end_to_end.cpp)
+find_package(ZLIB REQUIRED)
+find_package(nlohmann_json 3 REQUIRED)
+target_link_libraries(host_tests PRIVATE topogrid_cli ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::CPPUTEST)
+target_compile_definitions(host_tests PRIVATE
+  TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
+  TOPOGRID_SHARED_MAPS_DIR="${PROJECT_SOURCE_DIR}/../shared/maps"
+  TOPOGRID_GOLDEN_FILE="${CMAKE_CURRENT_SOURCE_DIR}/golden_summary.tsv"
+  TOPOGRID_BINARY="$<TARGET_FILE:topogrid>")
+add_dependencies(host_tests topogrid)
+add_test(NAME host_tests COMMAND host_tests -v)

@@ -1,0 +1,76 @@
+#ifndef TOPOGRID_TESTS_HOST_RUN_HELPERS_H
+#define TOPOGRID_TESTS_HOST_RUN_HELPERS_H
+// Running the pipeline in process (as the command does) and checking the graph JSON.
+#include <math.h>
+
+#include <nlohmann/json.hpp>
+
+#include "topogrid_host/cli_options.h"
+#include "topogrid_host/map.h"
+#include "topogrid_host/outputs.h"
+#include "topogrid_host/pipeline.h"
+
+namespace host_test {
+
+// The JSON `topogrid MAP args...` would write, or "" with the error in `error`.
+inline nlohmann::json run_to_json(const std::vector<std::string>& args, std::string& error) {
+  using namespace topogrid_host;
+  const result<cli_options> o = parse_cli(args);
+  if (!o.ok()) {
+    error = o.error;
+    return nullptr;
+  }
+  const result<occupancy_map> m = read_map(o.value.map_path);
+  if (!m.ok()) {
+    error = m.error;
+    return nullptr;
+  }
+  const result<pipeline_output> r = run_pipeline(m.value, o.value);
+  if (!r.ok()) {
+    error = r.error;
+    return nullptr;
+  }
+  return nlohmann::json::parse(graph_json(m.value, o.value, r.value));
+}
+
+// Checks the graph JSON against design.md's format; returns "" or the first problem.
+inline std::string validate_graph_json(const nlohmann::json& j) {
+  if (j.value("format", "") != "topogrid-graph" || j.value("version", 0) != 1) return "format/version";
+  const auto& vs = j.at("vertices");
+  const auto& es = j.at("edges");
+  std::vector<int> degree(vs.size(), 0);
+  for (size_t i = 0; i < vs.size(); ++i)
+    if (vs[i].at("id").get<size_t>() != i) return "vertex ids are not 0..n-1";
+  const int w = j.at("width"), h = j.at("height");
+  for (size_t i = 0; i < es.size(); ++i) {
+    const auto& e = es[i];
+    if (e.at("id").get<size_t>() != i) return "edge ids are not 0..m-1";
+    const size_t a = e.at("a"), b = e.at("b");
+    if (a >= vs.size() || b >= vs.size()) return "edge " + std::to_string(i) + " names a missing vertex";
+    if (a == b) return "edge " + std::to_string(i) + " is a self loop";
+    ++degree[a];
+    ++degree[b];
+    const auto& px = e.at("pixels");
+    if (px.empty()) continue;
+    for (size_t k = 0; k < px.size(); ++k) {
+      const int x = px[k][0], y = px[k][1];
+      if (x < 0 || y < 0 || x >= w || y >= h) return "edge " + std::to_string(i) + " leaves the grid";
+      if (k == 0) continue;
+      const int dx = abs(x - px[k - 1][0].get<int>()), dy = abs(y - px[k - 1][1].get<int>());
+      if (dx > 1 || dy > 1 || (dx == 0 && dy == 0)) return "edge " + std::to_string(i) + " pixels not 8-chained";
+    }
+    // Ordered from a to b: the first pixel is nearer a (or as near), the last nearer b.
+    auto dist = [&](const nlohmann::json& p, size_t v) {
+      return hypot(p[0].get<double>() - vs[v]["x"].get<double>(), p[1].get<double>() - vs[v]["y"].get<double>());
+    };
+    if (dist(px.front(), a) > dist(px.front(), b) + 1e-9 && dist(px.back(), b) > dist(px.back(), a) + 1e-9)
+      return "edge " + std::to_string(i) + " pixels run from b to a";
+  }
+  for (size_t v = 0; v < vs.size(); ++v)
+    if (vs[v].at("degree").get<int>() != degree[v]) return "vertex " + std::to_string(v) + " degree differs from its edges";
+  return "";
+}
+
+}  // namespace host_test
+
+#endif
