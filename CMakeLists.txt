@@ -21,6 +21,8 @@ endif()
 option(TOPOGRID_BUILD_TESTS "Build the tests" ${topogrid_is_top})
 option(TOPOGRID_BUILD_HOST "Build the host port (command line, map readers)" ${topogrid_is_top})
 option(TOPOGRID_SANITIZE "Build everything with ASan and UBSan" OFF)
+option(TOPOGRID_INSTALL "Install rules and package files (find_package, pkg-config)" ${topogrid_is_top})
+option(TOPOGRID_BUILD_EXAMPLES "Build the examples in examples/" ${topogrid_is_top})
 
 if(CMAKE_CROSSCOMPILING)
   set(TOPOGRID_BUILD_HOST OFF)
@@ -40,6 +42,9 @@ target_compile_options(topogrid_rules INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 
 add_subdirectory(core)
+if(TOPOGRID_INSTALL)
+  include(cmake/topogrid_install.cmake)
+endif()
 
 if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt)
   add_subdirectory(port/host)
@@ -57,4 +62,9 @@ endif()
 if(TOPOGRID_BUILD_TESTS)
   enable_testing()
   add_subdirectory(tests)
+endif()
+
+# After the tests: the examples register their runs with ctest when tests are on.
+if(TOPOGRID_BUILD_EXAMPLES AND EXISTS ${PROJECT_SOURCE_DIR}/examples/CMakeLists.txt)
+  add_subdirectory(examples)
 endif()

@@ -1,0 +1,351 @@
+// The C API (topogrid.h) over the C++ core and graph module. Freestanding like them: no heap,
+// no float, only <stdint.h>/<stddef.h>.
+//
+// The C structs are plain copies of the C++ state, not the C++ objects themselves: each call
+// rebuilds a topogrid::workspace<T> from the C struct, runs the stage and copies the state back.
+// That costs some 60 bytes of copying per call and keeps C from depending on C++ layouts,
+// except for the graph records, which C reads straight from the pools: their layouts are
+// checked below.
+#include "topogrid.h"
+
+#include <stddef.h>
+#include <stdint.h>
+
+#include "topogrid/graph.h"
+#include "topogrid/steps.h"
+#include "topogrid/workspace.h"
+
+namespace {
+
+using topogrid::status;
+
+// ---- the C records are the C++ ones, field for field ----
+static_assert(sizeof(topogrid_vertex) == sizeof(topogrid::graph_vertex), "vertex layout");
+static_assert(offsetof(topogrid_vertex, degree) == offsetof(topogrid::graph_vertex, degree), "vertex layout");
+static_assert(offsetof(topogrid_vertex, clearance2) == offsetof(topogrid::graph_vertex, clearance2), "vertex layout");
+static_assert(sizeof(topogrid_edge) == sizeof(topogrid::graph_edge), "edge layout");
+static_assert(offsetof(topogrid_edge, min_clearance2) == offsetof(topogrid::graph_edge, min_clearance2), "edge layout");
+static_assert(offsetof(topogrid_edge, pixel_count) == offsetof(topogrid::graph_edge, pixel_count), "edge layout");
+static_assert(sizeof(topogrid_pixel) == sizeof(topogrid::graph_pixel), "pixel layout");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(1, 0, 0, 0, 0) == topogrid::graph_pool_bytes(1, 0, 0, 0, 0), "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 1, 0, 0, 0) == topogrid::graph_pool_bytes(0, 1, 0, 0, 0), "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 1, 0, 0) == topogrid::graph_pool_bytes(0, 0, 1, 0, 0), "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 1, 0) == topogrid::graph_pool_bytes(0, 0, 0, 1, 0), "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 0, 1) == topogrid::graph_pool_bytes(0, 0, 0, 0, 1), "pool bytes");
+static_assert(TOPOGRID_WORKSPACE_BYTES_INT16(3, 5) == topogrid::workspace_bytes<int16_t>(3, 5), "workspace bytes");
+static_assert(TOPOGRID_WORKSPACE_BYTES_INT8(3, 5) == topogrid::workspace_bytes<int8_t>(3, 5), "workspace bytes");
+// Pools are carved in this order; only the first needs more than 4-byte alignment.
+static_assert(alignof(topogrid::graph_cluster_work) <= 8, "pool alignment");
+static_assert(alignof(topogrid::graph_vertex) <= 4 && alignof(topogrid::graph_edge) <= 4 &&
+                  alignof(topogrid::graph_vertex_pixel) <= 4 && alignof(topogrid::graph_queue_item) <= 4 &&
+                  alignof(topogrid::graph_pixel) <= 4,
+              "pool alignment");
+
+bool aligned8(const void* p) { return (reinterpret_cast<uintptr_t>(p) & 7u) == 0; }
+
+topogrid_status to_c(status s) { return static_cast<topogrid_status>(s); }
+
+topogrid::skeleton_params skeleton_params_of(const topogrid_params& p) {
+  topogrid::skeleton_params s;
+  s.origin_x = p.origin_x;
+  s.origin_y = p.origin_y;
+  s.range_px = p.range_px;
+  s.robot_half_px = p.robot_half_px;
+  s.egvg_half_px = p.egvg_half_px;
+  s.all_occupied = p.all_occupied != 0;
+  s.binarize.threshold = p.threshold;
+  s.binarize.has_unknown = p.has_unknown != 0;
+  s.binarize.unknown_value = p.unknown_value;
+  s.binarize.unknown = p.unknown_policy == TOPOGRID_UNKNOWN_OCCUPIED ? topogrid::unknown_policy::occupied
+                                                                     : topogrid::unknown_policy::free;
+  return s;
+}
+
+// ---- C workspace <-> C++ workspace ----
+template <typename T>
+topogrid::workspace<T> cpp_workspace(const topogrid_workspace& c) {
+  topogrid::workspace<T> ws;
+  ws.cells = static_cast<topogrid::cell<T>*>(c.storage_);
+  ws.capacity = c.capacity_cells_;
+  ws.width = c.width;
+  ws.height = c.height;
+  ws.box = {c.box_x0, c.box_y0, c.box_x1, c.box_y1};
+  ws.origin_x = c.origin_x_;
+  ws.origin_y = c.origin_y_;
+  ws.reached = c.reached;
+  ws.seeds = c.seeds;
+  ws.edges = c.edge_pixels;
+  ws.stage = c.stage_;
+  return ws;
+}
+
+template <typename T>
+void store_workspace(const topogrid::workspace<T>& ws, topogrid_workspace& c) {
+  c.width = ws.width;
+  c.height = ws.height;
+  c.reached = ws.reached;
+  c.seeds = ws.seeds;
+  c.edge_pixels = ws.edges;
+  c.box_x0 = ws.box.x0;
+  c.box_y0 = ws.box.y0;
+  c.box_x1 = ws.box.x1;
+  c.box_y1 = ws.box.y1;
+  c.origin_x_ = ws.origin_x;
+  c.origin_y_ = ws.origin_y;
+  c.stage_ = ws.stage;
+}
+
+bool valid_mode(uint8_t mode) { return mode == TOPOGRID_INT16 || mode == TOPOGRID_INT8; }
+
+// Runs `stage(ws)` on the C++ workspace of the right integer mode and copies the state back.
+template <typename Stage>
+topogrid_status with_workspace(topogrid_workspace* c, Stage stage) {
+  if (c == nullptr || !valid_mode(c->mode_) || c->storage_ == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  status s;
+  if (c->mode_ == TOPOGRID_INT16) {
+    topogrid::workspace<int16_t> ws = cpp_workspace<int16_t>(*c);
+    s = stage(ws);
+    store_workspace(ws, *c);
+  } else {
+    topogrid::workspace<int8_t> ws = cpp_workspace<int8_t>(*c);
+    s = stage(ws);
+    store_workspace(ws, *c);
+  }
+  return to_c(s);
+}
+
+template <typename V>
+topogrid::grid_view<V> view_of(const topogrid_grid& g) {
+  topogrid::grid_view<V> v;
+  v.cells = static_cast<const V*>(g.cells);
+  v.width = g.width;
+  v.height = g.height;
+  v.stride = g.stride;
+  return v;
+}
+
+bool valid_grid(const topogrid_grid* g) {
+  return g != nullptr && g->cells != nullptr &&
+         (g->cell_type == TOPOGRID_CELLS_INT8 || g->cell_type == TOPOGRID_CELLS_INT16);
+}
+
+// ---- pools ----
+uint64_t grid_cells(int32_t width, int32_t height) {
+  if (width <= 0 || height <= 0) return 0;
+  return static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+}
+
+uint32_t clamp_u32(uint64_t v) { return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(v); }
+
+size_t pool_bytes(const topogrid_pool_sizes& s) {
+  return topogrid::graph_pool_bytes(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
+}
+
+// Splits the buffer into the pools; false when it is too small or a capacity is 0.
+bool carve_pools(void* storage, size_t bytes, const topogrid_pool_sizes& s, topogrid::graph_pools& p) {
+  if (s.vertices == 0 || s.edges == 0 || s.pixels == 0 || s.vertex_pixels == 0 || s.queue == 0) return false;
+  if (pool_bytes(s) > bytes) return false;
+  unsigned char* next = static_cast<unsigned char*>(storage);
+  auto take = [&next](size_t count, size_t size) {
+    unsigned char* here = next;
+    next += count * size;
+    return here;
+  };
+  p.clusters = reinterpret_cast<topogrid::graph_cluster_work*>(take(s.vertices, sizeof(topogrid::graph_cluster_work)));
+  p.vertices = reinterpret_cast<topogrid::graph_vertex*>(take(s.vertices, sizeof(topogrid::graph_vertex)));
+  p.max_vertices = s.vertices;
+  p.edges = reinterpret_cast<topogrid::graph_edge*>(take(s.edges, sizeof(topogrid::graph_edge)));
+  p.max_edges = s.edges;
+  p.vertex_pixels = reinterpret_cast<topogrid::graph_vertex_pixel*>(take(s.vertex_pixels, sizeof(topogrid::graph_vertex_pixel)));
+  p.max_vertex_pixels = s.vertex_pixels;
+  p.queue = reinterpret_cast<topogrid::graph_queue_item*>(take(s.queue, sizeof(topogrid::graph_queue_item)));
+  p.max_queue = s.queue;
+  p.pixels = reinterpret_cast<topogrid::graph_pixel*>(take(s.pixels, sizeof(topogrid::graph_pixel)));
+  p.max_pixels = s.pixels;
+  return true;
+}
+
+topogrid::keep_mode keep_of(uint8_t keep) {
+  if (keep == TOPOGRID_KEEP_ALL) return topogrid::keep_mode::all;
+  if (keep == TOPOGRID_KEEP_LARGEST) return topogrid::keep_mode::largest;
+  return topogrid::keep_mode::nearest;
+}
+
+void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r, topogrid_graph& g) {
+  g.vertices = reinterpret_cast<const topogrid_vertex*>(p.vertices);
+  g.vertex_count = r.vertex_count;
+  g.edges = reinterpret_cast<const topogrid_edge*>(p.edges);
+  g.edge_count = r.edge_count;
+  g.pixels = reinterpret_cast<const topogrid_pixel*>(p.pixels);
+  g.pixel_count = r.pixel_count;
+  g.components = r.components;
+  g.cycles = r.cycles;
+  g.vertex_pixels_used = r.vertex_pixels_used;
+  g.queue_used = r.queue_used;
+  g.truncated = r.truncated ? 1u : 0u;
+}
+
+}  // namespace
+
+extern "C" {
+
+const char* topogrid_status_name(topogrid_status s) {
+  if (s < -128 || s > 127) return "unknown_status";
+  return topogrid::status_name(static_cast<status>(s));
+}
+
+size_t topogrid_workspace_bytes(topogrid_mode mode, int32_t width, int32_t height) {
+  const size_t cells = static_cast<size_t>(grid_cells(width, height));
+  return mode == TOPOGRID_INT8 ? topogrid::workspace_bytes<int8_t>(cells, 1)
+                               : topogrid::workspace_bytes<int16_t>(cells, 1);
+}
+
+size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pixels, uint32_t vertex_pixels,
+                                 uint32_t queue) {
+  return topogrid::graph_pool_bytes(vertices, edges, pixels, vertex_pixels, queue);
+}
+
+void topogrid_default_params(topogrid_params* p) {
+  if (p == nullptr) return;
+  *p = topogrid_params{};
+  const topogrid::binarize_params b = topogrid::occupancy_grid_binarization();
+  p->threshold = b.threshold;
+  p->has_unknown = 1;
+  p->unknown_value = b.unknown_value;
+  p->unknown_policy = TOPOGRID_UNKNOWN_FREE;
+  p->keep = TOPOGRID_KEEP_NEAREST;
+}
+
+void topogrid_log_odds_params(topogrid_params* p) {
+  if (p == nullptr) return;
+  topogrid_default_params(p);
+  const topogrid::binarize_params b = topogrid::log_odds_binarization();
+  p->threshold = b.threshold;
+  p->has_unknown = 0;
+}
+
+topogrid_status topogrid_workspace_init(topogrid_workspace* ws, topogrid_mode mode, void* storage, size_t bytes,
+                                        int32_t width, int32_t height) {
+  if (ws == nullptr || storage == nullptr || !aligned8(storage) || !valid_mode(static_cast<uint8_t>(mode)))
+    return TOPOGRID_BAD_ARGUMENT;
+  *ws = topogrid_workspace{};
+  ws->mode_ = static_cast<uint8_t>(mode);
+  ws->storage_ = storage;
+  status s;
+  if (mode == TOPOGRID_INT16) {
+    topogrid::workspace<int16_t> w;
+    s = topogrid::workspace_init(w, static_cast<topogrid::cell<int16_t>*>(storage),
+                                 bytes / sizeof(topogrid::cell<int16_t>), width, height);
+    ws->capacity_cells_ = w.capacity;
+    store_workspace(w, *ws);
+  } else {
+    topogrid::workspace<int8_t> w;
+    s = topogrid::workspace_init(w, static_cast<topogrid::cell<int8_t>*>(storage),
+                                 bytes / sizeof(topogrid::cell<int8_t>), width, height);
+    ws->capacity_cells_ = w.capacity;
+    store_workspace(w, *ws);
+  }
+  if (s != status::ok) ws->storage_ = nullptr;  // later stages then refuse to run
+  return to_c(s);
+}
+
+uint8_t topogrid_pixel_flags(const topogrid_workspace* ws, int32_t x, int32_t y) {
+  if (ws == nullptr || ws->storage_ == nullptr || x < ws->box_x0 || x > ws->box_x1 || y < ws->box_y0 ||
+      y > ws->box_y1)
+    return 0;
+  if (ws->mode_ == TOPOGRID_INT16) return static_cast<uint8_t>(cpp_workspace<int16_t>(*ws).flags_at(x, y));
+  return cpp_workspace<int8_t>(*ws).flags_at(x, y);
+}
+
+topogrid_status topogrid_median_filter(const topogrid_grid* src, void* dst, int32_t k) {
+  if (!valid_grid(src) || dst == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  if (src->cell_type == TOPOGRID_CELLS_INT16)
+    return to_c(topogrid::median_filter(view_of<int16_t>(*src), static_cast<int16_t*>(dst), k));
+  return to_c(topogrid::median_filter(view_of<int8_t>(*src), static_cast<int8_t*>(dst), k));
+}
+
+topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, const topogrid_params* p) {
+  if (!valid_grid(src) || dst == nullptr || p == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  const topogrid::binarize_params b = skeleton_params_of(*p).binarize;
+  if (src->cell_type == TOPOGRID_CELLS_INT16)
+    return to_c(topogrid::binomial_smooth(view_of<int16_t>(*src), static_cast<int16_t*>(dst), k, b));
+  return to_c(topogrid::binomial_smooth(view_of<int8_t>(*src), static_cast<int8_t*>(dst), k, b));
+}
+
+topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p, topogrid_workspace* ws) {
+  if (!valid_grid(grid) || p == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  const topogrid::skeleton_params sp = skeleton_params_of(*p);
+  const topogrid_grid& g = *grid;
+  return with_workspace(ws, [&](auto& w) {
+    return g.cell_type == TOPOGRID_CELLS_INT16 ? topogrid::wavefront(view_of<int16_t>(g), sp, w)
+                                               : topogrid::wavefront(view_of<int8_t>(g), sp, w);
+  });
+}
+
+topogrid_status topogrid_vector_distance_map(topogrid_workspace* ws) {
+  return with_workspace(ws, [](auto& w) { return topogrid::vector_distance_map(w); });
+}
+
+topogrid_status topogrid_edge_test(topogrid_workspace* ws, const topogrid_params* p) {
+  if (p == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  const topogrid::skeleton_params sp = skeleton_params_of(*p);
+  return with_workspace(ws, [&](auto& w) { return topogrid::edge_test(w, sp); });
+}
+
+topogrid_pool_sizes topogrid_pool_sizes_for_grid(int32_t width, int32_t height) {
+  const uint64_t n = grid_cells(width, height);
+  topogrid_pool_sizes s;
+  s.vertices = clamp_u32(n / 256u + 16u);
+  s.edges = clamp_u32(2u * static_cast<uint64_t>(s.vertices));
+  s.pixels = clamp_u32(n / 8u + 16u);
+  s.vertex_pixels = clamp_u32(4u * static_cast<uint64_t>(s.vertices));
+  s.queue = clamp_u32(n / 16u + 64u);
+  return s;
+}
+
+topogrid_pool_sizes topogrid_pool_sizes_for_bytes(int32_t width, int32_t height, size_t bytes) {
+  const topogrid_pool_sizes base = topogrid_pool_sizes_for_grid(width, height);
+  const uint64_t base_bytes = pool_bytes(base);
+  // Scale every capacity by bytes / base_bytes, in 1/1024 steps, rounding down.
+  const uint64_t scale = static_cast<uint64_t>(bytes) * 1024u / base_bytes;
+  topogrid_pool_sizes s;
+  s.vertices = clamp_u32(base.vertices * scale / 1024u);
+  s.edges = clamp_u32(base.edges * scale / 1024u);
+  s.pixels = clamp_u32(base.pixels * scale / 1024u);
+  s.vertex_pixels = clamp_u32(base.vertex_pixels * scale / 1024u);
+  s.queue = clamp_u32(base.queue * scale / 1024u);
+  return s;
+}
+
+topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_params* p, void* pool_storage,
+                                     size_t bytes, const topogrid_pool_sizes* sizes, topogrid_graph* graph) {
+  if (p == nullptr || graph == nullptr || pool_storage == nullptr || !aligned8(pool_storage) || ws == nullptr)
+    return TOPOGRID_BAD_ARGUMENT;
+  *graph = topogrid_graph{};
+  const topogrid_pool_sizes s = sizes ? *sizes : topogrid_pool_sizes_for_bytes(ws->width, ws->height, bytes);
+  topogrid::graph_pools pools;
+  if (!carve_pools(pool_storage, bytes, s, pools)) return TOPOGRID_BUFFER_TOO_SMALL;
+  topogrid::graph_params gp;
+  gp.keep = keep_of(p->keep);
+  gp.merge_degree2 = p->merge_degree2 != 0;
+  topogrid::graph_result r;
+  const topogrid_status st = with_workspace(ws, [&](auto& w) { return topogrid::build_graph(w, gp, pools, r); });
+  if (st == TOPOGRID_OK || st == TOPOGRID_TRUNCATED) fill_graph(pools, r, *graph);
+  return st;
+}
+
+topogrid_status topogrid_run(const topogrid_grid* grid, const topogrid_params* p, topogrid_mode mode,
+                             void* ws_storage, size_t ws_bytes, void* pool_storage, size_t pool_bytes_given,
+                             topogrid_workspace* ws, topogrid_graph* graph) {
+  if (!valid_grid(grid) || p == nullptr || ws == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  if (pool_storage != nullptr && graph == nullptr) return TOPOGRID_BAD_ARGUMENT;
+  topogrid_status s = topogrid_workspace_init(ws, mode, ws_storage, ws_bytes, grid->width, grid->height);
+  if (s == TOPOGRID_OK) s = topogrid_wavefront(grid, p, ws);
+  if (s == TOPOGRID_OK) s = topogrid_vector_distance_map(ws);
+  if (s == TOPOGRID_OK) s = topogrid_edge_test(ws, p);
+  if (s == TOPOGRID_OK && pool_storage != nullptr)
+    s = topogrid_build_graph(ws, p, pool_storage, pool_bytes_given, nullptr, graph);
+  return s;
+}
+
+}  // extern "C"

@@ -1,0 +1,50 @@
+/* Console output through the port API (port_write) without a C library: unsigned and
+ * signed decimals, and 1/16-pixel fixed point as "12.5625". C99 and C++ alike. */
+#ifndef TOPOGRID_EXAMPLE_PRINT_H
+#define TOPOGRID_EXAMPLE_PRINT_H
+#include <stdint.h>
+
+#include "topogrid/port.h"
+
+static inline void print_u32(uint32_t v) {
+  char text[11];
+  int i = 10;
+  text[i] = '\0';
+  do {
+    text[--i] = (char)('0' + v % 10u);
+    v /= 10u;
+  } while (v != 0);
+  port_write(&text[i]);
+}
+
+static inline void print_i32(int32_t v) {
+  if (v < 0) {
+    port_write("-");
+    print_u32(0u - (uint32_t)v);
+  } else {
+    print_u32((uint32_t)v);
+  }
+}
+
+/* value / 16, printed exactly (1/16 = 0.0625 has four decimals) */
+static inline void print_q4(int32_t v) {
+  uint32_t frac;
+  if (v < 0) {
+    port_write("-");
+    v = -v;
+  }
+  print_u32((uint32_t)v / 16u);
+  frac = ((uint32_t)v % 16u) * 625u; /* 0 .. 9375, in 1/10000 */
+  if (frac != 0) {
+    char text[6] = {'.', 0, 0, 0, 0, 0};
+    int i;
+    for (i = 4; i >= 1; --i) {
+      text[i] = (char)('0' + frac % 10u);
+      frac /= 10u;
+    }
+    for (i = 4; i > 1 && text[i] == '0'; --i) text[i] = '\0';
+    port_write(text);
+  }
+}
+
+#endif

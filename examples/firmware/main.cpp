@@ -1,0 +1,72 @@
+// topogrid in C++ firmware: the workspace and the graph pools are static objects whose sizes
+// are template arguments, so the linker map shows the whole memory budget; the skeleton
+// (steps 3-5) and the graph (steps 6-10) are one call each, and the cycle count around them
+// is printed through the port API.
+//
+// On QEMU the cycle counter reads 0 (QEMU does not model DWT CYCCNT); the tick count is then
+// the one to read: under -icount it counts guest instructions (see port/include/topogrid/port.h).
+#include <stdint.h>
+
+#include "../common/floor_plan.h"
+#include "../common/print.h"
+#include "topogrid/graph.h"
+#include "topogrid/port.h"
+#include "topogrid/steps.h"
+#include "topogrid/workspace.h"
+
+namespace {
+
+int8_t g_cells[FLOOR_PLAN_W * FLOOR_PLAN_H];
+topogrid::static_workspace<int16_t, FLOOR_PLAN_W, FLOOR_PLAN_H> g_workspace;  // 6 bytes per pixel
+topogrid::static_graph_pools<64, 128, 1024, 256, 512> g_pools;
+
+void print_field(const char* name, uint32_t value) {
+  port_write(name);
+  print_u32(value);
+}
+
+}  // namespace
+
+int main() {
+  port_init();
+  floor_plan_draw(g_cells);
+
+  topogrid::grid_view<int8_t> grid;
+  grid.cells = g_cells;
+  grid.width = FLOOR_PLAN_W;
+  grid.height = FLOOR_PLAN_H;
+
+  topogrid::skeleton_params params;
+  params.origin_x = FLOOR_PLAN_ORIGIN_X;
+  params.origin_y = FLOOR_PLAN_ORIGIN_Y;
+  params.range_px = 96;
+  params.robot_half_px = 4;  // robot size D = 2 px
+  params.binarize = topogrid::occupancy_grid_binarization();
+
+  topogrid::workspace<int16_t> ws = g_workspace.view();
+  const topogrid::graph_pools pools = g_pools.view();
+  topogrid::graph_result graph;
+
+  const uint32_t cycles0 = port_cycles();
+  const uint32_t ticks0 = port_ticks();
+  topogrid::status s = topogrid::extract_skeleton(grid, params, ws);
+  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools, graph);
+  const uint32_t ticks = port_ticks() - ticks0;
+  const uint32_t cycles = port_cycles() - cycles0;
+
+  port_write("status ");
+  port_write(topogrid::status_name(s));
+  print_field("\ngraph: vertices ", graph.vertex_count);
+  print_field(" edges ", graph.edge_count);
+  print_field(" cycles ", graph.cycles);
+  print_field("\nmemory: workspace ", static_cast<uint32_t>(sizeof(g_workspace)));
+  print_field(" bytes, pools ", static_cast<uint32_t>(decltype(g_pools)::bytes));
+  print_field(" bytes, stack used ", port_stack_used());
+  print_field(" bytes\ntime: cpu cycles ", cycles);
+  print_field(" (0: no cycle counter), ticks ", ticks);
+  print_field(" at ", port_tick_hz());
+  port_write(" Hz\n");
+  const bool ok = (s == topogrid::status::ok || s == topogrid::status::truncated) && graph.vertex_count > 0;
+  port_write(ok ? "example ok\n" : "example FAILED\n");
+  return ok ? 0 : 1;
+}
