@@ -2,6 +2,7 @@
 // exhaustion, and argument checks.
 #include <CppUTest/TestHarness.h>
 
+#include <algorithm>
 #include <chrono>
 
 #include "graph_fixture.h"
@@ -67,21 +68,69 @@ TEST(graph_drawn, two_pixel_wide_edges_are_single_chains) {
   CHECK(g.edges[0].pixel_count < 82);  // one row's worth, not the band
 }
 
-TEST(graph_drawn, loop_with_a_single_junction_is_pruned_as_the_paper_does) {
-  // A lollipop: a stick ending in a ring. The ring meets the stick's junction cluster at both
-  // ends, so it links a vertex to itself and is pruned; the stick remains.
+namespace {
+// A lollipop: a stick from the left border ending on the left side of a rectangular ring.
+drawn_skeleton lollipop() {
   drawn_skeleton s(80, 60);
-  s.edge_rect(5, 30, 30, 30);
+  s.edge_rect(0, 30, 30, 30);
   s.edge_rect(30, 10, 70, 10);
   s.edge_rect(30, 50, 70, 50);
   s.edge_rect(30, 10, 30, 50);
   s.edge_rect(70, 10, 70, 50);
+  return s;
+}
+}  // namespace
+
+TEST(graph_drawn, loop_with_a_single_junction_keeps_its_cycle) {
+  // The ring leaves the junction cluster and comes back to it: one segment from a vertex to
+  // itself. It is a real loop (a robot can drive around the block), so it stays a cycle, as
+  // the triangle junction - v1 - v2 - junction (ring corners are not vertices).
+  drawn_skeleton s = lollipop();
+  owned_pools pools(64, 64, 4096, 4096, 4096);
+  const built_graph g = s.build(pools);
+  CHECK(g.status == topogrid::status::ok);
+  check_sound(g);
+  LONGS_EQUAL_TEXT(1, g.result.loops_kept, g.picture.c_str());
+  LONGS_EQUAL(0, g.result.pruned_self_loops);
+  LONGS_EQUAL(1, g.result.cycles);
+  LONGS_EQUAL(4, g.vertices.size());  // the stick's end, the junction, two on the ring
+  LONGS_EQUAL(4, g.edges.size());
+  std::vector<uint32_t> deg;
+  for (const auto& v : g.vertices) deg.push_back(v.degree);
+  std::sort(deg.begin(), deg.end());
+  CHECK((deg == std::vector<uint32_t>{1, 2, 2, 3}));
+  // The ring's three edges cover the whole ring: about its perimeter of 2 * (40 + 40) px.
+  uint64_t ring_q4 = 0;
+  for (const auto& e : g.edges)
+    if (g.vertices[e.a].degree != 1 && g.vertices[e.b].degree != 1) ring_q4 += e.length_q4;
+  CHECK(ring_q4 >= 16u * 150u && ring_q4 <= 16u * 170u);
+}
+
+TEST(graph_drawn, merging_a_kept_loop_makes_no_self_loop) {
+  drawn_skeleton s = lollipop();
+  owned_pools pools(64, 64, 4096, 4096, 4096);
+  topogrid::graph_params p;
+  p.merge_degree2 = true;
+  const built_graph g = s.build(pools, p);
+  check_sound(g);  // fails on an edge from a vertex to itself
+  LONGS_EQUAL_TEXT(1, g.result.cycles, g.picture.c_str());
+  LONGS_EQUAL(1, g.result.merged_vertices);  // the second ring vertex must stay
+}
+
+TEST(graph_drawn, a_short_spur_back_to_its_own_vertex_is_pruned) {
+  // A stick whose end cluster has a small bump leaving it and coming back: 8 px of chain,
+  // shorter than a ring any robot could drive around.
+  drawn_skeleton s(60, 40);
+  s.edge_rect(0, 20, 40, 20);
+  s.edge_rect(30, 21, 30, 23);
+  s.edge_rect(30, 23, 34, 23);
+  s.edge_rect(34, 21, 34, 23);
   owned_pools pools(64, 64, 4096, 4096, 4096);
   const built_graph g = s.build(pools);
   check_sound(g);
-  // Ring corners are not vertices (two crossings each), so the ring is one self-loop.
+  LONGS_EQUAL_TEXT(0, g.result.cycles, g.picture.c_str());
+  LONGS_EQUAL(0, g.result.loops_kept);
   LONGS_EQUAL_TEXT(1, g.result.pruned_self_loops, g.picture.c_str());
-  LONGS_EQUAL(0, g.result.cycles);
 }
 
 TEST(graph_drawn, clustering_worst_case_runs_in_linear_time) {

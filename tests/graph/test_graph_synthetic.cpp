@@ -85,6 +85,47 @@ TEST(graph_synthetic, ring_corridor_around_a_block_is_one_cycle) {
   LONGS_EQUAL(1, b.result.components);
 }
 
+namespace {
+// Fills the disc of radius r around (cx, cy).
+void disc(drawn_grid& g, int32_t cx, int32_t cy, int32_t r, int8_t v) {
+  for (int32_t y = cy - r; y <= cy + r; ++y)
+    for (int32_t x = cx - r; x <= cx + r; ++x)
+      if ((x - cx) * (x - cx) + (y - cy) * (y - cy) <= r * r) g.rect(x, y, x, y, v);
+}
+
+// A corridor from the left border into a round ring corridor around a round block. Round, so
+// that the ring has no corner spurs: the corridor's junction is the ring's only vertex, and the
+// ring is one segment from that vertex back to itself.
+drawn_grid lollipop_map() {
+  drawn_grid g(120, 80, kWall);
+  g.rect(0, 35, 60, 45, kFree);  // the stick
+  disc(g, 80, 40, 34, kFree);    // the ring's outer wall
+  disc(g, 80, 40, 14, kWall);    // the block
+  return g;
+}
+}  // namespace
+
+TEST(graph_synthetic, corridor_into_a_ring_around_a_block_is_one_cycle) {
+  const built_graph b = run_pipeline(lollipop_map(), 20, 40);
+  check_sound(b);
+  LONGS_EQUAL_TEXT(1, b.result.cycles, b.picture.c_str());
+  LONGS_EQUAL(1, b.result.components);
+  LONGS_EQUAL_TEXT(1, b.result.loops_kept, b.picture.c_str());  // the case this test is about
+  printf("\n  lollipop: V %u E %u kept loops %u pruned self-loops %u", b.result.vertex_count, b.result.edge_count,
+         b.result.loops_kept, b.result.pruned_self_loops);
+}
+
+TEST(graph_synthetic, ring_around_a_pillar_in_a_closed_room_is_one_cycle) {
+  drawn_grid g = hall(80, 80);
+  g.rect(36, 36, 43, 43, kWall);  // the pillar, far from the walls
+  const built_graph b = run_pipeline(g, 10, 10);
+  check_sound(b);
+  LONGS_EQUAL_TEXT(1, b.result.cycles, b.picture.c_str());
+  LONGS_EQUAL(1, b.result.components);
+  printf("\n  pillar room: V %u E %u kept loops %u pruned self-loops %u dangling %u", b.result.vertex_count, b.result.edge_count,
+         b.result.loops_kept, b.result.pruned_self_loops, b.result.pruned_dangling);
+}
+
 TEST(graph_synthetic, each_pillar_far_from_the_walls_adds_one_cycle) {
   for (int32_t k = 0; k <= 4; ++k) {
     drawn_grid g = hall(200, 70);

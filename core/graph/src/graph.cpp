@@ -10,10 +10,13 @@
 // - Step 8 joins vertex pixels at L1 <= 3, or L1 = 4 off the row and column, with a union-find
 //   whose pairs come from a 41-pixel window read in the flags image: linear in practice.
 // - Step 9: a segment touches a cluster when one of its pixels is 8-adjacent to a skeleton
-//   pixel of the cluster's vertex pixels or zone. Segments touching no cluster or a single one
-//   (a spur whose far end is not a vertex, or a loop from a vertex to itself, as the paper says)
-//   are pruned and counted. A segment touching k >= 3 clusters (the second clustering rule
-//   broken) gives k - 1 edges from the first cluster it touches, so that the graph stays connected.
+//   pixel of the cluster's vertex pixels or zone. Segments touching no cluster, or touching a
+//   single one at one end only, are pruned and counted. A segment from a cluster back to itself
+//   is kept when its chain is a real loop (at least loop_min_chain pixels: a corridor ring around
+//   a block met at a single junction), as a triangle through two new vertices; a shorter one
+//   (the paper's "edge linking a vertex to itself") is pruned. A segment touching k >= 3 clusters
+//   (the second clustering rule broken) gives k - 1 edges from the first cluster it touches, so
+//   that the graph stays connected.
 // - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
 //   round(d * 2896 / 128)), plus the straight-line distances from the centre of a to the first
 //   pixel and from the last pixel to the centre of b (integer square root), all in 1/16 px.
@@ -23,6 +26,10 @@ namespace topogrid {
 namespace {
 
 constexpr uint32_t none_id = 0xFFFFFFFFu;
+// Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its chain
+// has at least this many pixels: four clustering radii (3 px), about the smallest ring a robot of
+// D >= 2 px can drive around a pillar. Shorter ones are spurs bent back to their own vertex.
+constexpr uint32_t loop_min_chain = 12;
 constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::graph_mark | flag::graph_keep;
 
 // The contour of step 7, in order around the pixel.
@@ -476,8 +483,11 @@ class builder {
           ++res_.pruned_dangling;
           continue;
         }
-        if (touched.count == 1) {
-          ++res_.pruned_self_loops;
+        if (touched.count == 1 && !touched.overflow) {
+          if (keep_loop(touched.ids[0], size))
+            ++res_.loops_kept;
+          else
+            ++res_.pruned_self_loops;
           continue;
         }
         if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
@@ -507,10 +517,94 @@ class builder {
     }
   }
 
+  // A segment whose ends both touch cluster a. If it is a real loop (a ring corridor around a
+  // block that meets the rest of the graph at one junction), it becomes the triangle
+  // a - v1 - v2 - a with two new degree-2 vertices at 1/3 and 2/3 of its chain: the cycle is
+  // kept and the graph stays simple (no self-loop, no parallel edges). Returns false for a
+  // short self-touching spur (the paper's "edge linking a vertex to itself"), left pruned.
+  bool keep_loop(uint32_t a, uint32_t size) {
+    graph_queue_item* q = pools_.queue;
+    uint32_t start = none_id;
+    for (uint32_t i = 0; i < size; ++i) {
+      unset(q[i].x, q[i].y, flag::graph_mark);
+      if (start == none_id && touches(q[i].x, q[i].y, a)) start = i;
+    }
+    // From one pixel touching a, the last pixel reached that touches a again is the far end of
+    // the loop (breadth first: the farthest along the segment).
+    q[0] = graph_queue_item{q[start].x, q[start].y, 0};
+    set(q[0].x, q[0].y, flag::graph_mark);
+    uint32_t far_end = 0;
+    grow(1, [&](uint32_t i) {
+      if (touches(q[i].x, q[i].y, a)) far_end = i;
+    });
+    uint32_t count = 1;
+    for (uint32_t i = far_end; q[i].parent != i; i = q[i].parent) ++count;
+    if (count < loop_min_chain) return false;
+    if (pools_.max_vertices - res_.vertex_count < 2u || pools_.max_edges - res_.edge_count < 3u ||
+        pools_.max_pixels - res_.pixel_count < count) {
+      res_.truncated = true;
+      return true;  // a real loop, but no room for it
+    }
+    const uint32_t first = store_chain(far_end, count);
+    const uint32_t cut1 = count / 3u, cut2 = 2u * count / 3u;
+    const uint32_t v1 = add_chain_vertex(pools_.pixels[first + cut1]);
+    const uint32_t v2 = add_chain_vertex(pools_.pixels[first + cut2]);
+    add_stored_edge(a, v1, first, cut1);
+    add_stored_edge(v1, v2, first + cut1 + 1u, cut2 - cut1 - 1u);
+    add_stored_edge(v2, a, first + cut2 + 1u, count - cut2 - 1u);
+    return true;
+  }
+
+  // A vertex made of one chain pixel (step 9's loops): its own cluster of one pixel.
+  uint32_t add_chain_vertex(const graph_pixel& p) {
+    const uint32_t v = res_.vertex_count++;
+    pools_.vertices[v] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one), int32_t(p.y) * int32_t(graph_q4_one),
+                                      clearance2(p.x, p.y), 1, 0};
+    pools_.clusters[v] = graph_cluster_work{p.x, p.y, none_id, none_id, v, 0};
+    set(p.x, p.y, flag::graph_vertex);
+    return v;
+  }
+
   uint32_t centre_gap_q4(uint32_t v, const graph_pixel& p) const {
     const int64_t dx = static_cast<int64_t>(p.x) * 16 - pools_.vertices[v].x_q4;
     const int64_t dy = static_cast<int64_t>(p.y) * 16 - pools_.vertices[v].y_q4;
     return isqrt64(static_cast<uint64_t>(dx * dx + dy * dy));
+  }
+
+  // Copies the chain from the queue item `end` back to its source into the pixel pool, source
+  // first; `count` is its length (the caller checked the room). Returns its first index.
+  uint32_t store_chain(uint32_t end, uint32_t count) {
+    const graph_queue_item* q = pools_.queue;
+    const uint32_t first = res_.pixel_count;
+    uint32_t i = end;
+    for (uint32_t k = count; k-- > 0; i = q[i].parent) pools_.pixels[first + k] = graph_pixel{q[i].x, q[i].y};
+    res_.pixel_count += count;
+    return first;
+  }
+
+  // The edge a -> b along pixels[first, first + count), already in the pool and 8-connected.
+  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count) {
+    graph_edge& e = pools_.edges[res_.edge_count++];
+    e.a = a;
+    e.b = b;
+    e.first_pixel = first;
+    e.pixel_count = count;
+    e.min_clearance2 = 0xFFFFFFFFu;
+    uint32_t straight = 0, diagonal = 0;
+    for (uint32_t k = 0; k < count; ++k) {
+      const graph_pixel& p = pools_.pixels[first + k];
+      const uint32_t c2 = clearance2(p.x, p.y);
+      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+      if (k == 0) continue;
+      const graph_pixel& prev = pools_.pixels[first + k - 1u];
+      if (prev.x != p.x && prev.y != p.y)
+        ++diagonal;
+      else
+        ++straight;
+    }
+    const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
+    const uint64_t len = chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
+    e.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
   }
 
   // The chain from the queue item `end` (touching b) back to a source (touching a).
@@ -522,31 +616,7 @@ class builder {
       res_.truncated = true;
       return;
     }
-    graph_edge& e = pools_.edges[res_.edge_count++];
-    e.a = a;
-    e.b = b;
-    e.first_pixel = res_.pixel_count;
-    e.pixel_count = count;
-    e.min_clearance2 = 0xFFFFFFFFu;
-    uint32_t straight = 0, diagonal = 0;
-    uint32_t i = end;
-    for (uint32_t k = count; k-- > 0; i = q[i].parent) {
-      pools_.pixels[e.first_pixel + k] = graph_pixel{q[i].x, q[i].y};
-      const uint32_t c2 = clearance2(q[i].x, q[i].y);
-      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
-      if (q[i].parent != i) {
-        const graph_queue_item& p = q[q[i].parent];
-        if (p.x != q[i].x && p.y != q[i].y)
-          ++diagonal;
-        else
-          ++straight;
-      }
-    }
-    res_.pixel_count += count;
-    const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
-    const uint64_t len = chain + centre_gap_q4(a, pools_.pixels[e.first_pixel]) +
-                         centre_gap_q4(b, pools_.pixels[e.first_pixel + count - 1u]);
-    e.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+    add_stored_edge(a, b, store_chain(end, count), count);
   }
 
   // ---- step 10 ----

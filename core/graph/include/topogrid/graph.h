@@ -6,7 +6,8 @@
 //   step 6   keep the skeleton component nearest the origin, the largest one, or all
 //   step 7   vertex pixels: edge crossings on a closed contour, plus the 7-of-8 rule
 //   step 8   clustering of vertex pixels (L1 <= 3, or <= 4 off-axis), centres, zones
-//   step 9   edge segments between exactly two distinct clusters; the rest is pruned
+//   step 9   edge segments between exactly two distinct clusters; a real loop from a cluster
+//            back to itself is split by two new vertices; the rest is pruned
 //   step 10  degrees, optional merging of chains of degree-2 vertices, counts
 //
 // Same rules as the core: no heap, no float, no recursion; all storage is the caller's
@@ -160,7 +161,9 @@ struct graph_result {
   uint32_t vertex_pixels = 0;       // step 7: detected vertex pixels
   uint32_t segments = 0;            // step 9: edge segments found
   uint32_t pruned_dangling = 0;     // step 9: segments touching no cluster or only one at one end
-  uint32_t pruned_self_loops = 0;   // step 9: segments touching one cluster at two places
+  uint32_t pruned_self_loops = 0;   // step 9: short segments from one cluster back to itself
+  uint32_t loops_kept = 0;          // step 9: real loops from one cluster back to itself, each
+                                    // kept as a triangle with two new degree-2 vertices
   uint32_t pruned_multi = 0;        // step 9: segments touching three or more clusters
   uint32_t merged_vertices = 0;     // step 10: degree-2 vertices removed by merging
   uint32_t vertex_pixels_used = 0;  // peak use of pools.vertex_pixels
