@@ -1,0 +1,135 @@
+// Fuzz target: the host map readers (port/host) on arbitrary bytes. The readers take paths,
+// so each input is written to a file in a private temporary folder first.
+//
+// Input: the first byte picks the reader, the rest is the file:
+//   0 PGM (read_pgm, read_image, read_plain_image_map)   1 PNG (the same three, .png)
+//   2 map_server YAML (read_yaml_map), beside a valid 3 x 2 image.pgm it may name
+//   3 raw OccupancyGrid (two size bytes, then the cells)  4 raw log-odds (two size bytes, a
+//     type byte, then the cells)
+// Checks: no crash, no sanitizer report, no exception out of a reader; a success is
+// consistent (sizes within the documented limits, as many cells as width x height,
+// OccupancyGrid values -1 or 0..100, samples within maxval); a failure says why.
+#include <stddef.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <string>
+
+#include "fuzz_support.h"
+#include "topogrid_host/image.h"
+#include "topogrid_host/map.h"
+
+namespace {
+
+using namespace topogrid_host;
+
+const std::string& work_dir() {
+  static const std::string dir = [] {
+    char tmpl[] = "/tmp/topogrid-fuzz-XXXXXX";
+    const char* d = mkdtemp(tmpl);
+    FUZZ_CHECK(d != nullptr);
+    std::string s(d);
+    // The image a fuzzed YAML may name: P5, 3 x 2, one free, one occupied, one unknown pixel per row.
+    std::FILE* f = std::fopen((s + "/image.pgm").c_str(), "wb");
+    FUZZ_CHECK(f != nullptr);
+    std::fputs("P5\n3 2\n255\n\xfe\x00\xcd\xfe\x00\xcd", f);
+    std::fclose(f);
+    return s;
+  }();
+  return dir;
+}
+
+std::string write_input(const char* name, const uint8_t* data, size_t size) {
+  const std::string path = work_dir() + "/" + name;
+  std::FILE* f = std::fopen(path.c_str(), "wb");
+  FUZZ_CHECK(f != nullptr);
+  if (size) FUZZ_CHECK(std::fwrite(data, 1, size, f) == size);
+  std::fclose(f);
+  return path;
+}
+
+void check_image(const result<image>& r) {
+  if (!r.ok()) return;
+  const image& im = r.value;
+  FUZZ_CHECK(check_image_size(im.width, im.height).empty());
+  FUZZ_CHECK(im.channels >= 1 && im.channels <= 4);
+  FUZZ_CHECK(im.maxval >= 1 && im.maxval <= 65535);
+  FUZZ_CHECK(im.samples.size() == size_t(im.width) * size_t(im.height) * size_t(im.channels));
+  for (uint16_t s : im.samples) FUZZ_CHECK(s <= im.maxval);
+}
+
+void check_map(const result<occupancy_map>& r) {
+  if (!r.ok()) return;
+  const occupancy_map& m = r.value;
+  FUZZ_CHECK(check_image_size(m.width, m.height).empty());
+  FUZZ_CHECK(m.cells.size() == size_t(m.width) * size_t(m.height));
+  for (int8_t v : m.cells) FUZZ_CHECK(v == -1 || (v >= 0 && v <= 100));
+  if (m.resolution) FUZZ_CHECK(*m.resolution > 0);
+}
+
+void read_picture(const char* name, const uint8_t* data, size_t size, bool png) {
+  const std::string path = write_input(name, data, size);
+  const result<image> direct = png ? read_png(path) : read_pgm(path);
+  check_image(direct);
+  const result<image> dispatched = read_image(path);
+  check_image(dispatched);
+  FUZZ_CHECK(direct.ok() == dispatched.ok());
+  if (direct.ok()) FUZZ_CHECK(direct.value.samples == dispatched.value.samples);
+  const result<occupancy_map> as_map = read_plain_image_map(path);
+  check_map(as_map);
+  FUZZ_CHECK(as_map.ok() == direct.ok());
+}
+
+}  // namespace
+
+extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
+  if (size == 0) return 0;
+  const uint8_t kind = data[0] % 5;
+  ++data;
+  --size;
+  switch (kind) {
+    case 0:
+      read_picture("input.pgm", data, size, false);
+      break;
+    case 1:
+      read_picture("input.png", data, size, true);
+      break;
+    case 2: {
+      // A YAML naming other files of the machine could make the reader wait on a device
+      // (/dev/zero): keep the fuzzed paths inside the work folder.
+      const std::string text(reinterpret_cast<const char*>(data), size);
+      if (text.find('/') != std::string::npos || text.find("..") != std::string::npos) return 0;
+      const result<occupancy_map> m = read_yaml_map(write_input("map.yaml", data, size));
+      check_map(m);
+      if (m.ok()) FUZZ_CHECK(m.value.resolution.has_value());
+      break;
+    }
+    case 3:
+    case 4: {
+      if (size < 3) return 0;
+      const int32_t w = data[0] % 64, h = data[1] % 64;  // 0 too: must be refused
+      const std::string path = write_input("grid.raw", data + 3, size - 3);
+      if (kind == 3) {
+        const result<occupancy_map> m =
+            read_raw_occupancy_grid(path, w, h, data[2] & 1 ? row_order::top_down : row_order::bottom_up);
+        check_map(m);
+        if (m.ok()) FUZZ_CHECK(m.value.width == w && m.value.height == h && size - 3 == size_t(w) * size_t(h));
+      } else {
+        const log_odds_type t = data[2] & 1 ? log_odds_type::int16 : log_odds_type::int8;
+        const result<log_odds_map> m =
+            read_raw_log_odds(path, w, h, t, data[2] & 2 ? row_order::bottom_up : row_order::top_down);
+        if (m.ok()) {
+          FUZZ_CHECK(m.value.width == w && m.value.height == h);
+          FUZZ_CHECK(m.value.cells.size() == size_t(w) * size_t(h));
+          FUZZ_CHECK(size - 3 == size_t(w) * size_t(h) * (t == log_odds_type::int16 ? 2u : 1u));
+        } else {
+          FUZZ_CHECK(!m.error.empty());
+        }
+      }
+      break;
+    }
+  }
+  return 0;
+}

@@ -1,0 +1,184 @@
+// Both sides of every documented limit (README, "Limits"): the largest accepted value runs the
+// whole of steps 3-5 and gives exact vectors, the next one is refused with its status code
+// before any pixel is touched. Grids at the side limit are one or two pixels high, so the
+// tests stay small.
+#include <CppUTest/TestHarness.h>
+
+#include <vector>
+
+#include "drawn_grid.h"
+#include "topogrid/steps.h"
+
+using namespace topogrid;
+using topogrid_test::drawn_grid;
+using topogrid_test::kWall;
+using topogrid_test::owned_workspace;
+using topogrid_test::params_at;
+
+namespace {
+
+template <typename T>
+status run_steps(const drawn_grid& g, const skeleton_params& p, owned_workspace<T>& w) {
+  return extract_skeleton(g.view(), p, w.ws);
+}
+
+}  // namespace
+
+TEST_GROUP(GridSide){};
+
+TEST(GridSide, LargestSideAcceptedInBothDirections) {
+  CHECK(check_params<int16_t>(max_side, 1, params_at(0, 0, 10, 2)) == status::ok);
+  CHECK(check_params<int16_t>(1, max_side, params_at(0, 0, 10, 2)) == status::ok);
+  CHECK(check_params<int8_t>(max_side, 1, params_at(0, 0, 10, 2)) == status::ok);
+  std::vector<cell<int16_t>> storage(max_side);
+  workspace<int16_t> ws;
+  CHECK(workspace_init(ws, storage.data(), storage.size(), max_side, 1) == status::ok);
+  CHECK(workspace_init(ws, storage.data(), storage.size(), 1, max_side) == status::ok);
+}
+
+TEST(GridSide, OnePastTheLargestSideRefused) {
+  CHECK(check_params<int16_t>(max_side + 1, 1, params_at(0, 0, 10, 2)) == status::bad_size);
+  CHECK(check_params<int16_t>(1, max_side + 1, params_at(0, 0, 10, 2)) == status::bad_size);
+  CHECK(check_params<int8_t>(max_side + 1, 1, params_at(0, 0, 10, 2)) == status::bad_size);
+  std::vector<cell<int16_t>> storage(max_side + 1);
+  workspace<int16_t> ws;
+  CHECK(workspace_init(ws, storage.data(), storage.size(), max_side + 1, 1) == status::bad_size);
+  CHECK(workspace_init(ws, storage.data(), storage.size(), 1, max_side + 1) == status::bad_size);
+  CHECK(check_params<int16_t>(0, 1, params_at(0, 0, 10, 2)) == status::bad_size);
+  CHECK(check_params<int16_t>(1, 0, params_at(0, 0, 10, 2)) == status::bad_size);
+}
+
+// A 32767 x 2 grid, walls at both ends of the top row, origin at the left end, range the
+// whole width: the int16 zone box is 32767 wide, and the vectors reach across all of it.
+TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
+  drawn_grid g(max_side, 2);
+  g.at(0, 0) = kWall;
+  g.at(max_side - 1, 0) = kWall;
+  owned_workspace<int16_t> w(max_side, 2);
+  const skeleton_params p = params_at(1, 1, max_side, 65535);
+  CHECK(run_steps(g, p, w) == status::ok);
+  LONGS_EQUAL(max_side, w.ws.box.width());
+  LONGS_EQUAL(2, w.ws.seeds);
+  LONGS_EQUAL(2 * max_side - 2, w.ws.reached);
+  // The far pixel of the bottom row, x = 32766: its nearest seed is the right wall, (0, -1).
+  const cell<int16_t>& far = w.ws.at(max_side - 1, 1);
+  LONGS_EQUAL(0, far.dx);
+  LONGS_EQUAL(-1, far.dy);
+  // The middle of the bottom row, x = 16383: equally far from both walls (16383 px); the
+  // vector points to one of them.
+  const cell<int16_t>& mid = w.ws.at(16383, 1);
+  CHECK((mid.dx == -16383 || mid.dx == 16383) && mid.dy == -1);
+  // Where the two walls' vectors meet, their difference is about 32766 px: its square must
+  // not overflow (M^2 ~ 1.07e9 against 2D^2 = 65535^2 ~ 4.29e9: not an edge for the largest D).
+  LONGS_EQUAL(0, w.ws.edges);
+  skeleton_params small = p;
+  small.robot_half_px = 2;
+  CHECK(edge_test(w.ws, small) == status::ok);
+  CHECK(w.ws.edges > 0);
+}
+
+TEST_GROUP(ZoneBox){};
+
+// int8: the zone box (the disk of radius r + 1 around the origin, clipped) is at most 128 wide.
+TEST(ZoneBox, Int8AcceptsA128Box) {
+  CHECK(check_params<int8_t>(128, 1, params_at(0, 0, 127, 2)) == status::ok);   // 0 .. 127
+  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 62, 2)) == status::ok);  // 2 * 63 + 1 = 127
+  CHECK(check_params<int8_t>(128, 128, params_at(64, 64, 32767, 2)) == status::ok);  // any r, clipped
+}
+
+TEST(ZoneBox, Int8RefusesA129Box) {
+  CHECK(check_params<int8_t>(129, 1, params_at(0, 0, 128, 2)) == status::zone_too_large);
+  CHECK(check_params<int8_t>(1, 129, params_at(0, 0, 128, 2)) == status::zone_too_large);
+  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 63, 2)) == status::zone_too_large);  // 129
+  // int16 takes the same zone.
+  CHECK(check_params<int16_t>(129, 1, params_at(0, 0, 128, 2)) == status::ok);
+}
+
+// At 128 the int8 vectors reach +-127 and the FIFO links 0 .. 127: the run matches int16.
+TEST(ZoneBox, Int8At128MatchesInt16) {
+  drawn_grid g(128, 2);
+  g.at(0, 0) = kWall;
+  g.at(127, 0) = kWall;
+  const skeleton_params p = params_at(1, 1, 200, 2);
+  owned_workspace<int8_t> w8(128, 2);
+  owned_workspace<int16_t> w16(128, 2);
+  CHECK(run_steps(g, p, w8) == status::ok);
+  CHECK(run_steps(g, p, w16) == status::ok);
+  LONGS_EQUAL(w16.ws.reached, w8.ws.reached);
+  LONGS_EQUAL(w16.ws.edges, w8.ws.edges);
+  for (int32_t x = 0; x < 128; ++x) {
+    LONGS_EQUAL(w16.ws.at(x, 1).dx, w8.ws.at(x, 1).dx);
+    LONGS_EQUAL(w16.ws.at(x, 1).dy, w8.ws.at(x, 1).dy);
+    LONGS_EQUAL(w16.ws.at(x, 1).flags, w8.ws.at(x, 1).flags);
+  }
+  // x = 1, bottom row: nearest seed (0, 0), vector (-1, -1); x = 126: (127, 0), vector (1, -1).
+  LONGS_EQUAL(-1, w8.ws.at(1, 1).dx);
+  LONGS_EQUAL(1, w8.ws.at(126, 1).dx);
+}
+
+TEST(ZoneBox, Int8RefusalTouchesNoPixel) {
+  drawn_grid g(129, 1);
+  owned_workspace<int8_t> w(129, 1);
+  for (auto& c : w.storage) c.flags = 0x55;
+  CHECK(run_steps(g, params_at(0, 0, 128, 2), w) == status::zone_too_large);
+  for (const auto& c : w.storage) LONGS_EQUAL(0x55, c.flags);
+  LONGS_EQUAL(0, w.ws.stage);
+}
+
+TEST_GROUP(RobotSize){};
+
+TEST(RobotSize, HalfPixelRange) {
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0)) == status::bad_robot_size);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 1)) == status::bad_robot_size);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 2)) == status::ok);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65535)) == status::ok);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65536)) == status::bad_robot_size);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0xFFFFFFFFu)) == status::bad_robot_size);
+}
+
+// edge_test checks D on its own (it can be called again with another D).
+TEST(RobotSize, EdgeTestAloneChecksTheRange) {
+  drawn_grid g(10, 10);
+  g.box(0, 0, 9, 9);
+  owned_workspace<int16_t> w(10, 10);
+  skeleton_params p = params_at(5, 5, 20, 2);
+  CHECK(run_steps(g, p, w) == status::ok);
+  p.robot_half_px = 1;
+  CHECK(edge_test(w.ws, p) == status::bad_robot_size);
+  p.robot_half_px = 65536;
+  CHECK(edge_test(w.ws, p) == status::bad_robot_size);
+  p.robot_half_px = 65535;
+  CHECK(edge_test(w.ws, p) == status::ok);
+  LONGS_EQUAL(0, w.ws.edges);  // nothing is 32767 px wide here
+}
+
+TEST_GROUP(Range){};
+
+TEST(Range, RangeAndEgvgLimits) {
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 0, 2)) == status::bad_range);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, -1, 2)) == status::bad_range);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 1, 2)) == status::ok);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side, 2)) == status::ok);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side + 1, 2)) == status::bad_range);
+  skeleton_params p = params_at(5, 5, 5, 2);
+  p.egvg_half_px = 65535;
+  CHECK(check_params<int16_t>(10, 10, p) == status::ok);
+  p.egvg_half_px = 65536;
+  CHECK(check_params<int16_t>(10, 10, p) == status::bad_range);
+}
+
+TEST(Range, RangeOneReachesTheFourNeighbours) {
+  drawn_grid g(5, 5);
+  owned_workspace<int16_t> w(5, 5);
+  CHECK(run_steps(g, params_at(2, 2, 1, 2), w) == status::ok);
+  LONGS_EQUAL(5, w.ws.reached);
+  LONGS_EQUAL(0, w.ws.seeds);
+}
+
+TEST(Range, OriginOutsideOnEverySide) {
+  CHECK(check_params<int16_t>(10, 10, params_at(-1, 5, 5, 2)) == status::origin_outside);
+  CHECK(check_params<int16_t>(10, 10, params_at(10, 5, 5, 2)) == status::origin_outside);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, -1, 5, 2)) == status::origin_outside);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 10, 5, 2)) == status::origin_outside);
+  CHECK(check_params<int16_t>(10, 10, params_at(9, 9, 5, 2)) == status::ok);
+}
