@@ -1,0 +1,39 @@
+# Integration tests: the C API against the C++ API, and consumer projects that pull topogrid
+# in the ways users do (add_subdirectory, find_package on an install prefix and on the build
+# tree, pkg-config from a Makefile).
+add_executable(capi_tests ../graph/main.cpp test_capi.cpp)
+target_include_directories(capi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support ${CMAKE_CURRENT_SOURCE_DIR}/../graph)
+target_link_libraries(capi_tests PRIVATE topogrid::c PkgConfig::CPPUTEST)
+add_test(NAME integration.capi COMMAND capi_tests -v)
+
+set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+set(build_consumer sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer_build.sh ${consumer})
+set(prefix ${work}/prefix)
+
+# The install prefix the other tests use, written by `cmake --install` of this build.
+add_test(NAME integration.install
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" --install \"$2\" --prefix \"$1\" && test -f \"$1\"/include/topogrid.h"
+          ${CMAKE_COMMAND} ${prefix} ${PROJECT_BINARY_DIR})
+set_tests_properties(integration.install PROPERTIES FIXTURES_SETUP topogrid_prefix)
+
+add_test(NAME integration.find_package_install
+  COMMAND ${build_consumer} ${work}/consumer_installed -DCMAKE_PREFIX_PATH=${prefix})
+set_tests_properties(integration.find_package_install PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
+
+add_test(NAME integration.find_package_build_tree
+  COMMAND ${build_consumer} ${work}/consumer_build_tree -Dtopogrid_DIR=${PROJECT_BINARY_DIR})
+
+add_test(NAME integration.add_subdirectory
+  COMMAND ${build_consumer} ${work}/consumer_subdirectory -DTOPOGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+
+find_program(TOPOGRID_MAKE NAMES make gmake)
+find_program(TOPOGRID_PKG_CONFIG NAMES pkg-config pkgconf)
+if(TOPOGRID_MAKE AND TOPOGRID_PKG_CONFIG)
+  add_test(NAME integration.pkg_config_makefile
+    COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && PKG_CONFIG_PATH=\"$1/lib/pkgconfig\" \"$0\" -C \"$3\" OUT=\"$2\" && \"$2/consumer_c\""
+            ${TOPOGRID_MAKE} ${prefix} ${work}/consumer_makefile ${CMAKE_CURRENT_SOURCE_DIR}/makefile_consumer)
+  set_tests_properties(integration.pkg_config_makefile PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
+endif()
+set_tests_properties(integration.find_package_install integration.find_package_build_tree
+  integration.add_subdirectory PROPERTIES TIMEOUT 600)
