@@ -21,6 +21,7 @@ add_library(topogrid_cli STATIC
   src/cli_options.cpp
   src/pipeline.cpp
   src/graph_json.cpp
+  src/graph_formats.cpp
   src/pictures.cpp)
 target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph PRIVATE nlohmann_json::nlohmann_json)
 target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)
