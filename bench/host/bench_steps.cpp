@@ -1,122 +1,233 @@
-// Per-step timings of steps 3, 4 and 5 on a crop of a bundled map, or on a synthetic square
-// grid: median of repeated runs, in nanoseconds per pixel and in time-stamp-counter ticks per
-// pixel (the TSC runs at a constant rate, which is the nominal clock, not the current one).
-//   bench_steps MAP SIZE [REPEATS] [--all-occupied]      MAP: a bundled map name or "synthetic"
+// Per-step timings of the pipeline on one grid: the median over repeated runs of each step, in
+// nanoseconds and in time-stamp-counter ticks, as CSV rows (one per step) on stdout.
+//
+//   bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]
+//               [--dump-grid FILE] [--robot-half-px N]
+//   GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE (bench_grids.h)
+//
+// Steps, numbered as in the paper:
+//   step1     median 3x3 then binomial 3x3 on the raw grid (optional; its output is not fed to
+//             step 3, so every other step sees the same cells as the peers)
+//   step3     wavefront (binarization, step 2, is done on the fly inside it), or step 3'
+//   step4     vEDM;  step5  edge test;  step6-10  build_graph (when the graph module is built)
+//   total     steps 2-10 (the sum per run, then the median): step 1 is not in it
+// Range r covers the whole grid from the origin (the free pixel nearest the centre); D = 5 px.
+// Nothing is allocated while a run is timed; a first, untimed run warms the caches and sizes the
+// graph pools.
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <x86intrin.h>
 
 #include <algorithm>
-#include <chrono>
+#include <string>
 #include <vector>
 
-#include "drawn_grid.h"
+#include "bench_clock.h"
+#include "bench_grids.h"
 #include "pgm_fixture.h"
+#include "topogrid/steps.h"
+#ifdef TOPOGRID_BENCH_GRAPH
+#include "topogrid/graph.h"
+#endif
 
 using namespace topogrid;
-using namespace topogrid_test;
+using namespace topogrid_bench;
+using topogrid_test::drawn_grid;
 
 namespace {
 
-drawn_grid crop(const drawn_grid& map, int32_t size, int32_t cx, int32_t cy) {
-  drawn_grid out(size, size, kUnknown);
-  for (int32_t y = 0; y < size; ++y)
-    for (int32_t x = 0; x < size; ++x) {
-      const int32_t sx = cx - size / 2 + x, sy = cy - size / 2 + y;
-      if (sx >= 0 && sy >= 0 && sx < map.width && sy < map.height) out.at(x, y) = map.cells[static_cast<size_t>(sy) * map.width + sx];
+enum step_index { s_step1, s_step3, s_step4, s_step5, s_graph, s_total, step_count };
+const char* const step_names[step_count] = {"step1", "step3", "step4", "step5", "step6-10", "total"};
+
+struct options {
+  std::string grid;
+  bool all_occupied = false;
+  int repeats = 0;  // 0: from the budget
+  double budget_ms = 1500;
+  bool header = false;
+  std::string dump_path;
+  uint32_t robot_half_px = 10;
+};
+
+bool parse(int argc, char** argv, options& o) {
+  for (int i = 1; i < argc; ++i) {
+    const std::string a = argv[i];
+    const bool has_value = i + 1 < argc;
+    if (a == "--all-occupied") {
+      o.all_occupied = true;
+    } else if (a == "--header") {
+      o.header = true;
+    } else if (a == "--repeats" && has_value) {
+      o.repeats = atoi(argv[++i]);
+    } else if (a == "--budget-ms" && has_value) {
+      o.budget_ms = atof(argv[++i]);
+    } else if (a == "--dump-grid" && has_value) {
+      o.dump_path = argv[++i];
+    } else if (a == "--robot-half-px" && has_value) {
+      o.robot_half_px = static_cast<uint32_t>(atoi(argv[++i]));
+    } else if (o.grid.empty() && a[0] != '-') {
+      o.grid = a;
+    } else {
+      return false;
     }
-  return out;
+  }
+  return !o.grid.empty();
 }
 
-// Rooms and pillars tiled over any size, for the scaling runs.
-drawn_grid synthetic(int32_t size) {
-  drawn_grid g(size, size);
-  g.box(0, 0, size - 1, size - 1);
-  for (int32_t y = 40; y < size - 1; y += 40) g.rect(0, y, size - 1, y, kWall);
-  for (int32_t x = 40; x < size - 1; x += 40) g.rect(x, 0, x, size - 1, kWall);
-  for (int32_t y = 20; y < size; y += 40)
-    for (int32_t x = 0; x < size; x += 40) {
-      g.rect(x + 15, y - 1, x + 25, y + 1, kFree);  // doors
-      g.rect(x - 1, y - 5, x + 1, y + 5, kFree);
-      g.rect(x + 18, y + 8, x + 21, y + 11, kWall);  // a pillar per room
-    }
-  return g;
-}
+#ifdef TOPOGRID_BENCH_GRAPH
+// Pools sized like the command line's (port/host pipeline.cpp): no list holds more entries than
+// there are edge pixels, plus slack for the cluster centres.
+struct owned_pools {
+  std::vector<graph_vertex> vertices;
+  std::vector<graph_cluster_work> clusters;
+  std::vector<graph_edge> edges;
+  std::vector<graph_pixel> pixels;
+  std::vector<graph_vertex_pixel> vertex_pixels;
+  std::vector<graph_queue_item> queue;
+  graph_pools view;
+  void size_for(uint32_t edge_pixels) {
+    const uint32_t n = edge_pixels + 16u;
+    vertices.resize(n);
+    clusters.resize(n);
+    edges.resize(2u * n);
+    pixels.resize(n);
+    vertex_pixels.resize(2u * n);
+    queue.resize(n);
+    view.vertices = vertices.data();
+    view.max_vertices = n;
+    view.clusters = clusters.data();
+    view.edges = edges.data();
+    view.max_edges = 2u * n;
+    view.pixels = pixels.data();
+    view.max_pixels = n;
+    view.vertex_pixels = vertex_pixels.data();
+    view.max_vertex_pixels = 2u * n;
+    view.queue = queue.data();
+    view.max_queue = n;
+  }
+};
+#endif
 
-struct sample {
-  double ns[3];
-  uint64_t ticks[3];
+struct pipeline {
+  const drawn_grid& grid;
+  skeleton_params params;
+  topogrid_test::owned_workspace<int16_t> w;
+  std::vector<int8_t> median_out, smooth_out;
+  uint32_t vertices = 0, graph_edges = 0;
+  bool graph_truncated = false;
+#ifdef TOPOGRID_BENCH_GRAPH
+  owned_pools pools;
+  graph_result result;
+#endif
+
+  pipeline(const drawn_grid& g, const skeleton_params& p)
+      : grid(g), params(p), w(g.width, g.height), median_out(g.cells.size()), smooth_out(g.cells.size()) {
+    size_pools();
+  }
+
+  // One run of every step; false when a step fails (which is a bug in the benchmark's setup).
+  bool run(span_time (&t)[step_count]) {
+    const grid_view<int8_t> view = grid.view();
+    grid_view<int8_t> median_view = view;
+    median_view.cells = median_out.data();
+    const instant i0 = instant::now();
+    if (median_filter(view, median_out.data(), 3) != status::ok) return false;
+    if (binomial_smooth(median_view, smooth_out.data(), 3, params.binarize) != status::ok) return false;
+    const instant i1 = instant::now();
+    if (wavefront(view, params, w.ws) != status::ok) return false;
+    const instant i2 = instant::now();
+    if (vector_distance_map(w.ws) != status::ok) return false;
+    const instant i3 = instant::now();
+    if (edge_test(w.ws, params) != status::ok) return false;
+    const instant i4 = instant::now();
+#ifdef TOPOGRID_BENCH_GRAPH
+    graph_params gp;
+    const status gs = build_graph(w.ws, gp, pools.view, result);
+    if (gs != status::ok && gs != status::truncated) return false;
+    vertices = result.vertex_count;
+    graph_edges = result.edge_count;
+    graph_truncated = result.truncated;
+#endif
+    const instant i5 = instant::now();
+    t[s_step1] = between(i0, i1);
+    t[s_step3] = between(i1, i2);
+    t[s_step4] = between(i2, i3);
+    t[s_step5] = between(i3, i4);
+    t[s_graph] = between(i4, i5);
+    t[s_total] = between(i1, i5);
+    return true;
+  }
+
+  void size_pools() {
+#ifdef TOPOGRID_BENCH_GRAPH
+    pools.size_for(w.ws.edges);
+#endif
+  }
 };
 
 }  // namespace
 
 int main(int argc, char** argv) {
-  if (argc < 3) {
-    fprintf(stderr, "usage: bench_steps MAP|synthetic SIZE [REPEATS] [--all-occupied]\n");
+  options o;
+  if (!parse(argc, argv, o)) {
+    fprintf(stderr,
+            "usage: bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]\n"
+            "                   [--dump-grid FILE] [--robot-half-px N]\n"
+            "  GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE\n");
     return 2;
   }
-  const int32_t size = atoi(argv[2]);
-  const int repeats = argc > 3 ? atoi(argv[3]) : 21;
-  const bool all_occupied = argc > 4 && strcmp(argv[4], "--all-occupied") == 0;
   drawn_grid g(1, 1);
-  if (strcmp(argv[1], "synthetic") == 0) {
-    g = synthetic(size);
-  } else {
-    drawn_grid map(1, 1);
-    if (!load_bundled_map(argv[1], map)) {
-      fprintf(stderr, "bench_steps: cannot read bundled map %s\n", argv[1]);
-      return 1;
+  if (!make_grid(o.grid, g)) return 1;
+  if (!o.dump_path.empty() && !write_raw_grid(g, o.dump_path)) {
+    fprintf(stderr, "bench_steps: cannot write %s\n", o.dump_path.c_str());
+    return 1;
+  }
+  int32_t ox = g.width / 2, oy = g.height / 2;
+  if (!topogrid_test::central_free_pixel(g, ox, oy)) {
+    fprintf(stderr, "bench_steps: %s has no free pixel\n", o.grid.c_str());
+    return 1;
+  }
+  const int32_t side = g.width > g.height ? g.width : g.height;
+  skeleton_params p = topogrid_test::params_at(ox, oy, side, o.robot_half_px);
+  p.all_occupied = o.all_occupied;
+
+  pipeline pl(g, p);
+  span_time warm[step_count];
+  if (!pl.run(warm)) {
+    fprintf(stderr, "bench_steps: a step failed on %s\n", o.grid.c_str());
+    return 1;
+  }
+  pl.size_pools();
+  if (!pl.run(warm)) return 1;
+  int repeats = o.repeats;
+  if (repeats <= 0) {
+    const double per_run_ms = (warm[s_total].ns + warm[s_step1].ns) / 1e6;
+    repeats = static_cast<int>(o.budget_ms / (per_run_ms > 0.001 ? per_run_ms : 0.001));
+    repeats = repeats < 5 ? 5 : (repeats > 101 ? 101 : repeats);
+  }
+  std::vector<double> ns[step_count], ticks[step_count], cpu[step_count];
+  for (int r = 0; r < repeats; ++r) {
+    span_time t[step_count];
+    if (!pl.run(t)) return 1;
+    for (int k = 0; k < step_count; ++k) {
+      ns[k].push_back(t[k].ns);
+      ticks[k].push_back(t[k].ticks);
+      cpu[k].push_back(t[k].cpu_ns);
     }
-    int32_t cx = map.width / 2, cy = map.height / 2;
-    central_free_pixel(map, cx, cy);
-    g = crop(map, size, cx, cy);
   }
-  int32_t ox = size / 2, oy = size / 2;
-  if (!central_free_pixel(g, ox, oy)) return 1;
-  owned_workspace<int16_t> w(g.width, g.height);
-  skeleton_params p = params_at(ox, oy, size, 10);
-  p.all_occupied = all_occupied;
-  std::vector<sample> runs;
-  for (int i = 0; i < repeats; ++i) {
-    sample s;
-    auto t0 = std::chrono::steady_clock::now();
-    uint64_t c0 = __rdtsc();
-    if (wavefront(g.view(), p, w.ws) != status::ok) return 1;
-    auto t1 = std::chrono::steady_clock::now();
-    uint64_t c1 = __rdtsc();
-    vector_distance_map(w.ws);
-    auto t2 = std::chrono::steady_clock::now();
-    uint64_t c2 = __rdtsc();
-    edge_test(w.ws, p);
-    auto t3 = std::chrono::steady_clock::now();
-    uint64_t c3 = __rdtsc();
-    s.ns[0] = std::chrono::duration<double, std::nano>(t1 - t0).count();
-    s.ns[1] = std::chrono::duration<double, std::nano>(t2 - t1).count();
-    s.ns[2] = std::chrono::duration<double, std::nano>(t3 - t2).count();
-    s.ticks[0] = c1 - c0;
-    s.ticks[1] = c2 - c1;
-    s.ticks[2] = c3 - c2;
-    runs.push_back(s);
+
+  if (o.header)
+    printf("grid,width,height,pixels,mode,step,repeats,median_ns,min_ns,median_cpu_ns,median_ticks,min_ticks,"
+           "ns_per_px,ticks_per_px,reached,seeds,edges,vertices,graph_edges,truncated\n");
+  const double px = static_cast<double>(g.width) * g.height;
+  for (int k = 0; k < step_count; ++k) {
+    const double mns = median(ns[k]), mtk = median(ticks[k]);
+    const double min_ns = *std::min_element(ns[k].begin(), ns[k].end());
+    const double min_tk = *std::min_element(ticks[k].begin(), ticks[k].end());
+    printf("%s,%d,%d,%.0f,%s,%s,%d,%.0f,%.0f,%.0f,%.0f,%.0f,%.4f,%.4f,%u,%u,%u,%u,%u,%d\n", o.grid.c_str(), g.width,
+           g.height, px, o.all_occupied ? "all_occupied" : "wavefront", step_names[k], repeats, mns, min_ns,
+           median(cpu[k]), mtk, min_tk, mns / px, mtk / px,
+           pl.w.ws.reached, pl.w.ws.seeds, pl.w.ws.edges, pl.vertices, pl.graph_edges, pl.graph_truncated ? 1 : 0);
   }
-  const double px = static_cast<double>(size) * size;
-  printf("%s %dx%d %s: reached %u seeds %u edges %u\n", argv[1], size, size, all_occupied ? "step3'" : "step3",
-         w.ws.reached, w.ws.seeds, w.ws.edges);
-  const char* names[3] = {"step3", "step4", "step5"};
-  double total_ns = 0, total_ticks = 0;
-  for (int k = 0; k < 3; ++k) {
-    std::vector<double> ns, tk;
-    for (const sample& s : runs) {
-      ns.push_back(s.ns[k]);
-      tk.push_back(static_cast<double>(s.ticks[k]));
-    }
-    std::nth_element(ns.begin(), ns.begin() + ns.size() / 2, ns.end());
-    std::nth_element(tk.begin(), tk.begin() + tk.size() / 2, tk.end());
-    const double mns = ns[ns.size() / 2], mtk = tk[tk.size() / 2];
-    total_ns += mns;
-    total_ticks += mtk;
-    printf("  %s  median %9.1f us  %6.2f ns/px  %6.2f ticks/px\n", names[k], mns / 1000, mns / px, mtk / px);
-  }
-  printf("  total  median %9.1f us  %6.2f ns/px  %6.2f ticks/px\n", total_ns / 1000, total_ns / px, total_ticks / px);
   return 0;
 }
