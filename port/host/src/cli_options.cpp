@@ -57,6 +57,8 @@ const char* cli_usage() {
          "  --keep nearest|largest|all  skeleton components kept (default nearest)\n"
          "  --json FILE           the graph ('-' for stdout)\n"
          "  --svg FILE  --png FILE    pictures of the map, skeleton and graph\n"
+         "  --nodelink FILE       the graph as networkx node-link JSON\n"
+         "  --graphml FILE        the graph as GraphML\n"
          "  --dump-vedm FILE      the vector field\n"
          "  --time                per-step timings (microseconds) on stderr\n";
 }
@@ -109,6 +111,10 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
         o.svg_path = value();
       } else if (a == "--png") {
         o.png_path = value();
+      } else if (a == "--nodelink") {
+        o.nodelink_path = value();
+      } else if (a == "--graphml") {
+        o.graphml_path = value();
       } else if (a == "--dump-vedm") {
         o.vedm_path = value();
       } else if (a == "--time") {

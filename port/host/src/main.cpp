@@ -8,6 +8,7 @@
 
 #include "topogrid_host/atomic_file.h"
 #include "topogrid_host/cli_options.h"
+#include "topogrid_host/graph_formats.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/outputs.h"
 #include "topogrid_host/pipeline.h"
@@ -65,6 +66,14 @@ int main(int argc, char** argv) {
   if (!o.png_path.empty()) {
     const picture pic = render_png_picture(map.value, r);
     const std::string err = write_png_rgb(o.png_path, pic.width, pic.height, pic.rgb);
+    if (!err.empty()) return fail(err, exit_failure);
+  }
+  if (!o.nodelink_path.empty()) {
+    const std::string err = write_file_atomically(o.nodelink_path, graph_node_link_json(map.value, r));
+    if (!err.empty()) return fail(err, exit_failure);
+  }
+  if (!o.graphml_path.empty()) {
+    const std::string err = write_file_atomically(o.graphml_path, graph_graphml(map.value, r));
     if (!err.empty()) return fail(err, exit_failure);
   }
   if (!o.json_path.empty()) {
