@@ -37,3 +37,20 @@ if(TOPOGRID_MAKE AND TOPOGRID_PKG_CONFIG)
 endif()
 set_tests_properties(integration.find_package_install integration.find_package_build_tree
   integration.add_subdirectory PROPERTIES TIMEOUT 600)
+
+# The graph formats for networkx: node-link JSON and GraphML loaded by networkx and compared
+# with the graph JSON of the same run (a YAML map with world coordinates, and a plain image
+# keeping every component). Skipped (exit 77) when python3-networkx is missing.
+if(TARGET topogrid)
+  find_package(Python3 COMPONENTS Interpreter)
+  if(Python3_Interpreter_FOUND)
+    set(check_formats ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_graph_formats.py $<TARGET_FILE:topogrid>)
+    set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
+    add_test(NAME integration.networkx_yaml_map
+      COMMAND ${check_formats} ${maps}/tb3_world.yaml ${work}/formats_tb3 --robot-radius 0.1)
+    add_test(NAME integration.networkx_all_components
+      COMMAND ${check_formats} ${maps}/intel_lab.pgm ${work}/formats_intel --robot-radius 4 --keep all)
+    set_tests_properties(integration.networkx_yaml_map integration.networkx_all_components
+      PROPERTIES SKIP_RETURN_CODE 77)
+  endif()
+endif()
