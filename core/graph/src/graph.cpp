@@ -97,8 +97,10 @@ class builder {
   builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
       : ws_(ws), params_(params), pools_(pools), res_(res) {}
 
+  // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
+  // core's step 3 starts from zero flags, and every run ends by clearing it), so a run makes
+  // four passes over the box: steps 6, 7, 9 and the final clear.
   void run() {
-    clear_graph_bits();
     keep_components();       // step 6
     detect_vertices();       // step 7
     cluster_vertices();      // step 8
@@ -130,12 +132,24 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
-  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
-  bool free_segment_pixel(int32_t x, int32_t y) const {
-    const uint8_t f = flags(x, y);
-    return (f & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep) &&
-           (f & (flag::graph_vertex | flag::graph_zone | flag::graph_mark)) == 0;
+  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box: by pointer offsets
+  // away from the box border (the flood fills of steps 6 and 9 spend their time here).
+  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
+    const zone_box& b = ws_.box;
+    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
+      const ptrdiff_t w = ws_.width;
+      const cell<T>* p = &ws_.at(x, y);
+      for (int k = 0; k < 8; ++k) out[k] = static_cast<uint8_t>(p[n8_dy[k] * w + n8_dx[k]].flags);
+      return;
+    }
+    for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
   }
+  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
+  static bool is_free_segment(uint8_t f) {
+    return (f & (flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark)) ==
+           (flag::edge | flag::graph_keep);
+  }
+
   uint32_t clearance2(int32_t x, int32_t y) const {
     const cell<T>& c = ws_.at(x, y);
     if (c.dx == coord_traits<T>::none) return 0;
@@ -149,11 +163,20 @@ class builder {
   int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width)); }
   int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width)); }
 
-  void clear_bits(uint8_t bits) {
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y)
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) unset(x, y, bits);
+  // Calls f(x, y, cell) for every cell of the zone box, row by row. The whole-box scans are
+  // most of the module's time on large maps, so they walk row pointers rather than call at().
+  template <typename F>
+  void for_each_cell(F f) {
+    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+      cell<T>* row = &ws_.at(0, y);
+      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) f(x, y, row[x]);
+    }
   }
-  void clear_graph_bits() { clear_bits(graph_bits); }
+
+  void clear_bits(uint8_t bits) {
+    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(bits));
+    for_each_cell([keep](int32_t, int32_t, cell<T>& c) { c.flags = static_cast<flags_t>(c.flags & keep); });
+  }
 
   void note_queue(uint32_t n) {
     if (n > res_.queue_used) res_.queue_used = n;
@@ -193,12 +216,10 @@ class builder {
       const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
       const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
       if (d2 < comp.nearest2) comp.nearest2 = d2;
-      for (int k = 0; k < 8; ++k) {
-        const int32_t nx = it.x + n8_dx[k];
-        const int32_t ny = it.y + n8_dy[k];
-        const uint8_t f = flags(nx, ny);
-        if ((f & flag::edge) && !(f & bit)) push(nx, ny);
-      }
+      uint8_t around[8];
+      neighbour_flags(it.x, it.y, around);
+      for (int k = 0; k < 8; ++k)
+        if ((around[k] & flag::edge) && !(around[k] & bit)) push(it.x + n8_dx[k], it.y + n8_dy[k]);
     }
     return comp;
   }
@@ -206,57 +227,76 @@ class builder {
   void keep_components() {
     int32_t best_x = -1, best_y = -1;
     component best = {0, 0xFFFFFFFFu};
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
-        const uint8_t f = flags(x, y);
-        if (!(f & flag::edge) || (f & flag::graph_mark)) continue;
-        const component c = fill(x, y, flag::graph_mark);
-        ++res_.skeleton_components;
-        const bool better = params_.keep == keep_mode::largest ? c.pixels > best.pixels
-                                                               : c.nearest2 < best.nearest2;
-        if (best_x < 0 || better) {
-          best = c;
-          best_x = x;
-          best_y = y;
-        }
+    const bool all = params_.keep == keep_mode::all;
+    constexpr flags_t stale = static_cast<flags_t>(~static_cast<flags_t>(graph_bits & ~flag::graph_mark));
+    for_each_cell([&](int32_t x, int32_t y, cell<T>& cl) {
+      cl.flags = static_cast<flags_t>(cl.flags & stale);  // the previous run's vertices, zones, keep
+      if (!(cl.flags & flag::edge)) return;
+      if (all) {
+        cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
+        ++res_.kept_pixels;
       }
-    }
-    if (params_.keep == keep_mode::all) {
-      for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y)
-        for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x)
-          if (flags(x, y) & flag::edge) {
-            set(x, y, flag::graph_keep);
-            ++res_.kept_pixels;
-          }
-    } else if (best_x >= 0) {
-      res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
-    }
-    clear_bits(flag::graph_mark);
+      if (cl.flags & flag::graph_mark) return;
+      const component c = fill(x, y, flag::graph_mark);
+      ++res_.skeleton_components;
+      const bool better = params_.keep == keep_mode::largest ? c.pixels > best.pixels
+                                                             : c.nearest2 < best.nearest2;
+      if (best_x < 0 || better) {
+        best = c;
+        best_x = x;
+        best_y = y;
+      }
+    });
+    if (!all && best_x >= 0) res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+    // Step 7's pass clears the marks of these fills.
   }
 
   // ---- step 7 ----
-  void detect_vertices() {
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
-        if (!skeleton(x, y)) continue;
-        uint32_t runs = 0;
-        bool prev = skeleton(x + ring_dx[15], y + ring_dy[15]);
-        for (int k = 0; k < 16; ++k) {
-          const bool on = skeleton(x + ring_dx[k], y + ring_dy[k]);
-          if (on && !prev) ++runs;
-          prev = on;
-        }
-        if (runs != 2) set(x, y, flag::graph_vertex);
-        uint32_t neighbours = 0;
-        for (int k = 0; k < 8; ++k)
-          if (skeleton(x + n8_dx[k], y + n8_dy[k])) ++neighbours;
-        if (neighbours >= 7) {  // an edge locally wider than two pixels
-          set(x, y, flag::graph_vertex);
-          for (int k = 0; k < 8; ++k)
-            if (skeleton(x + n8_dx[k], y + n8_dy[k])) set(x + n8_dx[k], y + n8_dy[k], flag::graph_vertex);
-        }
-      }
+  // Skeleton bits of the 16 contour pixels (bit k = ring_dx/dy[k]) and of the 8 neighbours
+  // (bit k = n8_dx/dy[k]). Away from the box border the cells are read by pointer offsets.
+  void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const {
+    constexpr flags_t both = flag::edge | flag::graph_keep;
+    ring = 0;
+    n8 = 0;
+    const zone_box& b = ws_.box;
+    if (x - 2 >= b.x0 && x + 2 <= b.x1 && y - 2 >= b.y0 && y + 2 <= b.y1) {
+      const ptrdiff_t w = ws_.width;
+      const cell<T>* p = &c;
+      for (int k = 0; k < 16; ++k)
+        if ((p[ring_dy[k] * w + ring_dx[k]].flags & both) == both) ring |= 1u << k;
+      for (int k = 0; k < 8; ++k)
+        if ((p[n8_dy[k] * w + n8_dx[k]].flags & both) == both) n8 |= 1u << k;
+      return;
     }
+    for (int k = 0; k < 16; ++k)
+      if (skeleton(x + ring_dx[k], y + ring_dy[k])) ring |= 1u << k;
+    for (int k = 0; k < 8; ++k)
+      if (skeleton(x + n8_dx[k], y + n8_dy[k])) n8 |= 1u << k;
+  }
+
+  static uint32_t popcount16(uint32_t v) {
+    uint32_t n = 0;
+    for (; v != 0; v &= v - 1u) ++n;
+    return n;
+  }
+
+  void detect_vertices() {
+    constexpr flags_t both = flag::edge | flag::graph_keep;
+    constexpr flags_t unmark = static_cast<flags_t>(~static_cast<flags_t>(flag::graph_mark));
+    for_each_cell([&](int32_t x, int32_t y, cell<T>& c) {
+      c.flags = static_cast<flags_t>(c.flags & unmark);  // step 6's scratch
+      if ((c.flags & both) != both) return;
+      uint32_t ring = 0, n8 = 0;
+      read_around(x, y, c, ring, n8);
+      // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.
+      const uint32_t pred = ((ring << 1) | (ring >> 15)) & 0xFFFFu;
+      if (popcount16(ring & ~pred) != 2) c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+      if (popcount16(n8) >= 7) {  // an edge locally wider than two pixels
+        c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+        for (int k = 0; k < 8; ++k)
+          if (n8 & (1u << k)) set(x + n8_dx[k], y + n8_dy[k], flag::graph_vertex);
+      }
+    });
   }
 
   // ---- step 8 ----
@@ -283,19 +323,18 @@ class builder {
     graph_vertex_pixel* e = pools_.vertex_pixels;
     uint32_t n = 0;
     // Collect in raster order, so the entries are sorted by key.
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
-        if (!(flags(x, y) & flag::graph_vertex)) continue;
-        ++res_.vertex_pixels;
-        if (n == pools_.max_vertex_pixels) {
-          unset(x, y, flag::graph_vertex);  // not clustered: it stays a plain skeleton pixel
-          res_.truncated = true;
-          continue;
-        }
-        e[n] = graph_vertex_pixel{key(x, y), n};
-        ++n;
+    for_each_cell([&](int32_t x, int32_t y, cell<T>& c) {
+      if (!(c.flags & flag::graph_vertex)) return;
+      ++res_.vertex_pixels;
+      if (n == pools_.max_vertex_pixels) {
+        // not clustered: it stays a plain skeleton pixel
+        c.flags = static_cast<flags_t>(c.flags & static_cast<flags_t>(~flag::graph_vertex));
+        res_.truncated = true;
+        return;
       }
-    }
+      e[n] = graph_vertex_pixel{key(x, y), n};
+      ++n;
+    });
     vertex_pixel_count_ = n;
     // Join each pixel with the earlier ones (in raster order) in its clustering window.
     for (uint32_t i = 0; i < n; ++i) {
@@ -426,11 +465,13 @@ class builder {
   // Calls f(cluster) for every cluster a skeleton neighbour of (x, y) belongs to.
   template <typename F>
   void for_touched(int32_t x, int32_t y, F f) const {
+    uint8_t around[8];
+    neighbour_flags(x, y, around);
     for (int k = 0; k < 8; ++k) {
-      const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
-      const uint8_t fl = flags(nx, ny);
+      const uint8_t fl = around[k];
       if ((fl & (flag::edge | flag::graph_keep)) != (flag::edge | flag::graph_keep)) continue;
       if (!(fl & (flag::graph_vertex | flag::graph_zone))) continue;
+      const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
       const uint32_t c = cluster_at(nx, ny);
       if (c != none_id) f(c);
     }
@@ -450,9 +491,11 @@ class builder {
     for (uint32_t head = 0; head < tail; ++head) {
       const graph_queue_item it = q[head];
       visit(head);
+      uint8_t around[8];
+      neighbour_flags(it.x, it.y, around);
       for (int k = 0; k < 8; ++k) {
+        if (!is_free_segment(around[k])) continue;
         const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-        if (!free_segment_pixel(nx, ny)) continue;
         if (tail == pools_.max_queue) return none_id;
         set(nx, ny, flag::graph_mark);
         q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
@@ -464,9 +507,8 @@ class builder {
 
   void extract_edges() {
     graph_queue_item* q = pools_.queue;
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) {
-        if (!free_segment_pixel(x, y)) continue;
+    for_each_cell([&](int32_t x, int32_t y, const cell<T>& cl) {
+        if (!is_free_segment(static_cast<uint8_t>(cl.flags))) return;
         ++res_.segments;
         // Pass 1: the whole segment and the clusters it touches.
         set(x, y, flag::graph_mark);
@@ -477,18 +519,18 @@ class builder {
         });
         if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
           res_.truncated = true;
-          continue;
+          return;
         }
         if (touched.count == 0) {
           ++res_.pruned_dangling;
-          continue;
+          return;
         }
         if (touched.count == 1 && !touched.overflow) {
           if (keep_loop(touched.ids[0], size))
             ++res_.loops_kept;
           else
             ++res_.pruned_self_loops;
-          continue;
+          return;
         }
         if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
         // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
@@ -513,8 +555,7 @@ class builder {
             }
           });
         });
-      }
-    }
+    });
   }
 
   // A segment whose ends both touch cluster a. If it is a real loop (a ring corridor around a

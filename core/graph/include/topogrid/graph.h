@@ -172,7 +172,8 @@ struct graph_result {
 };
 
 // Steps 6-10 on a workspace that went through step 5 (otherwise status::not_ready). Uses the
-// graph bits (4-7) of the workspace's flags and clears them first, so it can run again; the
+// graph bits (4-7) of the workspace's flags and clears them as it goes, so it can run again
+// (flag::graph_mark must be clear on entry: step 3 and every build_graph leave it so); the
 // core's bits and the vectors are left as they were. Afterwards flag::graph_keep marks the
 // kept skeleton pixels, flag::graph_vertex the vertex pixels (and cluster centres) and
 // flag::graph_zone the zones. Returns ok, truncated, bad_argument (null or empty pools) or
