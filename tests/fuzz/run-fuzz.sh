@@ -57,7 +57,7 @@ for t in "${targets[@]}"; do
   "$out/fuzz_$t" -max_total_time="$seconds" -max_len=8192 -timeout=20 -rss_limit_mb=2048 -print_final_stats=1 \
     -artifact_prefix="$out/artifacts/$t/" "$corpus" >"$log" 2>&1
   rc=$?
-  grep -E '^#[0-9]+ +(DONE|pulse|NEW|REDUCE)' "$log" | tail -n 1
+  grep -E 'cov: [0-9]+' "$log" | tail -n 1
   grep -E '^(stat::number_of_executed_units|stat::peak_rss_mb|Done)' "$log"
   if [[ $rc -ne 0 ]]; then
     grep -E 'ERROR|invariant failed|runtime error|SUMMARY|Test unit written' "$log" | head -n 20
