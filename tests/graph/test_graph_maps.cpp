@@ -5,6 +5,8 @@
 #include <chrono>
 #include <cstdlib>
 #include <random>
+#include <vector>
+#include <algorithm>
 
 #include "graph_fixture.h"
 #include "pgm_fixture.h"
@@ -20,16 +22,23 @@ struct timed_graph {
   double skeleton_ms = 0, graph_ms = 0;
 };
 
-timed_graph run_timed(const drawn_grid& map, int32_t ox, int32_t oy) {
+struct run_options {
+  uint32_t robot_half_px = kRobotHalfPx;
+  bool all_occupied = false;  // step 3'
+  topogrid::graph_params graph;
+};
+
+timed_graph run_timed(const drawn_grid& map, int32_t ox, int32_t oy, const run_options& o = run_options()) {
   timed_graph t;
   owned_workspace<int16_t> w(map.width, map.height);
   const int32_t range = map.width < map.height ? map.width : map.height;
-  const topogrid::skeleton_params p = params_at(ox, oy, range, kRobotHalfPx);
+  topogrid::skeleton_params p = params_at(ox, oy, range, o.robot_half_px);
+  p.all_occupied = o.all_occupied;
   owned_pools pools(1u << 14, 1u << 15, 1u << 20, 1u << 18, 1u << 18);
   const auto t0 = std::chrono::steady_clock::now();
   t.g.skeleton_status = topogrid::extract_skeleton(map.view(), p, w.ws);
   const auto t1 = std::chrono::steady_clock::now();
-  t.g.status = topogrid::build_graph(w.ws, topogrid::graph_params(), pools.view(), t.g.result);
+  t.g.status = topogrid::build_graph(w.ws, o.graph, pools.view(), t.g.result);
   const auto t2 = std::chrono::steady_clock::now();
   t.skeleton_ms = std::chrono::duration<double, std::milli>(t1 - t0).count();
   t.graph_ms = std::chrono::duration<double, std::milli>(t2 - t1).count();
@@ -106,4 +115,88 @@ TEST(graph_maps, random_offsets_keep_vertex_and_cycle_counts_close) {
       }
     }
   }
+}
+
+namespace {
+
+// A closed hall with walls `wall` px thick, a dividing wall with two wide doors, and pillars
+// far from everything: thick walls survive the paper's 2D offsets (the bundled maps' 1-px
+// walls become clouds of seeds instead).
+drawn_grid thick_walled_hall(int32_t wall) {
+  drawn_grid g(400, 220, kFree);
+  g.rect(0, 0, 399, wall - 1, kWall);
+  g.rect(0, 220 - wall, 399, 219, kWall);
+  g.rect(0, 0, wall - 1, 219, kWall);
+  g.rect(400 - wall, 0, 399, 219, kWall);
+  g.rect(260, 0, 260 + wall - 1, 219, kWall);  // the dividing wall ...
+  g.rect(260, 40, 260 + wall - 1, 79, kFree);  // ... with two 40 px doors
+  g.rect(260, 140, 260 + wall - 1, 179, kFree);
+  for (int32_t i = 0; i < 3; ++i) g.rect(50 + 70 * i, 100, 50 + 70 * i + 19, 119, kWall);  // 50 px apart
+  g.rect(320, 100, 339, 119, kWall);
+  return g;
+}
+
+long percent_change(uint32_t clean, uint32_t noisy) {
+  const long d = std::labs(static_cast<long>(noisy) - static_cast<long>(clean));
+  return clean == 0 ? (d == 0 ? 0 : 1000) : (100 * d + static_cast<long>(clean) / 2) / static_cast<long>(clean);
+}
+
+}  // namespace
+
+// The paper's robustness experiment (Figure 6 (d)): step 3' (every occupied pixel a seed),
+// D = 5 px, each pixel replaced by the pixel at a random offset of up to 2D = 10 px in x and y
+// (clamped to the grid), no step 1, the whole image kept (keep all). Measured, seeds 1-5:
+// - thick-walled halls (8 and 14 px walls): cycles unchanged in all 10 runs, vertices within
+//   40 %. Asserted: cycles within 1, vertices within 60 %. With the M' test removed from step 5
+//   the vertex count grows by 340-490 % and this fails.
+// - the bundled maps have 1-px walls, which the offsets turn into 21-px-wide clouds of single
+//   seeds; corridors narrower than about 2D + 20 px fill with them and close. Cycles fall by
+//   9-25 % (nav2_depot) up to 80-100 % (aws_small_house, tb3_world), vertices grow by 56-275 %
+//   (spurs around the seed clouds). Printed, held only to a sound graph and V <= 5 x clean.
+TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
+  struct case_t {
+    const char* name;
+    drawn_grid map;
+  };
+  std::vector<case_t> cases;
+  for (const char* name : {"aws_small_house", "tb3_world", "nav2_depot"}) {
+    drawn_grid map(1, 1);
+    CHECK(load_bundled_map(name, map));
+    cases.push_back({name, map});
+  }
+  const size_t real_maps = cases.size();
+  cases.push_back({"hall, 8 px walls", thick_walled_hall(8)});
+  cases.push_back({"hall, 14 px walls", thick_walled_hall(14)});
+  run_options o;
+  o.robot_half_px = 10;  // D = 5 px
+  o.all_occupied = true;
+  o.graph.keep = topogrid::keep_mode::all;
+  long worst_v = 0, worst_c = 0;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const case_t& c = cases[i];
+    const bool thick = i >= real_maps;
+    int32_t ox = 0, oy = 0;
+    CHECK(central_free_pixel(c.map, ox, oy));
+    const timed_graph clean = run_timed(c.map, ox, oy, o);
+    CHECK(clean.g.status == topogrid::status::ok);
+    for (uint32_t seed = 1; seed <= 5; ++seed) {
+      const timed_graph n = run_timed(jittered(c.map, 10, seed), ox, oy, o);
+      CHECK(n.g.status == topogrid::status::ok);
+      CHECK(graph_defects(n.g).empty());
+      const long pv = percent_change(clean.g.result.vertex_count, n.g.result.vertex_count);
+      const long pc = percent_change(clean.g.result.cycles, n.g.result.cycles);
+      const long dc = std::labs(static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles));
+      if (thick) {
+        worst_v = std::max(worst_v, pv);
+        worst_c = std::max(worst_c, pc);
+        CHECK_TEXT(pv <= 60, c.name);
+        CHECK_TEXT(dc <= 1, c.name);
+      } else {
+        CHECK_TEXT(n.g.result.vertex_count <= 5 * clean.g.result.vertex_count, c.name);
+      }
+      printf("\n  %-18s seed %u: V %4u -> %4u (%3ld%%), cycles %3u -> %3u (%3ld%%)", c.name, seed,
+             clean.g.result.vertex_count, n.g.result.vertex_count, pv, clean.g.result.cycles, n.g.result.cycles, pc);
+    }
+  }
+  printf("\n  thick walls, worst: vertices %ld%%, cycles %ld%%", worst_v, worst_c);
 }
