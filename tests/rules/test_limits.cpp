@@ -22,6 +22,11 @@ status run_steps(const drawn_grid& g, const skeleton_params& p, owned_workspace<
   return extract_skeleton(g.view(), p, w.ws);
 }
 
+template <typename T>
+status run_steps_view(const grid_view<int8_t>& v, const skeleton_params& p, owned_workspace<T>& w) {
+  return extract_skeleton(v, p, w.ws);
+}
+
 }  // namespace
 
 TEST_GROUP(GridSide){};
@@ -181,4 +186,37 @@ TEST(Range, OriginOutsideOnEverySide) {
   CHECK(check_params<int16_t>(10, 10, params_at(5, -1, 5, 2)) == status::origin_outside);
   CHECK(check_params<int16_t>(10, 10, params_at(5, 10, 5, 2)) == status::origin_outside);
   CHECK(check_params<int16_t>(10, 10, params_at(9, 9, 5, 2)) == status::ok);
+}
+
+TEST_GROUP(Stride){};
+
+// A row stride narrower than the grid, or one whose last row lies beyond int32 indexing, is
+// refused before any cell is read (grid_view::at computes y * stride in int32).
+TEST(Stride, NarrowOrOverflowingStrideRefused) {
+  drawn_grid g(10, 3);
+  owned_workspace<int16_t> w(10, 3);
+  std::vector<int8_t> out(30);
+  topogrid::grid_view<int8_t> v = g.view();
+  v.stride = 9;
+  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
+  CHECK(median_filter(v, out.data(), 3) == status::bad_argument);
+  v.stride = -10;
+  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
+  v.stride = 1 << 30;  // row 2 would start at 2^31
+  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
+  CHECK(binomial_smooth(v, out.data(), 3, log_odds_binarization()) == status::bad_argument);
+  v.stride = 10;
+  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::ok);
+  v.stride = 0;
+  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::ok);
+}
+
+TEST(Stride, LargestStrideThatFitsAccepted) {
+  topogrid::grid_view<int8_t> v;
+  v.width = 10;
+  v.height = 3;
+  v.stride = (INT32_MAX - 10) / 2;  // the largest that keeps row 2 (2 * stride + 9) within int32
+  CHECK(v.stride_fits());
+  v.stride += 1;
+  CHECK_FALSE(v.stride_fits());
 }

@@ -8,7 +8,7 @@ inline int32_t clamp_index(int32_t i, int32_t n) { return i < 0 ? 0 : (i >= n ? 
 
 template <typename V>
 status check_filter_args(const grid_view<V>& src, const V* dst, int32_t k) {
-  if (src.cells == nullptr || dst == nullptr) return status::bad_argument;
+  if (src.cells == nullptr || dst == nullptr || !src.stride_fits()) return status::bad_argument;
   if (src.width < 1 || src.height < 1 || src.width > max_side || src.height > max_side) return status::bad_size;
   if (k != 3 && k != 5) return status::bad_argument;
   return status::ok;

@@ -134,7 +134,7 @@ template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
   ws.stage = 0;
   ws.reached = ws.seeds = ws.edges = 0;
-  if (grid.cells == nullptr || ws.cells == nullptr) return status::bad_argument;
+  if (grid.cells == nullptr || ws.cells == nullptr || !grid.stride_fits()) return status::bad_argument;
   if (grid.width != ws.width || grid.height != ws.height) return status::bad_size;
   const status s = check_params<T>(ws.width, ws.height, p);
   if (s != status::ok) return s;

@@ -16,6 +16,12 @@ struct grid_view {
   int32_t height = 0;
   int32_t stride = 0;  // cells from one row to the next; 0 means width
   V at(int32_t x, int32_t y) const { return cells[y * (stride ? stride : width) + x]; }
+  // False for a stride narrower than a row, or one that puts a row beyond int32 indexing
+  // (at() would read outside the rows, or overflow): the stages refuse it (bad_argument).
+  bool stride_fits() const {
+    const int64_t s = stride ? stride : width;
+    return s >= width && s * (height > 0 ? height - 1 : 0) + width <= INT32_MAX;
+  }
 };
 
 enum class unknown_policy : uint8_t { free, occupied };
