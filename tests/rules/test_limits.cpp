@@ -220,3 +220,17 @@ TEST(Stride, LargestStrideThatFitsAccepted) {
   v.stride += 1;
   CHECK_FALSE(v.stride_fits());
 }
+
+TEST_GROUP(KnownFinding){};
+
+// tests/fuzz/README.md, finding 1: the vEDM's two raster passes leave (2, 2) without a vector
+// although the seed (0, 2) is 2 px away through reached pixels. Ignored until step 4 handles
+// it (turn IGNORE_TEST into TEST then); kept so the case and the expectation are on record.
+IGNORE_TEST(KnownFinding, EveryReachedPixelGetsAVectorWhenThereAreSeeds) {
+  drawn_grid g(5, 3);
+  g.at(0, 2) = kWall;
+  owned_workspace<int16_t> w(5, 3);
+  CHECK(run_steps(g, params_at(2, 0, 2, 2), w) == status::ok);
+  LONGS_EQUAL(1, w.ws.seeds);
+  CHECK(w.ws.at(2, 2).dx != coord_traits<int16_t>::none);
+}
