@@ -8,3 +8,28 @@ add_executable(test_vedm_hls test_vedm_hls.cpp)
 target_link_libraries(test_vedm_hls PRIVATE topogrid_hls hls_frame_cases PkgConfig::CPPUTEST)
 target_compile_definitions(test_vedm_hls PRIVATE TOPOGRID_MAPS_DIR="${PROJECT_SOURCE_DIR}/tests/data/maps")
 add_test(NAME hls.vedm_csim COMMAND test_vedm_hls)
+
+# The RTL under Verilator, one model per parameter set: 128 x 128 with 8-bit vectors (the
+# int8 mode's largest zone box, the UP5K SPRAM build) and 64 x 64 with 16-bit vectors.
+find_program(VERILATOR_BIN verilator)
+if(VERILATOR_BIN)
+  find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
+endif()
+if(VERILATOR_BIN AND verilator_FOUND)
+  foreach(config "128;128;8" "64;64;16")
+    list(GET config 0 w)
+    list(GET config 1 h)
+    list(GET config 2 cw)
+    set(model Vvedm_${w}x${h}_cw${cw})
+    set(tb tb_vedm_rtl_${w}x${h}_cw${cw})
+    add_executable(${tb} tb_vedm_rtl.cpp)
+    target_link_libraries(${tb} PRIVATE hls_frame_cases)
+    target_compile_definitions(${tb} PRIVATE VEDM_MODEL=${model} VEDM_MODEL_HEADER="${model}.h"
+                                             VEDM_W=${w} VEDM_H=${h} VEDM_CW=${cw})
+    verilate(${tb} SOURCES ${PROJECT_SOURCE_DIR}/hls/rtl/vedm_stream.sv TOP_MODULE vedm_stream
+             PREFIX ${model} VERILATOR_ARGS -Wall -GW=${w} -GH=${h} -GCW=${cw})
+    add_test(NAME hls.vedm_rtl_${w}x${h}_cw${cw} COMMAND ${tb} ${PROJECT_SOURCE_DIR}/tests/data/maps)
+  endforeach()
+else()
+  message(STATUS "verilator not found: the RTL testbench of hls/rtl is not built (tests/hls)")
+endif()

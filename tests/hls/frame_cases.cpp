@@ -78,10 +78,11 @@ bool read_pgm(const std::string& path, int& w, int& h, std::vector<uint8_t>& pix
 
 }  // namespace
 
-frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied) {
+frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied,
+                       bool exact_size) {
   std::mt19937 rng(seed);
-  const int gw = std::uniform_int_distribution<int>(1, max_w)(rng);
-  const int gh = std::uniform_int_distribution<int>(1, max_h)(rng);
+  const int gw = exact_size ? max_w : std::uniform_int_distribution<int>(1, max_w)(rng);
+  const int gh = exact_size ? max_h : std::uniform_int_distribution<int>(1, max_h)(rng);
   std::vector<int8_t> grid(static_cast<size_t>(gw) * static_cast<size_t>(gh));
   std::uniform_int_distribution<int> percent(0, 99);
   for (int8_t& v : grid) v = percent(rng) < occupied_percent ? 50 : -50;  // log-odds, threshold 0
@@ -89,7 +90,7 @@ frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent
   const int oy = std::uniform_int_distribution<int>(0, gh - 1)(rng);
   grid[static_cast<size_t>(oy) * static_cast<size_t>(gw) + static_cast<size_t>(ox)] = -50;
   // A range that sometimes cuts the grid, sometimes covers it.
-  const int range = std::uniform_int_distribution<int>(1, gw + gh)(rng);
+  const int range = exact_size ? gw + gh : std::uniform_int_distribution<int>(1, gw + gh)(rng);
   topogrid::skeleton_params p = base_params(ox, oy, range);
   p.all_occupied = all_occupied;
   char name[96];

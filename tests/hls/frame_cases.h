@@ -24,8 +24,10 @@ struct frame_case {
 };
 
 // A random log-odds grid of at most max_w x max_h cells with the given occupied share (percent),
-// through step 3' (all_occupied) or the wavefront from a random free origin.
-frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied);
+// through step 3' (all_occupied) or the wavefront from a random free origin. With exact_size
+// the grid is max_w x max_h and the range covers it, so the zone box is the whole grid.
+frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied,
+                       bool exact_size = false);
 
 // A w x h crop of a P5 PGM map (0 occupied, 205 unknown, 254 free; unknown is free), the
 // wavefront started at the free pixel nearest the crop's centre (step 3' if there is none).

@@ -1,0 +1,327 @@
+// Step 4 (Danielsson's vector distance map) as a streaming circuit: the architecture of the
+// HLS kernel (hls/include/topogrid_hls/vedm_hls.h), written by hand for Yosys and Verilator.
+//
+// Stream in : one 2-bit class per pixel of a cfg_w x cfg_h frame, rows top to bottom, each
+//             left to right (bit 0 reached, bit 1 seed: the core's flag values).
+// Stream out: (dx, dy) per pixel, rows BOTTOM TO TOP, each left to right; NONE where the pixel
+//             has no vector. out_last marks the frame's last pixel. Both are valid/ready.
+// cfg_w, cfg_h must hold the frame's size from its first input to its last output.
+//
+// Per row, four sub-passes, one pixel per clock each (the order of core/skeleton/src/vedm.cpp):
+//   A  forward, left to right: W (carried), NW, N, NE  - consumes the input stream
+//   B  forward, right to left: E (carried)             - writes the frame store
+//   C  backward, right to left: E (carried), SW, S, SE - reads the frame store
+//   D  backward, left to right: W (carried)            - produces the output stream
+// A frame takes 4*w*h steps plus one turnaround step between the passes (the frame store has
+// a single port), and the pipeline is two stages deep: P issues the RAM reads of a step, E
+// executes it one clock later.
+//
+// One line buffer of W words serves all four sub-passes in place (a sub-pass holds the other
+// row's words x-1..x+1 in a window of two registers plus the RAM output, and overwrites word
+// x with its own result); it also buffers the row that B and D walk back over.
+//
+// The only loop-carried path is the carried neighbour: its squared norm is updated by adding
+// 1 +- 2*dx to the carried norm, so the loop holds an adder, two comparators and a mux, and
+// the multipliers (norms of the window candidates and the current word) sit outside it.
+//
+// Word = {dx, dy}. dx == NONE: no vector; then dy == 0 means "reached, may still get one" and
+// dy == NONE "not reached, never updated". Seeds hold (0, 0), which nothing can replace.
+module vedm_stream #(
+    parameter int W  = 64,  // widest frame (a power of two, at most 2**(CW-1))
+    parameter int H  = 64,  // tallest frame (a power of two, at most 2**(CW-1))
+    parameter int CW = 8    // bits of dx and dy
+) (
+    input  logic          clk,
+    input  logic          rst,        // synchronous, active high
+    input  logic [15:0]   cfg_w,      // 1 .. W
+    input  logic [15:0]   cfg_h,      // 1 .. H
+    input  logic          in_valid,
+    output logic          in_ready,
+    input  logic [1:0]    in_class,
+    output logic          out_valid,
+    input  logic          out_ready,
+    output logic [CW-1:0] out_dx,
+    output logic [CW-1:0] out_dy,
+    output logic          out_last
+);
+  localparam int XB = $clog2(W);
+  localparam int YB = $clog2(H);
+  localparam int DW = 2 * CW;  // a word
+  localparam int NB = 2 * CW;  // a squared norm: at most 2 * (2**(CW-1) - 1)**2
+  localparam logic [CW-1:0] NONE = {1'b1, {(CW - 1) {1'b0}}};
+  localparam logic [CW-1:0] ZERO = '0;
+  localparam logic [DW-1:0] CLOSED = {NONE, NONE};
+  localparam logic [DW-1:0] OPEN = {NONE, ZERO};
+
+  typedef enum logic [2:0] {
+    PH_A,
+    PH_B,
+    PH_C,
+    PH_D,
+    PH_TURN,  // bubble between the passes (bit 2: no work)
+    PH_IDLE   // bubble after reset
+  } phase_t;
+
+  initial begin
+    if ((1 << XB) != W || (1 << YB) != H || W < 2 || H < 2) $error("W and H must be powers of two >= 2");
+    if (W > (1 << (CW - 1)) || H > (1 << (CW - 1))) $error("vectors of a W x H frame do not fit in CW bits");
+  end
+
+  function automatic [NB-1:0] norm2(input logic signed [CW-1:0] a, input logic signed [CW-1:0] b);
+    logic signed [NB-1:0] a2, b2;
+    a2 = NB'(a) * NB'(a);
+    b2 = NB'(b) * NB'(b);
+    norm2 = NB'(a2 + b2);
+  endfunction
+
+  /* verilator lint_off UNUSEDSIGNAL */  // dy is the open/closed tag when dx is NONE
+  function automatic logic has_vector(input logic [DW-1:0] v);
+    has_vector = v[DW-1:CW] != NONE;
+  endfunction
+  /* verilator lint_on UNUSEDSIGNAL */
+
+  // A candidate: neighbour v at offset (ox, oy), or none.
+  function automatic [DW-1:0] shifted(input logic [DW-1:0] v, input logic signed [1:0] ox,
+                                      input logic signed [1:0] oy);
+    shifted = {CW'($signed(v[DW-1:CW]) + CW'(ox)), CW'($signed(v[CW-1:0]) + CW'(oy))};
+  endfunction
+
+  wire [XB-1:0] last_x = XB'(cfg_w - 16'd1);
+  wire [YB-1:0] last_y = YB'(cfg_h - 16'd1);
+
+  // ---- stage E: the step being executed
+  phase_t e_ph;
+  logic [XB-1:0] e_x;
+  logic [YB-1:0] e_y;
+  // ---- stage P: the next step, whose RAM reads are issued while E executes. It is a function
+  // of E and the configuration, so a new frame size applies from the frame's first pixel.
+  phase_t p_ph;
+  logic [XB-1:0] p_x;
+  logic [YB-1:0] p_y;
+  always_comb begin
+    p_ph = e_ph;
+    p_x = e_x;
+    p_y = e_y;
+    case (e_ph)
+      PH_A:
+      if (e_x == last_x) p_ph = PH_B;
+      else p_x = e_x + 1'b1;
+      PH_B:
+      if (e_x != '0) p_x = e_x - 1'b1;
+      else if (e_y == last_y) p_ph = PH_TURN;
+      else begin
+        p_ph = PH_A;
+        p_y = e_y + 1'b1;
+      end
+      PH_TURN: begin
+        p_ph = PH_C;
+        p_x = last_x;
+      end
+      PH_C:
+      if (e_x == '0) p_ph = PH_D;
+      else p_x = e_x - 1'b1;
+      PH_D:
+      if (e_x != last_x) p_x = e_x + 1'b1;
+      else if (e_y == '0) begin
+        p_ph = PH_A;
+        p_x = '0;
+      end else begin
+        p_ph = PH_C;
+        p_y = e_y - 1'b1;
+      end
+      default: begin  // PH_IDLE
+        p_ph = PH_A;
+        p_x = '0;
+        p_y = '0;
+      end
+    endcase
+  end
+
+  wire e_a = e_ph == PH_A, e_b = e_ph == PH_B, e_c = e_ph == PH_C, e_d = e_ph == PH_D;
+  assign in_ready = e_a;
+  wire en = (e_a ? in_valid : 1'b1) && !(e_d && out_valid && !out_ready);
+
+  // ---- line buffer: simple dual port, registered read
+  logic [XB-1:0] lb_raddr;
+  logic [DW-1:0] lb_rdata;
+  always_comb begin
+    case (p_ph)
+      PH_A: lb_raddr = p_x + 1'b1;  // NE of the step
+      PH_C: lb_raddr = p_x - 1'b1;  // SW of the step
+      default: lb_raddr = p_x;      // B, D: the word the sub-pass walks back over
+    endcase
+  end
+  logic [DW-1:0] res;
+  vedm_line_ram #(.AW(XB), .DW(DW)) line_ram (
+      .clk(clk), .re(en), .raddr(lb_raddr), .rdata(lb_rdata),
+      .we(en && e_ph != PH_TURN), .waddr(e_x), .wdata(res));
+
+  // ---- frame store: single port, registered read; B writes it, C reads it
+  logic [DW-1:0] fs_rdata;
+  vedm_frame_ram #(.AW(XB + YB), .DW(DW)) frame_ram (
+      .clk(clk), .ce(en && (e_b || p_ph == PH_C)), .we(e_b),
+      .addr(e_b ? {e_y, e_x} : {p_y, p_x}), .wdata(res), .rdata(fs_rdata));
+
+  // ---- stage E datapath
+  logic [DW-1:0] carry, wn0, wn1;  // carried result; window: the other row at x, x-+1
+  logic [NB-1:0] carry_n2;
+
+  logic [DW-1:0] cur;
+  always_comb begin
+    case (e_ph)
+      PH_A: cur = in_class[1] ? {ZERO, ZERO} : (in_class[0] ? OPEN : CLOSED);
+      PH_B: cur = e_x == last_x ? carry : lb_rdata;
+      PH_C: cur = fs_rdata;
+      default: cur = e_x == '0 ? carry : lb_rdata;
+    endcase
+  end
+  wire cur_has = has_vector(cur);
+  wire [NB-1:0] cur_n2 = norm2(cur[DW-1:CW], cur[CW-1:0]);
+
+  // The three window candidates, in the core's order: NW, N, NE (A) or SW, S, SE (C).
+  wire other_row = (e_a && e_y != '0) || (e_c && e_y != last_y);
+  wire signed [1:0] oy = e_a ? -2'sd1 : 2'sd1;
+  logic [DW-1:0] k[3];
+  logic k_ok[3];
+  always_comb begin
+    k[0] = e_a ? shifted(wn1, -2'sd1, oy) : shifted(lb_rdata, -2'sd1, oy);
+    k[1] = shifted(wn0, 2'sd0, oy);
+    k[2] = e_a ? shifted(lb_rdata, 2'sd1, oy) : shifted(wn1, 2'sd1, oy);
+    k_ok[0] = other_row && e_x != '0 && has_vector(e_a ? wn1 : lb_rdata);
+    k_ok[1] = other_row && has_vector(wn0);
+    k_ok[2] = other_row && e_x != last_x && has_vector(e_a ? lb_rdata : wn1);
+  end
+
+  // u = the first of the three with the smallest norm; m = first of (current, u).
+  logic [DW-1:0] u, m;
+  logic [NB-1:0] u_n2, m_n2, k_n2[3];
+  logic u_has, m_has, m_is_u;
+  always_comb begin
+    for (int i = 0; i < 3; i++) k_n2[i] = norm2(k[i][DW-1:CW], k[i][CW-1:0]);
+    u = k[0];
+    u_n2 = k_n2[0];
+    u_has = k_ok[0];
+    for (int i = 1; i < 3; i++)
+      if (k_ok[i] && (!u_has || k_n2[i] < u_n2)) begin
+        u = k[i];
+        u_n2 = k_n2[i];
+        u_has = 1'b1;
+      end
+    m_is_u = u_has && (!cur_has || u_n2 < cur_n2);
+    m = m_is_u ? u : cur;
+    m_n2 = m_is_u ? u_n2 : cur_n2;
+    m_has = cur_has || u_has;
+  end
+
+  // The carried candidate comes between the current word and u: it wins over the current
+  // word only when strictly shorter, over u also when equal.
+  wire from_west = e_a || e_d;
+  wire c_ok = has_vector(carry) && (from_west ? e_x != '0 : e_x != last_x) && !e_ph[2];
+  localparam int SB = NB + 2;
+  wire signed [SB-1:0] two_dx = SB'($signed(carry[DW-1:CW])) <<< 1;
+  /* verilator lint_off UNUSEDSIGNAL */
+  wire signed [SB-1:0] c_sum = $signed({2'b00, carry_n2}) + (from_west ? -two_dx : two_dx) + SB'(1);
+  wire [NB-1:0] c_n2 = c_sum[NB-1:0];  // the norm of a real vector: no overflow
+  /* verilator lint_on UNUSEDSIGNAL */
+  wire [DW-1:0] c_vec = shifted(carry, from_west ? -2'sd1 : 2'sd1, 2'sd0);
+  wire c_wins = c_ok && (!m_has || (m_is_u ? c_n2 <= m_n2 : c_n2 < m_n2));
+
+  logic [NB-1:0] res_n2;
+  always_comb begin
+    if (cur == CLOSED) begin
+      res = cur;
+      res_n2 = cur_n2;
+    end else if (c_wins) begin
+      res = c_vec;
+      res_n2 = c_n2;
+    end else if (m_has) begin
+      res = m;
+      res_n2 = m_n2;
+    end else begin
+      res = cur;
+      res_n2 = cur_n2;
+    end
+  end
+
+  // ---- state
+  always_ff @(posedge clk) begin
+    if (rst) begin
+      e_ph <= PH_IDLE;
+      e_x <= '0;
+      e_y <= '0;
+      carry <= CLOSED;
+      carry_n2 <= '0;
+      wn0 <= CLOSED;
+      wn1 <= CLOSED;
+    end else if (en) begin
+      e_ph <= p_ph;
+      e_x <= p_x;
+      e_y <= p_y;
+      if (!e_ph[2]) begin
+        carry <= res;
+        carry_n2 <= res_n2;
+      end
+      if (e_a || e_c) begin  // slide the window along the other row
+        wn1 <= wn0;
+        wn0 <= lb_rdata;
+      end
+      if ((e_b && e_x == '0) || (e_d && e_x == last_x)) wn0 <= res;  // the next row's first neighbour
+    end
+  end
+
+  always_ff @(posedge clk) begin
+    if (rst) out_valid <= 1'b0;
+    else begin
+      if (out_valid && out_ready) out_valid <= 1'b0;
+      if (en && e_d) out_valid <= 1'b1;
+    end
+    if (en && e_d) begin
+      out_dx <= res[DW-1:CW];
+      out_dy <= has_vector(res) ? res[CW-1:0] : NONE;
+      out_last <= e_y == '0 && e_x == last_x;
+    end
+  end
+endmodule
+
+// Simple dual-port RAM with a registered read (iCE40: SB_RAM40_4K).
+/* verilator lint_off DECLFILENAME */
+module vedm_line_ram #(
+    parameter int AW = 6,
+    parameter int DW = 16
+) (
+    input  logic          clk,
+    input  logic          re,
+    input  logic [AW-1:0] raddr,
+    output logic [DW-1:0] rdata,
+    input  logic          we,
+    input  logic [AW-1:0] waddr,
+    input  logic [DW-1:0] wdata
+);
+  logic [DW-1:0] mem[1 << AW];
+  always_ff @(posedge clk) begin
+    if (we) mem[waddr] <= wdata;
+    if (re) rdata <= mem[raddr];
+  end
+endmodule
+
+// Single-port RAM with a registered read (iCE40: SB_SPRAM256KA with synth_ice40 -spram, or
+// SB_RAM40_4K blocks).
+module vedm_frame_ram #(
+    parameter int AW = 12,
+    parameter int DW = 16
+) (
+    input  logic          clk,
+    input  logic          ce,
+    input  logic          we,
+    input  logic [AW-1:0] addr,
+    input  logic [DW-1:0] wdata,
+    output logic [DW-1:0] rdata
+);
+  logic [DW-1:0] mem[1 << AW];
+  always_ff @(posedge clk) begin
+    if (ce) begin
+      if (we) mem[addr] <= wdata;
+      else rdata <= mem[addr];
+    end
+  end
+endmodule
