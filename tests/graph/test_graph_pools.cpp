@@ -106,6 +106,24 @@ TEST(graph_drawn, loop_with_a_single_junction_keeps_its_cycle) {
   CHECK(ring_q4 >= 16u * 150u && ring_q4 <= 16u * 170u);
 }
 
+TEST(graph_drawn, a_kept_loop_that_does_not_fit_truncates_cleanly) {
+  for (uint32_t v = 1; v <= 3; ++v) {  // 4 vertices needed
+    drawn_skeleton s = lollipop();
+    owned_pools pools(v, 64, 4096, 4096, 4096);
+    const built_graph g = s.build(pools);
+    CHECK(g.status == topogrid::status::truncated);
+    check_sound(g);
+    CHECK(g.vertices.size() <= v);
+  }
+  for (uint32_t e = 1; e <= 3; ++e) {  // 4 edges needed
+    drawn_skeleton s = lollipop();
+    owned_pools pools(64, e, 4096, 4096, 4096);
+    const built_graph g = s.build(pools);
+    CHECK(g.status == topogrid::status::truncated);
+    check_sound(g);
+  }
+}
+
 TEST(graph_drawn, merging_a_kept_loop_makes_no_self_loop) {
   drawn_skeleton s = lollipop();
   owned_pools pools(64, 64, 4096, 4096, 4096);

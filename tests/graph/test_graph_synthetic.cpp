@@ -126,6 +126,23 @@ TEST(graph_synthetic, ring_around_a_pillar_in_a_closed_room_is_one_cycle) {
          b.result.loops_kept, b.result.pruned_self_loops, b.result.pruned_dangling);
 }
 
+TEST(graph_synthetic, ring_around_a_round_pillar_in_a_round_room_is_one_cycle) {
+  // No corner, no junction: the ring is a closed skeleton curve with no vertex on it at all.
+  drawn_grid g(90, 90, kWall);
+  disc(g, 45, 45, 40, kFree);
+  disc(g, 45, 45, 12, kWall);
+  const built_graph b = run_pipeline(g, 45, 10);
+  check_sound(b);
+  LONGS_EQUAL_TEXT(1, b.result.cycles, b.picture.c_str());
+  LONGS_EQUAL(1, b.result.loops_kept);
+  LONGS_EQUAL(3, b.vertices.size());
+  for (const auto& v : b.vertices) LONGS_EQUAL(2, v.degree);
+  uint64_t len = 0;
+  for (const auto& e : b.edges) len += e.length_q4;
+  // The ring runs midway, at radius 26: about 2 pi 26 = 163 px around.
+  CHECK_TEXT(len >= 16u * 150u && len <= 16u * 185u, b.picture.c_str());
+}
+
 TEST(graph_synthetic, each_pillar_far_from_the_walls_adds_one_cycle) {
   for (int32_t k = 0; k <= 4; ++k) {
     drawn_grid g = hall(200, 70);

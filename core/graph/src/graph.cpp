@@ -10,11 +10,12 @@
 // - Step 8 joins vertex pixels at L1 <= 3, or L1 = 4 off the row and column, with a union-find
 //   whose pairs come from a 41-pixel window read in the flags image: linear in practice.
 // - Step 9: a segment touches a cluster when one of its pixels is 8-adjacent to a skeleton
-//   pixel of the cluster's vertex pixels or zone. Segments touching no cluster, or touching a
-//   single one at one end only, are pruned and counted. A segment from a cluster back to itself
-//   is kept when its chain is a real loop (at least loop_min_chain pixels: a corridor ring around
-//   a block met at a single junction), as a triangle through two new vertices; a shorter one
-//   (the paper's "edge linking a vertex to itself") is pruned. A segment touching k >= 3 clusters
+//   pixel of the cluster's vertex pixels or zone. Segments touching a single cluster at one end
+//   only are pruned and counted. A segment from a cluster back to itself is kept when its chain
+//   is a real loop (at least loop_min_chain pixels: a corridor ring around a block met at a
+//   single junction), as a triangle through two new vertices; a shorter one (the paper's "edge
+//   linking a vertex to itself") is pruned. A segment touching no cluster is a closed ring with
+//   no vertex: kept the same way, with a third new vertex at its first pixel, if long enough. A segment touching k >= 3 clusters
 //   (the second clustering rule broken) gives k - 1 edges from the first cluster it touches, so
 //   that the graph stays connected.
 // - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
@@ -522,7 +523,10 @@ class builder {
           return;
         }
         if (touched.count == 0) {
-          ++res_.pruned_dangling;
+          if (keep_ring(size))
+            ++res_.loops_kept;
+          else
+            ++res_.pruned_dangling;
           return;
         }
         if (touched.count == 1 && !touched.overflow) {
@@ -558,34 +562,43 @@ class builder {
     });
   }
 
-  // A segment whose ends both touch cluster a. If it is a real loop (a ring corridor around a
-  // block that meets the rest of the graph at one junction), it becomes the triangle
-  // a - v1 - v2 - a with two new degree-2 vertices at 1/3 and 2/3 of its chain: the cycle is
-  // kept and the graph stays simple (no self-loop, no parallel edges). Returns false for a
-  // short self-touching spur (the paper's "edge linking a vertex to itself"), left pruned.
-  bool keep_loop(uint32_t a, uint32_t size) {
+  // The chain of a segment (q[0, size)) that leaves a vertex and comes back to it: from the first
+  // pixel with is_end, breadth first, to the last pixel reached with is_end (the farthest along
+  // the segment). Pixels with blocked stay marked and out of the fill. Returns the chain's length
+  // (its last item in far_end), or 0 when the segment has no end pixel.
+  template <typename IsEnd, typename Blocked>
+  uint32_t loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, uint32_t& far_end) {
     graph_queue_item* q = pools_.queue;
     uint32_t start = none_id;
     for (uint32_t i = 0; i < size; ++i) {
+      if (blocked(q[i].x, q[i].y)) continue;
       unset(q[i].x, q[i].y, flag::graph_mark);
-      if (start == none_id && touches(q[i].x, q[i].y, a)) start = i;
+      if (start == none_id && is_end(q[i].x, q[i].y)) start = i;
     }
-    // From one pixel touching a, the last pixel reached that touches a again is the far end of
-    // the loop (breadth first: the farthest along the segment).
+    if (start == none_id) return 0;
     q[0] = graph_queue_item{q[start].x, q[start].y, 0};
     set(q[0].x, q[0].y, flag::graph_mark);
-    uint32_t far_end = 0;
+    far_end = 0;
     grow(1, [&](uint32_t i) {
-      if (touches(q[i].x, q[i].y, a)) far_end = i;
+      if (is_end(q[i].x, q[i].y)) far_end = i;
     });
     uint32_t count = 1;
     for (uint32_t i = far_end; q[i].parent != i; i = q[i].parent) ++count;
+    return count;
+  }
+
+  // Turns a loop chain from vertex a back to a into the triangle a - v1 - v2 - a, with two new
+  // one-pixel vertices at 1/3 and 2/3 of the chain: the cycle is kept and the graph stays
+  // simple (no self-loop, no parallel edges). With new_a, vertex a is made first at that pixel.
+  bool split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a) {
     if (count < loop_min_chain) return false;
-    if (pools_.max_vertices - res_.vertex_count < 2u || pools_.max_edges - res_.edge_count < 3u ||
+    const uint32_t vertices = new_a ? 3u : 2u;
+    if (pools_.max_vertices - res_.vertex_count < vertices || pools_.max_edges - res_.edge_count < 3u ||
         pools_.max_pixels - res_.pixel_count < count) {
-      res_.truncated = true;
-      return true;  // a real loop, but no room for it
+      res_.truncated = true;  // a real loop, but no room for it: left out
+      return false;
     }
+    if (new_a) a = add_chain_vertex(*new_a);
     const uint32_t first = store_chain(far_end, count);
     const uint32_t cut1 = count / 3u, cut2 = 2u * count / 3u;
     const uint32_t v1 = add_chain_vertex(pools_.pixels[first + cut1]);
@@ -593,6 +606,38 @@ class builder {
     add_stored_edge(a, v1, first, cut1);
     add_stored_edge(v1, v2, first + cut1 + 1u, cut2 - cut1 - 1u);
     add_stored_edge(v2, a, first + cut2 + 1u, count - cut2 - 1u);
+    return true;
+  }
+
+  // A segment whose ends both touch cluster a. A real loop (a ring corridor around a block met
+  // at a single junction) is kept as a triangle; a short one (a spur bent back to its own
+  // vertex: the paper's "edge linking a vertex to itself") is left pruned.
+  bool keep_loop(uint32_t a, uint32_t size) {
+    uint32_t far_end = 0;
+    const uint32_t count = loop_chain(
+        size, [&](int32_t x, int32_t y) { return touches(x, y, a); }, [](int32_t, int32_t) { return false; }, far_end);
+    return split_loop(a, far_end, count, nullptr);
+  }
+
+  // A segment touching no cluster: a closed ring with no vertex on it (a round pillar in a round
+  // room). Its first pixel s in raster order becomes a vertex with the zone of L1 radius 1, like
+  // a one-pixel cluster; the rest is a loop from s back to s.
+  bool keep_ring(uint32_t size) {
+    const graph_queue_item s = pools_.queue[0];
+    auto in_zone = [s](int32_t x, int32_t y) {
+      const int32_t dx = x - s.x, dy = y - s.y;
+      return (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy) <= 1;
+    };
+    auto next_to_zone = [s, in_zone](int32_t x, int32_t y) {  // 8-adjacent to the zone, outside it
+      const int32_t dx = x - s.x, dy = y - s.y;
+      const int32_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+      return !in_zone(x, y) && ((ax <= 2 && ay <= 1) || (ax <= 1 && ay <= 2));
+    };
+    uint32_t far_end = 0;
+    const uint32_t count = loop_chain(size, next_to_zone, in_zone, far_end);
+    const graph_pixel vertex = {s.x, s.y};
+    if (!split_loop(none_id, far_end, count, &vertex)) return false;
+    mark_zone(s.x, s.y);
     return true;
   }
 

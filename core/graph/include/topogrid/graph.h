@@ -160,10 +160,12 @@ struct graph_result {
   uint32_t kept_pixels = 0;         // step 6: edge pixels in the kept component(s)
   uint32_t vertex_pixels = 0;       // step 7: detected vertex pixels
   uint32_t segments = 0;            // step 9: edge segments found
-  uint32_t pruned_dangling = 0;     // step 9: segments touching no cluster or only one at one end
+  uint32_t pruned_dangling = 0;     // step 9: segments touching one cluster at one end only, or
+                                    // short closed rings touching none
   uint32_t pruned_self_loops = 0;   // step 9: short segments from one cluster back to itself
   uint32_t loops_kept = 0;          // step 9: real loops from one cluster back to itself, each
-                                    // kept as a triangle with two new degree-2 vertices
+                                    // kept as a triangle with two new degree-2 vertices, and
+                                    // closed rings with no vertex (three new vertices)
   uint32_t pruned_multi = 0;        // step 9: segments touching three or more clusters
   uint32_t merged_vertices = 0;     // step 10: degree-2 vertices removed by merging
   uint32_t vertex_pixels_used = 0;  // peak use of pools.vertex_pixels
