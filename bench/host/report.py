@@ -15,6 +15,7 @@ import math
 import os
 import sys
 
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, os.path.join(os.path.dirname(os.path.abspath(__file__)), ".."))
 from report_common import replace_block, table  # noqa: E402
 
@@ -34,7 +35,9 @@ BYTES_MODEL = [
     ("step3", "all_occupied", 6 + 1 + 12, "clear the box (write 6), one pass: grid (1) + cell read/write (12)"),
     ("step4", "wavefront", 3 * 12, "init, forward, backward passes: each reads and writes the 6-byte cells"),
     ("step5", "wavefront", 12, "one pass: read the cell (6) and write its flags (the line goes back: 6)"),
-    ("step6-10", "wavefront", 6 * 6 + 12, "about 6 raster passes reading the flags (6 each, cells interleaved), one writing"),
+    # The graph module as measured (up to afba569): seven raster passes; cac6281 made it four.
+    ("step6-10", "wavefront", 7 * 6 + 12,
+     "7 raster passes reading the flags (a whole 6-byte cell each: they are interleaved), one writing back"),
 ]
 
 

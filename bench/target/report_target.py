@@ -9,9 +9,11 @@ QEMU -icount shift=7 -> instructions = ticks * (1e9 / tick_hz) / 128). They are 
 counts, not cycles: QEMU does not model the timing of a core.
 """
 import os
+import subprocess
 import sys
 
 here = os.path.dirname(os.path.abspath(__file__))
+sys.dont_write_bytecode = True  # no __pycache__ left in the source tree
 sys.path.insert(0, os.path.join(here, ".."))
 sys.path.insert(0, os.path.join(here, "..", "..", "tests", "target"))
 from footprint import parse_log  # noqa: E402
@@ -47,11 +49,14 @@ def main():
         for r in rows:
             f.write(",".join(str(v) for v in r) + "\n")
     m4 = [r for r in md_rows if r[0] == "cortex-m4"]
+    commit = subprocess.run(["git", "-C", here, "rev-parse", "--short", "HEAD"], capture_output=True,
+                            text=True).stdout.strip() or "unknown"
     lines = ["Instructions (not cycles) per pixel of the zone box, counted by QEMU 7.2 with "
              "`-icount shift=7,align=off,sleep=off` from the SysTick (Cortex-M) or mtime (RV32) ticks the "
              "firmware prints around each step. Images from tests/target, MinSizeRel (-Os), D = 5 px; "
              "cortex-m0plus code runs on the mps2-an385 model (a Cortex-M3 running ARMv6-M code), cortex-m4 on "
-             "mps2-an386, cortex-m7 on mps2-an500, rv32 on virt. Steps 6-10 keep the largest component.", ""]
+             "mps2-an386, cortex-m7 on mps2-an500, rv32 on virt. Steps 6-10 keep the largest component. "
+             "Built at commit %s." % commit, ""]
     lines += table(["target", "mode", "case", "box px", "reached", "step 3", "step 4", "step 5", "steps 6-10",
                     "steps 3-5", "steps 3-10"], md_rows)
     if m4:
