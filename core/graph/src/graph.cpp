@@ -32,6 +32,8 @@ constexpr uint32_t none_id = 0xFFFFFFFFu;
 // D >= 2 px can drive around a pillar. Shorter ones are spurs bent back to their own vertex.
 constexpr uint32_t loop_min_chain = 12;
 constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::graph_mark | flag::graph_keep;
+// A pixel of step 9's segments has edge and graph_keep and none of the others.
+constexpr uint8_t segment_bits = flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
 
 // The contour of step 7, in order around the pixel.
 constexpr int8_t ring_dx[16] = {-2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1, -2, -2, -2, -2};
@@ -99,8 +101,9 @@ class builder {
       : ws_(ws), params_(params), pools_(pools), res_(res) {}
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
-  // core's step 3 starts from zero flags, and every run ends by clearing it), so a run makes
-  // four passes over the box: steps 6, 7, 9 and the final clear.
+  // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
+  // pass over the zone box (step 6) and four over the skeleton's bounding box (steps 7, 8, 9
+  // and the final clear of graph_mark).
   void run() {
     keep_components();       // step 6
     detect_vertices();       // step 7
@@ -119,6 +122,9 @@ class builder {
   graph_result& res_;
   uint32_t vertex_pixel_count_ = 0;  // step 7's pixels in pools.vertex_pixels (before centres)
   uint32_t lookup_count_ = 0;        // entries sorted for cluster_at (vertex pixels + centres)
+  // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
+  // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
+  zone_box skeleton_box_ = {0, 0, -1, -1};
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -147,8 +153,7 @@ class builder {
   }
   // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
   static bool is_free_segment(uint8_t f) {
-    return (f & (flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark)) ==
-           (flag::edge | flag::graph_keep);
+    return (f & segment_bits) == (flag::edge | flag::graph_keep);
   }
 
   uint32_t clearance2(int32_t x, int32_t y) const {
@@ -164,19 +169,30 @@ class builder {
   int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width)); }
   int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width)); }
 
-  // Calls f(x, y, cell) for every cell of the zone box, row by row. The whole-box scans are
-  // most of the module's time on large maps, so they walk row pointers rather than call at().
+  // One pass over the zone box, row by row: clears the bits `clear` of every cell, then calls
+  // f(x, y, cell) for the cells whose flags masked by `mask` equal `want`. The whole-box passes
+  // are most of the module's time on large maps, so the loop is kept tight (row pointers, the
+  // test inline, f only for the few cells it selects).
   template <typename F>
-  void for_each_cell(F f) {
-    for (int32_t y = ws_.box.y0; y <= ws_.box.y1; ++y) {
+  void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
+    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    const int32_t x0 = box.x0, x1 = box.x1;
+    for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
-      for (int32_t x = ws_.box.x0; x <= ws_.box.x1; ++x) f(x, y, row[x]);
+      if (clear != 0) {
+        for (int32_t x = x0; x <= x1; ++x) {
+          row[x].flags = static_cast<flags_t>(row[x].flags & keep);
+          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+        }
+      } else {
+        for (int32_t x = x0; x <= x1; ++x)
+          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+      }
     }
   }
 
   void clear_bits(uint8_t bits) {
-    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(bits));
-    for_each_cell([keep](int32_t, int32_t, cell<T>& c) { c.flags = static_cast<flags_t>(c.flags & keep); });
+    scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
   }
 
   void note_queue(uint32_t n) {
@@ -229,10 +245,14 @@ class builder {
     int32_t best_x = -1, best_y = -1;
     component best = {0, 0xFFFFFFFFu};
     const bool all = params_.keep == keep_mode::all;
-    constexpr flags_t stale = static_cast<flags_t>(~static_cast<flags_t>(graph_bits & ~flag::graph_mark));
-    for_each_cell([&](int32_t x, int32_t y, cell<T>& cl) {
-      cl.flags = static_cast<flags_t>(cl.flags & stale);  // the previous run's vertices, zones, keep
-      if (!(cl.flags & flag::edge)) return;
+    // Clears the previous run's vertices, zones and keep bits on the way.
+    constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
+    skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
+    scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
+      if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
+      if (x > skeleton_box_.x1) skeleton_box_.x1 = x;
+      if (y < skeleton_box_.y0) skeleton_box_.y0 = y;
+      skeleton_box_.y1 = y;
       if (all) {
         cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
         ++res_.kept_pixels;
@@ -283,10 +303,8 @@ class builder {
 
   void detect_vertices() {
     constexpr flags_t both = flag::edge | flag::graph_keep;
-    constexpr flags_t unmark = static_cast<flags_t>(~static_cast<flags_t>(flag::graph_mark));
-    for_each_cell([&](int32_t x, int32_t y, cell<T>& c) {
-      c.flags = static_cast<flags_t>(c.flags & unmark);  // step 6's scratch
-      if ((c.flags & both) != both) return;
+    // Clears step 6's marks on the way.
+    scan(skeleton_box_, flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
       uint32_t ring = 0, n8 = 0;
       read_around(x, y, c, ring, n8);
       // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.
@@ -324,8 +342,7 @@ class builder {
     graph_vertex_pixel* e = pools_.vertex_pixels;
     uint32_t n = 0;
     // Collect in raster order, so the entries are sorted by key.
-    for_each_cell([&](int32_t x, int32_t y, cell<T>& c) {
-      if (!(c.flags & flag::graph_vertex)) return;
+    scan(skeleton_box_, 0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
       ++res_.vertex_pixels;
       if (n == pools_.max_vertex_pixels) {
         // not clustered: it stays a plain skeleton pixel
@@ -508,8 +525,7 @@ class builder {
 
   void extract_edges() {
     graph_queue_item* q = pools_.queue;
-    for_each_cell([&](int32_t x, int32_t y, const cell<T>& cl) {
-        if (!is_free_segment(static_cast<uint8_t>(cl.flags))) return;
+    scan(skeleton_box_, 0, segment_bits, flag::edge | flag::graph_keep, [&](int32_t x, int32_t y, cell<T>&) {
         ++res_.segments;
         // Pass 1: the whole segment and the clusters it touches.
         set(x, y, flag::graph_mark);
