@@ -1,6 +1,6 @@
 // Steps 6-10: from the core's edge pixels to a graph. See graph.h for the contract.
 //
-// Choices where the paper leaves room (the project README should repeat them):
+// Choices where the paper leaves room (docs/graph.md explains them for users):
 // - "Skeleton pixel" = an edge pixel (flag::edge) of the kept component(s) (flag::graph_keep).
 // - Step 7's contour is the ring of the 16 pixels at Chebyshev distance 2. It is 4-connected,
 //   so an 8-connected edge cannot cross it without putting a pixel on it; the crossings are the
