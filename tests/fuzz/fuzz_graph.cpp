@@ -109,7 +109,7 @@ void check_equal(const graph_copy& a, const graph_copy& b) {
   FUZZ_CHECK(x.skeleton_components == y.skeleton_components && x.kept_pixels == y.kept_pixels);
   FUZZ_CHECK(x.vertex_pixels == y.vertex_pixels && x.segments == y.segments);
   FUZZ_CHECK(x.pruned_dangling == y.pruned_dangling && x.pruned_self_loops == y.pruned_self_loops);
-  FUZZ_CHECK(x.pruned_multi == y.pruned_multi && x.merged_vertices == y.merged_vertices);
+  FUZZ_CHECK(x.pruned_multi == y.pruned_multi && x.merged_vertices == y.merged_vertices && x.loops_kept == y.loops_kept);
   FUZZ_CHECK(x.vertex_pixels_used == y.vertex_pixels_used && x.queue_used == y.queue_used);
   FUZZ_CHECK(a.vertices.size() == b.vertices.size() && a.edges.size() == b.edges.size());
   FUZZ_CHECK(a.pixels.size() == b.pixels.size());
