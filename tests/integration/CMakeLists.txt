@@ -8,6 +8,13 @@ add_test(NAME integration.capi COMMAND capi_tests -v)
 
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
 set(work ${CMAKE_CURRENT_BINARY_DIR})
+# A sanitized build installs sanitized archives: their consumers must link the runtimes too.
+set(consumer_flags "")
+set(consumer_ldflags "")
+if(TOPOGRID_SANITIZE)
+  set(consumer_ldflags "-fsanitize=address,undefined")
+  set(consumer_flags "-DCMAKE_EXE_LINKER_FLAGS=${consumer_ldflags}")
+endif()
 set(build_consumer sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer_build.sh ${consumer})
 set(prefix ${work}/prefix)
 
@@ -18,21 +25,21 @@ add_test(NAME integration.install
 set_tests_properties(integration.install PROPERTIES FIXTURES_SETUP topogrid_prefix)
 
 add_test(NAME integration.find_package_install
-  COMMAND ${build_consumer} ${work}/consumer_installed -DCMAKE_PREFIX_PATH=${prefix})
+  COMMAND ${build_consumer} ${work}/consumer_installed -DCMAKE_PREFIX_PATH=${prefix} ${consumer_flags})
 set_tests_properties(integration.find_package_install PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
 
 add_test(NAME integration.find_package_build_tree
-  COMMAND ${build_consumer} ${work}/consumer_build_tree -Dtopogrid_DIR=${PROJECT_BINARY_DIR})
+  COMMAND ${build_consumer} ${work}/consumer_build_tree -Dtopogrid_DIR=${PROJECT_BINARY_DIR} ${consumer_flags})
 
 add_test(NAME integration.add_subdirectory
-  COMMAND ${build_consumer} ${work}/consumer_subdirectory -DTOPOGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR})
+  COMMAND ${build_consumer} ${work}/consumer_subdirectory -DTOPOGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR} ${consumer_flags})
 
 find_program(TOPOGRID_MAKE NAMES make gmake)
 find_program(TOPOGRID_PKG_CONFIG NAMES pkg-config pkgconf)
 if(TOPOGRID_MAKE AND TOPOGRID_PKG_CONFIG)
   add_test(NAME integration.pkg_config_makefile
-    COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && PKG_CONFIG_PATH=\"$1/lib/pkgconfig\" \"$0\" -C \"$3\" OUT=\"$2\" && \"$2/consumer_c\""
-            ${TOPOGRID_MAKE} ${prefix} ${work}/consumer_makefile ${CMAKE_CURRENT_SOURCE_DIR}/makefile_consumer)
+    COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && PKG_CONFIG_PATH=\"$1/lib/pkgconfig\" \"$0\" -C \"$3\" OUT=\"$2\" LDFLAGS=\"$4\" && \"$2/consumer_c\""
+            ${TOPOGRID_MAKE} ${prefix} ${work}/consumer_makefile ${CMAKE_CURRENT_SOURCE_DIR}/makefile_consumer "${consumer_ldflags}")
   set_tests_properties(integration.pkg_config_makefile PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
 endif()
 set_tests_properties(integration.find_package_install integration.find_package_build_tree

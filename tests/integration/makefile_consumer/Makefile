@@ -10,7 +10,7 @@ LIBS = $(shell pkg-config --libs topogrid)
 SRC = $(dir $(lastword $(MAKEFILE_LIST)))../consumer/consumer.c
 
 $(OUT)/consumer_c: $(OUT)/consumer_c.o
-	$(CXX) -o $@ $< $(LIBS)
+	$(CXX) $(LDFLAGS) -o $@ $< $(LIBS)
 
 $(OUT)/consumer_c.o: $(SRC)
 	$(CC) $(CFLAGS) -c -o $@ $<
