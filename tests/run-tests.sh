@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then builds and runs every test suite:
-# host (Release), host-debug (ASan + UBSan), and the four bare-metal targets under QEMU.
+# host (Release), host-debug (ASan + UBSan), the four bare-metal targets under QEMU, and the
+# static analysis of core/ (cppcheck, clang-tidy).
 #   tests/run-tests.sh            everything
 #   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ...)
 set -uo pipefail
@@ -34,6 +35,17 @@ for preset in "${presets[@]}"; do
   fi
   [[ $rc -eq 0 ]] || failed_presets+=("$preset")
 done
+
+# Static analysis of core/ (cppcheck + clang-tidy, no finding allowed), on the host build's
+# compile commands, whenever the host preset was part of this run.
+if [[ " ${presets[*]} " == *" host "* ]]; then
+  echo "=== static analysis"
+  if bash tests/analysis.sh build/host; then
+    passed=$((passed + 1))
+  else
+    failed=$((failed + 1)); failed_presets+=("analysis")
+  fi
+fi
 
 echo
 [[ ${#failed_presets[@]} -eq 0 ]] || echo "failed: ${failed_presets[*]}"
