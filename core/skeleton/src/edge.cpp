@@ -12,15 +12,15 @@ struct vector_at {
 };
 
 template <typename T>
-inline vector_at<T> get(const workspace<T>& ws, int32_t x, int32_t y) {
-  vector_at<T> v = {false, 0, 0};
-  if (!ws.box.contains(x, y)) return v;
-  const cell<T>& c = ws.at(x, y);
-  if (c.dx == coord_traits<T>::none) return v;  // not reached, or reached without any seed
-  v.valid = true;
-  v.x = c.dx;
-  v.y = c.dy;
+inline vector_at<T> vector_of(const cell<T>& c) {
+  vector_at<T> v = {c.dx != coord_traits<T>::none, c.dx, c.dy};  // none: not reached, or no seed
   return v;
+}
+
+template <typename T>
+inline vector_at<T> get(const workspace<T>& ws, int32_t x, int32_t y) {
+  if (!ws.box.contains(x, y)) return vector_at<T>{false, 0, 0};
+  return vector_of(ws.at(x, y));
 }
 
 // Extended GVG: true when a neighbour's clearance exceeds L while this pixel's does not.
@@ -51,12 +51,17 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   const bool egvg = p.egvg_half_px != 0;
   const uint32_t l2_floor = egvg ? (p.egvg_half_px * p.egvg_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
+  const vector_at<T> missing = {false, 0, 0};
+  const int32_t last = ws.box.width() - 1;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
-      cell<T>& c = ws.at(x, y);
+    cell<T>* row = &ws.at(ws.box.x0, y);
+    const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
+    for (int32_t i = 0; i <= last; ++i) {
+      const int32_t x = ws.box.x0 + i;
+      cell<T>& c = row[i];
       c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags & ~flag::edge);
       if (!(c.flags & flag::reached)) continue;
-      const vector_at<T> v = get(ws, x, y);
+      const vector_at<T> v = vector_of(c);
       if (!v.valid) continue;
       if (egvg) {
         if (norm2(v.x, v.y) > l2_floor) continue;
@@ -68,8 +73,8 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
       }
       // The biased Jacobian: differences to the right and lower neighbours (a missing
       // neighbour gives no evidence of an edge).
-      const vector_at<T> r = get(ws, x + 1, y);
-      const vector_at<T> d = get(ws, x, y + 1);
+      const vector_at<T> r = i < last ? vector_of(row[i + 1]) : missing;
+      const vector_at<T> d = below ? vector_of(below[i]) : missing;
       const uint32_t mr2 = r.valid ? norm2(r.x - v.x, r.y - v.y) : 0u;
       const uint32_t md2 = d.valid ? norm2(d.x - v.x, d.y - v.y) : 0u;
       const bool along_x = mr2 >= md2;
