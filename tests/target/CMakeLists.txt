@@ -105,14 +105,16 @@ if(TARGET topogrid_graph)
 endif()
 add_test(NAME target.rules_symbols COMMAND sh ${check_symbols} ${CMAKE_NM} ${rule_archives})
 
-add_library(topogrid_rules_probe STATIC rules_probe.cpp)
+# The negative control is an object file, not an archive: nothing scanning the build tree's
+# archives for forbidden symbols should mistake it for part of the library.
+add_library(topogrid_rules_probe OBJECT rules_probe.cpp)
 set(expect_flagged "malloc")
 if(TOPOGRID_TARGET STREQUAL "cortex-m0plus")
   set(expect_flagged "__aeabi_fmul")
 endif()
 add_test(NAME target.rules_symbols_negative
   COMMAND sh -c "sh \"$0\" \"$1\" \"$2\" >\"$3\"; rc=$?; cat \"$3\"; [ $rc -eq 1 ] && grep -q '^  malloc$' \"$3\" && grep -q \"^  $4\$\" \"$3\""
-          ${check_symbols} ${CMAKE_NM} $<TARGET_FILE:topogrid_rules_probe>
+          ${check_symbols} ${CMAKE_NM} $<TARGET_OBJECTS:topogrid_rules_probe>
           ${CMAKE_CURRENT_BINARY_DIR}/rules_probe.out ${expect_flagged})
 
 # No heap: linking an image that calls malloc must fail on an undefined reference.
