@@ -5,7 +5,7 @@ set -euo pipefail
 cd "$(dirname "$0")/../.."
 toolchains/install-deps.sh base
 cmake --preset host >/dev/null
-cmake --build --preset host
+cmake --build --preset host --target topogrid
 mkdir -p out
 map=tests/data/maps/aws_small_house.yaml
 build/host/bin/topogrid "$map" --robot-radius 0.2 --json out/aws_small_house.json \
