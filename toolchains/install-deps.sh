@@ -5,6 +5,7 @@
 #   cross     arm-none-eabi and riscv64-unknown-elf compilers, QEMU for the target tests
 #   fpga      Verilator, Yosys, nextpnr-ice40 and icestorm for hls/
 #   analysis  clang (sanitizers, libFuzzer), clang-tidy, cppcheck, valgrind
+#   bench     the peers and plotting of the host benchmark (Debian's python3 packages)
 set -euo pipefail
 
 declare -A profile=(
@@ -12,6 +13,7 @@ declare -A profile=(
   [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
+  [bench]="python3-numpy python3-scipy python3-opencv python3-skimage python3-matplotlib python3-networkx"
 )
 
 wanted=()

@@ -31,6 +31,7 @@ avail_kb=$(awk '/MemAvailable/ {print $2}' /proc/meminfo)
 if ((!quick && avail_kb > 4 * 1024 * 1024)); then sizes+=(10000); fi
 maps=(aws_small_house tb3_world nav2_depot nav2_warehouse intel_lab aces3_austin mit_csail willow_garage)
 
+"$root/toolchains/install-deps.sh" base bench
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTOPOGRID_BUILD_TESTS=OFF >/dev/null
 cmake --build "$build" -j2 --target bench_steps bench_memory >/dev/null
 steps_bin=$build/bin/bench_steps

@@ -18,6 +18,7 @@ targets=("$@")
 ((${#targets[@]})) || targets=(cortex-m0plus cortex-m4 cortex-m7 rv32)
 images=(fw_int16_300 fw_int8_128)
 
+"$root/toolchains/install-deps.sh" base cross
 mkdir -p "$out"
 logs=()
 for t in "${targets[@]}"; do
