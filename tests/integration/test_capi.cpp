@@ -112,6 +112,7 @@ TEST(capi, one_call_gives_the_cpp_graph_bit_for_bit) {
   CHECK_EQUAL(ref.result.edge_count, graph.edge_count);
   CHECK_EQUAL(ref.result.pixel_count, graph.pixel_count);
   CHECK_EQUAL(ref.result.cycles, graph.cycles);
+  CHECK_EQUAL(ref.result.loops_kept, graph.loops_kept);
   MEMCMP_EQUAL(ref.pools.vertices.data(), graph.vertices, graph.vertex_count * sizeof(topogrid_vertex));
   MEMCMP_EQUAL(ref.pools.edges.data(), graph.edges, graph.edge_count * sizeof(topogrid_edge));
   MEMCMP_EQUAL(ref.pools.pixels.data(), graph.pixels, graph.pixel_count * sizeof(topogrid_pixel));

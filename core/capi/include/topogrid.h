@@ -190,6 +190,7 @@ typedef struct topogrid_graph {
   uint32_t pixel_count;
   uint32_t components;        /* connected components of the graph */
   uint32_t cycles;            /* independent cycles */
+  uint32_t loops_kept;        /* loops from a vertex back to itself kept as cycles (step 9) */
   uint32_t vertex_pixels_used;  /* peak use of the vertex-pixel pool */
   uint32_t queue_used;          /* peak use of the queue (size the pools from these) */
   uint8_t truncated;            /* 1: a pool was full */

@@ -180,6 +180,7 @@ void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r,
   g.pixel_count = r.pixel_count;
   g.components = r.components;
   g.cycles = r.cycles;
+  g.loops_kept = r.loops_kept;
   g.vertex_pixels_used = r.vertex_pixels_used;
   g.queue_used = r.queue_used;
   g.truncated = r.truncated ? 1u : 0u;
