@@ -164,6 +164,18 @@ TEST(BadInputs, PngPixelCountOverTheLimit) {
   check_error(read_map(p).error, p, "more than 2^28 pixels");
 }
 
+// Within the limits, but more than the file can hold: refused before the raster is allocated
+// (16000 x 16000 x 8 bytes would be 2 GiB from a file of 60 bytes).
+TEST(BadInputs, PngClaimingMoreThanItsFileCanHold) {
+  const std::string p = dir.write("bomb.png", png_claiming(16000, 16000));
+  check_error(read_map(p).error, p, "too small a file for the size its header claims");
+}
+
+TEST(BadInputs, PlainPgmClaimingMoreSamplesThanItsFileHolds) {
+  const std::string p = dir.write("p2.pgm", "P2\n16000 16000\n255\n0 1 2\n");
+  check_error(read_map(p).error, p, "truncated PGM pixel data");
+}
+
 TEST(BadInputs, RawGridOfTheWrongSize) {
   const std::string p = dir.write("g.bin", std::string(5, '\0'));
   check_error(read_raw_occupancy_grid(p, 2, 2).error, p, "a 2x2 grid needs 4");

@@ -86,6 +86,9 @@ result<image> read_pgm(const std::string& path) {
       img.samples[i] = static_cast<uint16_t>(v);
     }
   } else {
+    // Every plain sample takes a digit and a separator (the last one may end the file): a header
+    // that claims more than the file can hold is refused before anything is allocated.
+    if ((bytes.size() - in.pos + 1) / 2 < count) return R::failure(file_error(path, "truncated PGM pixel data"));
     img.samples.resize(count);
     for (size_t i = 0; i < count; ++i) {
       int64_t v = 0;

@@ -79,6 +79,16 @@ result<image> read_png(const std::string& path) {
     png_destroy_read_struct(&png, &info, nullptr);
     return R::failure(file_error(path, size_problem));
   }
+  // Deflate expands at most about 1032:1, so the file bounds the image it can hold: a header
+  // that claims more is refused before anything is allocated (a file of a few bytes could
+  // otherwise make us allocate gigabytes). Measured on the stored rows (their own bit depth,
+  // one filter byte each), before any expansion; interlacing adds less than the margin of 2.
+  constexpr size_t deflate_max_ratio = 1032;
+  const size_t stored_bytes = (png_get_rowbytes(png, info) + 1) * h;
+  if (stored_bytes / (2 * deflate_max_ratio) > file.value.size()) {
+    png_destroy_read_struct(&png, &info, nullptr);
+    return R::failure(file_error(path, "truncated PNG: too small a file for the size its header claims"));
+  }
   png_set_expand(png);  // palette -> RGB, grey < 8 bit -> 8 bit, tRNS -> alpha
   png_set_interlace_handling(png);
   png_read_update_info(png, info);
