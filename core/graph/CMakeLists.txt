@@ -1,6 +1,11 @@
 # topogrid::graph — steps 6-10, the bounded-pool module. Same rules as the core: freestanding,
 # no heap, no float; all storage comes from the caller (graph_pools).
-add_library(topogrid_graph STATIC src/graph.cpp)
+add_library(topogrid_graph STATIC
+  src/components.cpp  # step 6: which skeleton components are kept
+  src/vertices.cpp    # step 7: vertex pixels
+  src/clusters.cpp    # step 8: clusters, centres, zones
+  src/segments.cpp    # step 9: edges between clusters
+  src/graph.cpp)      # step 10 and build_graph
 add_library(topogrid::graph ALIAS topogrid_graph)
 target_include_directories(topogrid_graph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

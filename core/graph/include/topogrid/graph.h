@@ -49,7 +49,7 @@ struct graph_pixel {
 struct graph_edge {
   uint32_t a;               // vertex ids (index into graph_pools::vertices), a != b
   uint32_t b;
-  uint32_t length_q4;       // centre of a -> chain -> centre of b, in 1/16 px (see graph.cpp)
+  uint32_t length_q4;       // centre of a -> chain -> centre of b, in 1/16 px (see segments.cpp)
   uint32_t min_clearance2;  // min over the chain's pixels of the squared clearance (px^2):
                             // the narrowest point of the passage
   uint32_t first_pixel;     // the chain: pixels[first_pixel .. first_pixel + pixel_count),

@@ -1,0 +1,204 @@
+// Step 8: clusters of vertex pixels, their centres and zones.
+//
+// - Step 8 joins vertex pixels at L1 <= 3, or L1 = 4 off the row and column, with a union-find
+//   whose pairs come from a 41-pixel window read in the flags image: linear in practice.
+#include "internal.h"
+
+namespace topogrid {
+namespace graph_detail {
+namespace {
+
+// The pixel and its 4-neighbours: the zone of L1 radius 1.
+constexpr int8_t l1_dx[5] = {0, -1, 1, 0, 0};
+constexpr int8_t l1_dy[5] = {0, 0, 0, -1, 1};
+
+inline uint32_t round_div_u64(uint64_t a, uint64_t n) { return static_cast<uint32_t>((2u * a + n) / (2u * n)); }
+
+// Union-find whose parents always have a smaller index than their children.
+uint32_t find_root(graph_vertex_pixel* e, uint32_t i) {
+  while (e[i].link != i) {
+    e[i].link = e[e[i].link].link;  // path halving
+    i = e[i].link;
+  }
+  return i;
+}
+
+}  // namespace
+
+// Sorts work entries by key (heapsort: no recursion, no extra storage).
+void sort_by_key(graph_vertex_pixel* a, uint32_t n) {
+  if (n < 2) return;
+  auto sift = [a](uint32_t root, uint32_t end) {
+    while (2u * root + 1u < end) {
+      uint32_t child = 2u * root + 1u;
+      if (child + 1u < end && a[child + 1u].key > a[child].key) ++child;
+      if (a[root].key >= a[child].key) return;
+      const graph_vertex_pixel t = a[root];
+      a[root] = a[child];
+      a[child] = t;
+      root = child;
+    }
+  };
+  for (uint32_t i = n / 2u; i-- > 0;) sift(i, n);
+  for (uint32_t end = n - 1u; end > 0; --end) {
+    const graph_vertex_pixel t = a[0];
+    a[0] = a[end];
+    a[end] = t;
+    sift(0, end);
+  }
+}
+
+// Index of the vertex pixel with this key among the first n entries (sorted), or none_id.
+template <typename T>
+uint32_t builder<T>::find_key(uint32_t k, uint32_t n) const {
+  uint32_t lo = 0, hi = n;
+  const graph_vertex_pixel* e = pools_.vertex_pixels;
+  while (lo < hi) {
+    const uint32_t mid = lo + (hi - lo) / 2u;
+    if (e[mid].key < k)
+      lo = mid + 1u;
+    else
+      hi = mid;
+  }
+  return (lo < n && e[lo].key == k) ? lo : none_id;
+}
+
+template <typename T>
+void builder<T>::mark_zone(int32_t x, int32_t y) {
+  for (int k = 0; k < 5; ++k)
+    if (ws_.box.contains(x + l1_dx[k], y + l1_dy[k])) set(x + l1_dx[k], y + l1_dy[k], flag::graph_zone);
+}
+
+template <typename T>
+void builder<T>::cluster_vertices() {
+  graph_vertex_pixel* e = pools_.vertex_pixels;
+  uint32_t n = 0;
+  // Collect in raster order, so the entries are sorted by key.
+  scan(skeleton_box_, 0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
+    ++res_.vertex_pixels;
+    if (n == pools_.max_vertex_pixels) {
+      // not clustered: it stays a plain skeleton pixel
+      c.flags = static_cast<flags_t>(c.flags & static_cast<flags_t>(~flag::graph_vertex));
+      res_.truncated = true;
+      return;
+    }
+    e[n] = graph_vertex_pixel{key(x, y), n};
+    ++n;
+  });
+  vertex_pixel_count_ = n;
+  // Join each pixel with the earlier ones (in raster order) in its clustering window.
+  for (uint32_t i = 0; i < n; ++i) {
+    const int32_t x = key_x(e[i].key), y = key_y(e[i].key);
+    for (int32_t dy = -4; dy <= 0; ++dy) {
+      const int32_t ady = -dy;
+      const int32_t reach = 4 - ady;
+      for (int32_t dx = -reach; dx <= (dy == 0 ? -1 : reach); ++dx) {
+        const int32_t adx = dx < 0 ? -dx : dx;
+        if ((dx == 0 && ady == 4) || (dy == 0 && adx == 4)) continue;  // on-axis: L1 <= 3 only
+        if (!(flags(x + dx, y + dy) & flag::graph_vertex)) continue;
+        const uint32_t j = find_key(key(x + dx, y + dy), n);
+        if (j == none_id) continue;
+        const uint32_t ri = find_root(e, i), rj = find_root(e, j);
+        if (ri < rj)
+          e[rj].link = ri;
+        else if (rj < ri)
+          e[ri].link = rj;
+      }
+    }
+  }
+  // Cluster ids in order of each cluster's first pixel. Parents are earlier, so after one
+  // in-order pass every parent is a root, and a root's id is set before its children read it.
+  for (uint32_t i = 0; i < n; ++i) e[i].link = e[e[i].link].link;
+  uint32_t clusters = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    if (e[i].link == i) {
+      if (clusters < pools_.max_vertices) {
+        e[i].link = clusters++;
+      } else {
+        e[i].link = none_id;
+        res_.truncated = true;
+      }
+    } else {
+      e[i].link = e[e[i].link].link;
+    }
+  }
+  res_.vertex_count = clusters;
+  // Centres by mean.
+  for (uint32_t c = 0; c < clusters; ++c) {
+    pools_.clusters[c] = graph_cluster_work{0, 0, none_id, none_id, c, 0xFFFFFFFFu};
+    pools_.vertices[c] = graph_vertex{0, 0, 0, 0, 0};
+  }
+  for (uint32_t i = 0; i < n; ++i) {
+    if (e[i].link == none_id) continue;
+    graph_cluster_work& w = pools_.clusters[e[i].link];
+    w.sum_x += key_x(e[i].key);
+    w.sum_y += key_y(e[i].key);
+    ++pools_.vertices[e[i].link].pixel_count;
+  }
+  uint32_t total = n;
+  for (uint32_t c = 0; c < clusters; ++c) {
+    graph_vertex& v = pools_.vertices[c];
+    const graph_cluster_work& w = pools_.clusters[c];
+    const uint64_t sx = static_cast<uint64_t>(w.sum_x), sy = static_cast<uint64_t>(w.sum_y);
+    v.x_q4 = static_cast<int32_t>(round_div_u64(sx * graph_q4_one, v.pixel_count));
+    v.y_q4 = static_cast<int32_t>(round_div_u64(sy * graph_q4_one, v.pixel_count));
+    const int32_t cx = static_cast<int32_t>(round_div_u64(sx, v.pixel_count));
+    const int32_t cy = static_cast<int32_t>(round_div_u64(sy, v.pixel_count));
+    // The centre belongs to its cluster (paper): a vertex pixel with a zone, findable by key.
+    if (total < pools_.max_vertex_pixels) {
+      e[total++] = graph_vertex_pixel{key(cx, cy), c};
+      set(cx, cy, flag::graph_vertex);
+      mark_zone(cx, cy);
+    } else {
+      res_.truncated = true;
+    }
+    v.clearance2 = (flags(cx, cy) & flag::reached) ? clearance2(cx, cy) : none_id;
+  }
+  for (uint32_t i = 0; i < n; ++i)
+    if (e[i].link != none_id) mark_zone(key_x(e[i].key), key_y(e[i].key));
+  // A centre that was not reached: the clearance of the cluster's pixel nearest to it.
+  for (uint32_t i = 0; i < n; ++i) {
+    const uint32_t c = e[i].link;
+    if (c == none_id || pools_.vertices[c].clearance2 != none_id) continue;
+    const int32_t ddx = key_x(e[i].key) * 16 - pools_.vertices[c].x_q4;
+    const int32_t ddy = key_y(e[i].key) * 16 - pools_.vertices[c].y_q4;
+    const uint32_t d2 = static_cast<uint32_t>(ddx * ddx + ddy * ddy);
+    graph_cluster_work& w = pools_.clusters[c];
+    if (d2 < w.spare) {
+      w.spare = d2;
+      w.edge1 = e[i].key;  // edge0/edge1 are free until step 10
+    }
+  }
+  for (uint32_t c = 0; c < clusters; ++c) {
+    graph_vertex& v = pools_.vertices[c];
+    graph_cluster_work& w = pools_.clusters[c];
+    if (v.clearance2 == none_id) v.clearance2 = clearance2(key_x(w.edge1), key_y(w.edge1));
+    w.edge1 = none_id;
+    w.spare = 0;
+  }
+  lookup_count_ = total;
+  sort_by_key(e, total);
+  res_.vertex_pixels_used = total;
+}
+
+// Cluster of a vertex or zone pixel (zone pixels lie at L1 1 from a vertex pixel or centre).
+template <typename T>
+uint32_t builder<T>::cluster_at(int32_t x, int32_t y) const {
+  for (int k = 0; k < 5; ++k) {
+    const int32_t nx = x + l1_dx[k], ny = y + l1_dy[k];
+    if (!(flags(nx, ny) & flag::graph_vertex)) continue;
+    const uint32_t i = find_key(key(nx, ny), lookup_count_);
+    if (i != none_id && pools_.vertex_pixels[i].link != none_id) return pools_.vertex_pixels[i].link;
+  }
+  return none_id;
+}
+
+template void builder<int16_t>::cluster_vertices();
+template void builder<int16_t>::mark_zone(int32_t, int32_t);
+template uint32_t builder<int16_t>::cluster_at(int32_t, int32_t) const;
+template void builder<int8_t>::cluster_vertices();
+template void builder<int8_t>::mark_zone(int32_t, int32_t);
+template uint32_t builder<int8_t>::cluster_at(int32_t, int32_t) const;
+
+}  // namespace graph_detail
+}  // namespace topogrid

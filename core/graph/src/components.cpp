@@ -1,0 +1,86 @@
+// Step 6: which skeleton components the graph is built from (graph_params::keep).
+#include "internal.h"
+
+namespace topogrid {
+namespace graph_detail {
+namespace {
+
+// The graph module's bits, cleared of the previous run's values by step 6's pass.
+constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::graph_mark | flag::graph_keep;
+
+}  // namespace
+
+// Flood fill through 8-connected edge pixels lacking `bit`, setting it. The queue is a ring:
+// it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
+// unmarked (they will look like another component) and the result is marked truncated.
+template <typename T>
+typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit) {
+  component comp = {0, 0xFFFFFFFFu};
+  graph_queue_item* q = pools_.queue;
+  const uint32_t cap = pools_.max_queue;
+  uint32_t head = 0, size = 0;
+  auto push = [&](int32_t x, int32_t y) {
+    if (size == cap) {
+      res_.truncated = true;
+      return;
+    }
+    set(x, y, bit);
+    q[(head + size) % cap] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    ++size;
+    note_queue(size);
+  };
+  push(sx, sy);
+  while (size != 0) {
+    const graph_queue_item it = q[head];
+    head = (head + 1u) % cap;
+    --size;
+    ++comp.pixels;
+    const int32_t ox = static_cast<int32_t>(it.x) - ws_.origin_x;
+    const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
+    const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
+    if (d2 < comp.nearest2) comp.nearest2 = d2;
+    uint8_t around[8];
+    neighbour_flags(it.x, it.y, around);
+    for (int k = 0; k < 8; ++k)
+      if ((around[k] & flag::edge) && !(around[k] & bit)) push(it.x + n8_dx[k], it.y + n8_dy[k]);
+  }
+  return comp;
+}
+
+template <typename T>
+void builder<T>::keep_components() {
+  int32_t best_x = -1, best_y = -1;
+  component best = {0, 0xFFFFFFFFu};
+  const bool all = params_.keep == keep_mode::all;
+  // Clears the previous run's vertices, zones and keep bits on the way.
+  constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
+  skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
+  scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
+    if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
+    if (x > skeleton_box_.x1) skeleton_box_.x1 = x;
+    if (y < skeleton_box_.y0) skeleton_box_.y0 = y;
+    skeleton_box_.y1 = y;
+    if (all) {
+      cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
+      ++res_.kept_pixels;
+    }
+    if (cl.flags & flag::graph_mark) return;
+    const component c = fill(x, y, flag::graph_mark);
+    ++res_.skeleton_components;
+    const bool better = params_.keep == keep_mode::largest ? c.pixels > best.pixels
+                                                           : c.nearest2 < best.nearest2;
+    if (best_x < 0 || better) {
+      best = c;
+      best_x = x;
+      best_y = y;
+    }
+  });
+  if (!all && best_x >= 0) res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+  // Step 7's pass clears the marks of these fills.
+}
+
+template void builder<int16_t>::keep_components();
+template void builder<int8_t>::keep_components();
+
+}  // namespace graph_detail
+}  // namespace topogrid

@@ -1,0 +1,174 @@
+#ifndef TOPOGRID_GRAPH_INTERNAL_H
+#define TOPOGRID_GRAPH_INTERNAL_H
+// Shared by the graph module's sources, not installed: the builder that runs steps 6-10 over one
+// workspace, its pixel helpers and the constants more than one step uses. Each step's member
+// functions live in their own file (components.cpp: step 6, vertices.cpp: step 7, clusters.cpp:
+// step 8, segments.cpp: step 9, graph.cpp: step 10 and build_graph), each of which instantiates
+// them for int16_t and int8_t cells.
+//
+// "Skeleton pixel" = an edge pixel (flag::edge) of the kept component(s) (flag::graph_keep).
+#include <stddef.h>
+#include <stdint.h>
+
+#include "topogrid/graph.h"
+
+namespace topogrid {
+namespace graph_detail {
+
+constexpr uint32_t none_id = 0xFFFFFFFFu;
+// The 8 neighbours, in the order of neighbour_flags' output.
+constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
+constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+
+// Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
+void sort_by_key(graph_vertex_pixel* a, uint32_t n);
+
+template <typename T>
+class builder {
+ public:
+  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
+      : ws_(ws), params_(params), pools_(pools), res_(res) {}
+
+  // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
+  // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
+  // pass over the zone box (step 6) and four over the skeleton's bounding box (steps 7, 8, 9
+  // and the final clear of graph_mark). In graph.cpp.
+  void run();
+
+ private:
+  using flags_t = typename coord_traits<T>::flags_type;
+
+  workspace<T>& ws_;
+  const graph_params& params_;
+  const graph_pools& pools_;
+  graph_result& res_;
+  uint32_t vertex_pixel_count_ = 0;  // step 7's pixels in pools.vertex_pixels (before centres)
+  uint32_t lookup_count_ = 0;        // entries sorted for cluster_at (vertex pixels + centres)
+  // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
+  // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
+  zone_box skeleton_box_ = {0, 0, -1, -1};
+
+  // ---- pixel helpers ----
+  uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
+  void set(int32_t x, int32_t y, uint8_t bits) {
+    cell<T>& c = ws_.at(x, y);
+    c.flags = static_cast<flags_t>(c.flags | bits);
+  }
+  void unset(int32_t x, int32_t y, uint8_t bits) {
+    cell<T>& c = ws_.at(x, y);
+    c.flags = static_cast<flags_t>(c.flags & static_cast<flags_t>(~bits));
+  }
+  bool skeleton(int32_t x, int32_t y) const {
+    return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
+  }
+  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box: by pointer offsets
+  // away from the box border (the flood fills of steps 6 and 9 spend their time here).
+  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
+    const zone_box& b = ws_.box;
+    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
+      const ptrdiff_t w = ws_.width;
+      const cell<T>* p = &ws_.at(x, y);
+      for (int k = 0; k < 8; ++k) out[k] = static_cast<uint8_t>(p[n8_dy[k] * w + n8_dx[k]].flags);
+      return;
+    }
+    for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
+  }
+  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
+  static bool is_free_segment(uint8_t f);
+
+  uint32_t clearance2(int32_t x, int32_t y) const {
+    const cell<T>& c = ws_.at(x, y);
+    if (c.dx == coord_traits<T>::none) return 0;
+    const int32_t dx = c.dx;
+    const int32_t dy = c.dy;
+    return static_cast<uint32_t>(dx * dx + dy * dy);
+  }
+  uint32_t key(int32_t x, int32_t y) const {
+    return static_cast<uint32_t>(y) * static_cast<uint32_t>(ws_.width) + static_cast<uint32_t>(x);
+  }
+  int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width)); }
+  int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width)); }
+
+  // One pass over the zone box, row by row: clears the bits `clear` of every cell, then calls
+  // f(x, y, cell) for the cells whose flags masked by `mask` equal `want`. The whole-box passes
+  // are most of the module's time on large maps, so the loop is kept tight (row pointers, the
+  // test inline, f only for the few cells it selects).
+  template <typename F>
+  void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
+    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    const int32_t x0 = box.x0, x1 = box.x1;
+    for (int32_t y = box.y0; y <= box.y1; ++y) {
+      cell<T>* row = &ws_.at(0, y);
+      if (clear != 0) {
+        for (int32_t x = x0; x <= x1; ++x) {
+          row[x].flags = static_cast<flags_t>(row[x].flags & keep);
+          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+        }
+      } else {
+        for (int32_t x = x0; x <= x1; ++x)
+          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+      }
+    }
+  }
+
+  void clear_bits(uint8_t bits) {
+    scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+  }
+
+  void note_queue(uint32_t n) {
+    if (n > res_.queue_used) res_.queue_used = n;
+  }
+
+  // ---- step 6 (components.cpp) ----
+  struct component {
+    uint32_t pixels;
+    uint32_t nearest2;
+  };
+
+  component fill(int32_t sx, int32_t sy, uint8_t bit);
+  void keep_components();
+
+  // ---- step 7 (vertices.cpp) ----
+  void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
+  static uint32_t popcount16(uint32_t v);
+  void detect_vertices();
+
+  // ---- step 8 (clusters.cpp) ----
+  uint32_t find_key(uint32_t k, uint32_t n) const;
+  void mark_zone(int32_t x, int32_t y);
+  void cluster_vertices();
+  // Cluster of a vertex or zone pixel (used by step 9).
+  uint32_t cluster_at(int32_t x, int32_t y) const;
+
+  // ---- step 9 (segments.cpp) ----
+  template <typename F>
+  void for_touched(int32_t x, int32_t y, F f) const;
+  bool touches(int32_t x, int32_t y, uint32_t cluster) const;
+  template <typename Visit>
+  uint32_t grow(uint32_t sources, Visit visit);
+  void extract_edges();
+  template <typename IsEnd, typename Blocked>
+  uint32_t loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, uint32_t& far_end);
+  bool split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a);
+  bool keep_loop(uint32_t a, uint32_t size);
+  bool keep_ring(uint32_t size);
+  uint32_t add_chain_vertex(const graph_pixel& p);
+  uint32_t centre_gap_q4(uint32_t v, const graph_pixel& p) const;
+  uint32_t store_chain(uint32_t end, uint32_t count);
+  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count);
+  void add_edge(uint32_t a, uint32_t b, uint32_t end);
+
+  // ---- step 10 (graph.cpp) ----
+  void count_degrees();
+  void append_chain(const graph_edge& e, uint32_t from);
+  bool merge_at(uint32_t v);
+  void merge_degree2();
+  void compact_pixels();
+  void count_components();
+  void finish_graph();
+};
+
+}  // namespace graph_detail
+}  // namespace topogrid
+
+#endif  // TOPOGRID_GRAPH_INTERNAL_H

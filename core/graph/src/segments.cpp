@@ -1,0 +1,329 @@
+// Step 9: the segments of skeleton between clusters, which become the graph's edges.
+//
+// - Step 9: a segment touches a cluster when one of its pixels is 8-adjacent to a skeleton
+//   pixel of the cluster's vertex pixels or zone. Segments touching a single cluster at one end
+//   only are pruned and counted. A segment from a cluster back to itself is kept when its chain
+//   is a real loop (at least loop_min_chain pixels: a corridor ring around a block met at a
+//   single junction), as a triangle through two new vertices; a shorter one (the paper's "edge
+//   linking a vertex to itself") is pruned. A segment touching no cluster is a closed ring with
+//   no vertex: kept the same way, with a third new vertex at its first pixel, if long enough. A segment touching k >= 3 clusters
+//   (the second clustering rule broken) gives k - 1 edges from the first cluster it touches, so
+//   that the graph stays connected.
+// - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
+//   round(d * 2896 / 128)), plus the straight-line distances from the centre of a to the first
+//   pixel and from the last pixel to the centre of b (integer square root), all in 1/16 px.
+#include "internal.h"
+
+namespace topogrid {
+namespace graph_detail {
+namespace {
+
+// Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its chain
+// has at least this many pixels: four clustering radii (3 px), about the smallest ring a robot of
+// D >= 2 px can drive around a pillar. Shorter ones are spurs bent back to their own vertex.
+constexpr uint32_t loop_min_chain = 12;
+// A pixel of step 9's segments has edge and graph_keep and none of the others.
+constexpr uint8_t segment_bits = flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
+
+inline uint32_t isqrt64(uint64_t v) {
+  uint64_t r = 0;
+  uint64_t bit = uint64_t(1) << 62;
+  while (bit > v) bit >>= 2;
+  while (bit != 0) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<uint32_t>(r);
+}
+
+constexpr int max_touched = 8;
+struct touched_set {
+  uint32_t ids[max_touched];
+  int count = 0;
+  bool overflow = false;
+  bool has(uint32_t c) const {
+    for (int i = 0; i < count; ++i)
+      if (ids[i] == c) return true;
+    return false;
+  }
+  void add(uint32_t c) {
+    if (has(c)) return;
+    if (count == max_touched)
+      overflow = true;
+    else
+      ids[count++] = c;
+  }
+};
+
+}  // namespace
+
+template <typename T>
+bool builder<T>::is_free_segment(uint8_t f) {
+  return (f & segment_bits) == (flag::edge | flag::graph_keep);
+}
+
+// Calls f(cluster) for every cluster a skeleton neighbour of (x, y) belongs to.
+template <typename T>
+template <typename F>
+void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
+  uint8_t around[8];
+  neighbour_flags(x, y, around);
+  for (int k = 0; k < 8; ++k) {
+    const uint8_t fl = around[k];
+    if ((fl & (flag::edge | flag::graph_keep)) != (flag::edge | flag::graph_keep)) continue;
+    if (!(fl & (flag::graph_vertex | flag::graph_zone))) continue;
+    const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
+    const uint32_t c = cluster_at(nx, ny);
+    if (c != none_id) f(c);
+  }
+}
+
+template <typename T>
+bool builder<T>::touches(int32_t x, int32_t y, uint32_t cluster) const {
+  bool hit = false;
+  for_touched(x, y, [&](uint32_t c) { hit = hit || c == cluster; });
+  return hit;
+}
+
+// Breadth-first fill of one segment from the first `sources` items already in the queue
+// (marked, parent = themselves). Returns the segment's size, or none_id if the queue is full.
+template <typename T>
+template <typename Visit>
+uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
+  graph_queue_item* q = pools_.queue;
+  uint32_t tail = sources;
+  for (uint32_t head = 0; head < tail; ++head) {
+    const graph_queue_item it = q[head];
+    visit(head);
+    uint8_t around[8];
+    neighbour_flags(it.x, it.y, around);
+    for (int k = 0; k < 8; ++k) {
+      if (!is_free_segment(around[k])) continue;
+      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+      if (tail == pools_.max_queue) return none_id;
+      set(nx, ny, flag::graph_mark);
+      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+    }
+  }
+  note_queue(tail);
+  return tail;
+}
+
+template <typename T>
+void builder<T>::extract_edges() {
+  graph_queue_item* q = pools_.queue;
+  scan(skeleton_box_, 0, segment_bits, flag::edge | flag::graph_keep, [&](int32_t x, int32_t y, cell<T>&) {
+      ++res_.segments;
+      // Pass 1: the whole segment and the clusters it touches.
+      set(x, y, flag::graph_mark);
+      q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+      touched_set touched;
+      const uint32_t size = grow(1, [&](uint32_t i) {
+        for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); });
+      });
+      if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
+        res_.truncated = true;
+        return;
+      }
+      if (touched.count == 0) {
+        if (keep_ring(size))
+          ++res_.loops_kept;
+        else
+          ++res_.pruned_dangling;
+        return;
+      }
+      if (touched.count == 1 && !touched.overflow) {
+        if (keep_loop(touched.ids[0], size))
+          ++res_.loops_kept;
+        else
+          ++res_.pruned_self_loops;
+        return;
+      }
+      if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
+      // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
+      // touches another cluster ends the shortest chain to it.
+      const uint32_t a = touched.ids[0];
+      uint32_t sources = 0;
+      for (uint32_t i = 0; i < size; ++i) {
+        unset(q[i].x, q[i].y, flag::graph_mark);
+        if (touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
+      }
+      for (uint32_t i = 0; i < sources; ++i) {
+        q[i].parent = i;
+        set(q[i].x, q[i].y, flag::graph_mark);
+      }
+      bool done[max_touched] = {};
+      grow(sources, [&](uint32_t i) {
+        for_touched(q[i].x, q[i].y, [&](uint32_t c) {
+          for (int t = 1; t < touched.count; ++t) {
+            if (done[t] || touched.ids[t] != c) continue;
+            done[t] = true;
+            add_edge(a, c, i);
+          }
+        });
+      });
+  });
+}
+
+// The chain of a segment (q[0, size)) that leaves a vertex and comes back to it: from the first
+// pixel with is_end, breadth first, to the last pixel reached with is_end (the farthest along
+// the segment). Pixels with blocked stay marked and out of the fill. Returns the chain's length
+// (its last item in far_end), or 0 when the segment has no end pixel.
+template <typename T>
+template <typename IsEnd, typename Blocked>
+uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, uint32_t& far_end) {
+  graph_queue_item* q = pools_.queue;
+  uint32_t start = none_id;
+  for (uint32_t i = 0; i < size; ++i) {
+    if (blocked(q[i].x, q[i].y)) continue;
+    unset(q[i].x, q[i].y, flag::graph_mark);
+    if (start == none_id && is_end(q[i].x, q[i].y)) start = i;
+  }
+  if (start == none_id) return 0;
+  q[0] = graph_queue_item{q[start].x, q[start].y, 0};
+  set(q[0].x, q[0].y, flag::graph_mark);
+  far_end = 0;
+  grow(1, [&](uint32_t i) {
+    if (is_end(q[i].x, q[i].y)) far_end = i;
+  });
+  uint32_t count = 1;
+  for (uint32_t i = far_end; q[i].parent != i; i = q[i].parent) ++count;
+  return count;
+}
+
+// Turns a loop chain from vertex a back to a into the triangle a - v1 - v2 - a, with two new
+// one-pixel vertices at 1/3 and 2/3 of the chain: the cycle is kept and the graph stays
+// simple (no self-loop, no parallel edges). With new_a, vertex a is made first at that pixel.
+template <typename T>
+bool builder<T>::split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a) {
+  if (count < loop_min_chain) return false;
+  const uint32_t vertices = new_a ? 3u : 2u;
+  if (pools_.max_vertices - res_.vertex_count < vertices || pools_.max_edges - res_.edge_count < 3u ||
+      pools_.max_pixels - res_.pixel_count < count) {
+    res_.truncated = true;  // a real loop, but no room for it: left out
+    return false;
+  }
+  if (new_a) a = add_chain_vertex(*new_a);
+  const uint32_t first = store_chain(far_end, count);
+  const uint32_t cut1 = count / 3u, cut2 = 2u * count / 3u;
+  const uint32_t v1 = add_chain_vertex(pools_.pixels[first + cut1]);
+  const uint32_t v2 = add_chain_vertex(pools_.pixels[first + cut2]);
+  add_stored_edge(a, v1, first, cut1);
+  add_stored_edge(v1, v2, first + cut1 + 1u, cut2 - cut1 - 1u);
+  add_stored_edge(v2, a, first + cut2 + 1u, count - cut2 - 1u);
+  return true;
+}
+
+// A segment whose ends both touch cluster a. A real loop (a ring corridor around a block met
+// at a single junction) is kept as a triangle; a short one (a spur bent back to its own
+// vertex: the paper's "edge linking a vertex to itself") is left pruned.
+template <typename T>
+bool builder<T>::keep_loop(uint32_t a, uint32_t size) {
+  uint32_t far_end = 0;
+  const uint32_t count = loop_chain(
+      size, [&](int32_t x, int32_t y) { return touches(x, y, a); }, [](int32_t, int32_t) { return false; }, far_end);
+  return split_loop(a, far_end, count, nullptr);
+}
+
+// A segment touching no cluster: a closed ring with no vertex on it (a round pillar in a round
+// room). Its first pixel s in raster order becomes a vertex with the zone of L1 radius 1, like
+// a one-pixel cluster; the rest is a loop from s back to s.
+template <typename T>
+bool builder<T>::keep_ring(uint32_t size) {
+  const graph_queue_item s = pools_.queue[0];
+  auto in_zone = [s](int32_t x, int32_t y) {
+    const int32_t dx = x - s.x, dy = y - s.y;
+    return (dx < 0 ? -dx : dx) + (dy < 0 ? -dy : dy) <= 1;
+  };
+  auto next_to_zone = [s, in_zone](int32_t x, int32_t y) {  // 8-adjacent to the zone, outside it
+    const int32_t dx = x - s.x, dy = y - s.y;
+    const int32_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+    return !in_zone(x, y) && ((ax <= 2 && ay <= 1) || (ax <= 1 && ay <= 2));
+  };
+  uint32_t far_end = 0;
+  const uint32_t count = loop_chain(size, next_to_zone, in_zone, far_end);
+  const graph_pixel vertex = {s.x, s.y};
+  if (!split_loop(none_id, far_end, count, &vertex)) return false;
+  mark_zone(s.x, s.y);
+  return true;
+}
+
+// A vertex made of one chain pixel (step 9's loops): its own cluster of one pixel.
+template <typename T>
+uint32_t builder<T>::add_chain_vertex(const graph_pixel& p) {
+  const uint32_t v = res_.vertex_count++;
+  pools_.vertices[v] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one), int32_t(p.y) * int32_t(graph_q4_one),
+                                    clearance2(p.x, p.y), 1, 0};
+  pools_.clusters[v] = graph_cluster_work{p.x, p.y, none_id, none_id, v, 0};
+  set(p.x, p.y, flag::graph_vertex);
+  return v;
+}
+
+template <typename T>
+uint32_t builder<T>::centre_gap_q4(uint32_t v, const graph_pixel& p) const {
+  const int64_t dx = static_cast<int64_t>(p.x) * 16 - pools_.vertices[v].x_q4;
+  const int64_t dy = static_cast<int64_t>(p.y) * 16 - pools_.vertices[v].y_q4;
+  return isqrt64(static_cast<uint64_t>(dx * dx + dy * dy));
+}
+
+// Copies the chain from the queue item `end` back to its source into the pixel pool, source
+// first; `count` is its length (the caller checked the room). Returns its first index.
+template <typename T>
+uint32_t builder<T>::store_chain(uint32_t end, uint32_t count) {
+  const graph_queue_item* q = pools_.queue;
+  const uint32_t first = res_.pixel_count;
+  uint32_t i = end;
+  for (uint32_t k = count; k-- > 0; i = q[i].parent) pools_.pixels[first + k] = graph_pixel{q[i].x, q[i].y};
+  res_.pixel_count += count;
+  return first;
+}
+
+// The edge a -> b along pixels[first, first + count), already in the pool and 8-connected.
+template <typename T>
+void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count) {
+  graph_edge& e = pools_.edges[res_.edge_count++];
+  e.a = a;
+  e.b = b;
+  e.first_pixel = first;
+  e.pixel_count = count;
+  e.min_clearance2 = 0xFFFFFFFFu;
+  uint32_t straight = 0, diagonal = 0;
+  for (uint32_t k = 0; k < count; ++k) {
+    const graph_pixel& p = pools_.pixels[first + k];
+    const uint32_t c2 = clearance2(p.x, p.y);
+    if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+    if (k == 0) continue;
+    const graph_pixel& prev = pools_.pixels[first + k - 1u];
+    if (prev.x != p.x && prev.y != p.y)
+      ++diagonal;
+    else
+      ++straight;
+  }
+  const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
+  const uint64_t len = chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
+  e.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+}
+
+// The chain from the queue item `end` (touching b) back to a source (touching a).
+template <typename T>
+void builder<T>::add_edge(uint32_t a, uint32_t b, uint32_t end) {
+  const graph_queue_item* q = pools_.queue;
+  uint32_t count = 1;
+  for (uint32_t i = end; q[i].parent != i; i = q[i].parent) ++count;
+  if (res_.edge_count == pools_.max_edges || pools_.max_pixels - res_.pixel_count < count) {
+    res_.truncated = true;
+    return;
+  }
+  add_stored_edge(a, b, store_chain(end, count), count);
+}
+
+template void builder<int16_t>::extract_edges();
+template void builder<int8_t>::extract_edges();
+
+}  // namespace graph_detail
+}  // namespace topogrid

@@ -1,0 +1,72 @@
+// Step 7: vertex pixels.
+//
+// - Step 7's contour is the ring of the 16 pixels at Chebyshev distance 2. It is 4-connected,
+//   so an 8-connected edge cannot cross it without putting a pixel on it; the crossings are the
+//   runs of skeleton pixels along the ring. A pixel is a vertex unless there are exactly two
+//   runs: one run is an end, three or more a junction, and zero a lone blob of skeleton (a
+//   round room: a place with no passage) or a ring full of skeleton (a wide blob).
+#include "internal.h"
+
+namespace topogrid {
+namespace graph_detail {
+namespace {
+
+// The contour of step 7, in order around the pixel.
+constexpr int8_t ring_dx[16] = {-2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1, -2, -2, -2, -2};
+constexpr int8_t ring_dy[16] = {-2, -2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1};
+
+}  // namespace
+
+// Skeleton bits of the 16 contour pixels (bit k = ring_dx/dy[k]) and of the 8 neighbours
+// (bit k = n8_dx/dy[k]). Away from the box border the cells are read by pointer offsets.
+template <typename T>
+void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const {
+  constexpr flags_t both = flag::edge | flag::graph_keep;
+  ring = 0;
+  n8 = 0;
+  const zone_box& b = ws_.box;
+  if (x - 2 >= b.x0 && x + 2 <= b.x1 && y - 2 >= b.y0 && y + 2 <= b.y1) {
+    const ptrdiff_t w = ws_.width;
+    const cell<T>* p = &c;
+    for (int k = 0; k < 16; ++k)
+      if ((p[ring_dy[k] * w + ring_dx[k]].flags & both) == both) ring |= 1u << k;
+    for (int k = 0; k < 8; ++k)
+      if ((p[n8_dy[k] * w + n8_dx[k]].flags & both) == both) n8 |= 1u << k;
+    return;
+  }
+  for (int k = 0; k < 16; ++k)
+    if (skeleton(x + ring_dx[k], y + ring_dy[k])) ring |= 1u << k;
+  for (int k = 0; k < 8; ++k)
+    if (skeleton(x + n8_dx[k], y + n8_dy[k])) n8 |= 1u << k;
+}
+
+template <typename T>
+uint32_t builder<T>::popcount16(uint32_t v) {
+  uint32_t n = 0;
+  for (; v != 0; v &= v - 1u) ++n;
+  return n;
+}
+
+template <typename T>
+void builder<T>::detect_vertices() {
+  constexpr flags_t both = flag::edge | flag::graph_keep;
+  // Clears step 6's marks on the way.
+  scan(skeleton_box_, flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
+    uint32_t ring = 0, n8 = 0;
+    read_around(x, y, c, ring, n8);
+    // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.
+    const uint32_t pred = ((ring << 1) | (ring >> 15)) & 0xFFFFu;
+    if (popcount16(ring & ~pred) != 2) c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+    if (popcount16(n8) >= 7) {  // an edge locally wider than two pixels
+      c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+      for (int k = 0; k < 8; ++k)
+        if (n8 & (1u << k)) set(x + n8_dx[k], y + n8_dy[k], flag::graph_vertex);
+    }
+  });
+}
+
+template void builder<int16_t>::detect_vertices();
+template void builder<int8_t>::detect_vertices();
+
+}  // namespace graph_detail
+}  // namespace topogrid
