@@ -20,13 +20,10 @@ void check_same(const drawn_grid& g, const skeleton_params& p) {
   for (int32_t y = 0; y < g.height; ++y)
     for (int32_t x = 0; x < g.width; ++x) {
       LONGS_EQUAL(wide.ws.flags_at(x, y), narrow.ws.flags_at(x, y));
+      CHECK_EQUAL(wide.ws.has_vector(x, y), narrow.ws.has_vector(x, y));
       if (!wide.ws.has_vector(x, y)) continue;
       const cell<int16_t>& a = wide.ws.at(x, y);
       const cell<int8_t>& b = narrow.ws.at(x, y);
-      if (a.dx == coord_traits<int16_t>::none) {
-        LONGS_EQUAL(coord_traits<int8_t>::none, b.dx);
-        continue;
-      }
       LONGS_EQUAL(a.dx, b.dx);
       LONGS_EQUAL(a.dy, b.dy);
     }
@@ -37,13 +34,10 @@ void check_same(const drawn_grid& g, const skeleton_params& p) {
 TEST_GROUP(Modes){};
 
 TEST(Modes, Int8AndInt16AgreeOnRandomGrids) {
-  uint32_t rng = 7;
+  lcg rng = {7};
   for (int trial = 0; trial < 60; ++trial) {
     drawn_grid g(128, 120);
-    for (auto& c : g.cells) {
-      rng = rng * 1664525u + 1013904223u;
-      c = (rng >> 24) < 3 + static_cast<uint32_t>(trial % 20) ? kWall : kFree;
-    }
+    g.scatter(rng, 3 + static_cast<uint32_t>(trial % 20));
     g.at(64, 60) = kFree;
     skeleton_params p = params_at(64, 60, 150, 4 + static_cast<uint32_t>(trial % 8));
     p.all_occupied = (trial % 3) == 0;

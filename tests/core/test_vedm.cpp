@@ -155,13 +155,10 @@ TEST(Vedm, SeedsAreZeroAndUnreachedHaveNoVector) {
 }
 
 TEST(Vedm, EveryVectorPointsToASeed) {
-  uint32_t rng = 99;
+  lcg rng = {99};
   for (int trial = 0; trial < 100; ++trial) {
     drawn_grid g(40, 30);
-    for (auto& c : g.cells) {
-      rng = rng * 1664525u + 1013904223u;
-      c = (rng >> 24) < 30 ? kWall : kFree;
-    }
+    g.scatter(rng, 30);
     g.at(20, 15) = kFree;
     owned_workspace<int16_t> w(g.width, g.height);
     LONGS_EQUAL(0, static_cast<int>(wavefront(g.view(), params_at(20, 15, 18, 4), w.ws)));
@@ -183,8 +180,8 @@ TEST(Vedm, MatchesExactEdtOnThousandRandomGrids) {
   // Half the grids are cluttered (random pixels occupied), half sparse (a few seeds far apart,
   // where Voronoi cells get thin and Danielsson's propagation can miss).
   accuracy acc;
-  uint32_t rng = 2024;
-  auto next = [&rng]() { return rng = rng * 1664525u + 1013904223u; };
+  lcg rng = {2024};
+  auto next = [&rng]() { return rng.next(); };
   for (int trial = 0; trial < 1000; ++trial) {
     const bool sparse = trial % 2 == 1;
     const int32_t w = sparse ? 64 + trial % 65 : 16 + trial % 33, h = sparse ? 48 + (trial * 7) % 81 : 12 + (trial * 7) % 29;
@@ -192,8 +189,7 @@ TEST(Vedm, MatchesExactEdtOnThousandRandomGrids) {
     if (sparse) {
       for (int s = 0, n = 2 + trial % 12; s < n; ++s) g.at(static_cast<int32_t>(next() >> 8) % w, static_cast<int32_t>(next() >> 8) % h) = kWall;
     } else {
-      const uint32_t density = 2 + trial % 40;  // out of 256
-      for (auto& c : g.cells) c = (next() >> 24) < density ? kWall : kFree;
+      g.scatter(rng, 2 + trial % 40);  // density out of 256
     }
     g.at(w / 2, h / 2) = kWall;  // at least one seed
     owned_workspace<int16_t> ws(w, h);

@@ -96,13 +96,10 @@ TEST(Wavefront, WorksFromCornerAndBorderOrigins) {
 
 TEST(Wavefront, ReachedZoneIsTheFourConnectedComponentInsideTheDisk) {
   // Against a plain flood fill written independently, on random obstacle fields.
-  uint32_t rng = 12345;
+  lcg rng = {12345};
   for (int trial = 0; trial < 50; ++trial) {
     drawn_grid g(48, 40);
-    for (auto& c : g.cells) {
-      rng = rng * 1664525u + 1013904223u;
-      c = (rng >> 24) < 90 ? kWall : kFree;
-    }
+    g.scatter(rng, 90);
     const int32_t ox = 24, oy = 20, r = 15 + trial % 10;
     g.at(ox, oy) = kFree;
     owned_workspace<int16_t> w(g.width, g.height);

@@ -14,6 +14,12 @@ constexpr int8_t kFree = 0;
 constexpr int8_t kWall = 100;
 constexpr int8_t kUnknown = -1;
 
+// A fixed linear congruential generator: random grids are the same on every run and machine.
+struct lcg {
+  uint32_t state;
+  uint32_t next() { return state = state * 1664525u + 1013904223u; }
+};
+
 struct drawn_grid {
   int32_t width, height;
   std::vector<int8_t> cells;
@@ -24,6 +30,10 @@ struct drawn_grid {
   void rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int8_t v) {
     for (int32_t y = y0 < 0 ? 0 : y0; y <= y1 && y < height; ++y)
       for (int32_t x = x0 < 0 ? 0 : x0; x <= x1 && x < width; ++x) at(x, y) = v;
+  }
+  // Occupies each cell with probability density / 256, frees the others.
+  void scatter(lcg& rng, uint32_t density) {
+    for (auto& c : cells) c = (rng.next() >> 24) < density ? kWall : kFree;
   }
   // A closed wall of thickness 1 around [x0, x1] x [y0, y1].
   void box(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int8_t v = kWall) {

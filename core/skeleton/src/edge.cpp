@@ -5,21 +5,20 @@
 namespace topogrid {
 namespace {
 
-template <typename T>
 struct vector_at {
   bool valid;
   int32_t x, y;
 };
 
 template <typename T>
-inline vector_at<T> vector_of(const cell<T>& c) {
-  vector_at<T> v = {c.dx != coord_traits<T>::none, c.dx, c.dy};  // none: not reached, or no seed
+inline vector_at vector_of(const cell<T>& c) {
+  vector_at v = {c.dx != coord_traits<T>::none, c.dx, c.dy};  // none: not reached, or no seed
   return v;
 }
 
 template <typename T>
-inline vector_at<T> get(const workspace<T>& ws, int32_t x, int32_t y) {
-  if (!ws.box.contains(x, y)) return vector_at<T>{false, 0, 0};
+inline vector_at get(const workspace<T>& ws, int32_t x, int32_t y) {
+  if (!ws.box.contains(x, y)) return vector_at{false, 0, 0};
   return vector_of(ws.at(x, y));
 }
 
@@ -29,7 +28,7 @@ inline bool on_egvg_boundary(const workspace<T>& ws, int32_t x, int32_t y, uint3
   for (int32_t dy = -1; dy <= 1; ++dy) {
     for (int32_t dx = -1; dx <= 1; ++dx) {
       if (dx == 0 && dy == 0) continue;
-      const vector_at<T> n = get(ws, x + dx, y + dy);
+      const vector_at n = get(ws, x + dx, y + dy);
       if (n.valid && norm2(n.x, n.y) > l2_floor) return true;
     }
   }
@@ -51,7 +50,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   const bool egvg = p.egvg_half_px != 0;
   const uint32_t l2_floor = egvg ? (p.egvg_half_px * p.egvg_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
-  const vector_at<T> missing = {false, 0, 0};
+  const vector_at missing = {false, 0, 0};
   const int32_t last = ws.box.width() - 1;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
     cell<T>* row = &ws.at(ws.box.x0, y);
@@ -61,7 +60,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
       cell<T>& c = row[i];
       c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags & ~flag::edge);
       if (!(c.flags & flag::reached)) continue;
-      const vector_at<T> v = vector_of(c);
+      const vector_at v = vector_of(c);
       if (!v.valid) continue;
       if (egvg) {
         if (norm2(v.x, v.y) > l2_floor) continue;
@@ -73,17 +72,17 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
       }
       // The biased Jacobian: differences to the right and lower neighbours (a missing
       // neighbour gives no evidence of an edge).
-      const vector_at<T> r = i < last ? vector_of(row[i + 1]) : missing;
-      const vector_at<T> d = below ? vector_of(below[i]) : missing;
+      const vector_at r = i < last ? vector_of(row[i + 1]) : missing;
+      const vector_at d = below ? vector_of(below[i]) : missing;
       const uint32_t mr2 = r.valid ? norm2(r.x - v.x, r.y - v.y) : 0u;
       const uint32_t md2 = d.valid ? norm2(d.x - v.x, d.y - v.y) : 0u;
       const bool along_x = mr2 >= md2;
       if ((along_x ? mr2 : md2) < m_min2) continue;
       // The average pixel is the midpoint of the two seeds: s0 = p + V, s1 = n + V(n).
-      const vector_at<T>& n = along_x ? r : d;
+      const vector_at& n = along_x ? r : d;
       const int32_t sx2 = 2 * x + v.x + n.x + (along_x ? 1 : 0);
       const int32_t sy2 = 2 * y + v.y + n.y + (along_x ? 0 : 1);
-      const vector_at<T> a = get(ws, (sx2 + 1) >> 1, (sy2 + 1) >> 1);  // round half up
+      const vector_at a = get(ws, (sx2 + 1) >> 1, (sy2 + 1) >> 1);  // round half up
       // Outside the zone there is no evidence against the passage: the test passes.
       if (a.valid && norm2(a.x, a.y) < mp_min2) continue;
       c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags | flag::edge);

@@ -66,15 +66,17 @@ void sweep(cell<T>* row, int32_t last, int32_t dir, const cell<T>* other, int32_
   }
 }
 
+// Step 3 left seeds at (0, 0) and every other pixel of the box at none, except the reached
+// pixels, whose dx, dy hold the FIFO's links (or, on a second call, last run's vectors).
 template <typename T>
 void init(workspace<T>& ws) {
   const T none = coord_traits<T>::none;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
     cell<T>* row = &ws.at(ws.box.x0, y);
     for (int32_t i = 0, n = ws.box.width(); i < n; ++i) {
-      const bool seed = (row[i].flags & flag::seed) != 0;
-      row[i].dx = seed ? 0 : none;
-      row[i].dy = seed ? 0 : none;
+      if (!(row[i].flags & flag::reached)) continue;
+      row[i].dx = none;
+      row[i].dy = none;
     }
   }
 }

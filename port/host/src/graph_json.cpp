@@ -130,7 +130,7 @@ std::string vedm_dump(const pipeline_output& run) {
   for (int32_t y = 0; y < ws.height; ++y) {
     for (int32_t x = 0; x < ws.width; ++x) {
       // Cells outside the zone box are stale: only pixels with a vector get one.
-      const bool has = ws.has_vector(x, y) && ws.at(x, y).dx != none;
+      const bool has = ws.has_vector(x, y);
       put(has ? ws.at(x, y).dx : none);
       put(has ? ws.at(x, y).dy : none);
     }

@@ -35,12 +35,11 @@ struct coord_traits<int8_t> {
 // The largest grid side any mode accepts; coordinates are then always exact in int32.
 constexpr int32_t max_side = 32767;
 
-// Bits of the flags word. The core owns bits 0-3; the graph module owns bits 4-7.
+// Bits of the flags word. The core owns bits 0-3 (bit 3 is unused); the graph module owns 4-7.
 namespace flag {
 constexpr uint8_t reached = 1u << 0;  // free pixel reached by the wavefront: it gets a vector
 constexpr uint8_t seed = 1u << 1;     // occupied pixel next to the reached zone: vector (0, 0)
 constexpr uint8_t edge = 1u << 2;     // skeleton edge pixel (step 5)
-constexpr uint8_t core_reserved = 1u << 3;
 constexpr uint8_t graph_vertex = 1u << 4;  // steps 7-8
 constexpr uint8_t graph_zone = 1u << 5;    // step 8: inside a vertex cluster's zone
 constexpr uint8_t graph_mark = 1u << 6;    // scratch for the graph module's scans
@@ -97,7 +96,11 @@ struct workspace {
   uint8_t flags_at(int32_t x, int32_t y) const {
     return box.contains(x, y) ? static_cast<uint8_t>(at(x, y).flags) : 0;
   }
-  bool has_vector(int32_t x, int32_t y) const { return (flags_at(x, y) & (flag::reached | flag::seed)) != 0; }
+  // Whether the pixel holds a vector (from step 4 on: before it, dx and dy hold the FIFO's links).
+  // Seeds hold (0, 0); a reached pixel may hold none (see the README: a zone without seeds).
+  bool has_vector(int32_t x, int32_t y) const {
+    return stage >= 4 && box.contains(x, y) && at(x, y).dx != coord_traits<T>::none;
+  }
 };
 
 // Binds caller-owned storage to a grid size. Fails with buffer_too_small rather than overrun.
