@@ -8,5 +8,5 @@ add_executable(core_tests
   test_filter.cpp)
 target_include_directories(core_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(core_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
-target_link_libraries(core_tests PRIVATE topogrid_core PkgConfig::CPPUTEST)
+target_link_libraries(core_tests PRIVATE topogrid_core topogrid_host PkgConfig::CPPUTEST)
 add_test(NAME core_tests COMMAND core_tests -v)

@@ -2,10 +2,10 @@
 
 #include <stdio.h>
 
-#include <fstream>
 #include <random>
 
 #include "topogrid/steps.h"
+#include "topogrid_host/map.h"
 
 namespace hls_check {
 namespace {
@@ -52,28 +52,14 @@ topogrid::skeleton_params base_params(int origin_x, int origin_y, int range) {
   return p;
 }
 
-bool read_pgm(const std::string& path, int& w, int& h, std::vector<uint8_t>& pixels) {
-  std::ifstream f(path, std::ios::binary);
-  std::string magic;
-  f >> magic;
-  if (magic != "P5") return false;
-  int fields[3];
-  for (int i = 0; i < 3; ++i) {
-    f >> std::ws;
-    while (f.peek() == '#') {
-      std::string comment;
-      std::getline(f, comment);
-      f >> std::ws;
-    }
-    f >> fields[i];
-  }
-  f.get();  // the single whitespace after maxval
-  w = fields[0];
-  h = fields[1];
-  if (!f || w < 1 || h < 1 || fields[2] != 255) return false;
-  pixels.resize(static_cast<size_t>(w) * static_cast<size_t>(h));
-  f.read(reinterpret_cast<char*>(pixels.data()), static_cast<std::streamsize>(pixels.size()));
-  return static_cast<bool>(f);
+// The map's OccupancyGrid cells, read as the command line reads a plain image.
+bool read_map_cells(const std::string& path, int& w, int& h, std::vector<int8_t>& cells) {
+  topogrid_host::result<topogrid_host::occupancy_map> map = topogrid_host::read_plain_image_map(path);
+  if (!map.ok()) return false;
+  w = map.value.width;
+  h = map.value.height;
+  cells = std::move(map.value.cells);
+  return true;
 }
 
 }  // namespace
@@ -101,13 +87,13 @@ frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent
 
 bool map_crop_case(const std::string& pgm_path, int x0, int y0, int w, int h, frame_case& out) {
   int mw = 0, mh = 0;
-  std::vector<uint8_t> pixels;
-  if (!read_pgm(pgm_path, mw, mh, pixels) || x0 + w > mw || y0 + h > mh) return false;
+  std::vector<int8_t> cells;
+  if (!read_map_cells(pgm_path, mw, mh, cells) || x0 + w > mw || y0 + h > mh) return false;
   std::vector<int8_t> grid(static_cast<size_t>(w) * static_cast<size_t>(h));
   for (int y = 0; y < h; ++y)
     for (int x = 0; x < w; ++x) {
-      const uint8_t v = pixels[static_cast<size_t>(y0 + y) * static_cast<size_t>(mw) + static_cast<size_t>(x0 + x)];
-      grid[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] = v == 205 ? -1 : (v < 128 ? 100 : 0);
+      grid[static_cast<size_t>(y) * static_cast<size_t>(w) + static_cast<size_t>(x)] =
+          cells[static_cast<size_t>(y0 + y) * static_cast<size_t>(mw) + static_cast<size_t>(x0 + x)];
     }
   // The free pixel nearest the centre (L1), as a robot position.
   int best = -1, ox = 0, oy = 0;
@@ -141,9 +127,9 @@ std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, c
                                "nav2_depot", "nav2_warehouse", "tb3_world", "willow_garage"};
   for (const char* m : maps) {
     int mw = 0, mh = 0;
-    std::vector<uint8_t> pixels;
+    std::vector<int8_t> cells;
     const std::string path = maps_dir + "/" + m + ".pgm";
-    if (!read_pgm(path, mw, mh, pixels)) {
+    if (!read_map_cells(path, mw, mh, cells)) {
       frame_case missing;
       missing.name = path + " (unreadable)";
       cases.push_back(missing);
