@@ -2,7 +2,7 @@
 // nanoseconds and in time-stamp-counter ticks, as CSV rows (one per step) on stdout.
 //
 //   bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]
-//               [--dump-grid FILE] [--robot-half-px N]
+//               [--dump-grid FILE] [--robot-radius-half-px N]
 //   GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE (bench_grids.h)
 //
 // Steps, numbered as in the paper:
@@ -46,7 +46,7 @@ struct options {
   double budget_ms = 1500;
   bool header = false;
   std::string dump_path;
-  uint32_t robot_half_px = 10;
+  uint32_t robot_radius_half_px = 10;
 };
 
 bool parse(int argc, char** argv, options& o) {
@@ -63,8 +63,8 @@ bool parse(int argc, char** argv, options& o) {
       o.budget_ms = atof(argv[++i]);
     } else if (a == "--dump-grid" && has_value) {
       o.dump_path = argv[++i];
-    } else if (a == "--robot-half-px" && has_value) {
-      o.robot_half_px = static_cast<uint32_t>(atoi(argv[++i]));
+    } else if (a == "--robot-radius-half-px" && has_value) {
+      o.robot_radius_half_px = static_cast<uint32_t>(atoi(argv[++i]));
     } else if (o.grid.empty() && a[0] != '-') {
       o.grid = a;
     } else {
@@ -172,7 +172,7 @@ int main(int argc, char** argv) {
   if (!parse(argc, argv, o)) {
     fprintf(stderr,
             "usage: bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]\n"
-            "                   [--dump-grid FILE] [--robot-half-px N]\n"
+            "                   [--dump-grid FILE] [--robot-radius-half-px N]\n"
             "  GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE\n");
     return 2;
   }
@@ -188,7 +188,7 @@ int main(int argc, char** argv) {
     return 1;
   }
   const int32_t side = g.width > g.height ? g.width : g.height;
-  skeleton_params p = topogrid_test::params_at(ox, oy, side, o.robot_half_px);
+  skeleton_params p = topogrid_test::params_at(ox, oy, side, o.robot_radius_half_px);
   p.all_occupied = o.all_occupied;
 
   pipeline pl(g, p);

@@ -1,4 +1,4 @@
-/* Console output through the port API (port_write) without a C library: unsigned and
+/* Console output through the port API (topogrid_port_write) without a C library: unsigned and
  * signed decimals, and 1/16-pixel fixed point as "12.5625". C99 and C++ alike. */
 #ifndef TOPOGRID_EXAMPLE_PRINT_H
 #define TOPOGRID_EXAMPLE_PRINT_H
@@ -14,12 +14,12 @@ static inline void print_u32(uint32_t v) {
     text[--i] = (char)('0' + v % 10u);
     v /= 10u;
   } while (v != 0);
-  port_write(&text[i]);
+  topogrid_port_write(&text[i]);
 }
 
 static inline void print_i32(int32_t v) {
   if (v < 0) {
-    port_write("-");
+    topogrid_port_write("-");
     print_u32(0u - (uint32_t)v);
   } else {
     print_u32((uint32_t)v);
@@ -30,7 +30,7 @@ static inline void print_i32(int32_t v) {
 static inline void print_q4(int32_t v) {
   uint32_t frac;
   if (v < 0) {
-    port_write("-");
+    topogrid_port_write("-");
     v = -v;
   }
   print_u32((uint32_t)v / 16u);
@@ -43,7 +43,7 @@ static inline void print_q4(int32_t v) {
       frac /= 10u;
     }
     for (i = 4; i > 1 && text[i] == '0'; --i) text[i] = '\0';
-    port_write(text);
+    topogrid_port_write(text);
   }
 }
 

@@ -21,14 +21,14 @@ topogrid::static_workspace<int16_t, FLOOR_PLAN_W, FLOOR_PLAN_H> g_workspace;  //
 topogrid::static_graph_pools<64, 128, 1024, 256, 512> g_pools;
 
 void print_field(const char* name, uint32_t value) {
-  port_write(name);
+  topogrid_port_write(name);
   print_u32(value);
 }
 
 }  // namespace
 
 int main() {
-  port_init();
+  topogrid_port_init();
   floor_plan_draw(g_cells);
 
   topogrid::grid_view<int8_t> grid;
@@ -40,33 +40,33 @@ int main() {
   params.origin_x = FLOOR_PLAN_ORIGIN_X;
   params.origin_y = FLOOR_PLAN_ORIGIN_Y;
   params.range_px = 96;
-  params.robot_half_px = 4;  // robot size D = 2 px
+  params.robot_radius_half_px = 4;  // robot radius D = 2 px, in half pixels
   params.binarize = topogrid::occupancy_grid_binarization();
 
   topogrid::workspace<int16_t> ws = g_workspace.view();
   const topogrid::graph_pools pools = g_pools.view();
   topogrid::graph_result graph;
 
-  const uint32_t cycles0 = port_cycles();
-  const uint32_t ticks0 = port_ticks();
+  const uint32_t cycles0 = topogrid_port_cycles();
+  const uint32_t ticks0 = topogrid_port_ticks();
   topogrid::status s = topogrid::extract_skeleton(grid, params, ws);
   if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools, graph);
-  const uint32_t ticks = port_ticks() - ticks0;
-  const uint32_t cycles = port_cycles() - cycles0;
+  const uint32_t ticks = topogrid_port_ticks() - ticks0;
+  const uint32_t cycles = topogrid_port_cycles() - cycles0;
 
-  port_write("status ");
-  port_write(topogrid::status_name(s));
+  topogrid_port_write("status ");
+  topogrid_port_write(topogrid::status_name(s));
   print_field("\ngraph: vertices ", graph.vertex_count);
   print_field(" edges ", graph.edge_count);
   print_field(" cycles ", graph.cycles);
   print_field("\nmemory: workspace ", static_cast<uint32_t>(sizeof(g_workspace)));
   print_field(" bytes, pools ", static_cast<uint32_t>(decltype(g_pools)::bytes));
-  print_field(" bytes, stack used ", port_stack_used());
+  print_field(" bytes, stack used ", topogrid_port_stack_used());
   print_field(" bytes\ntime: cpu cycles ", cycles);
   print_field(" (0: no cycle counter), ticks ", ticks);
-  print_field(" at ", port_tick_hz());
-  port_write(" Hz\n");
+  print_field(" at ", topogrid_port_tick_hz());
+  topogrid_port_write(" Hz\n");
   const bool ok = (s == topogrid::status::ok || s == topogrid::status::truncated) && graph.vertex_count > 0;
-  port_write(ok ? "example ok\n" : "example FAILED\n");
+  topogrid_port_write(ok ? "example ok\n" : "example FAILED\n");
   return ok ? 0 : 1;
 }

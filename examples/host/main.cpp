@@ -31,10 +31,10 @@ int main(int argc, char** argv) {
   // nearest the map centre where the robot fits (the `topogrid` command's default); a robot
   // passes its own pose instead: map.world_to_pixel gives the pixel.
   topogrid::skeleton_params params;
-  params.robot_half_px = static_cast<uint32_t>(ceil(2.0 * radius_m / *map.resolution));
+  params.robot_radius_half_px = static_cast<uint32_t>(ceil(2.0 * radius_m / *map.resolution));
   params.range_px = map.width < map.height ? map.width : map.height;
   params.binarize = topogrid::occupancy_grid_binarization(topogrid::unknown_policy::free);
-  const int32_t half_side = static_cast<int32_t>((params.robot_half_px + 1) / 2);
+  const int32_t half_side = static_cast<int32_t>((params.robot_radius_half_px + 1) / 2);
   if (!topogrid_host::default_origin(map.cells, map.width, map.height, params.binarize, half_side,
                                      params.origin_x, params.origin_y)) {
     fprintf(stderr, "%s: no free pixel\n", argv[1]);

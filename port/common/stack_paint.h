@@ -1,7 +1,7 @@
 #ifndef TOPOGRID_PORT_STACK_PAINT_H
 #define TOPOGRID_PORT_STACK_PAINT_H
 // Stack painting shared by the boards: the reset code fills the stack region (from the linker
-// script's __stack_start to just below the live frame) with a pattern; port_stack_used() later
+// script's __stack_start to just below the live frame) with a pattern; topogrid_port_stack_used() later
 // finds the deepest word that no longer holds it.
 #include <stdint.h>
 

@@ -34,7 +34,7 @@ constexpr uint32_t adp_stopped_application_exit = 0x20026u, adp_stopped_run_time
 
 extern "C" void SysTick_Handler() { g_systick_wraps = g_systick_wraps + 1; }
 
-extern "C" void port_init(void) {
+extern "C" void topogrid_port_init(void) {
   reg(syst_rvr) = systick_reload;
   reg(syst_cvr) = 0;
   reg(syst_csr) = 0x7u;  // processor clock, interrupt on wrap, enabled
@@ -45,9 +45,9 @@ extern "C" void port_init(void) {
 #endif
 }
 
-extern "C" void port_write(const char* text) { semihost(sys_write0, text); }
+extern "C" void topogrid_port_write(const char* text) { semihost(sys_write0, text); }
 
-extern "C" void port_exit(int status) {
+extern "C" void topogrid_port_exit(int status) {
   // SYS_EXIT_EXTENDED carries the status; plain SYS_EXIT (the fallback) only says 0 or not.
   const uint32_t block[2] = {adp_stopped_application_exit, static_cast<uint32_t>(status)};
   semihost(sys_exit_extended, block);
@@ -57,7 +57,7 @@ extern "C" void port_exit(int status) {
   }
 }
 
-extern "C" uint32_t port_ticks(void) {
+extern "C" uint32_t topogrid_port_ticks(void) {
   // Read the wrap count on both sides of the counter so that a wrap in between is seen.
   for (;;) {
     const uint32_t wraps = g_systick_wraps;
@@ -66,11 +66,11 @@ extern "C" uint32_t port_ticks(void) {
   }
 }
 
-extern "C" uint32_t port_tick_hz(void) { return core_hz; }
+extern "C" uint32_t topogrid_port_tick_hz(void) { return core_hz; }
 
-extern "C" uint32_t port_cycles(void) {
+extern "C" uint32_t topogrid_port_cycles(void) {
 #if defined(__ARM_ARCH_6M__)
-  return port_ticks();  // v6-M has no DWT cycle counter: SysTick counts processor cycles
+  return topogrid_port_ticks();  // v6-M has no DWT cycle counter: SysTick counts processor cycles
 #else
   return reg(dwt_cyccnt);
 #endif

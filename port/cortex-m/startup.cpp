@@ -17,7 +17,7 @@ void SysTick_Handler();  // port_cortex_m.cpp: extends SysTick to 32 bits
 namespace {
 
 // A fault or an unexpected interrupt ends the run with a status no test accepts.
-extern "C" void Default_Handler() { port_exit(0xDE); }
+extern "C" void Default_Handler() { topogrid_port_exit(0xDE); }
 
 using vector = void (*)();
 
@@ -49,5 +49,5 @@ extern "C" __attribute__((noreturn, used)) void Reset_Handler() {
 #endif
   topogrid_port::paint_stack(reinterpret_cast<uintptr_t>(__builtin_frame_address(0)), 64);
   for (auto f = __init_array_start; f < __init_array_end; ++f) (*f)();
-  port_exit(main());
+  topogrid_port_exit(main());
 }

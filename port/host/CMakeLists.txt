@@ -13,7 +13,7 @@ add_library(topogrid_host STATIC
   src/occupancy.cpp
   src/map_files.cpp)
 target_include_directories(topogrid_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(topogrid_host PUBLIC PNG::PNG PRIVATE yaml-cpp)
+target_link_libraries(topogrid_host PUBLIC PNG::PNG topogrid_core PRIVATE yaml-cpp)
 target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)
 
 # The command: steps 1-5 from the core, 6-10 from the graph module (core/graph).

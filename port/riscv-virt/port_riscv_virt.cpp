@@ -27,12 +27,12 @@ constexpr uint32_t mtime_hz = 10000000u;        // the virt machine's timebase
 extern "C" __attribute__((noreturn, used)) void riscv_virt_start() {
   topogrid_port::paint_stack(reinterpret_cast<uintptr_t>(__builtin_frame_address(0)), 64);
   for (auto f = __init_array_start; f < __init_array_end; ++f) (*f)();
-  port_exit(main());
+  topogrid_port_exit(main());
 }
 
-extern "C" void port_init(void) {}
+extern "C" void topogrid_port_init(void) {}
 
-extern "C" void port_write(const char* text) {
+extern "C" void topogrid_port_write(const char* text) {
   for (; *text; ++text) {
     while ((reg8(uart_base + 5) & lsr_thr_empty) == 0) {
     }
@@ -40,14 +40,14 @@ extern "C" void port_write(const char* text) {
   }
 }
 
-extern "C" void port_exit(int status) {
+extern "C" void topogrid_port_exit(int status) {
   const uint32_t code = static_cast<uint32_t>(status) & 0xFFFFu;
   reg32(test_finisher) = code == 0 ? 0x5555u : ((code << 16) | 0x3333u);
   for (;;) {
   }
 }
 
-extern "C" uint32_t port_cycles(void) {
+extern "C" uint32_t topogrid_port_cycles(void) {
   uint32_t value;
   // The CSR instructions are the Zicsr extension, which binutils 2.40 no longer implies; it is
   // enabled here only, because -march=rv32imac_zicsr would miss GCC 12's rv32imac multilib.
@@ -55,6 +55,6 @@ extern "C" uint32_t port_cycles(void) {
   return value;
 }
 
-extern "C" uint32_t port_ticks(void) { return reg32(clint_mtime); }
+extern "C" uint32_t topogrid_port_ticks(void) { return reg32(clint_mtime); }
 
-extern "C" uint32_t port_tick_hz(void) { return mtime_hz; }
+extern "C" uint32_t topogrid_port_tick_hz(void) { return mtime_hz; }

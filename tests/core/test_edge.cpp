@@ -116,7 +116,7 @@ TEST(EdgeTest, ExtendedGvgPutsEdgesAtDistanceLFromWalls) {
   for (bool extended : {false, true}) {
     owned_workspace<int16_t> w(g.width, g.height);
     skeleton_params p = params_at(61, 61, 500, kD5);
-    p.egvg_half_px = extended ? 2 * L : 0;
+    p.egvg_distance_half_px = extended ? 2 * L : 0;
     skeleton_of(g, p, w);
     // Along the middle of the top wall, a plain GVG has nothing near the wall; the EGVG has
     // an edge where the clearance reaches L.
@@ -148,7 +148,7 @@ TEST(EdgeTest, RecomputesForAnotherRobotSizeWithoutStepsThreeAndFour) {
   skeleton_params p = params_at(70, 6, 200, kD5);
   skeleton_of(g, p, w);
   CHECK_TRUE(w.ws.edges > 0);
-  p.robot_half_px = 13;  // D = 6.5 px: 2D = 13 > 12
+  p.robot_radius_half_px = 13;  // D = 6.5 px: 2D = 13 > 12
   LONGS_EQUAL(0, static_cast<int>(edge_test(w.ws, p)));
   LONGS_EQUAL(0, static_cast<long>(w.ws.edges));
   LONGS_EQUAL(0, static_cast<long>(edges_of(w.ws).xy.size()));

@@ -41,7 +41,7 @@ TEST(Modes, Int8AndInt16AgreeOnRandomGrids) {
     g.at(64, 60) = kFree;
     skeleton_params p = params_at(64, 60, 150, 4 + static_cast<uint32_t>(trial % 8));
     p.all_occupied = (trial % 3) == 0;
-    p.egvg_half_px = (trial % 4) == 0 ? 30 : 0;
+    p.egvg_distance_half_px = (trial % 4) == 0 ? 30 : 0;
     check_same(g, p);
   }
 }

@@ -135,8 +135,8 @@ TEST(Wavefront, RejectsBadArguments) {
   LONGS_EQUAL(static_cast<int>(status::origin_outside), static_cast<int>(run_wavefront(g, params_at(-1, 5, 10, 4), w)));
   LONGS_EQUAL(static_cast<int>(status::origin_occupied), static_cast<int>(run_wavefront(g, params_at(3, 3, 10, 4), w)));
   LONGS_EQUAL(static_cast<int>(status::bad_range), static_cast<int>(run_wavefront(g, params_at(5, 5, 0, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_size), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 1), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_size), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 0), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 1), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 0), w)));
   drawn_grid other(21, 20);
   LONGS_EQUAL(static_cast<int>(status::bad_size), static_cast<int>(run_wavefront(other, params_at(5, 5, 10, 4), w)));
   std::vector<cell<int16_t>> small(399);

@@ -35,8 +35,8 @@ status model_status(const fuzz_case& c, bool origin_occupied) {
   if (p.origin_x < 0 || p.origin_y < 0 || p.origin_x >= c.width || p.origin_y >= c.height)
     return status::origin_outside;
   if (p.range_px < 1 || p.range_px > 32767) return status::bad_range;
-  if (p.robot_half_px < 2 || p.robot_half_px > 65535) return status::bad_robot_size;
-  if (p.egvg_half_px > 65535) return status::bad_range;
+  if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > 65535) return status::bad_robot_radius;
+  if (p.egvg_distance_half_px > 65535) return status::bad_range;
   const int64_t reach = int64_t(p.range_px) + 1;
   const int64_t x0 = p.origin_x - reach < 0 ? 0 : p.origin_x - reach;
   const int64_t x1 = p.origin_x + reach > c.width - 1 ? c.width - 1 : p.origin_x + reach;
@@ -170,8 +170,8 @@ void fuzz_wild_sizes(byte_reader& in) {
   p.origin_x = int32_t(in.u32());
   p.origin_y = int32_t(in.u32());
   p.range_px = int32_t(in.u32());
-  p.robot_half_px = in.u32();
-  p.egvg_half_px = in.u32();
+  p.robot_radius_half_px = in.u32();
+  p.egvg_distance_half_px = in.u32();
   fuzz_case c;
   c.width = w;
   c.height = h;

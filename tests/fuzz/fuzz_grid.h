@@ -68,14 +68,14 @@ inline void decode_case(uint8_t opt, byte_reader& in, fuzz_case& c) {
     p.origin_x = int16_t(in.u16());
     p.origin_y = int16_t(in.u16());
     p.range_px = int16_t(in.u16());
-    p.robot_half_px = in.u8() < 128 ? in.u8() : 65530u + in.u8() % 12;
-    p.egvg_half_px = egvg ? (in.u8() < 200 ? in.u8() : 65530u + in.u8() % 12) : 0;
+    p.robot_radius_half_px = in.u8() < 128 ? in.u8() : 65530u + in.u8() % 12;
+    p.egvg_distance_half_px = egvg ? (in.u8() < 200 ? in.u8() : 65530u + in.u8() % 12) : 0;
   } else {
     p.origin_x = in.u8() % c.width;
     p.origin_y = in.u8() % c.height;
     p.range_px = 1 + in.u8();
-    p.robot_half_px = 2 + in.u8() % 40;
-    p.egvg_half_px = egvg ? in.u8() % 80 : 0;
+    p.robot_radius_half_px = 2 + in.u8() % 40;
+    p.egvg_distance_half_px = egvg ? in.u8() % 80 : 0;
   }
   const int32_t stride = c.row_stride();
   const size_t n = size_t(stride) * size_t(c.height);

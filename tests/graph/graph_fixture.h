@@ -78,7 +78,7 @@ std::string picture_of(const topogrid::workspace<T>& ws) {
 }
 
 struct pipeline_options {
-  uint32_t robot_half_px = 4;  // 2D in half pixels: D = 2 px
+  uint32_t robot_radius_half_px = 4;  // D = 2 px, in half pixels
   int32_t range = 0;           // 0: the whole grid
   topogrid::graph_params graph;
   uint32_t max_vertices = 4096, max_edges = 8192, max_pixels = 1u << 20, max_vertex_pixels = 1u << 18,
@@ -90,7 +90,7 @@ built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy, const pipe
   built_graph out;
   owned_workspace<T> w(g.width, g.height);
   const int32_t range = o.range ? o.range : (g.width > g.height ? g.width : g.height) * 2;
-  topogrid::skeleton_params p = params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_half_px);
+  topogrid::skeleton_params p = params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_radius_half_px);
   out.skeleton_status = topogrid::extract_skeleton(g.view(), p, w.ws);
   owned_pools pools(o.max_vertices, o.max_edges, o.max_pixels, o.max_vertex_pixels, o.max_queue);
   out.status = topogrid::build_graph(w.ws, o.graph, pools.view(), out.result);

@@ -23,7 +23,7 @@ struct timed_graph {
 };
 
 struct run_options {
-  uint32_t robot_half_px = kRobotHalfPx;
+  uint32_t robot_radius_half_px = kRobotHalfPx;
   bool all_occupied = false;  // step 3'
   topogrid::graph_params graph;
 };
@@ -32,7 +32,7 @@ timed_graph run_timed(const drawn_grid& map, int32_t ox, int32_t oy, const run_o
   timed_graph t;
   owned_workspace<int16_t> w(map.width, map.height);
   const int32_t range = map.width < map.height ? map.width : map.height;
-  topogrid::skeleton_params p = params_at(ox, oy, range, o.robot_half_px);
+  topogrid::skeleton_params p = params_at(ox, oy, range, o.robot_radius_half_px);
   p.all_occupied = o.all_occupied;
   owned_pools pools(1u << 14, 1u << 15, 1u << 20, 1u << 18, 1u << 18);
   const auto t0 = std::chrono::steady_clock::now();
@@ -168,7 +168,7 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
   cases.push_back({"hall, 8 px walls", thick_walled_hall(8)});
   cases.push_back({"hall, 14 px walls", thick_walled_hall(14)});
   run_options o;
-  o.robot_half_px = 10;  // D = 5 px
+  o.robot_radius_half_px = 10;  // D = 5 px
   o.all_occupied = true;
   o.graph.keep = topogrid::keep_mode::all;
   long worst_v = 0, worst_c = 0;

@@ -48,7 +48,7 @@ topogrid::skeleton_params base_params(int origin_x, int origin_y, int range) {
   p.origin_x = origin_x;
   p.origin_y = origin_y;
   p.range_px = range;
-  p.robot_half_px = 2;
+  p.robot_radius_half_px = 2;
   return p;
 }
 

@@ -43,7 +43,7 @@ topogrid_params c_params() {
   p.origin_x = 8;
   p.origin_y = 8;
   p.range_px = 80;
-  p.robot_half_px = 4;
+  p.robot_radius_half_px = 4;
   return p;
 }
 

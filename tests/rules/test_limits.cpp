@@ -77,7 +77,7 @@ TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
   // not overflow (M^2 ~ 1.07e9 against 2D^2 = 65535^2 ~ 4.29e9: not an edge for the largest D).
   LONGS_EQUAL(0, w.ws.edges);
   skeleton_params small = p;
-  small.robot_half_px = 2;
+  small.robot_radius_half_px = 2;
   CHECK(edge_test(w.ws, small) == status::ok);
   CHECK(w.ws.edges > 0);
 }
@@ -133,12 +133,12 @@ TEST(ZoneBox, Int8RefusalTouchesNoPixel) {
 TEST_GROUP(RobotSize){};
 
 TEST(RobotSize, HalfPixelRange) {
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0)) == status::bad_robot_size);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 1)) == status::bad_robot_size);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0)) == status::bad_robot_radius);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 1)) == status::bad_robot_radius);
   CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 2)) == status::ok);
   CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65535)) == status::ok);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65536)) == status::bad_robot_size);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0xFFFFFFFFu)) == status::bad_robot_size);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65536)) == status::bad_robot_radius);
+  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0xFFFFFFFFu)) == status::bad_robot_radius);
 }
 
 // edge_test checks D on its own (it can be called again with another D).
@@ -148,11 +148,11 @@ TEST(RobotSize, EdgeTestAloneChecksTheRange) {
   owned_workspace<int16_t> w(10, 10);
   skeleton_params p = params_at(5, 5, 20, 2);
   CHECK(run_steps(g, p, w) == status::ok);
-  p.robot_half_px = 1;
-  CHECK(edge_test(w.ws, p) == status::bad_robot_size);
-  p.robot_half_px = 65536;
-  CHECK(edge_test(w.ws, p) == status::bad_robot_size);
-  p.robot_half_px = 65535;
+  p.robot_radius_half_px = 1;
+  CHECK(edge_test(w.ws, p) == status::bad_robot_radius);
+  p.robot_radius_half_px = 65536;
+  CHECK(edge_test(w.ws, p) == status::bad_robot_radius);
+  p.robot_radius_half_px = 65535;
   CHECK(edge_test(w.ws, p) == status::ok);
   LONGS_EQUAL(0, w.ws.edges);  // nothing is 32767 px wide here
 }
@@ -166,9 +166,9 @@ TEST(Range, RangeAndEgvgLimits) {
   CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side, 2)) == status::ok);
   CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side + 1, 2)) == status::bad_range);
   skeleton_params p = params_at(5, 5, 5, 2);
-  p.egvg_half_px = 65535;
+  p.egvg_distance_half_px = 65535;
   CHECK(check_params<int16_t>(10, 10, p) == status::ok);
-  p.egvg_half_px = 65536;
+  p.egvg_distance_half_px = 65536;
   CHECK(check_params<int16_t>(10, 10, p) == status::bad_range);
 }
 

@@ -61,12 +61,12 @@ struct owned_workspace {
   }
 };
 
-inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range, uint32_t robot_half_px) {
+inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range, uint32_t robot_radius_half_px) {
   topogrid::skeleton_params p;
   p.origin_x = ox;
   p.origin_y = oy;
   p.range_px = range;
-  p.robot_half_px = robot_half_px;
+  p.robot_radius_half_px = robot_radius_half_px;
   p.binarize = topogrid::occupancy_grid_binarization();
   return p;
 }

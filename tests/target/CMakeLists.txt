@@ -6,7 +6,7 @@ find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
 set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
 file(GLOB core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
-set(robot_half_px 10)  # D = 5 px
+set(robot_radius_half_px 10)  # D = 5 px
 
 set(firmware_libraries topogrid_core)
 set(graph_sources)
@@ -32,7 +32,7 @@ function(topogrid_target_image name)
   endforeach()
   add_custom_command(OUTPUT ${gen}
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py --out ${gen}
-            --map-dir ${maps} --robot-half-px ${robot_half_px} ${img_CASES}
+            --map-dir ${maps} --robot-radius-half-px ${robot_radius_half_px} ${img_CASES}
     DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py ${case_files}
     COMMENT "Embedding the maps of ${name}")
 

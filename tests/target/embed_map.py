@@ -63,7 +63,7 @@ def main():
     ap = argparse.ArgumentParser(description=__doc__)
     ap.add_argument("--out", required=True)
     ap.add_argument("--map-dir", default=".")
-    ap.add_argument("--robot-half-px", type=int, required=True)
+    ap.add_argument("--robot-radius-half-px", type=int, required=True)
     ap.add_argument("case", nargs="+")
     args = ap.parse_args()
     cases = [crop_case(c, args.map_dir) for c in args.case]
@@ -80,7 +80,7 @@ def main():
     out.append("const firmware_case firmware_cases[] = {")
     for c in cases:
         out.append(f'  {{"{c["name"]}", cells_{c["name"]}, {c["w"]}, {c["h"]}, {c["ox"]}, {c["oy"]}, '
-                   f'{c["range_px"]}, {args.robot_half_px}}},')
+                   f'{c["range_px"]}, {args.robot_radius_half_px}}},')
     out.append("};")
     out.append(f"const uint32_t firmware_case_count = {len(cases)};")
     with open(args.out, "w") as f:

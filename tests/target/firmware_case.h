@@ -11,7 +11,7 @@ struct firmware_case {
   int32_t origin_x;  // a free pixel near the crop centre
   int32_t origin_y;
   int32_t range_px;
-  uint32_t robot_half_px;  // 2D in half pixels
+  uint32_t robot_radius_half_px;  // D, the robot radius, in half pixels
 };
 
 extern const firmware_case firmware_cases[];

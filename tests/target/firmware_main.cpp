@@ -32,7 +32,7 @@ topogrid::static_graph_pools<TOPOGRID_FW_POOLS> g_pools;
 #endif
 
 // ---- console output without printf ----
-void put(const char* s) { port_write(s); }
+void put(const char* s) { topogrid_port_write(s); }
 
 void put_u32(uint32_t v) {
   char text[11];
@@ -42,7 +42,7 @@ void put_u32(uint32_t v) {
     text[--i] = static_cast<char>('0' + v % 10u);
     v /= 10u;
   } while (v != 0);
-  port_write(&text[i]);
+  topogrid_port_write(&text[i]);
 }
 
 void put_i32(int32_t v) {
@@ -58,7 +58,7 @@ void put_hex32(uint32_t v) {
   char text[11] = {'0', 'x'};
   for (int i = 0; i < 8; ++i) text[2 + i] = "0123456789abcdef"[(v >> (28 - 4 * i)) & 0xFu];
   text[10] = '\0';
-  port_write(text);
+  topogrid_port_write(text);
 }
 
 void put_field(const char* key, uint32_t v) {
@@ -107,17 +107,17 @@ struct step_ticks {
 
 topogrid::status run_steps(const topogrid::grid_view<int8_t>& grid, const topogrid::skeleton_params& p,
                            topogrid::workspace<coord>& ws, step_ticks& t) {
-  const uint32_t c0 = port_cycles();
-  bench_begin();
-  const uint32_t t0 = port_ticks();
+  const uint32_t c0 = topogrid_port_cycles();
+  topogrid_port_bench_begin();
+  const uint32_t t0 = topogrid_port_ticks();
   topogrid::status s = topogrid::wavefront(grid, p, ws);
-  const uint32_t t1 = port_ticks();
+  const uint32_t t1 = topogrid_port_ticks();
   if (s == topogrid::status::ok) s = topogrid::vector_distance_map(ws);
-  const uint32_t t2 = port_ticks();
+  const uint32_t t2 = topogrid_port_ticks();
   if (s == topogrid::status::ok) s = topogrid::edge_test(ws, p);
-  const uint32_t t3 = port_ticks();
-  bench_end();
-  t.cycles = port_cycles() - c0;
+  const uint32_t t3 = topogrid_port_ticks();
+  topogrid_port_bench_end();
+  t.cycles = topogrid_port_cycles() - c0;
   t.wavefront = t1 - t0;
   t.vedm = t2 - t1;
   t.edge = t3 - t2;
@@ -159,9 +159,9 @@ bool run_graph(const firmware_case& fc, topogrid::workspace<coord>& ws) {
   topogrid::graph_params gp;
   gp.keep = topogrid::keep_mode::largest;  // more graph to compare than a speck near the origin
   topogrid::graph_result r;
-  const uint32_t t0 = port_ticks();
+  const uint32_t t0 = topogrid_port_ticks();
   const topogrid::status s = topogrid::build_graph(ws, gp, pools, r);
-  const uint32_t ticks = port_ticks() - t0;
+  const uint32_t ticks = topogrid_port_ticks() - t0;
   const bool ok = s == topogrid::status::ok || s == topogrid::status::truncated;
   put("graph ");
   put(fc.name);
@@ -200,7 +200,7 @@ bool run_case(const firmware_case& fc) {
   p.origin_x = fc.origin_x;
   p.origin_y = fc.origin_y;
   p.range_px = fc.range_px;
-  p.robot_half_px = fc.robot_half_px;
+  p.robot_radius_half_px = fc.robot_radius_half_px;
   p.binarize = topogrid::occupancy_grid_binarization(topogrid::unknown_policy::free);
 
   put("case ");
@@ -216,7 +216,7 @@ bool run_case(const firmware_case& fc) {
   put(",");
   put_i32(fc.origin_y);
   put_field("range_px", static_cast<uint32_t>(fc.range_px));
-  put_field("robot_half_px", fc.robot_half_px);
+  put_field("robot_radius_half_px", fc.robot_radius_half_px);
   put("\n");
 
   topogrid::workspace<coord> ws;
@@ -250,7 +250,7 @@ bool run_case(const firmware_case& fc) {
   // Raw counter values; the footprint script turns ticks into instruction counts.
   put("measure ");
   put(fc.name);
-  put_field("tick_hz", port_tick_hz());
+  put_field("tick_hz", topogrid_port_tick_hz());
   put_field("wavefront_ticks", t.wavefront);
   put_field("vedm_ticks", t.vedm);
   put_field("edge_ticks", t.edge);
@@ -268,11 +268,11 @@ bool run_case(const firmware_case& fc) {
 }  // namespace
 
 int main() {
-  port_init();
+  topogrid_port_init();
   bool all_ok = true;
   for (uint32_t i = 0; i < firmware_case_count; ++i) all_ok = run_case(firmware_cases[i]) && all_ok;
   put("measure stack_bytes=");
-  put_u32(port_stack_used());
+  put_u32(topogrid_port_stack_used());
   put("\n");
   put(all_ok ? "done ok\n" : "done FAILED\n");
   return all_ok ? 0 : 1;

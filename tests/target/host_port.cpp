@@ -6,16 +6,16 @@
 #include "topogrid/port.h"
 
 extern "C" {
-void port_init(void) {}
-void port_write(const char* text) { std::fputs(text, stdout); }
-void port_exit(int status) {
+void topogrid_port_init(void) {}
+void topogrid_port_write(const char* text) { std::fputs(text, stdout); }
+void topogrid_port_exit(int status) {
   std::fflush(stdout);
   std::exit(status);
 }
-uint32_t port_cycles(void) { return 0; }
-uint32_t port_ticks(void) { return 0; }
-uint32_t port_tick_hz(void) { return 0; }
-uint32_t port_stack_used(void) { return 0; }
-void bench_begin(void) {}
-void bench_end(void) {}
+uint32_t topogrid_port_cycles(void) { return 0; }
+uint32_t topogrid_port_ticks(void) { return 0; }
+uint32_t topogrid_port_tick_hz(void) { return 0; }
+uint32_t topogrid_port_stack_used(void) { return 0; }
+void topogrid_port_bench_begin(void) {}
+void topogrid_port_bench_end(void) {}
 }

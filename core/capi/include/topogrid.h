@@ -8,7 +8,7 @@
  *
  *   static uint64_t ws_buf[TOPOGRID_WORDS(TOPOGRID_WORKSPACE_BYTES_INT16(W, H))];
  *   static uint64_t pool_buf[TOPOGRID_WORDS(TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(W, H))];
- *   topogrid_params p;  topogrid_default_params(&p);   then set origin, range, robot size
+ *   topogrid_params p;  topogrid_default_params(&p);   then set origin, range, robot radius
  *   topogrid_status s = topogrid_run(&grid, &p, TOPOGRID_INT16, ws_buf, sizeof ws_buf,
  *                                    pool_buf, sizeof pool_buf, &ws, &graph);
  *
@@ -30,7 +30,7 @@ typedef int32_t topogrid_status;
 #define TOPOGRID_BAD_SIZE (-1)          /* zero width or height, or a side over 32767 */
 #define TOPOGRID_ORIGIN_OUTSIDE (-2)    /* the wavefront origin is not inside the grid */
 #define TOPOGRID_ORIGIN_OCCUPIED (-3)   /* the origin pixel is occupied */
-#define TOPOGRID_BAD_ROBOT_SIZE (-4)    /* robot_half_px out of 2 .. 65535 */
+#define TOPOGRID_BAD_ROBOT_RADIUS (-4)    /* robot_radius_half_px out of 2 .. 65535 */
 #define TOPOGRID_BAD_RANGE (-5)         /* range_px < 1 or too large */
 #define TOPOGRID_BUFFER_TOO_SMALL (-6)  /* the caller's storage is smaller than needed */
 #define TOPOGRID_ZONE_TOO_LARGE (-7)    /* the reachable zone is too wide for int8 mode (128 px) */
@@ -100,8 +100,8 @@ typedef struct topogrid_params {
   /* steps 3-5 */
   int32_t origin_x, origin_y;  /* wavefront origin: a free pixel */
   int32_t range_px;            /* Euclidean range r in pixels */
-  uint32_t robot_half_px;      /* 2D: robot size D in half pixels (D = 5 px -> 10) */
-  uint32_t egvg_half_px;       /* 2L for the Extended GVG; 0 = plain GVG */
+  uint32_t robot_radius_half_px;      /* D, the robot radius, in half pixels (D = 5 px -> 10) */
+  uint32_t egvg_distance_half_px;       /* L, the Extended GVG distance, in half pixels; 0 = plain GVG */
   uint8_t all_occupied;        /* 1: step 3' (every occupied pixel a seed) */
   /* step 2: a cell is occupied when its value > threshold; a cell equal to unknown_value
    * (when has_unknown) follows unknown_policy instead */
@@ -116,7 +116,7 @@ typedef struct topogrid_params {
 
 /* nav_msgs/OccupancyGrid cells (-1 unknown, 0..100, occupied above 50), unknown = free,
  * keep the nearest component, no merging, plain GVG, wavefront. The origin, range_px and
- * robot_half_px are set to 0: the caller must set them. */
+ * robot_radius_half_px are set to 0: the caller must set them. */
 void topogrid_default_params(topogrid_params* p);
 /* The same for log-odds cells (occupied above 0, no unknown value). */
 void topogrid_log_odds_params(topogrid_params* p);
@@ -156,7 +156,7 @@ topogrid_status topogrid_median_filter(const topogrid_grid* src, void* dst, int3
 topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, const topogrid_params* p);
 
 /* ---- steps 3, 4, 5, one call each (in this order; step 5 may be repeated with another
- * robot size or L) ---- */
+ * robot radius or L) ---- */
 topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p, topogrid_workspace* ws);
 topogrid_status topogrid_vector_distance_map(topogrid_workspace* ws);
 topogrid_status topogrid_edge_test(topogrid_workspace* ws, const topogrid_params* p);

@@ -50,8 +50,8 @@ topogrid::skeleton_params skeleton_params_of(const topogrid_params& p) {
   s.origin_x = p.origin_x;
   s.origin_y = p.origin_y;
   s.range_px = p.range_px;
-  s.robot_half_px = p.robot_half_px;
-  s.egvg_half_px = p.egvg_half_px;
+  s.robot_radius_half_px = p.robot_radius_half_px;
+  s.egvg_distance_half_px = p.egvg_distance_half_px;
   s.all_occupied = p.all_occupied != 0;
   s.binarize.threshold = p.threshold;
   s.binarize.has_unknown = p.has_unknown != 0;

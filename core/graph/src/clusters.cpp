@@ -160,8 +160,8 @@ void builder<T>::cluster_vertices() {
   for (uint32_t i = 0; i < n; ++i) {
     const uint32_t c = e[i].link;
     if (c == none_id || pools_.vertices[c].clearance2 != none_id) continue;
-    const int32_t ddx = key_x(e[i].key) * 16 - pools_.vertices[c].x_q4;
-    const int32_t ddy = key_y(e[i].key) * 16 - pools_.vertices[c].y_q4;
+    const int32_t ddx = key_x(e[i].key) * int32_t(graph_q4_one) - pools_.vertices[c].x_q4;
+    const int32_t ddy = key_y(e[i].key) * int32_t(graph_q4_one) - pools_.vertices[c].y_q4;
     const uint32_t d2 = static_cast<uint32_t>(ddx * ddx + ddy * ddy);
     graph_cluster_work& w = pools_.clusters[c];
     if (d2 < w.spare) {

@@ -69,7 +69,7 @@ bool builder<T>::merge_at(uint32_t v) {
   append_chain(e1, u);
   const graph_vertex& c = pools_.vertices[v];
   pools_.pixels[res_.pixel_count++] =
-      graph_pixel{static_cast<uint16_t>((c.x_q4 + 8) / 16), static_cast<uint16_t>((c.y_q4 + 8) / 16)};
+      graph_pixel{static_cast<uint16_t>((c.x_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one)), static_cast<uint16_t>((c.y_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one))};
   append_chain(e2, v);
   e1.a = u;
   e1.b = w;

@@ -266,8 +266,8 @@ uint32_t builder<T>::add_chain_vertex(const graph_pixel& p) {
 
 template <typename T>
 uint32_t builder<T>::centre_gap_q4(uint32_t v, const graph_pixel& p) const {
-  const int64_t dx = static_cast<int64_t>(p.x) * 16 - pools_.vertices[v].x_q4;
-  const int64_t dy = static_cast<int64_t>(p.y) * 16 - pools_.vertices[v].y_q4;
+  const int64_t dx = static_cast<int64_t>(p.x) * graph_q4_one - pools_.vertices[v].x_q4;
+  const int64_t dy = static_cast<int64_t>(p.y) * graph_q4_one - pools_.vertices[v].y_q4;
   return isqrt64(static_cast<uint64_t>(dx * dx + dy * dy));
 }
 

@@ -41,14 +41,15 @@ template <typename T>
 status edge_test(workspace<T>& ws, const skeleton_params& p) {
   if (ws.cells == nullptr) return status::bad_argument;
   if (ws.stage < 4) return status::not_ready;
-  if (p.robot_half_px < 2 || p.robot_half_px > max_half_px) return status::bad_robot_size;
-  if (p.egvg_half_px > max_half_px) return status::bad_range;
-  // With D2 = 2D in half pixels: M >= 2D  <=>  M^2 >= D2^2;  M' >= D  <=>  M'^2 >= ceil(D2^2 / 4).
-  const uint32_t d2 = p.robot_half_px;
-  const uint32_t m_min2 = d2 * d2;
+  if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
+  if (p.egvg_distance_half_px > max_half_px) return status::bad_range;
+  // robot_radius_half_px is D in half pixels, i.e. 2D in whole pixels, so
+  // M >= 2D  <=>  M^2 >= diameter^2;  M' >= D  <=>  M'^2 >= ceil(diameter^2 / 4).
+  const uint32_t robot_diameter_px = p.robot_radius_half_px;
+  const uint32_t m_min2 = robot_diameter_px * robot_diameter_px;
   const uint32_t mp_min2 = m_min2 / 4u + ((m_min2 % 4u) != 0u ? 1u : 0u);
-  const bool egvg = p.egvg_half_px != 0;
-  const uint32_t l2_floor = egvg ? (p.egvg_half_px * p.egvg_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
+  const bool egvg = p.egvg_distance_half_px != 0;
+  const uint32_t l2_floor = egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
   const vector_at missing = {false, 0, 0};
   const int32_t last = ws.box.width() - 1;

@@ -8,7 +8,7 @@ const char* status_name(status s) {
     case status::bad_size: return "bad_size";
     case status::origin_outside: return "origin_outside";
     case status::origin_occupied: return "origin_occupied";
-    case status::bad_robot_size: return "bad_robot_size";
+    case status::bad_robot_radius: return "bad_robot_radius";
     case status::bad_range: return "bad_range";
     case status::buffer_too_small: return "buffer_too_small";
     case status::zone_too_large: return "zone_too_large";

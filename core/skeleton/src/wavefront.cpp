@@ -121,8 +121,8 @@ status check_params(int32_t width, int32_t height, const skeleton_params& p) {
   if (width < 1 || height < 1 || width > max_side || height > max_side) return status::bad_size;
   if (p.origin_x < 0 || p.origin_y < 0 || p.origin_x >= width || p.origin_y >= height) return status::origin_outside;
   if (p.range_px < 1 || p.range_px > max_side) return status::bad_range;
-  if (p.robot_half_px < 2 || p.robot_half_px > max_half_px) return status::bad_robot_size;
-  if (p.egvg_half_px > max_half_px) return status::bad_range;
+  if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
+  if (p.egvg_distance_half_px > max_half_px) return status::bad_range;
   const int32_t reach = p.range_px + 1;  // seeds lie one pixel beyond the range
   const int32_t bw = min32(width - 1, p.origin_x + reach) - max32(0, p.origin_x - reach) + 1;
   const int32_t bh = min32(height - 1, p.origin_y + reach) - max32(0, p.origin_y - reach) + 1;

@@ -45,7 +45,7 @@ double parse_length(const std::string& option, const std::string& text) {
 const char* cli_usage() {
   return "usage: topogrid MAP.yaml|MAP.pgm|MAP.png [options]\n"
          "Lengths are in metres for a YAML map and in pixels for a plain image (--px: pixels always).\n"
-         "  --robot-radius R      robot size D (required; rounded up to the next half pixel)\n"
+         "  --robot-radius R      robot radius D (required; rounded up to the next half pixel)\n"
          "  --px                  lengths in pixels even with a YAML map\n"
          "  --origin X,Y          wavefront origin in pixels (default: the free pixel nearest the centre)\n"
          "  --origin-world X,Y    the same in map coordinates (metres), for a YAML map\n"

@@ -1,6 +1,7 @@
 // networkx node-link JSON and GraphML (graph_formats.h). The attributes are listed once, as
 // (name, value) records, and each format renders the same list, so the two cannot drift apart.
 #include "topogrid_host/graph_formats.h"
+#include "topogrid_host/units.h"
 
 #include <math.h>
 #include <stdio.h>
@@ -36,7 +37,6 @@ struct graph_records {
   std::vector<edge> edges;
 };
 
-double q4(int64_t v) { return static_cast<double>(v) / topogrid::graph_q4_one; }
 
 graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   graph_records g;
@@ -44,14 +44,14 @@ graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   if (map.has_world()) g.graph.push_back(real_attr("resolution", *map.resolution));
   g.graph.push_back(int_attr("origin_x", run.params.origin_x));
   g.graph.push_back(int_attr("origin_y", run.params.origin_y));
-  g.graph.push_back(real_attr("robot_radius_px", run.params.robot_half_px / 2.0));
+  g.graph.push_back(real_attr("robot_radius_px", run.params.robot_radius_half_px / 2.0));
   g.graph.push_back(real_attr("pixel_offset", 0.5));
   g.graph.push_back(text_attr("status", run.truncated ? "truncated" : "ok"));
 
   for (const topogrid::graph_vertex& v : run.vertices) {
-    attributes a = {real_attr("x", q4(v.x_q4)), real_attr("y", q4(v.y_q4))};
+    attributes a = {real_attr("x", q4_to_px(v.x_q4)), real_attr("y", q4_to_px(v.y_q4))};
     if (map.has_world()) {
-      const world_point w = map.pixel_to_world(q4(v.x_q4), q4(v.y_q4));
+      const world_point w = map.pixel_to_world(q4_to_px(v.x_q4), q4_to_px(v.y_q4));
       a.push_back(real_attr("wx", w.x));
       a.push_back(real_attr("wy", w.y));
     }
@@ -62,7 +62,7 @@ graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   for (size_t i = 0; i < run.edges.size(); ++i) {
     const topogrid::graph_edge& e = run.edges[i];
     g.edges.push_back({e.a, e.b,
-                       {int_attr("id", static_cast<long long>(i)), real_attr("length_px", q4(e.length_q4)),
+                       {int_attr("id", static_cast<long long>(i)), real_attr("length_px", q4_to_px(e.length_q4)),
                         real_attr("min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))),
                         int_attr("pixel_count", e.pixel_count)}});
   }

@@ -11,6 +11,7 @@
 #include <nlohmann/json.hpp>
 
 #include "topogrid_host/outputs.h"
+#include "topogrid_host/units.h"
 
 namespace topogrid_host {
 namespace {
@@ -26,7 +27,6 @@ const char* keep_name(topogrid::keep_mode k) {
   return "nearest";
 }
 
-double q4(int64_t v) { return static_cast<double>(v) / topogrid::graph_q4_one; }
 
 }  // namespace
 
@@ -45,9 +45,9 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j["origin_world"] = {w.x, w.y};
   }
   json params;
-  params["robot_radius_px"] = run.params.robot_half_px / 2.0;
+  params["robot_radius_px"] = run.params.robot_radius_half_px / 2.0;
   params["range_px"] = run.params.range_px;
-  params["egvg_px"] = run.params.egvg_half_px ? json(run.params.egvg_half_px / 2.0) : json(nullptr);
+  params["egvg_px"] = run.params.egvg_distance_half_px ? json(run.params.egvg_distance_half_px / 2.0) : json(nullptr);
   params["wavefront"] = !run.params.all_occupied;
   params["unknown"] = o.unknown == topogrid::unknown_policy::free ? "free" : "occupied";
   params["keep"] = keep_name(o.keep);
@@ -72,12 +72,12 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   for (size_t i = 0; i < run.vertices.size(); ++i) {
     const topogrid::graph_vertex& v = run.vertices[i];
     json jv = {{"id", i},
-               {"x", q4(v.x_q4)},
-               {"y", q4(v.y_q4)},
+               {"x", q4_to_px(v.x_q4)},
+               {"y", q4_to_px(v.y_q4)},
                {"clearance_px", sqrt(static_cast<double>(v.clearance2))},
                {"degree", v.degree}};
     if (world) {
-      const world_point w = map.pixel_to_world(q4(v.x_q4), q4(v.y_q4));
+      const world_point w = map.pixel_to_world(q4_to_px(v.x_q4), q4_to_px(v.y_q4));
       jv["wx"] = w.x;
       jv["wy"] = w.y;
     }
@@ -102,7 +102,7 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     json je = {{"id", i},
                {"a", e.a},
                {"b", e.b},
-               {"length_px", q4(e.length_q4)},
+               {"length_px", q4_to_px(e.length_q4)},
                {"min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))},
                {"pixels", pixels}};
     if (world) {  // world coordinates of `pixels`, element by element

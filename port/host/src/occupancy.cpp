@@ -1,6 +1,7 @@
 // Image pixels -> OccupancyGrid values, Nav2 map_io semantics (see map.h for the rule).
 #include <math.h>
 
+#include "topogrid/grid.h"
 #include "topogrid_host/map.h"
 
 namespace topogrid_host {
@@ -16,7 +17,8 @@ const char* map_mode_name(map_mode m) {
 
 namespace {
 
-constexpr int8_t unknown = -1, free_cell = 0, occupied = 100;
+constexpr int8_t unknown = topogrid::occupancy_unknown, free_cell = topogrid::occupancy_free,
+                 occupied = topogrid::occupancy_occupied;
 
 // The pixel as the sum of the channels Nav2 averages, over `den` = count * maxval.
 struct shade_sum {

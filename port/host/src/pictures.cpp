@@ -5,6 +5,7 @@
 #include <stdio.h>
 
 #include "topogrid_host/image.h"
+#include "topogrid_host/units.h"
 #include "topogrid_host/outputs.h"
 
 namespace topogrid_host {
@@ -71,7 +72,6 @@ struct canvas {
 // Centre of a map position (pixel units, integer = pixel centre) in picture coordinates.
 double to_picture(double v, int32_t scale) { return (v + 0.5) * scale; }
 
-double vertex_px(int32_t q4) { return static_cast<double>(q4) / topogrid::graph_q4_one; }
 
 }  // namespace
 
@@ -120,14 +120,14 @@ picture render_png_picture(const occupancy_map& map, const pipeline_output& run)
     const topogrid::graph_pixel& last = run.pixels[e.first_pixel + e.pixel_count - 1];
     const topogrid::graph_vertex& a = run.vertices[e.a];
     const topogrid::graph_vertex& b = run.vertices[e.b];
-    c.line(to_picture(vertex_px(a.x_q4), s), to_picture(vertex_px(a.y_q4), s), to_picture(first.x, s), to_picture(first.y, s),
+    c.line(to_picture(q4_to_px(a.x_q4), s), to_picture(q4_to_px(a.y_q4), s), to_picture(first.x, s), to_picture(first.y, s),
            graph_edge_colour);
-    c.line(to_picture(last.x, s), to_picture(last.y, s), to_picture(vertex_px(b.x_q4), s), to_picture(vertex_px(b.y_q4), s),
+    c.line(to_picture(last.x, s), to_picture(last.y, s), to_picture(q4_to_px(b.x_q4), s), to_picture(q4_to_px(b.y_q4), s),
            graph_edge_colour);
   }
   const double radius = 1.5 + s;
   for (const topogrid::graph_vertex& v : run.vertices)
-    c.disk(to_picture(vertex_px(v.x_q4), s), to_picture(vertex_px(v.y_q4), s), radius, degree_colour(v.degree), {0, 0, 0});
+    c.disk(to_picture(q4_to_px(v.x_q4), s), to_picture(q4_to_px(v.y_q4), s), radius, degree_colour(v.degree), {0, 0, 0});
   const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s);
   const double arm = 4.0 * s + 3.0;
   for (int d = -1; d <= 1; ++d) {  // a cross three pixels thick
@@ -195,19 +195,19 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
     const topogrid::graph_edge& e = run.edges[i];
     const topogrid::graph_vertex& a = run.vertices[e.a];
     const topogrid::graph_vertex& b = run.vertices[e.b];
-    std::string points = num(to_picture(vertex_px(a.x_q4), s)) + "," + num(to_picture(vertex_px(a.y_q4), s));
+    std::string points = num(to_picture(q4_to_px(a.x_q4), s)) + "," + num(to_picture(q4_to_px(a.y_q4), s));
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
       const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
       points += " " + num(to_picture(p.x, s)) + "," + num(to_picture(p.y, s));
     }
-    points += " " + num(to_picture(vertex_px(b.x_q4), s)) + "," + num(to_picture(vertex_px(b.y_q4), s));
+    points += " " + num(to_picture(q4_to_px(b.x_q4), s)) + "," + num(to_picture(q4_to_px(b.y_q4), s));
     svg += "<polyline id=\"e" + std::to_string(i) + "\" points=\"" + points + "\"/>\n";
   }
   svg += "</g>\n<g stroke=\"#000\" stroke-width=\"1\">\n";
   for (size_t i = 0; i < run.vertices.size(); ++i) {
     const topogrid::graph_vertex& v = run.vertices[i];
-    svg += "<circle id=\"v" + std::to_string(i) + "\" cx=\"" + num(to_picture(vertex_px(v.x_q4), s)) + "\" cy=\"" +
-           num(to_picture(vertex_px(v.y_q4), s)) + "\" r=\"" + num(1.5 + s) + "\" fill=\"" + hex(degree_colour(v.degree)) +
+    svg += "<circle id=\"v" + std::to_string(i) + "\" cx=\"" + num(to_picture(q4_to_px(v.x_q4), s)) + "\" cy=\"" +
+           num(to_picture(q4_to_px(v.y_q4), s)) + "\" r=\"" + num(1.5 + s) + "\" fill=\"" + hex(degree_colour(v.degree)) +
            "\"/>\n";
   }
   const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s), arm = 4.0 * s + 3.0;

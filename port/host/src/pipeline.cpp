@@ -33,7 +33,7 @@ std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p,
       return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is outside the grid";
     case status::origin_occupied:
       return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is an occupied pixel";
-    case status::bad_robot_size: return "robot size out of range (1 .. 32767 px)";
+    case status::bad_robot_radius: return "robot radius out of range (1 .. 32767 px)";
     case status::bad_range: return "range out of range";
     case status::zone_too_large: return "the zone the wavefront can reach is too large for the int16 workspace";
     case status::bad_size: return "grid size " + std::to_string(map.width) + "x" + std::to_string(map.height) + " out of range";
@@ -71,7 +71,7 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
   } else {
     int32_t dx = 0, dy = 0;
     // The robot's square: side 2 * ceil(D) + 1 pixels around the origin, all known free.
-    const int32_t k = static_cast<int32_t>((out.params.robot_half_px + 1) / 2);
+    const int32_t k = static_cast<int32_t>((out.params.robot_radius_half_px + 1) / 2);
     if (!default_origin(out.cells, map.width, map.height, out.params.binarize, k, dx, dy))
       throw pipeline_problem{"no free pixel for the wavefront origin"};
     out.params.origin_x = dx;
@@ -89,13 +89,13 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
 void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
   const double robot_px = to_px(*o.robot_radius, map, o);
   if (robot_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--robot-radius is over the limit"};
-  out.params.robot_half_px = length_to_half_px(robot_px);
-  if (out.params.robot_half_px < 2)
+  out.params.robot_radius_half_px = length_to_half_px(robot_px);
+  if (out.params.robot_radius_half_px < 2)
     throw pipeline_problem{"--robot-radius is under one pixel (" + std::to_string(robot_px) + " px)"};
   if (o.egvg) {
     const double l_px = to_px(*o.egvg, map, o);
     if (l_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--egvg is over the limit"};
-    out.params.egvg_half_px = length_to_half_px(l_px);
+    out.params.egvg_distance_half_px = length_to_half_px(l_px);
   }
   double range_px = o.range ? to_px(*o.range, map, o) : static_cast<double>(map.width < map.height ? map.width : map.height);
   range_px = ceil(range_px - 1e-9);

@@ -33,7 +33,7 @@ int main(void) {
   p.origin_x = 5;
   p.origin_y = 5;
   p.range_px = 40;
-  p.robot_half_px = 2;
+  p.robot_radius_half_px = 2;
   s = topogrid_run(&grid, &p, TOPOGRID_INT8, ws_storage, sizeof ws_storage, pool_storage, sizeof pool_storage,
                    &ws, &g);
   printf("consumer_c: %s, %u vertices, %u edges, %u cycles\n", topogrid_status_name(s), (unsigned)g.vertex_count,

@@ -28,7 +28,7 @@ int main() {
   p.origin_x = 5;
   p.origin_y = 5;
   p.range_px = 40;
-  p.robot_half_px = 2;
+  p.robot_radius_half_px = 2;
   p.binarize = topogrid::occupancy_grid_binarization();
   topogrid::workspace<int16_t> ws = workspace.view();
   topogrid::status s = topogrid::extract_skeleton(grid, p, ws);

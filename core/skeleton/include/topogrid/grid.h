@@ -9,6 +9,12 @@
 
 namespace topogrid {
 
+// nav_msgs/OccupancyGrid values: -1 unknown, 0 (free) .. 100 (occupied), occupied above 50.
+constexpr int8_t occupancy_unknown = -1;
+constexpr int8_t occupancy_free = 0;
+constexpr int8_t occupancy_occupied = 100;
+constexpr int16_t occupancy_threshold_percent = 50;
+
 template <typename V>
 struct grid_view {
   const V* cells = nullptr;
@@ -31,7 +37,7 @@ enum class unknown_policy : uint8_t { free, occupied };
 struct binarize_params {
   int16_t threshold = 0;
   bool has_unknown = false;
-  int16_t unknown_value = -1;
+  int16_t unknown_value = occupancy_unknown;
   unknown_policy unknown = unknown_policy::free;
 };
 
@@ -42,11 +48,11 @@ inline binarize_params log_odds_binarization(int16_t threshold = 0) {
   return b;
 }
 inline binarize_params occupancy_grid_binarization(unknown_policy unknown = unknown_policy::free,
-                                                   int16_t threshold_percent = 50) {
+                                                   int16_t threshold_percent = occupancy_threshold_percent) {
   binarize_params b;
   b.threshold = threshold_percent;
   b.has_unknown = true;
-  b.unknown_value = -1;
+  b.unknown_value = occupancy_unknown;
   b.unknown = unknown;
   return b;
 }

@@ -41,7 +41,7 @@ template <typename T>
 status vector_distance_map(workspace<T>& ws);
 
 // Step 5: sets flag::edge on the reached pixels that pass the edge test. Can be called again
-// with another robot size or L without recomputing steps 3-4.
+// with another robot radius or L without recomputing steps 3-4.
 template <typename T>
 status edge_test(workspace<T>& ws, const skeleton_params& params);
 
