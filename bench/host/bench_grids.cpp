@@ -20,7 +20,8 @@ drawn_grid crop(const drawn_grid& map, int32_t size, int32_t cx, int32_t cy) {
     for (int32_t x = 0; x < size; ++x) {
       const int32_t sx = cx - size / 2 + x, sy = cy - size / 2 + y;
       if (sx >= 0 && sy >= 0 && sx < map.width && sy < map.height)
-        out.at(x, y) = map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
+        out.at(x, y) =
+            map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
     }
   return out;
 }
@@ -34,8 +35,8 @@ drawn_grid synthetic(int32_t size) {
   for (int32_t x = 40; x < size - 1; x += 40) g.rect(x, 0, x, size - 1, kWall);
   for (int32_t y = 0; y < size; y += 40)
     for (int32_t x = 0; x < size; x += 40) {
-      g.rect(x + 15, y - 1, x + 25, y + 1, kFree);  // a door in the wall above the room
-      g.rect(x - 1, y + 15, x + 1, y + 25, kFree);  // and one in the wall to its left
+      g.rect(x + 15, y - 1, x + 25, y + 1, kFree);   // a door in the wall above the room
+      g.rect(x - 1, y + 15, x + 1, y + 25, kFree);   // and one in the wall to its left
       g.rect(x + 18, y + 8, x + 21, y + 11, kWall);  // a pillar
     }
   g.box(0, 0, size - 1, size - 1);  // closes what the doors opened in the outer wall
@@ -60,7 +61,8 @@ bool load_map(const std::string& name, drawn_grid& out) {
 
 bool make_grid(const std::string& spec, drawn_grid& out) {
   const size_t colon = spec.find(':');
-  const std::string kind = spec.substr(0, colon), rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
+  const std::string kind = spec.substr(0, colon),
+                    rest = colon == std::string::npos ? "" : spec.substr(colon + 1);
   int32_t size = 0;
   if (kind == "synthetic" && parse_size(rest, size)) {
     out = synthetic(size);

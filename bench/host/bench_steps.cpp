@@ -217,17 +217,18 @@ int main(int argc, char** argv) {
   }
 
   if (o.header)
-    printf("grid,width,height,pixels,mode,step,repeats,median_ns,min_ns,median_cpu_ns,median_ticks,min_ticks,"
-           "ns_per_px,ticks_per_px,reached,seeds,edges,vertices,graph_edges,truncated\n");
+    printf(
+        "grid,width,height,pixels,mode,step,repeats,median_ns,min_ns,median_cpu_ns,median_ticks,min_ticks,"
+        "ns_per_px,ticks_per_px,reached,seeds,edges,vertices,graph_edges,truncated\n");
   const double px = static_cast<double>(g.width) * g.height;
   for (int k = 0; k < step_count; ++k) {
     const double mns = median(ns[k]), mtk = median(ticks[k]);
     const double min_ns = *std::min_element(ns[k].begin(), ns[k].end());
     const double min_tk = *std::min_element(ticks[k].begin(), ticks[k].end());
-    printf("%s,%d,%d,%.0f,%s,%s,%d,%.0f,%.0f,%.0f,%.0f,%.0f,%.4f,%.4f,%u,%u,%u,%u,%u,%d\n", o.grid.c_str(), g.width,
-           g.height, px, o.all_occupied ? "all_occupied" : "wavefront", step_names[k], repeats, mns, min_ns,
-           median(cpu[k]), mtk, min_tk, mns / px, mtk / px,
-           pl.w.ws.reached, pl.w.ws.seeds, pl.w.ws.edges, pl.vertices, pl.graph_edges, pl.graph_truncated ? 1 : 0);
+    printf("%s,%d,%d,%.0f,%s,%s,%d,%.0f,%.0f,%.0f,%.0f,%.0f,%.4f,%.4f,%u,%u,%u,%u,%u,%d\n", o.grid.c_str(),
+           g.width, g.height, px, o.all_occupied ? "all_occupied" : "wavefront", step_names[k], repeats, mns,
+           min_ns, median(cpu[k]), mtk, min_tk, mns / px, mtk / px, pl.w.ws.reached, pl.w.ws.seeds,
+           pl.w.ws.edges, pl.vertices, pl.graph_edges, pl.graph_truncated ? 1 : 0);
   }
   return 0;
 }

@@ -10,7 +10,8 @@
 #define FLOOR_PLAN_ORIGIN_X 48 /* a free pixel in the corridor: where the robot stands */
 #define FLOOR_PLAN_ORIGIN_Y 36
 
-static inline void floor_plan_box(int8_t* cells, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int8_t value) {
+static inline void floor_plan_box(int8_t* cells, int32_t x0, int32_t y0, int32_t x1, int32_t y1,
+                                  int8_t value) {
   int32_t x, y;
   for (y = y0; y <= y1; ++y)
     for (x = x0; x <= x1; ++x) cells[y * FLOOR_PLAN_W + x] = value;
@@ -23,7 +24,7 @@ static inline void floor_plan_draw(int8_t* cells) {
   /* the corridor between the rooms above (y < 28) and the room below (y > 44) */
   floor_plan_box(cells, 2, 27, FLOOR_PLAN_W - 3, 28, wall);
   floor_plan_box(cells, 2, 44, FLOOR_PLAN_W - 3, 45, wall);
-  floor_plan_box(cells, 46, 2, 47, 27, wall); /* splits the upper rooms */
+  floor_plan_box(cells, 46, 2, 47, 27, wall);       /* splits the upper rooms */
   floor_plan_box(cells, 14, 27, 23, 28, free_cell); /* doorways */
   floor_plan_box(cells, 66, 27, 75, 28, free_cell);
   floor_plan_box(cells, 40, 44, 51, 45, free_cell);

@@ -50,7 +50,8 @@ int main(int argc, char** argv) {
   topogrid::status s = topogrid::workspace_init(ws, storage.data(), storage.size(), map.width, map.height);
   if (s == topogrid::status::ok) s = topogrid::extract_skeleton(grid, params, ws);
   if (s != topogrid::status::ok) {
-    fprintf(stderr, "%s: %s (origin %d,%d)\n", argv[1], topogrid::status_name(s), params.origin_x, params.origin_y);
+    fprintf(stderr, "%s: %s (origin %d,%d)\n", argv[1], topogrid::status_name(s), params.origin_x,
+            params.origin_y);
     return 1;
   }
 
@@ -81,8 +82,8 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  printf("%s: %dx%d px at %.3f m/px, robot radius %.2f m, origin pixel %d,%d\n", argv[1], map.width, map.height,
-         *map.resolution, radius_m, params.origin_x, params.origin_y);
+  printf("%s: %dx%d px at %.3f m/px, robot radius %.2f m, origin pixel %d,%d\n", argv[1], map.width,
+         map.height, *map.resolution, radius_m, params.origin_x, params.origin_y);
   printf("graph: %u vertices, %u edges, %u cycles\n", g.vertex_count, g.edge_count, g.cycles);
   const double q4 = topogrid::graph_q4_one;
   for (uint32_t i = 0; i < g.vertex_count; ++i) {
@@ -93,8 +94,8 @@ int main(int argc, char** argv) {
   }
   for (uint32_t i = 0; i < g.edge_count; ++i) {
     const topogrid::graph_edge& e = edges[i];
-    printf("edge %u: %u - %u, length %.2f m, narrowest %.2f m\n", i, e.a, e.b, e.length_q4 / q4 * *map.resolution,
-           sqrt(static_cast<double>(e.min_clearance2)) * *map.resolution);
+    printf("edge %u: %u - %u, length %.2f m, narrowest %.2f m\n", i, e.a, e.b,
+           e.length_q4 / q4 * *map.resolution, sqrt(static_cast<double>(e.min_clearance2)) * *map.resolution);
   }
   return 0;
 }

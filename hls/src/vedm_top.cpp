@@ -6,13 +6,13 @@
 namespace topogrid_hls {
 
 void vedm_top(top_in_stream& in, top_out_stream& out, int w, int h) {
-#pragma HLS INTERFACE axis port=in
-#pragma HLS INTERFACE axis port=out
-#pragma HLS INTERFACE s_axilite port=w
-#pragma HLS INTERFACE s_axilite port=h
-#pragma HLS INTERFACE s_axilite port=return
+#pragma HLS INTERFACE axis port = in
+#pragma HLS INTERFACE axis port = out
+#pragma HLS INTERFACE s_axilite port = w
+#pragma HLS INTERFACE s_axilite port = h
+#pragma HLS INTERFACE s_axilite port = return
   static vec16 frame[top_max_w * top_max_h];
-#pragma HLS BIND_STORAGE variable=frame type=RAM_1P impl=URAM
+#pragma HLS BIND_STORAGE variable = frame type = RAM_1P impl = URAM
   vedm_frame<top_max_w, top_max_h>(in, out, frame, w, h);
 }
 

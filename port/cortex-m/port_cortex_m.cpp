@@ -5,7 +5,9 @@
 
 namespace {
 
-inline volatile uint32_t& reg(uintptr_t address) { return *reinterpret_cast<volatile uint32_t*>(address); }
+inline volatile uint32_t& reg(uintptr_t address) {
+  return *reinterpret_cast<volatile uint32_t*>(address);
+}
 
 // SysTick (ARMv6-M and v7-M alike), clocked by the processor clock.
 constexpr uintptr_t syst_csr = 0xE000E010, syst_rvr = 0xE000E014, syst_cvr = 0xE000E018;
@@ -32,7 +34,9 @@ constexpr uint32_t adp_stopped_application_exit = 0x20026u, adp_stopped_run_time
 
 }  // namespace
 
-extern "C" void SysTick_Handler() { g_systick_wraps = g_systick_wraps + 1; }
+extern "C" void SysTick_Handler() {
+  g_systick_wraps = g_systick_wraps + 1;
+}
 
 extern "C" void topogrid_port_init(void) {
   reg(syst_rvr) = systick_reload;
@@ -45,14 +49,16 @@ extern "C" void topogrid_port_init(void) {
 #endif
 }
 
-extern "C" void topogrid_port_write(const char* text) { semihost(sys_write0, text); }
+extern "C" void topogrid_port_write(const char* text) {
+  semihost(sys_write0, text);
+}
 
 extern "C" void topogrid_port_exit(int status) {
   // SYS_EXIT_EXTENDED carries the status; plain SYS_EXIT (the fallback) only says 0 or not.
   const uint32_t block[2] = {adp_stopped_application_exit, static_cast<uint32_t>(status)};
   semihost(sys_exit_extended, block);
-  semihost(sys_exit, reinterpret_cast<const void*>(
-                         static_cast<uintptr_t>(status ? adp_stopped_run_time_error : adp_stopped_application_exit)));
+  semihost(sys_exit, reinterpret_cast<const void*>(static_cast<uintptr_t>(
+                         status ? adp_stopped_run_time_error : adp_stopped_application_exit)));
   for (;;) {
   }
 }
@@ -66,7 +72,9 @@ extern "C" uint32_t topogrid_port_ticks(void) {
   }
 }
 
-extern "C" uint32_t topogrid_port_tick_hz(void) { return core_hz; }
+extern "C" uint32_t topogrid_port_tick_hz(void) {
+  return core_hz;
+}
 
 extern "C" uint32_t topogrid_port_cycles(void) {
 #if defined(__ARM_ARCH_6M__)

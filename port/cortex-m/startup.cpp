@@ -17,7 +17,9 @@ void SysTick_Handler();  // port_cortex_m.cpp: extends SysTick to 32 bits
 namespace {
 
 // A fault or an unexpected interrupt ends the run with a status no test accepts.
-extern "C" void Default_Handler() { topogrid_port_exit(0xDE); }
+extern "C" void Default_Handler() {
+  topogrid_port_exit(0xDE);
+}
 
 using vector = void (*)();
 
@@ -31,7 +33,10 @@ __attribute__((section(".isr_vector"), used)) const vector g_vectors[16] = {
     Default_Handler,  // MemManage
     Default_Handler,  // BusFault
     Default_Handler,  // UsageFault
-    nullptr, nullptr, nullptr, nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
+    nullptr,
     Default_Handler,  // SVCall
     Default_Handler,  // DebugMon
     nullptr,

@@ -13,14 +13,18 @@ int main();
 
 namespace {
 
-inline volatile uint8_t& reg8(uintptr_t address) { return *reinterpret_cast<volatile uint8_t*>(address); }
-inline volatile uint32_t& reg32(uintptr_t address) { return *reinterpret_cast<volatile uint32_t*>(address); }
+inline volatile uint8_t& reg8(uintptr_t address) {
+  return *reinterpret_cast<volatile uint8_t*>(address);
+}
+inline volatile uint32_t& reg32(uintptr_t address) {
+  return *reinterpret_cast<volatile uint32_t*>(address);
+}
 
 constexpr uintptr_t uart_base = 0x10000000;  // ns16550: THR at +0, LSR at +5
 constexpr uint8_t lsr_thr_empty = 0x20;
 constexpr uintptr_t test_finisher = 0x100000;  // 0x5555: pass; (code << 16) | 0x3333: fail
-constexpr uintptr_t clint_mtime = 0x0200BFF8;   // 64-bit, low word read here
-constexpr uint32_t mtime_hz = 10000000u;        // the virt machine's timebase
+constexpr uintptr_t clint_mtime = 0x0200BFF8;  // 64-bit, low word read here
+constexpr uint32_t mtime_hz = 10000000u;       // the virt machine's timebase
 
 }  // namespace
 
@@ -55,6 +59,10 @@ extern "C" uint32_t topogrid_port_cycles(void) {
   return value;
 }
 
-extern "C" uint32_t topogrid_port_ticks(void) { return reg32(clint_mtime); }
+extern "C" uint32_t topogrid_port_ticks(void) {
+  return reg32(clint_mtime);
+}
 
-extern "C" uint32_t topogrid_port_tick_hz(void) { return mtime_hz; }
+extern "C" uint32_t topogrid_port_tick_hz(void) {
+  return mtime_hz;
+}

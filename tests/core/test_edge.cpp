@@ -36,7 +36,8 @@ struct edge_pixels {
   }
 };
 
-edge_pixels edges_of(const workspace<int16_t>& ws, int32_t x0 = 0, int32_t y0 = 0, int32_t x1 = 1 << 30, int32_t y1 = 1 << 30) {
+edge_pixels edges_of(const workspace<int16_t>& ws, int32_t x0 = 0, int32_t y0 = 0, int32_t x1 = 1 << 30,
+                     int32_t y1 = 1 << 30) {
   edge_pixels e;
   for (int32_t y = y0; y <= y1 && y < ws.height; ++y)
     for (int32_t x = x0; x <= x1 && x < ws.width; ++x)
@@ -129,7 +130,7 @@ TEST(EdgeTest, ExtendedGvgPutsEdgesAtDistanceLFromWalls) {
     for (const auto& e : near_top.xy) {
       const cell<int16_t>& c = w.ws.at(e.first, e.second);
       const int32_t n2 = c.dx * c.dx + c.dy * c.dy;
-      CHECK_TRUE(n2 <= L * L);               // never beyond L
+      CHECK_TRUE(n2 <= L * L);              // never beyond L
       CHECK_TRUE(n2 >= (L - 1) * (L - 1));  // on the boundary of the band
     }
     // No pixel farther than L from every wall is an edge, whatever the criteria say.
@@ -191,7 +192,9 @@ TEST_GROUP(AveragePixel) {
     set(21, 20, -6, 6, flag::reached);
     ws.stage = 4;
   }
-  void teardown() override { delete w; }
+  void teardown() override {
+    delete w;
+  }
   void set(int32_t x, int32_t y, int16_t dx, int16_t dy, uint8_t f) {
     cell<int16_t>& c = w->ws.at(x, y);
     c.dx = dx;
@@ -204,7 +207,9 @@ TEST_GROUP(AveragePixel) {
   }
 };
 
-TEST(AveragePixel, OutsideTheZoneTheEdgeStays) { CHECK_TRUE(edge_at_p()); }
+TEST(AveragePixel, OutsideTheZoneTheEdgeStays) {
+  CHECK_TRUE(edge_at_p());
+}
 
 TEST(AveragePixel, CloseToAWallTheEdgeGoes) {
   set(15, 20, 0, 2, flag::reached);  // M' = 2 < D = 5

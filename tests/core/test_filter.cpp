@@ -10,15 +10,16 @@ TEST_GROUP(Filter){};
 
 TEST(Filter, MedianRemovesAHotPixelAndKeepsAWall) {
   drawn_grid g(20, 20, -50);
-  g.at(5, 5) = 100;               // a hot pixel
-  g.rect(12, 0, 14, 19, 100);     // a wall three pixels thick
+  g.at(5, 5) = 100;            // a hot pixel
+  g.rect(12, 0, 14, 19, 100);  // a wall three pixels thick
   std::vector<int8_t> out(g.cells.size());
   LONGS_EQUAL(0, static_cast<int>(median_filter(g.view(), out.data(), 3)));
   LONGS_EQUAL(-50, out[5 * 20 + 5]);
   LONGS_EQUAL(100, out[10 * 20 + 13]);
   LONGS_EQUAL(100, out[10 * 20 + 12]);
   LONGS_EQUAL(-50, out[10 * 20 + 11]);
-  LONGS_EQUAL(static_cast<int>(status::bad_argument), static_cast<int>(median_filter(g.view(), out.data(), 4)));
+  LONGS_EQUAL(static_cast<int>(status::bad_argument),
+              static_cast<int>(median_filter(g.view(), out.data(), 4)));
 }
 
 TEST(Filter, BinomialSmoothingSpreadsAnImpulseByTheKernelWeights) {

@@ -25,12 +25,14 @@ std::vector<double> exact_edt2(const workspace<int16_t>& ws) {
   const double inf = 1e20;
   std::vector<double> f(static_cast<size_t>(w) * h), out(f.size());
   for (int32_t y = 0; y < h; ++y)
-    for (int32_t x = 0; x < w; ++x) f[static_cast<size_t>(y) * w + x] = (ws.flags_at(x, y) & flag::seed) ? 0.0 : inf;
+    for (int32_t x = 0; x < w; ++x)
+      f[static_cast<size_t>(y) * w + x] = (ws.flags_at(x, y) & flag::seed) ? 0.0 : inf;
   auto pass = [&](std::vector<double>& data, int32_t n, int32_t count, int32_t step, int32_t line_step) {
     std::vector<double> line(n), d(n), z(n + 1);
     std::vector<int32_t> v(n);
     for (int32_t l = 0; l < count; ++l) {
-      for (int32_t i = 0; i < n; ++i) line[i] = data[static_cast<size_t>(l) * line_step + static_cast<size_t>(i) * step];
+      for (int32_t i = 0; i < n; ++i)
+        line[i] = data[static_cast<size_t>(l) * line_step + static_cast<size_t>(i) * step];
       int32_t k = 0;
       v[0] = 0;
       z[0] = -inf;
@@ -49,7 +51,8 @@ std::vector<double> exact_edt2(const workspace<int16_t>& ws) {
         while (z[k + 1] < q) ++k;
         d[q] = (q - v[k]) * (q - v[k]) + line[v[k]];
       }
-      for (int32_t i = 0; i < n; ++i) data[static_cast<size_t>(l) * line_step + static_cast<size_t>(i) * step] = d[i];
+      for (int32_t i = 0; i < n; ++i)
+        data[static_cast<size_t>(l) * line_step + static_cast<size_t>(i) * step] = d[i];
     }
   };
   pass(f, h, w, w, 1);  // columns
@@ -123,10 +126,11 @@ void measure(const workspace<int16_t>& ws, accuracy& acc) {
 }
 
 void report(const char* what, const accuracy& a) {
-  printf("\n  vEDM %s: %ld px, %.5f%% exact, max error %.4f px; %ld px above %.3f px, of which %ld where the "
-         "seed's Voronoi cell has a path to the pixel\n",
-         what, a.pixels, 100.0 * static_cast<double>(a.exact) / static_cast<double>(a.pixels), a.max_error, a.above_bound,
-         kPaperBound, a.above_bound_with_path);
+  printf(
+      "\n  vEDM %s: %ld px, %.5f%% exact, max error %.4f px; %ld px above %.3f px, of which %ld where the "
+      "seed's Voronoi cell has a path to the pixel\n",
+      what, a.pixels, 100.0 * static_cast<double>(a.exact) / static_cast<double>(a.pixels), a.max_error,
+      a.above_bound, kPaperBound, a.above_bound_with_path);
 }
 
 skeleton_params whole_grid(const drawn_grid& g) {
@@ -184,10 +188,12 @@ TEST(Vedm, MatchesExactEdtOnThousandRandomGrids) {
   auto next = [&rng]() { return rng.next(); };
   for (int trial = 0; trial < 1000; ++trial) {
     const bool sparse = trial % 2 == 1;
-    const int32_t w = sparse ? 64 + trial % 65 : 16 + trial % 33, h = sparse ? 48 + (trial * 7) % 81 : 12 + (trial * 7) % 29;
+    const int32_t w = sparse ? 64 + trial % 65 : 16 + trial % 33,
+                  h = sparse ? 48 + (trial * 7) % 81 : 12 + (trial * 7) % 29;
     drawn_grid g(w, h);
     if (sparse) {
-      for (int s = 0, n = 2 + trial % 12; s < n; ++s) g.at(static_cast<int32_t>(next() >> 8) % w, static_cast<int32_t>(next() >> 8) % h) = kWall;
+      for (int s = 0, n = 2 + trial % 12; s < n; ++s)
+        g.at(static_cast<int32_t>(next() >> 8) % w, static_cast<int32_t>(next() >> 8) % h) = kWall;
     } else {
       g.scatter(rng, 2 + trial % 40);  // density out of 256
     }

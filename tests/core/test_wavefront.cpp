@@ -8,8 +8,12 @@ using namespace topogrid_test;
 
 namespace {
 
-bool reached(const workspace<int16_t>& ws, int32_t x, int32_t y) { return (ws.flags_at(x, y) & flag::reached) != 0; }
-bool seeded(const workspace<int16_t>& ws, int32_t x, int32_t y) { return (ws.flags_at(x, y) & flag::seed) != 0; }
+bool reached(const workspace<int16_t>& ws, int32_t x, int32_t y) {
+  return (ws.flags_at(x, y) & flag::reached) != 0;
+}
+bool seeded(const workspace<int16_t>& ws, int32_t x, int32_t y) {
+  return (ws.flags_at(x, y) & flag::seed) != 0;
+}
 
 status run_wavefront(const drawn_grid& g, const skeleton_params& p, owned_workspace<int16_t>& w) {
   return wavefront(g.view(), p, w.ws);
@@ -76,7 +80,7 @@ TEST(Wavefront, RespectsTheEuclideanRange) {
     }
   LONGS_EQUAL(inside, static_cast<long>(w.ws.reached));
   LONGS_EQUAL(0, static_cast<long>(w.ws.seeds));  // open space: no seed at all
-  CHECK_TRUE(reached(w.ws, 80, 50));             // exactly on the circle: included
+  CHECK_TRUE(reached(w.ws, 80, 50));              // exactly on the circle: included
   CHECK_FALSE(reached(w.ws, 81, 50));
 }
 
@@ -131,21 +135,31 @@ TEST(Wavefront, RejectsBadArguments) {
   drawn_grid g(20, 20);
   g.at(3, 3) = kWall;
   owned_workspace<int16_t> w(g.width, g.height);
-  LONGS_EQUAL(static_cast<int>(status::origin_outside), static_cast<int>(run_wavefront(g, params_at(20, 5, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::origin_outside), static_cast<int>(run_wavefront(g, params_at(-1, 5, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::origin_occupied), static_cast<int>(run_wavefront(g, params_at(3, 3, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_range), static_cast<int>(run_wavefront(g, params_at(5, 5, 0, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 1), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius), static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 0), w)));
+  LONGS_EQUAL(static_cast<int>(status::origin_outside),
+              static_cast<int>(run_wavefront(g, params_at(20, 5, 10, 4), w)));
+  LONGS_EQUAL(static_cast<int>(status::origin_outside),
+              static_cast<int>(run_wavefront(g, params_at(-1, 5, 10, 4), w)));
+  LONGS_EQUAL(static_cast<int>(status::origin_occupied),
+              static_cast<int>(run_wavefront(g, params_at(3, 3, 10, 4), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_range),
+              static_cast<int>(run_wavefront(g, params_at(5, 5, 0, 4), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius),
+              static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 1), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius),
+              static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 0), w)));
   drawn_grid other(21, 20);
-  LONGS_EQUAL(static_cast<int>(status::bad_size), static_cast<int>(run_wavefront(other, params_at(5, 5, 10, 4), w)));
+  LONGS_EQUAL(static_cast<int>(status::bad_size),
+              static_cast<int>(run_wavefront(other, params_at(5, 5, 10, 4), w)));
   std::vector<cell<int16_t>> small(399);
   workspace<int16_t> ws;
-  LONGS_EQUAL(static_cast<int>(status::buffer_too_small), static_cast<int>(workspace_init(ws, small.data(), small.size(), 20, 20)));
-  LONGS_EQUAL(static_cast<int>(status::bad_size), static_cast<int>(workspace_init(ws, small.data(), small.size(), 0, 20)));
+  LONGS_EQUAL(static_cast<int>(status::buffer_too_small),
+              static_cast<int>(workspace_init(ws, small.data(), small.size(), 20, 20)));
+  LONGS_EQUAL(static_cast<int>(status::bad_size),
+              static_cast<int>(workspace_init(ws, small.data(), small.size(), 0, 20)));
   LONGS_EQUAL(static_cast<int>(status::bad_argument), static_cast<int>(vector_distance_map(ws)));
   owned_workspace<int16_t> fresh(g.width, g.height);
   LONGS_EQUAL(static_cast<int>(status::not_ready), static_cast<int>(vector_distance_map(fresh.ws)));
-  LONGS_EQUAL(static_cast<int>(status::not_ready), static_cast<int>(edge_test(fresh.ws, params_at(5, 5, 10, 4))));
+  LONGS_EQUAL(static_cast<int>(status::not_ready),
+              static_cast<int>(edge_test(fresh.ws, params_at(5, 5, 10, 4))));
   STRCMP_EQUAL("origin_occupied", status_name(status::origin_occupied));
 }

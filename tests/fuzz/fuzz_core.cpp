@@ -106,7 +106,9 @@ run_result<T> run(const fuzz_case& c, const std::vector<V>& cells) {
 }
 
 template <typename T>
-bool has_vector_value(const cell<T>& c) { return c.dx != coord_traits<T>::none; }
+bool has_vector_value(const cell<T>& c) {
+  return c.dx != coord_traits<T>::none;
+}
 
 // The invariants of one successful run against the model's flags.
 template <typename T>
@@ -182,7 +184,9 @@ void fuzz_wild_sizes(byte_reader& in) {
   workspace<int16_t> ws;
   const status s = workspace_init(ws, storage, 16, w, h);
   const bool size_ok = w >= 1 && h >= 1 && w <= 32767 && h <= 32767;
-  FUZZ_CHECK(s == (!size_ok ? status::bad_size : int64_t(w) * h > 16 ? status::buffer_too_small : status::ok));
+  FUZZ_CHECK(s == (!size_ok              ? status::bad_size
+                   : int64_t(w) * h > 16 ? status::buffer_too_small
+                                         : status::ok));
   FUZZ_CHECK(workspace_init(ws, static_cast<cell<int16_t>*>(nullptr), 16, 1, 1) == status::bad_argument);
   // Steps called out of order are refused.
   workspace<int16_t> fresh;
@@ -204,8 +208,7 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   decode_case(opt, in, c);
   const skeleton_params& p = c.params;
   const bool origin_in = p.origin_x >= 0 && p.origin_y >= 0 && p.origin_x < c.width && p.origin_y < c.height;
-  const bool origin_occ =
-      origin_in && model_occupied(c.value(p.origin_x, p.origin_y), p.binarize);
+  const bool origin_occ = origin_in && model_occupied(c.value(p.origin_x, p.origin_y), p.binarize);
 
   const run_result<int16_t> w16 = run<int16_t>(c, c.cells8);
   const run_result<int8_t> w8 = run<int8_t>(c, c.cells8);

@@ -35,7 +35,8 @@ struct pipeline {
 };
 
 template <typename T, typename V>
-void run_skeleton(const fuzz_case& c, const std::vector<V>& cells, const skeleton_params& p, pipeline<T>& out) {
+void run_skeleton(const fuzz_case& c, const std::vector<V>& cells, const skeleton_params& p,
+                  pipeline<T>& out) {
   out.storage.resize(size_t(c.width) * size_t(c.height));
   FUZZ_CHECK(workspace_init(out.ws, out.storage.data(), out.storage.size(), c.width, c.height) == status::ok);
   out.skeleton = extract_skeleton(view_of(c, cells), p, out.ws);
@@ -104,18 +105,23 @@ graph_copy copy_of(status s, const graph_result& r, const graph_pools& p) {
 void check_equal(const graph_copy& a, const graph_copy& b) {
   FUZZ_CHECK(a.s == b.s);
   const graph_result &x = a.r, &y = b.r;  // field by field: the struct has padding
-  FUZZ_CHECK(x.vertex_count == y.vertex_count && x.edge_count == y.edge_count && x.pixel_count == y.pixel_count);
+  FUZZ_CHECK(x.vertex_count == y.vertex_count && x.edge_count == y.edge_count &&
+             x.pixel_count == y.pixel_count);
   FUZZ_CHECK(x.components == y.components && x.cycles == y.cycles && x.truncated == y.truncated);
   FUZZ_CHECK(x.skeleton_components == y.skeleton_components && x.kept_pixels == y.kept_pixels);
   FUZZ_CHECK(x.vertex_pixels == y.vertex_pixels && x.segments == y.segments);
   FUZZ_CHECK(x.pruned_dangling == y.pruned_dangling && x.pruned_self_loops == y.pruned_self_loops);
-  FUZZ_CHECK(x.pruned_multi == y.pruned_multi && x.merged_vertices == y.merged_vertices && x.loops_kept == y.loops_kept);
+  FUZZ_CHECK(x.pruned_multi == y.pruned_multi && x.merged_vertices == y.merged_vertices &&
+             x.loops_kept == y.loops_kept);
   FUZZ_CHECK(x.vertex_pixels_used == y.vertex_pixels_used && x.queue_used == y.queue_used);
   FUZZ_CHECK(a.vertices.size() == b.vertices.size() && a.edges.size() == b.edges.size());
   FUZZ_CHECK(a.pixels.size() == b.pixels.size());
-  FUZZ_CHECK(a.vertices.empty() || std::memcmp(a.vertices.data(), b.vertices.data(), a.vertices.size() * sizeof(graph_vertex)) == 0);
-  FUZZ_CHECK(a.edges.empty() || std::memcmp(a.edges.data(), b.edges.data(), a.edges.size() * sizeof(graph_edge)) == 0);
-  FUZZ_CHECK(a.pixels.empty() || std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(graph_pixel)) == 0);
+  FUZZ_CHECK(a.vertices.empty() || std::memcmp(a.vertices.data(), b.vertices.data(),
+                                               a.vertices.size() * sizeof(graph_vertex)) == 0);
+  FUZZ_CHECK(a.edges.empty() ||
+             std::memcmp(a.edges.data(), b.edges.data(), a.edges.size() * sizeof(graph_edge)) == 0);
+  FUZZ_CHECK(a.pixels.empty() ||
+             std::memcmp(a.pixels.data(), b.pixels.data(), a.pixels.size() * sizeof(graph_pixel)) == 0);
 }
 
 // build_graph twice on one workspace: checks both, the core's state, and returns the graph.
@@ -154,7 +160,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   } else if (pool_mode == 2) {
     for (uint32_t& s : sizes) s = 1u + in.u8() * 4u;
   }
-  const uint8_t opt = in.u8() & static_cast<uint8_t>(~opt_wild);  // valid parameters: the graph is the subject
+  const uint8_t opt =
+      in.u8() & static_cast<uint8_t>(~opt_wild);  // valid parameters: the graph is the subject
   fuzz_case c;
   decode_case(opt, in, c);
 

@@ -62,7 +62,7 @@ inline void decode_case(uint8_t opt, byte_reader& in, fuzz_case& c) {
   skeleton_params& p = c.params;
   p.all_occupied = opt & opt_all_occupied;
   p.binarize = occupancy ? occupancy_grid_binarization((opt & opt_unknown_occ) ? unknown_policy::occupied
-                                                                              : unknown_policy::free)
+                                                                               : unknown_policy::free)
                          : log_odds_binarization(int8_t(in.u8()));
   if (opt & opt_wild) {
     p.origin_x = int16_t(in.u16());

@@ -115,7 +115,8 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
         const result<occupancy_map> m =
             read_raw_occupancy_grid(path, w, h, data[2] & 1 ? row_order::top_down : row_order::bottom_up);
         check_map(m);
-        if (m.ok()) FUZZ_CHECK(m.value.width == w && m.value.height == h && size - 3 == size_t(w) * size_t(h));
+        if (m.ok())
+          FUZZ_CHECK(m.value.width == w && m.value.height == h && size - 3 == size_t(w) * size_t(h));
       } else {
         const log_odds_type t = data[2] & 1 ? log_odds_type::int16 : log_odds_type::int8;
         const result<log_odds_map> m =

@@ -34,8 +34,8 @@ class byte_reader {
 
 }  // namespace topogrid_fuzz
 
-#define FUZZ_CHECK(cond) \
-  do {                   \
+#define FUZZ_CHECK(cond)                                                       \
+  do {                                                                         \
     if (!(cond)) ::topogrid_fuzz::invariant_failed(#cond, __FILE__, __LINE__); \
   } while (0)
 

@@ -64,12 +64,18 @@ std::string picture_of(const topogrid::workspace<T>& ws) {
     for (int32_t x = 0; x < ws.width; ++x) {
       const uint8_t f = ws.flags_at(x, y);
       char c = ' ';
-      if (f & topogrid::flag::seed) c = '#';
-      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_vertex)) c = 'V';
-      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_zone)) c = 'z';
-      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_keep)) c = 'e';
-      else if (f & topogrid::flag::edge) c = 'x';
-      else if (f & topogrid::flag::reached) c = '.';
+      if (f & topogrid::flag::seed)
+        c = '#';
+      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_vertex))
+        c = 'V';
+      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_zone))
+        c = 'z';
+      else if ((f & topogrid::flag::edge) && (f & topogrid::flag::graph_keep))
+        c = 'e';
+      else if (f & topogrid::flag::edge)
+        c = 'x';
+      else if (f & topogrid::flag::reached)
+        c = '.';
       s += c;
     }
     s += '\n';
@@ -79,18 +85,20 @@ std::string picture_of(const topogrid::workspace<T>& ws) {
 
 struct pipeline_options {
   uint32_t robot_radius_half_px = 4;  // D = 2 px, in half pixels
-  int32_t range = 0;           // 0: the whole grid
+  int32_t range = 0;                  // 0: the whole grid
   topogrid::graph_params graph;
   uint32_t max_vertices = 4096, max_edges = 8192, max_pixels = 1u << 20, max_vertex_pixels = 1u << 18,
            max_queue = 1u << 18;
 };
 
 template <typename T = int16_t>
-built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy, const pipeline_options& o = pipeline_options()) {
+built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy,
+                         const pipeline_options& o = pipeline_options()) {
   built_graph out;
   owned_workspace<T> w(g.width, g.height);
   const int32_t range = o.range ? o.range : (g.width > g.height ? g.width : g.height) * 2;
-  topogrid::skeleton_params p = params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_radius_half_px);
+  topogrid::skeleton_params p =
+      params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_radius_half_px);
   out.skeleton_status = topogrid::extract_skeleton(g.view(), p, w.ws);
   owned_pools pools(o.max_vertices, o.max_edges, o.max_pixels, o.max_vertex_pixels, o.max_queue);
   out.status = topogrid::build_graph(w.ws, o.graph, pools.view(), out.result);
@@ -116,7 +124,8 @@ inline std::string graph_defects(const built_graph& g) {
     ++degree[e.a];
     ++degree[e.b];
     if (e.pixel_count == 0 || e.first_pixel + e.pixel_count > g.pixels.size()) {
-      snprintf(buf, sizeof buf, "edge %zu chain [%u, +%u) outside %zu pixels", i, e.first_pixel, e.pixel_count, g.pixels.size());
+      snprintf(buf, sizeof buf, "edge %zu chain [%u, +%u) outside %zu pixels", i, e.first_pixel,
+               e.pixel_count, g.pixels.size());
       return buf;
     }
     for (uint32_t k = 1; k < e.pixel_count; ++k) {
@@ -131,7 +140,8 @@ inline std::string graph_defects(const built_graph& g) {
       }
     }
     if (e.length_q4 < 16u * (e.pixel_count - 1u)) {
-      snprintf(buf, sizeof buf, "edge %zu length %u shorter than its chain of %u", i, e.length_q4, e.pixel_count);
+      snprintf(buf, sizeof buf, "edge %zu length %u shorter than its chain of %u", i, e.length_q4,
+               e.pixel_count);
       return buf;
     }
   }

@@ -57,7 +57,8 @@ drawn_grid jittered(const drawn_grid& map, int32_t max_offset, uint32_t seed) {
     for (int32_t x = 0; x < map.width; ++x) {
       const int32_t sx = std::min(std::max(x + off(rng), 0), map.width - 1);
       const int32_t sy = std::min(std::max(y + off(rng), 0), map.height - 1);
-      out.at(x, y) = map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
+      out.at(x, y) =
+          map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
     }
   return out;
 }
@@ -67,8 +68,8 @@ drawn_grid jittered(const drawn_grid& map, int32_t max_offset, uint32_t seed) {
 TEST_GROUP(graph_maps){};
 
 TEST(graph_maps, counts_pool_use_and_time_share_on_the_bundled_maps) {
-  printf("\n  %-16s %9s %5s %5s %5s %6s | pools: %6s %6s %6s | skel ms graph ms share", "map", "size", "V", "E",
-         "cyc", "comp", "pixels", "vpix", "queue");
+  printf("\n  %-16s %9s %5s %5s %5s %6s | pools: %6s %6s %6s | skel ms graph ms share", "map", "size", "V",
+         "E", "cyc", "comp", "pixels", "vpix", "queue");
   for (const char* name : kBundledMaps) {
     drawn_grid map(1, 1);
     CHECK_TEXT(load_bundled_map(name, map), name);
@@ -80,9 +81,10 @@ TEST(graph_maps, counts_pool_use_and_time_share_on_the_bundled_maps) {
     const std::string d = graph_defects(t.g);
     CHECK_TEXT(d.empty(), (std::string(name) + ": " + d).c_str());
     const topogrid::graph_result& r = t.g.result;
-    printf("\n  %-16s %4dx%-4d %5u %5u %5u %6u | %14u %6u %6u | %7.1f %8.1f %4.0f%%", name, static_cast<int>(map.width),
-           static_cast<int>(map.height), r.vertex_count, r.edge_count, r.cycles, r.components, r.pixel_count,
-           r.vertex_pixels_used, r.queue_used, t.skeleton_ms, t.graph_ms, 100.0 * t.graph_ms / (t.skeleton_ms + t.graph_ms));
+    printf("\n  %-16s %4dx%-4d %5u %5u %5u %6u | %14u %6u %6u | %7.1f %8.1f %4.0f%%", name,
+           static_cast<int>(map.width), static_cast<int>(map.height), r.vertex_count, r.edge_count, r.cycles,
+           r.components, r.pixel_count, r.vertex_pixels_used, r.queue_used, t.skeleton_ms, t.graph_ms,
+           100.0 * t.graph_ms / (t.skeleton_ms + t.graph_ms));
   }
 }
 
@@ -99,21 +101,23 @@ TEST(graph_maps, random_offsets_keep_vertex_and_cycle_counts_close) {
     CHECK(central_free_pixel(map, ox, oy));
     const timed_graph clean = run_timed(map, ox, oy);
     for (int32_t offset : {1, 2, 4, 8})
-    for (uint32_t seed = 1; seed <= 3; ++seed) {
-      drawn_grid noisy = jittered(map, offset, seed);
-      noisy.at(ox, oy) = kFree;
-      const timed_graph n = run_timed(noisy, ox, oy);
-      CHECK(n.g.status == topogrid::status::ok);
-      CHECK(graph_defects(n.g).empty());
-      const long dv = static_cast<long>(n.g.result.vertex_count) - static_cast<long>(clean.g.result.vertex_count);
-      const long dc = static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles);
-      printf("\n  %-16s offset %d seed %u: V %u -> %u (%+ld), cycles %u -> %u (%+ld)", name, static_cast<int>(offset), seed, clean.g.result.vertex_count,
-             n.g.result.vertex_count, dv, clean.g.result.cycles, n.g.result.cycles, dc);
-      if (offset <= static_cast<int32_t>(kRobotHalfPx / 4)) {
-        CHECK_TEXT(std::labs(dv) <= static_cast<long>(clean.g.result.vertex_count / 4 + 2), name);
-        CHECK_TEXT(std::labs(dc) <= 3, name);
+      for (uint32_t seed = 1; seed <= 3; ++seed) {
+        drawn_grid noisy = jittered(map, offset, seed);
+        noisy.at(ox, oy) = kFree;
+        const timed_graph n = run_timed(noisy, ox, oy);
+        CHECK(n.g.status == topogrid::status::ok);
+        CHECK(graph_defects(n.g).empty());
+        const long dv =
+            static_cast<long>(n.g.result.vertex_count) - static_cast<long>(clean.g.result.vertex_count);
+        const long dc = static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles);
+        printf("\n  %-16s offset %d seed %u: V %u -> %u (%+ld), cycles %u -> %u (%+ld)", name,
+               static_cast<int>(offset), seed, clean.g.result.vertex_count, n.g.result.vertex_count, dv,
+               clean.g.result.cycles, n.g.result.cycles, dc);
+        if (offset <= static_cast<int32_t>(kRobotHalfPx / 4)) {
+          CHECK_TEXT(std::labs(dv) <= static_cast<long>(clean.g.result.vertex_count / 4 + 2), name);
+          CHECK_TEXT(std::labs(dc) <= 3, name);
+        }
       }
-    }
   }
 }
 
@@ -138,7 +142,8 @@ drawn_grid thick_walled_hall(int32_t wall) {
 
 long percent_change(uint32_t clean, uint32_t noisy) {
   const long d = std::labs(static_cast<long>(noisy) - static_cast<long>(clean));
-  return clean == 0 ? (d == 0 ? 0 : 1000) : (100 * d + static_cast<long>(clean) / 2) / static_cast<long>(clean);
+  return clean == 0 ? (d == 0 ? 0 : 1000)
+                    : (100 * d + static_cast<long>(clean) / 2) / static_cast<long>(clean);
 }
 
 }  // namespace
@@ -185,7 +190,8 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
       CHECK(graph_defects(n.g).empty());
       const long pv = percent_change(clean.g.result.vertex_count, n.g.result.vertex_count);
       const long pc = percent_change(clean.g.result.cycles, n.g.result.cycles);
-      const long dc = std::labs(static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles));
+      const long dc =
+          std::labs(static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles));
       if (thick) {
         worst_v = std::max(worst_v, pv);
         worst_c = std::max(worst_c, pc);
@@ -195,7 +201,8 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
         CHECK_TEXT(n.g.result.vertex_count <= 5 * clean.g.result.vertex_count, c.name);
       }
       printf("\n  %-18s seed %u: V %4u -> %4u (%3ld%%), cycles %3u -> %3u (%3ld%%)", c.name, seed,
-             clean.g.result.vertex_count, n.g.result.vertex_count, pv, clean.g.result.cycles, n.g.result.cycles, pc);
+             clean.g.result.vertex_count, n.g.result.vertex_count, pv, clean.g.result.cycles,
+             n.g.result.cycles, pc);
     }
   }
   printf("\n  thick walls, worst: vertices %ld%%, cycles %ld%%", worst_v, worst_c);

@@ -164,8 +164,9 @@ TEST(graph_drawn, clustering_worst_case_runs_in_linear_time) {
     CHECK(g.status == topogrid::status::ok);
     check_sound(g);
     CHECK(g.vertices.size() >= 1);
-    printf("\n  worst case r=%d: %u vertex pixels -> %zu vertices, %.2f ms", static_cast<int>(r), g.result.vertex_pixels,
-           g.vertices.size(), std::chrono::duration<double, std::milli>(t1 - t0).count());
+    printf("\n  worst case r=%d: %u vertex pixels -> %zu vertices, %.2f ms", static_cast<int>(r),
+           g.result.vertex_pixels, g.vertices.size(),
+           std::chrono::duration<double, std::milli>(t1 - t0).count());
   }
 }
 
@@ -191,7 +192,8 @@ TEST(graph_pools, tiny_pools_truncate_and_leave_a_valid_graph) {
         CHECK_TEXT(b.status == topogrid::status::truncated, "a tiny pool must truncate");
         CHECK(b.result.truncated);
         check_sound(b);
-        CHECK(b.vertices.size() <= o.max_vertices && b.edges.size() <= o.max_edges && b.pixels.size() <= o.max_pixels);
+        CHECK(b.vertices.size() <= o.max_vertices && b.edges.size() <= o.max_edges &&
+              b.pixels.size() <= o.max_pixels);
       }
     }
   }
@@ -219,7 +221,8 @@ TEST(graph_pools, static_pools_report_their_bytes) {
   static topogrid::static_graph_pools<16, 32, 256, 64, 128> pools;
   const size_t expected = 16 * (sizeof(topogrid::graph_vertex) + sizeof(topogrid::graph_cluster_work)) +
                           32 * sizeof(topogrid::graph_edge) + 256 * sizeof(topogrid::graph_pixel) +
-                          64 * sizeof(topogrid::graph_vertex_pixel) + 128 * sizeof(topogrid::graph_queue_item);
+                          64 * sizeof(topogrid::graph_vertex_pixel) +
+                          128 * sizeof(topogrid::graph_queue_item);
   LONGS_EQUAL(expected, (topogrid::static_graph_pools<16, 32, 256, 64, 128>::bytes));
   const topogrid::graph_pools v = pools.view();
   LONGS_EQUAL(16, v.max_vertices);
@@ -230,7 +233,8 @@ TEST(graph_pools, refuses_missing_pools_and_a_workspace_before_step_5) {
   owned_workspace<int16_t> w(10, 10);
   owned_pools pools(4, 4, 4, 4, 4);
   topogrid::graph_result r;
-  CHECK(topogrid::build_graph(w.ws, topogrid::graph_params(), pools.view(), r) == topogrid::status::not_ready);
+  CHECK(topogrid::build_graph(w.ws, topogrid::graph_params(), pools.view(), r) ==
+        topogrid::status::not_ready);
   topogrid::graph_pools empty;
   CHECK(topogrid::build_graph(w.ws, topogrid::graph_params(), empty, r) == topogrid::status::bad_argument);
 }

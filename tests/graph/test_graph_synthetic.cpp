@@ -111,8 +111,8 @@ TEST(graph_synthetic, corridor_into_a_ring_around_a_block_is_one_cycle) {
   LONGS_EQUAL_TEXT(1, b.result.cycles, b.picture.c_str());
   LONGS_EQUAL(1, b.result.components);
   LONGS_EQUAL_TEXT(1, b.result.loops_kept, b.picture.c_str());  // the case this test is about
-  printf("\n  lollipop: V %u E %u kept loops %u pruned self-loops %u", b.result.vertex_count, b.result.edge_count,
-         b.result.loops_kept, b.result.pruned_self_loops);
+  printf("\n  lollipop: V %u E %u kept loops %u pruned self-loops %u", b.result.vertex_count,
+         b.result.edge_count, b.result.loops_kept, b.result.pruned_self_loops);
 }
 
 TEST(graph_synthetic, ring_around_a_pillar_in_a_closed_room_is_one_cycle) {
@@ -122,8 +122,8 @@ TEST(graph_synthetic, ring_around_a_pillar_in_a_closed_room_is_one_cycle) {
   check_sound(b);
   LONGS_EQUAL_TEXT(1, b.result.cycles, b.picture.c_str());
   LONGS_EQUAL(1, b.result.components);
-  printf("\n  pillar room: V %u E %u kept loops %u pruned self-loops %u dangling %u", b.result.vertex_count, b.result.edge_count,
-         b.result.loops_kept, b.result.pruned_self_loops, b.result.pruned_dangling);
+  printf("\n  pillar room: V %u E %u kept loops %u pruned self-loops %u dangling %u", b.result.vertex_count,
+         b.result.edge_count, b.result.loops_kept, b.result.pruned_self_loops, b.result.pruned_dangling);
 }
 
 TEST(graph_synthetic, ring_around_a_round_pillar_in_a_round_room_is_one_cycle) {

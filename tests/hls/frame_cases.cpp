@@ -30,7 +30,8 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
   c.h = ws.box.height();
   for (int y = ws.box.y0; y <= ws.box.y1; ++y)
     for (int x = ws.box.x0; x <= ws.box.x1; ++x)
-      c.classes.push_back(static_cast<uint8_t>(ws.at(x, y).flags & (topogrid::flag::reached | topogrid::flag::seed)));
+      c.classes.push_back(
+          static_cast<uint8_t>(ws.at(x, y).flags & (topogrid::flag::reached | topogrid::flag::seed)));
   if (topogrid::vector_distance_map(ws) != topogrid::status::ok) {
     c.w = 0;
     return c;
@@ -121,10 +122,11 @@ std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, c
   std::vector<frame_case> cases;
   static const int occupancy[] = {0, 3, 10, 30, 60, 95};
   for (int i = 0; i < random_count; ++i) {
-    cases.push_back(random_case(1000u + static_cast<uint32_t>(i), max_w, max_h, occupancy[i % 6], i % 3 == 0));
+    cases.push_back(
+        random_case(1000u + static_cast<uint32_t>(i), max_w, max_h, occupancy[i % 6], i % 3 == 0));
   }
   static const char* maps[] = {"aces3_austin", "aws_small_house", "intel_lab", "mit_csail",
-                               "nav2_depot", "nav2_warehouse", "tb3_world", "willow_garage"};
+                               "nav2_depot",   "nav2_warehouse",  "tb3_world", "willow_garage"};
   for (const char* m : maps) {
     int mw = 0, mh = 0;
     std::vector<int8_t> cells;

@@ -69,7 +69,8 @@ class bench {
       if (dx != want_dx || dy != want_dy) {
         return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
                std::to_string(p / static_cast<size_t>(c.w)) + ") rtl (" + std::to_string(dx) + "," +
-               std::to_string(dy) + ") core (" + std::to_string(want_dx) + "," + std::to_string(want_dy) + ")";
+               std::to_string(dy) + ") core (" + std::to_string(want_dx) + "," + std::to_string(want_dy) +
+               ")";
       }
       if (last != (got + 1 == n)) return c.name + ": out_last at output " + std::to_string(got);
       ++got;
@@ -94,7 +95,8 @@ class bench {
 int main(int argc, char** argv) {
   const std::string maps = argc > 1 ? argv[1] : "tests/data/maps";
   auto cases = hls_check::standard_cases(VEDM_W, VEDM_H, 40, maps);
-  for (uint32_t s = 0; s < 6; ++s) cases.push_back(hls_check::random_case(900 + s, 1 + static_cast<int>(s % 3), VEDM_H, 20, false));
+  for (uint32_t s = 0; s < 6; ++s)
+    cases.push_back(hls_check::random_case(900 + s, 1 + static_cast<int>(s % 3), VEDM_H, 20, false));
   bench b(7);
   int failures = 0;
   size_t pixels = 0;
@@ -107,7 +109,9 @@ int main(int argc, char** argv) {
       ++failures;
     }
     pixels += cases[i].classes.size();
-    if (getenv("VEDM_TB_TRACE")) fprintf(stderr, "%zu %s %llu %s\n", i, cases[i].name.c_str(), static_cast<unsigned long long>(cycles), diff.c_str());
+    if (getenv("VEDM_TB_TRACE"))
+      fprintf(stderr, "%zu %s %llu %s\n", i, cases[i].name.c_str(), static_cast<unsigned long long>(cycles),
+              diff.c_str());
   }
   // Throughput: a full frame, no bubbles. The design's claim is 4 clocks per pixel (two
   // sub-passes per pass, one pixel per clock each) plus a fill of a few clocks.
@@ -121,8 +125,9 @@ int main(int argc, char** argv) {
   }
   printf("vedm_stream W=%d H=%d CW=%d: %zu frames, %zu pixels with bubbles, %d failures\n", VEDM_W, VEDM_H,
          VEDM_CW, cases.size(), pixels, failures);
-  printf("full %dx%d frame without bubbles: %llu cycles = 4*w*h + %llu (first input to last output)\n", VEDM_W,
-         VEDM_H, static_cast<unsigned long long>(cycles), static_cast<unsigned long long>(cycles - steps));
+  printf("full %dx%d frame without bubbles: %llu cycles = 4*w*h + %llu (first input to last output)\n",
+         VEDM_W, VEDM_H, static_cast<unsigned long long>(cycles),
+         static_cast<unsigned long long>(cycles - steps));
   printf("%s\n", failures ? "FAIL" : "PASS");
   return failures ? 1 : 0;
 }

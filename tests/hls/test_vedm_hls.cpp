@@ -40,7 +40,8 @@ std::string run_and_compare(const hls_check::frame_case& c, entry how) {
     if (v.dx != c.dx[p] || v.dy != c.dy[p]) {
       return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
              std::to_string(p / static_cast<size_t>(c.w)) + ") kernel (" + std::to_string(v.dx) + "," +
-             std::to_string(v.dy) + ") core (" + std::to_string(c.dx[p]) + "," + std::to_string(c.dy[p]) + ")";
+             std::to_string(v.dy) + ") core (" + std::to_string(c.dx[p]) + "," + std::to_string(c.dy[p]) +
+             ")";
     }
   }
   return "";
@@ -88,4 +89,6 @@ TEST(vedm_hls, thin_and_tiny_frames) {
   }
 }
 
-int main(int argc, char** argv) { return CommandLineTestRunner::RunAllTests(argc, argv); }
+int main(int argc, char** argv) {
+  return CommandLineTestRunner::RunAllTests(argc, argv);
+}

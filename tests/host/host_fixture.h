@@ -55,13 +55,15 @@ class scratch_dir {
 
 // An 8-bit P5 PGM of the given grey values.
 inline std::string pgm_bytes(int w, int h, const std::vector<unsigned char>& v, int maxval = 255) {
-  std::string s = "P5\n# test\n" + std::to_string(w) + " " + std::to_string(h) + "\n" + std::to_string(maxval) + "\n";
+  std::string s =
+      "P5\n# test\n" + std::to_string(w) + " " + std::to_string(h) + "\n" + std::to_string(maxval) + "\n";
   s.append(reinterpret_cast<const char*>(v.data()), v.size());
   return s;
 }
 
 inline std::string yaml_text(const std::string& image, const std::string& extra = "",
-                             const std::string& resolution = "0.05", const std::string& origin = "[0.0, 0.0, 0.0]") {
+                             const std::string& resolution = "0.05",
+                             const std::string& origin = "[0.0, 0.0, 0.0]") {
   return "image: " + image + "\nresolution: " + resolution + "\norigin: " + origin + "\n" + extra;
 }
 

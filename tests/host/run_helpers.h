@@ -57,17 +57,20 @@ inline std::string validate_graph_json(const nlohmann::json& j) {
       if (x < 0 || y < 0 || x >= w || y >= h) return "edge " + std::to_string(i) + " leaves the grid";
       if (k == 0) continue;
       const int dx = abs(x - px[k - 1][0].get<int>()), dy = abs(y - px[k - 1][1].get<int>());
-      if (dx > 1 || dy > 1 || (dx == 0 && dy == 0)) return "edge " + std::to_string(i) + " pixels not 8-chained";
+      if (dx > 1 || dy > 1 || (dx == 0 && dy == 0))
+        return "edge " + std::to_string(i) + " pixels not 8-chained";
     }
     // Ordered from a to b: the first pixel is nearer a (or as near), the last nearer b.
     auto dist = [&](const nlohmann::json& p, size_t v) {
-      return hypot(p[0].get<double>() - vs[v]["x"].get<double>(), p[1].get<double>() - vs[v]["y"].get<double>());
+      return hypot(p[0].get<double>() - vs[v]["x"].get<double>(),
+                   p[1].get<double>() - vs[v]["y"].get<double>());
     };
     if (dist(px.front(), a) > dist(px.front(), b) + 1e-9 && dist(px.back(), b) > dist(px.back(), a) + 1e-9)
       return "edge " + std::to_string(i) + " pixels run from b to a";
   }
   for (size_t v = 0; v < vs.size(); ++v)
-    if (vs[v].at("degree").get<int>() != degree[v]) return "vertex " + std::to_string(v) + " degree differs from its edges";
+    if (vs[v].at("degree").get<int>() != degree[v])
+      return "vertex " + std::to_string(v) + " degree differs from its edges";
   return "";
 }
 

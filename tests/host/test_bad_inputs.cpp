@@ -31,7 +31,8 @@ std::string chunk(const char* type, const std::string& data) {
   std::string out;
   put_be32(out, static_cast<uint32_t>(data.size()));
   out += body;
-  put_be32(out, static_cast<uint32_t>(crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
+  put_be32(out, static_cast<uint32_t>(
+                    crc32(0, reinterpret_cast<const Bytef*>(body.data()), static_cast<uInt>(body.size()))));
   return out;
 }
 
@@ -144,7 +145,8 @@ TEST(BadInputs, TruncatedPng) {
 
 TEST(BadInputs, MalformedPng) {
   std::string bytes = host_test::read_all(good_png());
-  for (size_t i = 40; i < bytes.size(); ++i) bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);  // corrupt after IHDR
+  for (size_t i = 40; i < bytes.size(); ++i)
+    bytes[i] = static_cast<char>(bytes[i] ^ 0x5A);  // corrupt after IHDR
   const std::string p = dir.write("m.png", bytes);
   check_error(read_map(p).error, p, "malformed PNG");
 }

@@ -21,7 +21,8 @@ struct run_result {
 
 run_result run_topogrid(const std::string& args) {
   scratch_dir logs;
-  const std::string cmd = std::string(TOPOGRID_BINARY) + " " + args + " >" + logs.file("out") + " 2>" + logs.file("err");
+  const std::string cmd =
+      std::string(TOPOGRID_BINARY) + " " + args + " >" + logs.file("out") + " 2>" + logs.file("err");
   const int status = std::system(cmd.c_str());
   run_result r;
   r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : -1;
@@ -30,18 +31,21 @@ run_result run_topogrid(const std::string& args) {
   return r;
 }
 
-std::string tb3_yaml() { return std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.yaml"; }
+std::string tb3_yaml() {
+  return std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.yaml";
+}
 
 }  // namespace
 
 TEST_GROUP(Cli) {
   scratch_dir dir;
   std::string outputs() {
-    return " --json " + dir.file("g.json") + " --svg " + dir.file("g.svg") + " --png " + dir.file("g.png") + " --dump-vedm " +
-           dir.file("g.vedm");
+    return " --json " + dir.file("g.json") + " --svg " + dir.file("g.svg") + " --png " + dir.file("g.png") +
+           " --dump-vedm " + dir.file("g.vedm");
   }
   // Non-zero exit, exactly one line on stderr mentioning `problem`, and `dir` left as it was.
-  void check_refused(const std::string& args, const std::string& problem, const std::vector<std::string>& files_before) {
+  void check_refused(const std::string& args, const std::string& problem,
+                     const std::vector<std::string>& files_before) {
     const run_result r = run_topogrid(args + outputs());
     CHECK(r.exit_code != 0);
     CHECK_TRUE_TEXT(r.err.find(problem) != std::string::npos, r.err.c_str());
@@ -50,28 +54,40 @@ TEST_GROUP(Cli) {
   }
 };
 
-TEST(Cli, NonNumericOption) { check_refused(tb3_yaml() + " --robot-radius abc", "'abc' is not a number", {}); }
+TEST(Cli, NonNumericOption) {
+  check_refused(tb3_yaml() + " --robot-radius abc", "'abc' is not a number", {});
+}
 
-TEST(Cli, NegativeRobotSize) { check_refused(tb3_yaml() + " --robot-radius -0.2", "negative length", {}); }
+TEST(Cli, NegativeRobotSize) {
+  check_refused(tb3_yaml() + " --robot-radius -0.2", "negative length", {});
+}
 
-TEST(Cli, MissingRobotSize) { check_refused(tb3_yaml(), "--robot-radius is required", {}); }
+TEST(Cli, MissingRobotSize) {
+  check_refused(tb3_yaml(), "--robot-radius is required", {});
+}
 
-TEST(Cli, UnknownOption) { check_refused(tb3_yaml() + " --robot-radius 0.2 --fast", "unknown option --fast", {}); }
+TEST(Cli, UnknownOption) {
+  check_refused(tb3_yaml() + " --robot-radius 0.2 --fast", "unknown option --fast", {});
+}
 
 TEST(Cli, OriginOutsideTheGrid) {
-  check_refused(tb3_yaml() + " --robot-radius 0.2 --origin 500,10", "origin (500, 10) is outside the 384x384 grid", {});
+  check_refused(tb3_yaml() + " --robot-radius 0.2 --origin 500,10",
+                "origin (500, 10) is outside the 384x384 grid", {});
 }
 
 TEST(Cli, OriginOnAnOccupiedPixel) {
   dir.write("wall.pgm", host_test::pgm_bytes(3, 1, {254, 0, 254}));
-  check_refused(dir.file("wall.pgm") + " --robot-radius 1 --origin 1,0", "is an occupied pixel", {"wall.pgm"});
+  check_refused(dir.file("wall.pgm") + " --robot-radius 1 --origin 1,0", "is an occupied pixel",
+                {"wall.pgm"});
 }
 
 TEST(Cli, RobotUnderOnePixel) {
   check_refused(tb3_yaml() + " --robot-radius 0.01", "under one pixel", {});
 }
 
-TEST(Cli, MissingMap) { check_refused(dir.file("none.yaml") + " --robot-radius 0.2", "none.yaml: no such file", {}); }
+TEST(Cli, MissingMap) {
+  check_refused(dir.file("none.yaml") + " --robot-radius 0.2", "none.yaml: no such file", {});
+}
 
 TEST(Cli, TruncatedImage) {
   std::string bytes = host_test::pgm_bytes(10, 10, std::vector<unsigned char>(100, 254));
@@ -81,14 +97,16 @@ TEST(Cli, TruncatedImage) {
 }
 
 TEST(Cli, UnwritableOutputLeavesNothing) {
-  const run_result r = run_topogrid(tb3_yaml() + " --robot-radius 0.2 --json " + dir.file("no/such/folder/g.json"));
+  const run_result r =
+      run_topogrid(tb3_yaml() + " --robot-radius 0.2 --json " + dir.file("no/such/folder/g.json"));
   CHECK(r.exit_code != 0);
   CHECK_TRUE_TEXT(r.err.find("g.json: cannot create") != std::string::npos, r.err.c_str());
   CHECK(dir.files().empty());
 }
 
 TEST(Cli, GoodRunWritesEveryOutput) {
-  const run_result r = run_topogrid(tb3_yaml() + " --robot-radius 0.15 --unknown occupied --time" + outputs());
+  const run_result r =
+      run_topogrid(tb3_yaml() + " --robot-radius 0.15 --unknown occupied --time" + outputs());
   LONGS_EQUAL(0, r.exit_code);
   CHECK((dir.files() == std::vector<std::string>{"g.json", "g.png", "g.svg", "g.vedm"}));
   for (const char* step : {"step 1 ", "step 3 ", "step 4 ", "step 5 ", "steps 6-10 "})
@@ -104,7 +122,9 @@ TEST(Cli, GoodRunWritesEveryOutput) {
   CHECK(v.compare(0, header.size(), header) == 0);
   LONGS_EQUAL(header.size() + 384u * 384u * 4u, v.size());
   // The origin pixel was reached and is not a seed: it has a vector, not (-32768, -32768).
-  const size_t at = header.size() + (static_cast<size_t>(j["origin_px"][1].get<int>()) * 384u + j["origin_px"][0].get<size_t>()) * 4u;
+  const size_t at =
+      header.size() +
+      (static_cast<size_t>(j["origin_px"][1].get<int>()) * 384u + j["origin_px"][0].get<size_t>()) * 4u;
   CHECK(!(v[at] == 0 && static_cast<unsigned char>(v[at + 1]) == 0x80));
   // Pixel (0, 0) is outside the walls and unknown (occupied here), not reached: no vector.
   CHECK(v[header.size()] == 0 && static_cast<unsigned char>(v[header.size() + 1]) == 0x80);

@@ -46,7 +46,8 @@ TEST(Coordinates, CrossingOfTwoCorridorsComesOutAtItsWorldPosition) {
     for (int x = 1; x < n - 1; ++x)
       if ((y >= 25 && y <= 35) || (x >= 25 && x <= 35)) g[static_cast<size_t>(y * n + x)] = 254;
   dir.write("cross.pgm", host_test::pgm_bytes(n, n, g));
-  const std::string yaml = dir.write("cross.yaml", host_test::yaml_text("cross.pgm", "", "0.1", "[-1.0, -2.0, 0.0]"));
+  const std::string yaml =
+      dir.write("cross.yaml", host_test::yaml_text("cross.pgm", "", "0.1", "[-1.0, -2.0, 0.0]"));
   std::string error;
   const nlohmann::json j = host_test::run_to_json({yaml, "--robot-radius", "0.2", "--keep", "all"}, error);
   STRCMP_EQUAL("", error.c_str());
@@ -61,7 +62,8 @@ TEST(Coordinates, CrossingOfTwoCorridorsComesOutAtItsWorldPosition) {
       by = v["wy"];
     }
   }
-  CHECK_TRUE_TEXT(best <= 0.15, ("nearest vertex at " + std::to_string(bx) + ", " + std::to_string(by)).c_str());
+  CHECK_TRUE_TEXT(best <= 0.15,
+                  ("nearest vertex at " + std::to_string(bx) + ", " + std::to_string(by)).c_str());
   // And the world coordinates are those of x, y.
   const auto& v0 = j["vertices"][0];
   DOUBLES_EQUAL(-1.0 + (v0["x"].get<double>() + 0.5) * 0.1, v0["wx"].get<double>(), 1e-9);
@@ -71,10 +73,12 @@ TEST(Coordinates, CrossingOfTwoCorridorsComesOutAtItsWorldPosition) {
 TEST(Coordinates, OriginWorldSelectsThePixelContainingThePoint) {
   const int n = 20;
   dir.write("room.pgm", host_test::pgm_bytes(n, n, std::vector<unsigned char>(n * n, 254)));
-  const std::string yaml = dir.write("room.yaml", host_test::yaml_text("room.pgm", "", "0.5", "[10.0, 20.0, 0.0]"));
+  const std::string yaml =
+      dir.write("room.yaml", host_test::yaml_text("room.pgm", "", "0.5", "[10.0, 20.0, 0.0]"));
   std::string error;
   // (13.2, 21.9): column floor(3.2 / 0.5) = 6, row 19 - floor(1.9 / 0.5) = 16.
-  const nlohmann::json j = host_test::run_to_json({yaml, "--robot-radius", "1", "--origin-world", "13.2,21.9"}, error);
+  const nlohmann::json j =
+      host_test::run_to_json({yaml, "--robot-radius", "1", "--origin-world", "13.2,21.9"}, error);
   STRCMP_EQUAL("", error.c_str());
   LONGS_EQUAL(6, j["origin_px"][0].get<int>());
   LONGS_EQUAL(16, j["origin_px"][1].get<int>());

@@ -34,7 +34,8 @@ std::vector<std::string> yaml_files(const std::string& folder) {
 
 // The settings every map runs with: a 0.15 m robot (a small platform such as a TurtleBot),
 // unknown space treated as an obstacle, every skeleton component kept.
-const std::vector<std::string> run_options = {"--robot-radius", "0.15", "--unknown", "occupied", "--keep", "all"};
+const std::vector<std::string> run_options = {"--robot-radius", "0.15",   "--unknown",
+                                              "occupied",       "--keep", "all"};
 
 std::string summary_line(const std::string& key, const nlohmann::json& j) {
   return key + "\t" + std::to_string(j["vertices"].size()) + "\t" + std::to_string(j["edges"].size()) + "\t" +

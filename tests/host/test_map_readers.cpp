@@ -61,7 +61,8 @@ TEST(MapReaders, ThresholdsExactlyAtTheBoundaryAreUnknown) {
 
 TEST(MapReaders, ScaleModeMapsBetweenThresholdsLinearly) {
   // Grey 153: occ = 0.4, halfway between 0.2 and 0.6 -> 50. Grey 0 -> 100, 255 -> 0.
-  const std::vector<int8_t> c = yaml_row({153, 0, 255, 180}, "mode: scale\noccupied_thresh: 0.6\nfree_thresh: 0.2\n");
+  const std::vector<int8_t> c =
+      yaml_row({153, 0, 255, 180}, "mode: scale\noccupied_thresh: 0.6\nfree_thresh: 0.2\n");
   LONGS_EQUAL(50, c[0]);
   LONGS_EQUAL(100, c[1]);
   LONGS_EQUAL(0, c[2]);
@@ -165,7 +166,8 @@ TEST(MapReaders, PngAndPgmOfTheSameMapGiveTheSameGrid) {
 
 TEST(MapReaders, RawOccupancyGridIsFlippedIntoImageRows) {
   // OccupancyGrid data: row 0 is the bottom (the world origin's row).
-  const std::string raw = std::string("\x00\x64", 2) + std::string("\xff\x32", 2);  // bottom: 0 100, top: -1 50
+  const std::string raw =
+      std::string("\x00\x64", 2) + std::string("\xff\x32", 2);  // bottom: 0 100, top: -1 50
   const result<occupancy_map> m = read_raw_occupancy_grid(dir.write("g.bin", raw), 2, 2);
   CHECK((cells_of(m) == std::vector<int8_t>{-1, 50, 0, 100}));
   const result<occupancy_map> td = read_raw_occupancy_grid(dir.file("g.bin"), 2, 2, row_order::top_down);
@@ -173,11 +175,12 @@ TEST(MapReaders, RawOccupancyGridIsFlippedIntoImageRows) {
 }
 
 TEST(MapReaders, RawLogOddsInt8AndInt16LittleEndian) {
-  const result<log_odds_map> a = read_raw_log_odds(dir.write("l8.bin", std::string("\x80\x7f\x00", 3)), 3, 1, log_odds_type::int8);
+  const result<log_odds_map> a =
+      read_raw_log_odds(dir.write("l8.bin", std::string("\x80\x7f\x00", 3)), 3, 1, log_odds_type::int8);
   CHECK(a.ok());
   CHECK((a.value.cells == std::vector<int16_t>{-128, 127, 0}));
-  const result<log_odds_map> b =
-      read_raw_log_odds(dir.write("l16.bin", std::string("\x00\x80\xff\x7f\x34\x12", 6)), 3, 1, log_odds_type::int16);
+  const result<log_odds_map> b = read_raw_log_odds(
+      dir.write("l16.bin", std::string("\x00\x80\xff\x7f\x34\x12", 6)), 3, 1, log_odds_type::int16);
   CHECK(b.ok());
   CHECK((b.value.cells == std::vector<int16_t>{-32768, 32767, 0x1234}));
 }

@@ -57,13 +57,15 @@ struct cpp_run {
   cpp_run(const drawn_grid& g, const topogrid_pool_sizes& s)
       : pools(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue) {
     status = topogrid::extract_skeleton(g.view(), topogrid_test::params_at(8, 8, 80, 4), ws.ws);
-    if (status == topogrid::status::ok) status = topogrid::build_graph(ws.ws, topogrid::graph_params(), pools.view(), result);
+    if (status == topogrid::status::ok)
+      status = topogrid::build_graph(ws.ws, topogrid::graph_params(), pools.view(), result);
   }
 };
 
 struct c_storage {
   std::vector<uint64_t> ws, pools;
-  c_storage(size_t ws_bytes, size_t pool_bytes) : ws(TOPOGRID_WORDS(ws_bytes)), pools(TOPOGRID_WORDS(pool_bytes)) {}
+  c_storage(size_t ws_bytes, size_t pool_bytes)
+      : ws(TOPOGRID_WORDS(ws_bytes)), pools(TOPOGRID_WORDS(pool_bytes)) {}
 };
 
 }  // namespace
@@ -88,7 +90,8 @@ TEST(capi, pool_sizes_for_bytes_fit_the_bytes) {
     const topogrid_pool_sizes s = topogrid_pool_sizes_for_bytes(80, 50, bytes);
     CHECK(topogrid_graph_pool_bytes(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue) <= bytes);
   }
-  const topogrid_pool_sizes exact = topogrid_pool_sizes_for_bytes(80, 50, TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50));
+  const topogrid_pool_sizes exact =
+      topogrid_pool_sizes_for_bytes(80, 50, TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50));
   CHECK_EQUAL(TOPOGRID_POOL_VERTICES_FOR_GRID(80, 50), exact.vertices);
 }
 
@@ -99,8 +102,8 @@ TEST(capi, one_call_gives_the_cpp_graph_bit_for_bit) {
   c_storage st(TOPOGRID_WORKSPACE_BYTES_INT16(80, 50), TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50));
   topogrid_workspace ws;
   topogrid_graph graph;
-  const topogrid_status s = topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, st.pools.data(),
-                                         st.pools.size() * 8, &ws, &graph);
+  const topogrid_status s = topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8,
+                                         st.pools.data(), st.pools.size() * 8, &ws, &graph);
   STRCMP_EQUAL("ok", topogrid_status_name(s));
 
   const cpp_run ref(g, topogrid_pool_sizes_for_bytes(80, 50, st.pools.size() * 8));
@@ -124,12 +127,14 @@ TEST(capi, stage_calls_equal_the_one_call_in_int8_mode) {
   const drawn_grid g = two_rooms();
   const topogrid_grid grid = c_grid(g);
   const topogrid_params p = c_params();
-  c_storage one(TOPOGRID_WORKSPACE_BYTES_INT8(80, 50), 40000), staged(TOPOGRID_WORKSPACE_BYTES_INT8(80, 50), 40000);
+  c_storage one(TOPOGRID_WORKSPACE_BYTES_INT8(80, 50), 40000),
+      staged(TOPOGRID_WORKSPACE_BYTES_INT8(80, 50), 40000);
   topogrid_workspace ws1, ws2;
   topogrid_graph g1, g2;
   CHECK_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT8, one.ws.data(), one.ws.size() * 8,
                                         one.pools.data(), 40000, &ws1, &g1));
-  CHECK_EQUAL(TOPOGRID_OK, topogrid_workspace_init(&ws2, TOPOGRID_INT8, staged.ws.data(), staged.ws.size() * 8, 80, 50));
+  CHECK_EQUAL(TOPOGRID_OK,
+              topogrid_workspace_init(&ws2, TOPOGRID_INT8, staged.ws.data(), staged.ws.size() * 8, 80, 50));
   CHECK_EQUAL(TOPOGRID_NOT_READY, topogrid_edge_test(&ws2, &p));
   CHECK_EQUAL(TOPOGRID_OK, topogrid_wavefront(&grid, &p, &ws2));
   CHECK_EQUAL(TOPOGRID_OK, topogrid_vector_distance_map(&ws2));
@@ -152,20 +157,20 @@ TEST(capi, refuses_bad_storage_and_arguments) {
   unsigned char* misaligned = reinterpret_cast<unsigned char*>(st.ws.data()) + 2;
   CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_workspace_init(&ws, TOPOGRID_INT16, misaligned, 1000, 80, 50));
   CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_workspace_init(&ws, TOPOGRID_INT16, nullptr, 1000, 80, 50));
-  CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT,
-              topogrid_workspace_init(&ws, static_cast<topogrid_mode>(12), st.ws.data(), st.ws.size() * 8, 80, 50));
-  CHECK_EQUAL(TOPOGRID_BUFFER_TOO_SMALL,
-              topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8 - 6, nullptr, 0, &ws, nullptr));
+  CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_workspace_init(&ws, static_cast<topogrid_mode>(12),
+                                                             st.ws.data(), st.ws.size() * 8, 80, 50));
+  CHECK_EQUAL(TOPOGRID_BUFFER_TOO_SMALL, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(),
+                                                      st.ws.size() * 8 - 6, nullptr, 0, &ws, nullptr));
   CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_vector_distance_map(&ws));  // its init failed: no storage
   CHECK_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_run(nullptr, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8,
                                                   nullptr, 0, &ws, nullptr));
   p.origin_x = 0;  // a wall
   p.origin_y = 0;
-  CHECK_EQUAL(TOPOGRID_ORIGIN_OCCUPIED,
-              topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, nullptr, 0, &ws, nullptr));
+  CHECK_EQUAL(TOPOGRID_ORIGIN_OCCUPIED, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(),
+                                                     st.ws.size() * 8, nullptr, 0, &ws, nullptr));
   p = c_params();
-  CHECK_EQUAL(TOPOGRID_OK,
-              topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, nullptr, 0, &ws, nullptr));
+  CHECK_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, nullptr, 0,
+                                        &ws, nullptr));
   CHECK_EQUAL(TOPOGRID_BUFFER_TOO_SMALL, topogrid_build_graph(&ws, &p, st.pools.data(), 16, nullptr, &graph));
 }
 
@@ -177,8 +182,8 @@ TEST(capi, full_pools_give_a_valid_truncated_graph) {
   topogrid_workspace ws;
   topogrid_graph graph;
   const topogrid_pool_sizes tiny = {3, 2, 20, 64, 256};
-  CHECK_EQUAL(TOPOGRID_OK,
-              topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, nullptr, 0, &ws, nullptr));
+  CHECK_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws.size() * 8, nullptr, 0,
+                                        &ws, nullptr));
   CHECK_EQUAL(TOPOGRID_TRUNCATED, topogrid_build_graph(&ws, &p, st.pools.data(), 8192, &tiny, &graph));
   CHECK_EQUAL(1, graph.truncated);
   CHECK(graph.vertex_count <= 3 && graph.edge_count <= 2 && graph.pixel_count <= 20);

@@ -86,8 +86,8 @@ TEST_GROUP(ZoneBox){};
 
 // int8: the zone box (the disk of radius r + 1 around the origin, clipped) is at most 128 wide.
 TEST(ZoneBox, Int8AcceptsA128Box) {
-  CHECK(check_params<int8_t>(128, 1, params_at(0, 0, 127, 2)) == status::ok);   // 0 .. 127
-  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 62, 2)) == status::ok);  // 2 * 63 + 1 = 127
+  CHECK(check_params<int8_t>(128, 1, params_at(0, 0, 127, 2)) == status::ok);        // 0 .. 127
+  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 62, 2)) == status::ok);   // 2 * 63 + 1 = 127
   CHECK(check_params<int8_t>(128, 128, params_at(64, 64, 32767, 2)) == status::ok);  // any r, clipped
 }
 

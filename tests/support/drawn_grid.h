@@ -25,7 +25,9 @@ struct drawn_grid {
   std::vector<int8_t> cells;
   drawn_grid(int32_t w, int32_t h, int8_t fill = kFree)
       : width(w), height(h), cells(static_cast<size_t>(w) * static_cast<size_t>(h), fill) {}
-  int8_t& at(int32_t x, int32_t y) { return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]; }
+  int8_t& at(int32_t x, int32_t y) {
+    return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+  }
   // Fills [x0, x1] x [y0, y1], inclusive, clipped to the grid.
   void rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1, int8_t v) {
     for (int32_t y = y0 < 0 ? 0 : y0; y <= y1 && y < height; ++y)
@@ -61,7 +63,8 @@ struct owned_workspace {
   }
 };
 
-inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range, uint32_t robot_radius_half_px) {
+inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range,
+                                           uint32_t robot_radius_half_px) {
   topogrid::skeleton_params p;
   p.origin_x = ox;
   p.origin_y = oy;

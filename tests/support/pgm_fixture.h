@@ -19,8 +19,8 @@ inline std::string bundled_map_path(const char* name) {
   return std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/" + name + ".pgm";
 }
 
-inline const char* const kBundledMaps[] = {"aws_small_house", "tb3_world",  "nav2_depot",   "nav2_warehouse",
-                                           "intel_lab",       "aces3_austin", "mit_csail", "willow_garage"};
+inline const char* const kBundledMaps[] = {"aws_small_house", "tb3_world",    "nav2_depot", "nav2_warehouse",
+                                           "intel_lab",       "aces3_austin", "mit_csail",  "willow_garage"};
 
 // Reads the map through the host port's reader (plain-image defaults: map_saver's thresholds,
 // trinary), so the tests see the cells the command line sees. False when it cannot be read.
@@ -38,7 +38,8 @@ inline bool central_free_pixel(const drawn_grid& g, int32_t& ox, int32_t& oy) {
   long best = -1;
   for (int32_t y = 0; y < g.height; ++y)
     for (int32_t x = 0; x < g.width; ++x) {
-      if (g.cells[static_cast<size_t>(y) * static_cast<size_t>(g.width) + static_cast<size_t>(x)] != kFree) continue;
+      if (g.cells[static_cast<size_t>(y) * static_cast<size_t>(g.width) + static_cast<size_t>(x)] != kFree)
+        continue;
       const long ddx = x - g.width / 2, ddy = y - g.height / 2, d = ddx * ddx + ddy * ddy;
       if (best < 0 || d < best) {
         best = d;

@@ -32,7 +32,9 @@ topogrid::static_graph_pools<TOPOGRID_FW_POOLS> g_pools;
 #endif
 
 // ---- console output without printf ----
-void put(const char* s) { topogrid_port_write(s); }
+void put(const char* s) {
+  topogrid_port_write(s);
+}
 
 void put_u32(uint32_t v) {
   char text[11];

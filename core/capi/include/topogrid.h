@@ -27,16 +27,16 @@ extern "C" {
 /* ---- status codes (the values of topogrid::status) ---- */
 typedef int32_t topogrid_status;
 #define TOPOGRID_OK 0
-#define TOPOGRID_BAD_SIZE (-1)          /* zero width or height, or a side over 32767 */
-#define TOPOGRID_ORIGIN_OUTSIDE (-2)    /* the wavefront origin is not inside the grid */
-#define TOPOGRID_ORIGIN_OCCUPIED (-3)   /* the origin pixel is occupied */
-#define TOPOGRID_BAD_ROBOT_RADIUS (-4)    /* robot_radius_half_px out of 2 .. 65535 */
-#define TOPOGRID_BAD_RANGE (-5)         /* range_px < 1 or too large */
-#define TOPOGRID_BUFFER_TOO_SMALL (-6)  /* the caller's storage is smaller than needed */
-#define TOPOGRID_ZONE_TOO_LARGE (-7)    /* the reachable zone is too wide for int8 mode (128 px) */
-#define TOPOGRID_BAD_ARGUMENT (-8)      /* null pointer, misaligned storage, bad kernel size... */
-#define TOPOGRID_TRUNCATED (-9)         /* a pool was full: the graph is valid but incomplete */
-#define TOPOGRID_NOT_READY (-10)        /* a stage was called before the one it depends on */
+#define TOPOGRID_BAD_SIZE (-1)         /* zero width or height, or a side over 32767 */
+#define TOPOGRID_ORIGIN_OUTSIDE (-2)   /* the wavefront origin is not inside the grid */
+#define TOPOGRID_ORIGIN_OCCUPIED (-3)  /* the origin pixel is occupied */
+#define TOPOGRID_BAD_ROBOT_RADIUS (-4) /* robot_radius_half_px out of 2 .. 65535 */
+#define TOPOGRID_BAD_RANGE (-5)        /* range_px < 1 or too large */
+#define TOPOGRID_BUFFER_TOO_SMALL (-6) /* the caller's storage is smaller than needed */
+#define TOPOGRID_ZONE_TOO_LARGE (-7)   /* the reachable zone is too wide for int8 mode (128 px) */
+#define TOPOGRID_BAD_ARGUMENT (-8)     /* null pointer, misaligned storage, bad kernel size... */
+#define TOPOGRID_TRUNCATED (-9)        /* a pool was full: the graph is valid but incomplete */
+#define TOPOGRID_NOT_READY (-10)       /* a stage was called before the one it depends on */
 
 /* "ok", "bad_size", ... (never NULL). */
 const char* topogrid_status_name(topogrid_status s);
@@ -46,8 +46,8 @@ const char* topogrid_status_name(topogrid_status s);
  * or int8 (3 bytes per pixel; the zone the wavefront can reach must fit in 128 x 128). */
 typedef enum topogrid_mode { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 } topogrid_mode;
 
-#define TOPOGRID_WORKSPACE_BYTES_INT16(w, h) ((size_t)(w) * (size_t)(h) * 6u)
-#define TOPOGRID_WORKSPACE_BYTES_INT8(w, h) ((size_t)(w) * (size_t)(h) * 3u)
+#define TOPOGRID_WORKSPACE_BYTES_INT16(w, h) ((size_t)(w) * (size_t)(h)*6u)
+#define TOPOGRID_WORKSPACE_BYTES_INT8(w, h) ((size_t)(w) * (size_t)(h)*3u)
 
 /* uint64_t words holding `bytes` (declare storage as uint64_t arrays: 8-byte aligned). */
 #define TOPOGRID_WORDS(bytes) (((size_t)(bytes) + 7u) / 8u)
@@ -55,9 +55,9 @@ typedef enum topogrid_mode { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 } topogrid_m
 /* Bytes of graph pools for explicit capacities (elements): vertices, edges, edge pixels,
  * vertex pixels (step 8's work list) and the flood-fill queue (must hold the largest edge
  * segment). Equal to topogrid::graph_pool_bytes (checked when the library is compiled). */
-#define TOPOGRID_GRAPH_POOL_BYTES(vertices, edges, pixels, vertex_pixels, queue)            \
-  ((size_t)(vertices) * 52u + (size_t)(edges) * 24u + (size_t)(pixels) * 4u +              \
-   (size_t)(vertex_pixels) * 8u + (size_t)(queue) * 8u)
+#define TOPOGRID_GRAPH_POOL_BYTES(vertices, edges, pixels, vertex_pixels, queue)                     \
+  ((size_t)(vertices)*52u + (size_t)(edges)*24u + (size_t)(pixels)*4u + (size_t)(vertex_pixels)*8u + \
+   (size_t)(queue)*8u)
 
 /* Capacities for a typical indoor map of w x h pixels: 1 vertex per 256 pixels (+16), two
  * edges per vertex, edge pixels for 1/8 of the grid, 4 vertex pixels per vertex, a queue of
@@ -68,50 +68,50 @@ typedef enum topogrid_mode { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 } topogrid_m
 #define TOPOGRID_POOL_PIXELS_FOR_GRID(w, h) ((uint32_t)((size_t)(w) * (size_t)(h) / 8u + 16u))
 #define TOPOGRID_POOL_VERTEX_PIXELS_FOR_GRID(w, h) (4u * TOPOGRID_POOL_VERTICES_FOR_GRID(w, h))
 #define TOPOGRID_POOL_QUEUE_FOR_GRID(w, h) ((uint32_t)((size_t)(w) * (size_t)(h) / 16u + 64u))
-#define TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(w, h)                                                \
-  TOPOGRID_GRAPH_POOL_BYTES(TOPOGRID_POOL_VERTICES_FOR_GRID(w, h), TOPOGRID_POOL_EDGES_FOR_GRID(w, h), \
-                            TOPOGRID_POOL_PIXELS_FOR_GRID(w, h),                                \
-                            TOPOGRID_POOL_VERTEX_PIXELS_FOR_GRID(w, h), TOPOGRID_POOL_QUEUE_FOR_GRID(w, h))
+#define TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(w, h)                                                             \
+  TOPOGRID_GRAPH_POOL_BYTES(TOPOGRID_POOL_VERTICES_FOR_GRID(w, h), TOPOGRID_POOL_EDGES_FOR_GRID(w, h),       \
+                            TOPOGRID_POOL_PIXELS_FOR_GRID(w, h), TOPOGRID_POOL_VERTEX_PIXELS_FOR_GRID(w, h), \
+                            TOPOGRID_POOL_QUEUE_FOR_GRID(w, h))
 
 /* The same numbers as functions (for sizes known only at run time). */
 size_t topogrid_workspace_bytes(topogrid_mode mode, int32_t width, int32_t height);
-size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pixels,
-                                 uint32_t vertex_pixels, uint32_t queue);
+size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pixels, uint32_t vertex_pixels,
+                                 uint32_t queue);
 
 /* ---- the input grid ---- */
 typedef enum topogrid_cell_type { TOPOGRID_CELLS_INT8 = 0, TOPOGRID_CELLS_INT16 = 1 } topogrid_cell_type;
 
 typedef struct topogrid_grid {
-  const void* cells;      /* row-major, row 0 at the top; int8_t or int16_t values */
+  const void* cells; /* row-major, row 0 at the top; int8_t or int16_t values */
   int32_t width;
   int32_t height;
-  int32_t stride;         /* cells from one row to the next; 0 = width */
+  int32_t stride; /* cells from one row to the next; 0 = width */
   topogrid_cell_type cell_type;
 } topogrid_grid;
 
 /* ---- parameters ---- */
-#define TOPOGRID_UNKNOWN_FREE 0     /* unknown cells count as free (the paper) */
+#define TOPOGRID_UNKNOWN_FREE 0 /* unknown cells count as free (the paper) */
 #define TOPOGRID_UNKNOWN_OCCUPIED 1
-#define TOPOGRID_KEEP_ALL 0         /* step 6: every skeleton component */
-#define TOPOGRID_KEEP_NEAREST 1     /*         the component nearest the origin */
-#define TOPOGRID_KEEP_LARGEST 2     /*         the component with the most pixels */
+#define TOPOGRID_KEEP_ALL 0     /* step 6: every skeleton component */
+#define TOPOGRID_KEEP_NEAREST 1 /*         the component nearest the origin */
+#define TOPOGRID_KEEP_LARGEST 2 /*         the component with the most pixels */
 
 typedef struct topogrid_params {
   /* steps 3-5 */
-  int32_t origin_x, origin_y;  /* wavefront origin: a free pixel */
-  int32_t range_px;            /* Euclidean range r in pixels */
-  uint32_t robot_radius_half_px;      /* D, the robot radius, in half pixels (D = 5 px -> 10) */
-  uint32_t egvg_distance_half_px;       /* L, the Extended GVG distance, in half pixels; 0 = plain GVG */
-  uint8_t all_occupied;        /* 1: step 3' (every occupied pixel a seed) */
+  int32_t origin_x, origin_y;     /* wavefront origin: a free pixel */
+  int32_t range_px;               /* Euclidean range r in pixels */
+  uint32_t robot_radius_half_px;  /* D, the robot radius, in half pixels (D = 5 px -> 10) */
+  uint32_t egvg_distance_half_px; /* L, the Extended GVG distance, in half pixels; 0 = plain GVG */
+  uint8_t all_occupied;           /* 1: step 3' (every occupied pixel a seed) */
   /* step 2: a cell is occupied when its value > threshold; a cell equal to unknown_value
    * (when has_unknown) follows unknown_policy instead */
   int16_t threshold;
   uint8_t has_unknown;
   int16_t unknown_value;
-  uint8_t unknown_policy;      /* TOPOGRID_UNKNOWN_* */
+  uint8_t unknown_policy; /* TOPOGRID_UNKNOWN_* */
   /* steps 6-10 */
-  uint8_t keep;                /* TOPOGRID_KEEP_* */
-  uint8_t merge_degree2;       /* 1: merge chains of degree-2 vertices into one edge */
+  uint8_t keep;          /* TOPOGRID_KEEP_* */
+  uint8_t merge_degree2; /* 1: merge chains of degree-2 vertices into one edge */
 } topogrid_params;
 
 /* nav_msgs/OccupancyGrid cells (-1 unknown, 0..100, occupied above 50), unknown = free,
@@ -125,10 +125,10 @@ void topogrid_log_odds_params(topogrid_params* p);
 typedef struct topogrid_workspace {
   /* Read these; the functions below fill them. */
   int32_t width, height;
-  uint32_t reached;      /* free pixels reached by the wavefront (step 3) */
-  uint32_t seeds;        /* occupied pixels that became seeds */
-  uint32_t edge_pixels;  /* skeleton pixels (step 5) */
-  int32_t box_x0, box_y0, box_x1, box_y1;  /* the zone box (inclusive); outside it cells are stale */
+  uint32_t reached;                       /* free pixels reached by the wavefront (step 3) */
+  uint32_t seeds;                         /* occupied pixels that became seeds */
+  uint32_t edge_pixels;                   /* skeleton pixels (step 5) */
+  int32_t box_x0, box_y0, box_x1, box_y1; /* the zone box (inclusive); outside it cells are stale */
   /* Internal state: do not write. */
   void* storage_;
   size_t capacity_cells_;
@@ -157,23 +157,24 @@ topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, 
 
 /* ---- steps 3, 4, 5, one call each (in this order; step 5 may be repeated with another
  * robot radius or L) ---- */
-topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p, topogrid_workspace* ws);
+topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p,
+                                   topogrid_workspace* ws);
 topogrid_status topogrid_vector_distance_map(topogrid_workspace* ws);
 topogrid_status topogrid_edge_test(topogrid_workspace* ws, const topogrid_params* p);
 
 /* ---- steps 6-10: the graph ---- */
 typedef struct topogrid_vertex {
-  int32_t x_q4, y_q4;     /* centre, 1/16 px */
-  uint32_t clearance2;    /* squared distance to the nearest obstacle (px^2) */
-  uint32_t pixel_count;   /* vertex pixels in the cluster */
+  int32_t x_q4, y_q4;   /* centre, 1/16 px */
+  uint32_t clearance2;  /* squared distance to the nearest obstacle (px^2) */
+  uint32_t pixel_count; /* vertex pixels in the cluster */
   uint32_t degree;
 } topogrid_vertex;
 
 typedef struct topogrid_edge {
-  uint32_t a, b;            /* vertex indices, a != b */
-  uint32_t length_q4;       /* 1/16 px, centre of a -> chain -> centre of b */
-  uint32_t min_clearance2;  /* narrowest point of the passage (px^2) */
-  uint32_t first_pixel;     /* its chain: graph.pixels[first_pixel .. + pixel_count), a to b */
+  uint32_t a, b;           /* vertex indices, a != b */
+  uint32_t length_q4;      /* 1/16 px, centre of a -> chain -> centre of b */
+  uint32_t min_clearance2; /* narrowest point of the passage (px^2) */
+  uint32_t first_pixel;    /* its chain: graph.pixels[first_pixel .. + pixel_count), a to b */
   uint32_t pixel_count;
 } topogrid_edge;
 
@@ -188,12 +189,12 @@ typedef struct topogrid_graph {
   uint32_t edge_count;
   const topogrid_pixel* pixels;
   uint32_t pixel_count;
-  uint32_t components;        /* connected components of the graph */
-  uint32_t cycles;            /* independent cycles */
-  uint32_t loops_kept;        /* loops from a vertex back to itself kept as cycles (step 9) */
-  uint32_t vertex_pixels_used;  /* peak use of the vertex-pixel pool */
-  uint32_t queue_used;          /* peak use of the queue (size the pools from these) */
-  uint8_t truncated;            /* 1: a pool was full */
+  uint32_t components;         /* connected components of the graph */
+  uint32_t cycles;             /* independent cycles */
+  uint32_t loops_kept;         /* loops from a vertex back to itself kept as cycles (step 9) */
+  uint32_t vertex_pixels_used; /* peak use of the vertex-pixel pool */
+  uint32_t queue_used;         /* peak use of the queue (size the pools from these) */
+  uint8_t truncated;           /* 1: a pool was full */
 } topogrid_graph;
 
 /* Pool capacities carved out of one buffer. */

@@ -22,18 +22,28 @@ using topogrid::status;
 // ---- the C records are the C++ ones, field for field ----
 static_assert(sizeof(topogrid_vertex) == sizeof(topogrid::graph_vertex), "vertex layout");
 static_assert(offsetof(topogrid_vertex, degree) == offsetof(topogrid::graph_vertex, degree), "vertex layout");
-static_assert(offsetof(topogrid_vertex, clearance2) == offsetof(topogrid::graph_vertex, clearance2), "vertex layout");
+static_assert(offsetof(topogrid_vertex, clearance2) == offsetof(topogrid::graph_vertex, clearance2),
+              "vertex layout");
 static_assert(sizeof(topogrid_edge) == sizeof(topogrid::graph_edge), "edge layout");
-static_assert(offsetof(topogrid_edge, min_clearance2) == offsetof(topogrid::graph_edge, min_clearance2), "edge layout");
-static_assert(offsetof(topogrid_edge, pixel_count) == offsetof(topogrid::graph_edge, pixel_count), "edge layout");
+static_assert(offsetof(topogrid_edge, min_clearance2) == offsetof(topogrid::graph_edge, min_clearance2),
+              "edge layout");
+static_assert(offsetof(topogrid_edge, pixel_count) == offsetof(topogrid::graph_edge, pixel_count),
+              "edge layout");
 static_assert(sizeof(topogrid_pixel) == sizeof(topogrid::graph_pixel), "pixel layout");
-static_assert(TOPOGRID_GRAPH_POOL_BYTES(1, 0, 0, 0, 0) == topogrid::graph_pool_bytes(1, 0, 0, 0, 0), "pool bytes");
-static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 1, 0, 0, 0) == topogrid::graph_pool_bytes(0, 1, 0, 0, 0), "pool bytes");
-static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 1, 0, 0) == topogrid::graph_pool_bytes(0, 0, 1, 0, 0), "pool bytes");
-static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 1, 0) == topogrid::graph_pool_bytes(0, 0, 0, 1, 0), "pool bytes");
-static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 0, 1) == topogrid::graph_pool_bytes(0, 0, 0, 0, 1), "pool bytes");
-static_assert(TOPOGRID_WORKSPACE_BYTES_INT16(3, 5) == topogrid::workspace_bytes<int16_t>(3, 5), "workspace bytes");
-static_assert(TOPOGRID_WORKSPACE_BYTES_INT8(3, 5) == topogrid::workspace_bytes<int8_t>(3, 5), "workspace bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(1, 0, 0, 0, 0) == topogrid::graph_pool_bytes(1, 0, 0, 0, 0),
+              "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 1, 0, 0, 0) == topogrid::graph_pool_bytes(0, 1, 0, 0, 0),
+              "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 1, 0, 0) == topogrid::graph_pool_bytes(0, 0, 1, 0, 0),
+              "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 1, 0) == topogrid::graph_pool_bytes(0, 0, 0, 1, 0),
+              "pool bytes");
+static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 0, 0, 0, 1) == topogrid::graph_pool_bytes(0, 0, 0, 0, 1),
+              "pool bytes");
+static_assert(TOPOGRID_WORKSPACE_BYTES_INT16(3, 5) == topogrid::workspace_bytes<int16_t>(3, 5),
+              "workspace bytes");
+static_assert(TOPOGRID_WORKSPACE_BYTES_INT8(3, 5) == topogrid::workspace_bytes<int8_t>(3, 5),
+              "workspace bytes");
 // Pools are carved in this order; only the first needs more than 4-byte alignment.
 static_assert(alignof(topogrid::graph_cluster_work) <= 8, "pool alignment");
 static_assert(alignof(topogrid::graph_vertex) <= 4 && alignof(topogrid::graph_edge) <= 4 &&
@@ -41,9 +51,13 @@ static_assert(alignof(topogrid::graph_vertex) <= 4 && alignof(topogrid::graph_ed
                   alignof(topogrid::graph_pixel) <= 4,
               "pool alignment");
 
-bool aligned8(const void* p) { return (reinterpret_cast<uintptr_t>(p) & 7u) == 0; }
+bool aligned8(const void* p) {
+  return (reinterpret_cast<uintptr_t>(p) & 7u) == 0;
+}
 
-topogrid_status to_c(status s) { return static_cast<topogrid_status>(s); }
+topogrid_status to_c(status s) {
+  return static_cast<topogrid_status>(s);
+}
 
 topogrid::skeleton_params skeleton_params_of(const topogrid_params& p) {
   topogrid::skeleton_params s;
@@ -95,7 +109,9 @@ void store_workspace(const topogrid::workspace<T>& ws, topogrid_workspace& c) {
   c.stage_ = ws.stage;
 }
 
-bool valid_mode(uint8_t mode) { return mode == TOPOGRID_INT16 || mode == TOPOGRID_INT8; }
+bool valid_mode(uint8_t mode) {
+  return mode == TOPOGRID_INT16 || mode == TOPOGRID_INT8;
+}
 
 // Runs `stage(ws)` on the C++ workspace of the right integer mode and copies the state back.
 template <typename Stage>
@@ -135,7 +151,9 @@ uint64_t grid_cells(int32_t width, int32_t height) {
   return static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
 }
 
-uint32_t clamp_u32(uint64_t v) { return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(v); }
+uint32_t clamp_u32(uint64_t v) {
+  return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(v);
+}
 
 size_t pool_bytes(const topogrid_pool_sizes& s) {
   return topogrid::graph_pool_bytes(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
@@ -151,12 +169,14 @@ bool carve_pools(void* storage, size_t bytes, const topogrid_pool_sizes& s, topo
     next += count * size;
     return here;
   };
-  p.clusters = reinterpret_cast<topogrid::graph_cluster_work*>(take(s.vertices, sizeof(topogrid::graph_cluster_work)));
+  p.clusters =
+      reinterpret_cast<topogrid::graph_cluster_work*>(take(s.vertices, sizeof(topogrid::graph_cluster_work)));
   p.vertices = reinterpret_cast<topogrid::graph_vertex*>(take(s.vertices, sizeof(topogrid::graph_vertex)));
   p.max_vertices = s.vertices;
   p.edges = reinterpret_cast<topogrid::graph_edge*>(take(s.edges, sizeof(topogrid::graph_edge)));
   p.max_edges = s.edges;
-  p.vertex_pixels = reinterpret_cast<topogrid::graph_vertex_pixel*>(take(s.vertex_pixels, sizeof(topogrid::graph_vertex_pixel)));
+  p.vertex_pixels = reinterpret_cast<topogrid::graph_vertex_pixel*>(
+      take(s.vertex_pixels, sizeof(topogrid::graph_vertex_pixel)));
   p.max_vertex_pixels = s.vertex_pixels;
   p.queue = reinterpret_cast<topogrid::graph_queue_item*>(take(s.queue, sizeof(topogrid::graph_queue_item)));
   p.max_queue = s.queue;
@@ -225,8 +245,8 @@ void topogrid_log_odds_params(topogrid_params* p) {
   p->has_unknown = 0;
 }
 
-topogrid_status topogrid_workspace_init(topogrid_workspace* ws, topogrid_mode mode, void* storage, size_t bytes,
-                                        int32_t width, int32_t height) {
+topogrid_status topogrid_workspace_init(topogrid_workspace* ws, topogrid_mode mode, void* storage,
+                                        size_t bytes, int32_t width, int32_t height) {
   if (ws == nullptr || storage == nullptr || !aligned8(storage) || !valid_mode(static_cast<uint8_t>(mode)))
     return TOPOGRID_BAD_ARGUMENT;
   *ws = topogrid_workspace{};
@@ -273,7 +293,8 @@ topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, 
   return to_c(topogrid::binomial_smooth(view_of<int8_t>(*src), static_cast<int8_t*>(dst), k, b));
 }
 
-topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p, topogrid_workspace* ws) {
+topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p,
+                                   topogrid_workspace* ws) {
   if (!valid_grid(grid) || p == nullptr) return TOPOGRID_BAD_ARGUMENT;
   const topogrid::skeleton_params sp = skeleton_params_of(*p);
   const topogrid_grid& g = *grid;
@@ -330,7 +351,8 @@ topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_para
   gp.keep = keep_of(p->keep);
   gp.merge_degree2 = p->merge_degree2 != 0;
   topogrid::graph_result r;
-  const topogrid_status st = with_workspace(ws, [&](auto& w) { return topogrid::build_graph(w, gp, pools, r); });
+  const topogrid_status st =
+      with_workspace(ws, [&](auto& w) { return topogrid::build_graph(w, gp, pools, r); });
   if (st == TOPOGRID_OK || st == TOPOGRID_TRUNCATED) fill_graph(pools, r, *graph);
   return st;
 }

@@ -12,7 +12,9 @@ namespace {
 constexpr int8_t l1_dx[5] = {0, -1, 1, 0, 0};
 constexpr int8_t l1_dy[5] = {0, 0, 0, -1, 1};
 
-inline uint32_t round_div_u64(uint64_t a, uint64_t n) { return static_cast<uint32_t>((2u * a + n) / (2u * n)); }
+inline uint32_t round_div_u64(uint64_t a, uint64_t n) {
+  return static_cast<uint32_t>((2u * a + n) / (2u * n));
+}
 
 // Union-find whose parents always have a smaller index than their children.
 uint32_t find_root(graph_vertex_pixel* e, uint32_t i) {

@@ -67,8 +67,8 @@ void builder<T>::keep_components() {
     if (cl.flags & flag::graph_mark) return;
     const component c = fill(x, y, flag::graph_mark);
     ++res_.skeleton_components;
-    const bool better = params_.keep == keep_mode::largest ? c.pixels > best.pixels
-                                                           : c.nearest2 < best.nearest2;
+    const bool better =
+        params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
     if (best_x < 0 || better) {
       best = c;
       best_x = x;

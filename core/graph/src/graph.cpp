@@ -13,11 +13,11 @@ namespace graph_detail {
 // Runs the steps in order (the bits each step leaves are described in internal.h).
 template <typename T>
 void builder<T>::run() {
-  keep_components();       // step 6
-  detect_vertices();       // step 7
-  cluster_vertices();      // step 8
-  extract_edges();         // step 9
-  finish_graph();          // step 10
+  keep_components();   // step 6
+  detect_vertices();   // step 7
+  cluster_vertices();  // step 8
+  extract_edges();     // step 9
+  finish_graph();      // step 10
   clear_bits(flag::graph_mark);
 }
 
@@ -69,7 +69,8 @@ bool builder<T>::merge_at(uint32_t v) {
   append_chain(e1, u);
   const graph_vertex& c = pools_.vertices[v];
   pools_.pixels[res_.pixel_count++] =
-      graph_pixel{static_cast<uint16_t>((c.x_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one)), static_cast<uint16_t>((c.y_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one))};
+      graph_pixel{static_cast<uint16_t>((c.x_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one)),
+                  static_cast<uint16_t>((c.y_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one))};
   append_chain(e2, v);
   e1.a = u;
   e1.b = w;
@@ -121,7 +122,8 @@ template <typename T>
 void builder<T>::compact_pixels() {
   if (res_.edge_count > pools_.max_vertex_pixels) return;
   graph_vertex_pixel* order = pools_.vertex_pixels;
-  for (uint32_t i = 0; i < res_.edge_count; ++i) order[i] = graph_vertex_pixel{pools_.edges[i].first_pixel, i};
+  for (uint32_t i = 0; i < res_.edge_count; ++i)
+    order[i] = graph_vertex_pixel{pools_.edges[i].first_pixel, i};
   sort_by_key(order, res_.edge_count);
   uint32_t used = 0;
   for (uint32_t k = 0; k < res_.edge_count; ++k) {
@@ -168,7 +170,8 @@ void builder<T>::finish_graph() {
 }  // namespace graph_detail
 
 template <typename T>
-status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& result) {
+status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools,
+                   graph_result& result) {
   result = graph_result();
   if (ws.cells == nullptr) return status::bad_argument;
   if (pools.vertices == nullptr || pools.edges == nullptr || pools.pixels == nullptr ||
@@ -181,7 +184,9 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
   return result.truncated ? status::truncated : status::ok;
 }
 
-template status build_graph<int16_t>(workspace<int16_t>&, const graph_params&, const graph_pools&, graph_result&);
-template status build_graph<int8_t>(workspace<int8_t>&, const graph_params&, const graph_pools&, graph_result&);
+template status build_graph<int16_t>(workspace<int16_t>&, const graph_params&, const graph_pools&,
+                                     graph_result&);
+template status build_graph<int8_t>(workspace<int8_t>&, const graph_params&, const graph_pools&,
+                                    graph_result&);
 
 }  // namespace topogrid

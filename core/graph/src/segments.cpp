@@ -6,9 +6,9 @@
 //   is a real loop (at least loop_min_chain pixels: a corridor ring around a block met at a
 //   single junction), as a triangle through two new vertices; a shorter one (the paper's "edge
 //   linking a vertex to itself") is pruned. A segment touching no cluster is a closed ring with
-//   no vertex: kept the same way, with a third new vertex at its first pixel, if long enough. A segment touching k >= 3 clusters
-//   (the second clustering rule broken) gives k - 1 edges from the first cluster it touches, so
-//   that the graph stays connected.
+//   no vertex: kept the same way, with a third new vertex at its first pixel, if long enough. A segment
+//   touching k >= 3 clusters (the second clustering rule broken) gives k - 1 edges from the first cluster it
+//   touches, so that the graph stays connected.
 // - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
 //   round(d * 2896 / 128)), plus the straight-line distances from the centre of a to the first
 //   pixel and from the last pixel to the centre of b (integer square root), all in 1/16 px.
@@ -23,7 +23,8 @@ namespace {
 // D >= 2 px can drive around a pillar. Shorter ones are spurs bent back to their own vertex.
 constexpr uint32_t loop_min_chain = 12;
 // A pixel of step 9's segments has edge and graph_keep and none of the others.
-constexpr uint8_t segment_bits = flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
+constexpr uint8_t segment_bits =
+    flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
 
 inline uint32_t isqrt64(uint64_t v) {
   uint64_t r = 0;
@@ -118,55 +119,54 @@ template <typename T>
 void builder<T>::extract_edges() {
   graph_queue_item* q = pools_.queue;
   scan(skeleton_box_, 0, segment_bits, flag::edge | flag::graph_keep, [&](int32_t x, int32_t y, cell<T>&) {
-      ++res_.segments;
-      // Pass 1: the whole segment and the clusters it touches.
-      set(x, y, flag::graph_mark);
-      q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
-      touched_set touched;
-      const uint32_t size = grow(1, [&](uint32_t i) {
-        for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); });
+    ++res_.segments;
+    // Pass 1: the whole segment and the clusters it touches.
+    set(x, y, flag::graph_mark);
+    q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    touched_set touched;
+    const uint32_t size =
+        grow(1, [&](uint32_t i) { for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); }); });
+    if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
+      res_.truncated = true;
+      return;
+    }
+    if (touched.count == 0) {
+      if (keep_ring(size))
+        ++res_.loops_kept;
+      else
+        ++res_.pruned_dangling;
+      return;
+    }
+    if (touched.count == 1 && !touched.overflow) {
+      if (keep_loop(touched.ids[0], size))
+        ++res_.loops_kept;
+      else
+        ++res_.pruned_self_loops;
+      return;
+    }
+    if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
+    // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
+    // touches another cluster ends the shortest chain to it.
+    const uint32_t a = touched.ids[0];
+    uint32_t sources = 0;
+    for (uint32_t i = 0; i < size; ++i) {
+      unset(q[i].x, q[i].y, flag::graph_mark);
+      if (touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
+    }
+    for (uint32_t i = 0; i < sources; ++i) {
+      q[i].parent = i;
+      set(q[i].x, q[i].y, flag::graph_mark);
+    }
+    bool done[max_touched] = {};
+    grow(sources, [&](uint32_t i) {
+      for_touched(q[i].x, q[i].y, [&](uint32_t c) {
+        for (int t = 1; t < touched.count; ++t) {
+          if (done[t] || touched.ids[t] != c) continue;
+          done[t] = true;
+          add_edge(a, c, i);
+        }
       });
-      if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
-        res_.truncated = true;
-        return;
-      }
-      if (touched.count == 0) {
-        if (keep_ring(size))
-          ++res_.loops_kept;
-        else
-          ++res_.pruned_dangling;
-        return;
-      }
-      if (touched.count == 1 && !touched.overflow) {
-        if (keep_loop(touched.ids[0], size))
-          ++res_.loops_kept;
-        else
-          ++res_.pruned_self_loops;
-        return;
-      }
-      if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
-      // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
-      // touches another cluster ends the shortest chain to it.
-      const uint32_t a = touched.ids[0];
-      uint32_t sources = 0;
-      for (uint32_t i = 0; i < size; ++i) {
-        unset(q[i].x, q[i].y, flag::graph_mark);
-        if (touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
-      }
-      for (uint32_t i = 0; i < sources; ++i) {
-        q[i].parent = i;
-        set(q[i].x, q[i].y, flag::graph_mark);
-      }
-      bool done[max_touched] = {};
-      grow(sources, [&](uint32_t i) {
-        for_touched(q[i].x, q[i].y, [&](uint32_t c) {
-          for (int t = 1; t < touched.count; ++t) {
-            if (done[t] || touched.ids[t] != c) continue;
-            done[t] = true;
-            add_edge(a, c, i);
-          }
-        });
-      });
+    });
   });
 }
 
@@ -226,7 +226,8 @@ template <typename T>
 bool builder<T>::keep_loop(uint32_t a, uint32_t size) {
   uint32_t far_end = 0;
   const uint32_t count = loop_chain(
-      size, [&](int32_t x, int32_t y) { return touches(x, y, a); }, [](int32_t, int32_t) { return false; }, far_end);
+      size, [&](int32_t x, int32_t y) { return touches(x, y, a); }, [](int32_t, int32_t) { return false; },
+      far_end);
   return split_loop(a, far_end, count, nullptr);
 }
 
@@ -257,8 +258,8 @@ bool builder<T>::keep_ring(uint32_t size) {
 template <typename T>
 uint32_t builder<T>::add_chain_vertex(const graph_pixel& p) {
   const uint32_t v = res_.vertex_count++;
-  pools_.vertices[v] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one), int32_t(p.y) * int32_t(graph_q4_one),
-                                    clearance2(p.x, p.y), 1, 0};
+  pools_.vertices[v] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one),
+                                    int32_t(p.y) * int32_t(graph_q4_one), clearance2(p.x, p.y), 1, 0};
   pools_.clusters[v] = graph_cluster_work{p.x, p.y, none_id, none_id, v, 0};
   set(p.x, p.y, flag::graph_vertex);
   return v;
@@ -305,7 +306,8 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
       ++straight;
   }
   const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
-  const uint64_t len = chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
+  const uint64_t len =
+      chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
   e.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
 }
 

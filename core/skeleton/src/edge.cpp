@@ -49,7 +49,8 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   const uint32_t m_min2 = robot_diameter_px * robot_diameter_px;
   const uint32_t mp_min2 = m_min2 / 4u + ((m_min2 % 4u) != 0u ? 1u : 0u);
   const bool egvg = p.egvg_distance_half_px != 0;
-  const uint32_t l2_floor = egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
+  const uint32_t l2_floor =
+      egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
   const vector_at missing = {false, 0, 0};
   const int32_t last = ws.box.width() - 1;
@@ -106,9 +107,13 @@ status extract_skeleton(const grid_view<V>& grid, const skeleton_params& params,
 
 template status edge_test<int16_t>(workspace<int16_t>&, const skeleton_params&);
 template status edge_test<int8_t>(workspace<int8_t>&, const skeleton_params&);
-template status extract_skeleton<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int16_t>&);
-template status extract_skeleton<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int16_t>&);
-template status extract_skeleton<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int8_t>&);
-template status extract_skeleton<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int8_t>&);
+template status extract_skeleton<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
+                                                  workspace<int16_t>&);
+template status extract_skeleton<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                                   workspace<int16_t>&);
+template status extract_skeleton<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
+                                                 workspace<int8_t>&);
+template status extract_skeleton<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                                  workspace<int8_t>&);
 
 }  // namespace topogrid

@@ -4,12 +4,15 @@
 namespace topogrid {
 namespace {
 
-inline int32_t clamp_index(int32_t i, int32_t n) { return i < 0 ? 0 : (i >= n ? n - 1 : i); }
+inline int32_t clamp_index(int32_t i, int32_t n) {
+  return i < 0 ? 0 : (i >= n ? n - 1 : i);
+}
 
 template <typename V>
 status check_filter_args(const grid_view<V>& src, const V* dst, int32_t k) {
   if (src.cells == nullptr || dst == nullptr || !src.stride_fits()) return status::bad_argument;
-  if (src.width < 1 || src.height < 1 || src.width > max_side || src.height > max_side) return status::bad_size;
+  if (src.width < 1 || src.height < 1 || src.width > max_side || src.height > max_side)
+    return status::bad_size;
   if (k != 3 && k != 5) return status::bad_argument;
   return status::ok;
 }
@@ -79,6 +82,7 @@ status binomial_smooth(const grid_view<V>& src, V* dst, int32_t k, const binariz
 template status median_filter<int8_t>(const grid_view<int8_t>&, int8_t*, int32_t);
 template status median_filter<int16_t>(const grid_view<int16_t>&, int16_t*, int32_t);
 template status binomial_smooth<int8_t>(const grid_view<int8_t>&, int8_t*, int32_t, const binarize_params&);
-template status binomial_smooth<int16_t>(const grid_view<int16_t>&, int16_t*, int32_t, const binarize_params&);
+template status binomial_smooth<int16_t>(const grid_view<int16_t>&, int16_t*, int32_t,
+                                         const binarize_params&);
 
 }  // namespace topogrid

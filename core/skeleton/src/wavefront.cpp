@@ -4,8 +4,12 @@
 namespace topogrid {
 namespace {
 
-inline int32_t max32(int32_t a, int32_t b) { return a > b ? a : b; }
-inline int32_t min32(int32_t a, int32_t b) { return a < b ? a : b; }
+inline int32_t max32(int32_t a, int32_t b) {
+  return a > b ? a : b;
+}
+inline int32_t min32(int32_t a, int32_t b) {
+  return a < b ? a : b;
+}
 
 template <typename T>
 void clear_box(workspace<T>& ws) {
@@ -31,8 +35,8 @@ inline void mark_seed(cell<T>& c, workspace<T>& ws) {
 // Appends the free pixel (nx, ny) to the FIFO when it is new and inside the range disk.
 // Occupied pixels are left for mark_seeds: they never enter the FIFO.
 template <typename T, typename V>
-inline void visit(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws, int32_t nx, int32_t ny,
-                  int32_t& tx, int32_t& ty) {
+inline void visit(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws, int32_t nx,
+                  int32_t ny, int32_t& tx, int32_t& ty) {
   cell<T>& n = ws.at(nx, ny);
   if (n.flags & flag::reached) return;
   const int32_t ddx = nx - p.origin_x, ddy = ny - p.origin_y;
@@ -119,7 +123,8 @@ void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, works
 template <typename T>
 status check_params(int32_t width, int32_t height, const skeleton_params& p) {
   if (width < 1 || height < 1 || width > max_side || height > max_side) return status::bad_size;
-  if (p.origin_x < 0 || p.origin_y < 0 || p.origin_x >= width || p.origin_y >= height) return status::origin_outside;
+  if (p.origin_x < 0 || p.origin_y < 0 || p.origin_x >= width || p.origin_y >= height)
+    return status::origin_outside;
   if (p.range_px < 1 || p.range_px > max_side) return status::bad_range;
   if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
   if (p.egvg_distance_half_px > max_half_px) return status::bad_range;
@@ -157,10 +162,14 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
   return status::ok;
 }
 
-template status wavefront<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int16_t>&);
-template status wavefront<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int16_t>&);
-template status wavefront<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int8_t>&);
-template status wavefront<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int8_t>&);
+template status wavefront<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
+                                           workspace<int16_t>&);
+template status wavefront<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                            workspace<int16_t>&);
+template status wavefront<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
+                                          workspace<int8_t>&);
+template status wavefront<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                           workspace<int8_t>&);
 template status check_params<int16_t>(int32_t, int32_t, const skeleton_params&);
 template status check_params<int8_t>(int32_t, int32_t, const skeleton_params&);
 

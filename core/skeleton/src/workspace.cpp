@@ -3,11 +3,13 @@
 namespace topogrid {
 
 template <typename T>
-status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width, int32_t height) {
+status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width,
+                      int32_t height) {
   ws = workspace<T>();
   if (storage == nullptr) return status::bad_argument;
   if (width < 1 || height < 1 || width > max_side || height > max_side) return status::bad_size;
-  if (storage_cells < static_cast<size_t>(width) * static_cast<size_t>(height)) return status::buffer_too_small;
+  if (storage_cells < static_cast<size_t>(width) * static_cast<size_t>(height))
+    return status::buffer_too_small;
   ws.cells = storage;
   ws.capacity = storage_cells;
   ws.width = width;

@@ -97,7 +97,7 @@ CANDIDATES:
 #pragma HLS UNROLL
     if (has_vector(n[i].v)) topogrid::relax(b, n[i].v.dx, n[i].v.dy, n[i].ox, n[i].oy);
   }
-  if (b.n2 == UINT32_MAX) return cur;  // keeps the open tag
+  if (b.n2 == UINT32_MAX) return cur;                                     // keeps the open tag
   return make_vec(static_cast<int16_t>(b.x), static_cast<int16_t>(b.y));  // |b| < box side
 }
 
@@ -111,9 +111,9 @@ void forward_row(InStream& in, vec16 (&line)[MAX_W], vec16* frame_row, int w, bo
   vec16 n = first_row ? no_vector() : line[0];
 FWD_LTR:
   for (int x = 0; x < w; ++x) {
-#pragma HLS PIPELINE II=1
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_W
-#pragma HLS DEPENDENCE variable=line inter false
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
+#pragma HLS DEPENDENCE variable = line inter false
     const vec16 ne = (first_row || x + 1 >= w) ? no_vector() : line[x + 1];
     const neighbour cand[4] = {{west, -1, 0}, {nw, -1, -1}, {n, 0, -1}, {ne, 1, -1}};
     const vec16 r = update(initial(in.read()), cand);
@@ -125,9 +125,9 @@ FWD_LTR:
   vec16 east = no_vector();
 FWD_RTL:
   for (int x = w - 1; x >= 0; --x) {
-#pragma HLS PIPELINE II=1
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_W
-#pragma HLS DEPENDENCE variable=line inter false
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
+#pragma HLS DEPENDENCE variable = line inter false
     const neighbour cand[1] = {{east, 1, 0}};
     const vec16 r = update(line[x], cand);
     line[x] = r;
@@ -146,9 +146,9 @@ void backward_row(OutStream& out, vec16 (&line)[MAX_W], const vec16* frame_row, 
   vec16 s = last_row ? no_vector() : line[w - 1];
 BWD_RTL:
   for (int x = w - 1; x >= 0; --x) {
-#pragma HLS PIPELINE II=1
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_W
-#pragma HLS DEPENDENCE variable=line inter false
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
+#pragma HLS DEPENDENCE variable = line inter false
     const vec16 sw = (last_row || x == 0) ? no_vector() : line[x - 1];
     const neighbour cand[4] = {{east, 1, 0}, {sw, -1, 1}, {s, 0, 1}, {se, 1, 1}};
     const vec16 r = update(frame_row[x], cand);
@@ -160,9 +160,9 @@ BWD_RTL:
   vec16 west = no_vector();
 BWD_LTR:
   for (int x = 0; x < w; ++x) {
-#pragma HLS PIPELINE II=1
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_W
-#pragma HLS DEPENDENCE variable=line inter false
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
+#pragma HLS DEPENDENCE variable = line inter false
     const neighbour cand[1] = {{west, -1, 0}};
     const vec16 r = update(line[x], cand);
     line[x] = r;
@@ -179,15 +179,15 @@ void vedm_frame(InStream& in, OutStream& out, vec16 (&frame)[MAX_W * MAX_H], int
   assert(w >= 1 && w <= MAX_W && h >= 1 && h <= MAX_H);
 #endif
   vec16 line[MAX_W];
-#pragma HLS BIND_STORAGE variable=line type=RAM_S2P impl=BRAM
+#pragma HLS BIND_STORAGE variable = line type = RAM_S2P impl = BRAM
 FORWARD_ROWS:
   for (int y = 0; y < h; ++y) {
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_H
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
     forward_row<MAX_W>(in, line, &frame[y * MAX_W], w, y == 0);
   }
 BACKWARD_ROWS:
   for (int y = h - 1; y >= 0; --y) {
-#pragma HLS LOOP_TRIPCOUNT min=1 max=MAX_H
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
     backward_row<MAX_W>(out, line, &frame[y * MAX_W], w, y == h - 1);
   }
 }

@@ -10,7 +10,9 @@
 
 namespace topogrid_host {
 
-atomic_file::~atomic_file() { discard(); }
+atomic_file::~atomic_file() {
+  discard();
+}
 
 std::string atomic_file::open(const std::string& path) {
   discard();

@@ -80,7 +80,8 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
         o.lengths_in_px = true;
       } else if (a == "--origin") {
         const point2 p = parse_pair(a, value());
-        if (p.x != floor(p.x) || p.y != floor(p.y)) throw usage_error{a + ": pixel coordinates must be integers"};
+        if (p.x != floor(p.x) || p.y != floor(p.y))
+          throw usage_error{a + ": pixel coordinates must be integers"};
         o.origin_px = p;
       } else if (a == "--origin-world") {
         o.origin_world = parse_pair(a, value());
@@ -92,19 +93,26 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
         o.all_occupied = true;
       } else if (a == "--unknown") {
         const std::string& v = value();
-        if (v == "free") o.unknown = topogrid::unknown_policy::free;
-        else if (v == "occupied") o.unknown = topogrid::unknown_policy::occupied;
-        else throw usage_error{a + ": expected free or occupied, got '" + v + "'"};
+        if (v == "free")
+          o.unknown = topogrid::unknown_policy::free;
+        else if (v == "occupied")
+          o.unknown = topogrid::unknown_policy::occupied;
+        else
+          throw usage_error{a + ": expected free or occupied, got '" + v + "'"};
       } else if (a == "--median") {
         o.median = parse_kernel(a, value());
       } else if (a == "--smooth") {
         o.smooth = parse_kernel(a, value());
       } else if (a == "--keep") {
         const std::string& v = value();
-        if (v == "nearest") o.keep = topogrid::keep_mode::nearest;
-        else if (v == "largest") o.keep = topogrid::keep_mode::largest;
-        else if (v == "all") o.keep = topogrid::keep_mode::all;
-        else throw usage_error{a + ": expected nearest, largest or all, got '" + v + "'"};
+        if (v == "nearest")
+          o.keep = topogrid::keep_mode::nearest;
+        else if (v == "largest")
+          o.keep = topogrid::keep_mode::largest;
+        else if (v == "all")
+          o.keep = topogrid::keep_mode::all;
+        else
+          throw usage_error{a + ": expected nearest, largest or all, got '" + v + "'"};
       } else if (a == "--json") {
         o.json_path = value();
       } else if (a == "--svg") {

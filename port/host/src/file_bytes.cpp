@@ -15,7 +15,8 @@ result<std::string> read_file_bytes(const std::string& path) {
   }
   if (S_ISDIR(st.st_mode)) return result<std::string>::failure(file_error(path, "is a directory"));
   FILE* f = fopen(path.c_str(), "rb");
-  if (!f) return result<std::string>::failure(file_error(path, std::string("cannot open: ") + strerror(errno)));
+  if (!f)
+    return result<std::string>::failure(file_error(path, std::string("cannot open: ") + strerror(errno)));
   std::string bytes;
   char buffer[1 << 16];
   size_t n;

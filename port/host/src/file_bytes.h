@@ -10,7 +10,9 @@ namespace topogrid_host {
 // "PATH: no such file", "PATH: is a directory", "PATH: cannot read (...)".
 result<std::string> read_file_bytes(const std::string& path);
 
-inline std::string file_error(const std::string& path, const std::string& problem) { return path + ": " + problem; }
+inline std::string file_error(const std::string& path, const std::string& problem) {
+  return path + ": " + problem;
+}
 
 }  // namespace topogrid_host
 

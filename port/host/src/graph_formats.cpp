@@ -21,9 +21,15 @@ struct attribute {
   std::string s;
 };
 
-attribute int_attr(const char* name, long long v) { return {attribute::integer, name, v, 0, {}}; }
-attribute real_attr(const char* name, double v) { return {attribute::real, name, 0, v, {}}; }
-attribute text_attr(const char* name, std::string v) { return {attribute::text, name, 0, 0, std::move(v)}; }
+attribute int_attr(const char* name, long long v) {
+  return {attribute::integer, name, v, 0, {}};
+}
+attribute real_attr(const char* name, double v) {
+  return {attribute::real, name, 0, v, {}};
+}
+attribute text_attr(const char* name, std::string v) {
+  return {attribute::text, name, 0, 0, std::move(v)};
+}
 
 using attributes = std::vector<attribute>;
 
@@ -36,7 +42,6 @@ struct graph_records {
   };
   std::vector<edge> edges;
 };
-
 
 graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   graph_records g;
@@ -61,10 +66,12 @@ graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   }
   for (size_t i = 0; i < run.edges.size(); ++i) {
     const topogrid::graph_edge& e = run.edges[i];
-    g.edges.push_back({e.a, e.b,
-                       {int_attr("id", static_cast<long long>(i)), real_attr("length_px", q4_to_px(e.length_q4)),
-                        real_attr("min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))),
-                        int_attr("pixel_count", e.pixel_count)}});
+    g.edges.push_back(
+        {e.a,
+         e.b,
+         {int_attr("id", static_cast<long long>(i)), real_attr("length_px", q4_to_px(e.length_q4)),
+          real_attr("min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))),
+          int_attr("pixel_count", e.pixel_count)}});
   }
   return g;
 }
@@ -74,9 +81,12 @@ using json = nlohmann::ordered_json;
 
 void put_json(json& j, const attributes& attrs) {
   for (const attribute& a : attrs) {
-    if (a.type == attribute::integer) j[a.name] = a.i;
-    else if (a.type == attribute::real) j[a.name] = a.d;
-    else j[a.name] = a.s;
+    if (a.type == attribute::integer)
+      j[a.name] = a.i;
+    else if (a.type == attribute::real)
+      j[a.name] = a.d;
+    else
+      j[a.name] = a.s;
   }
 }
 
@@ -84,20 +94,28 @@ void put_json(json& j, const attributes& attrs) {
 std::string xml_escaped(const std::string& s) {
   std::string out;
   for (char c : s) {
-    if (c == '&') out += "&amp;";
-    else if (c == '<') out += "&lt;";
-    else if (c == '>') out += "&gt;";
-    else if (c == '"') out += "&quot;";
-    else out += c;
+    if (c == '&')
+      out += "&amp;";
+    else if (c == '<')
+      out += "&lt;";
+    else if (c == '>')
+      out += "&gt;";
+    else if (c == '"')
+      out += "&quot;";
+    else
+      out += c;
   }
   return out;
 }
 
 std::string value_text(const attribute& a) {
   char buf[40];
-  if (a.type == attribute::integer) snprintf(buf, sizeof buf, "%lld", a.i);
-  else if (a.type == attribute::real) snprintf(buf, sizeof buf, "%.17g", a.d);  // round-trips exactly
-  else return xml_escaped(a.s);
+  if (a.type == attribute::integer)
+    snprintf(buf, sizeof buf, "%lld", a.i);
+  else if (a.type == attribute::real)
+    snprintf(buf, sizeof buf, "%.17g", a.d);  // round-trips exactly
+  else
+    return xml_escaped(a.s);
   return buf;
 }
 
@@ -114,14 +132,15 @@ void declare_keys(std::string& out, const char* domain, const std::vector<const 
       for (const std::string& s : seen) known = known || s == a.name;
       if (known) continue;
       seen.push_back(a.name);
-      out += std::string("  <key id=\"") + domain[0] + "_" + a.name + "\" for=\"" + domain + "\" attr.name=\"" +
-             a.name + "\" attr.type=\"" + graphml_type(a.type) + "\"/>\n";
+      out += std::string("  <key id=\"") + domain[0] + "_" + a.name + "\" for=\"" + domain +
+             "\" attr.name=\"" + a.name + "\" attr.type=\"" + graphml_type(a.type) + "\"/>\n";
     }
 }
 
 void put_data(std::string& out, const char* domain, const attributes& attrs, const char* indent) {
   for (const attribute& a : attrs)
-    out += std::string(indent) + "<data key=\"" + domain[0] + "_" + a.name + "\">" + value_text(a) + "</data>\n";
+    out +=
+        std::string(indent) + "<data key=\"" + domain[0] + "_" + a.name + "\">" + value_text(a) + "</data>\n";
 }
 
 }  // namespace

@@ -20,13 +20,15 @@ using json = nlohmann::ordered_json;
 
 const char* keep_name(topogrid::keep_mode k) {
   switch (k) {
-    case topogrid::keep_mode::all: return "all";
-    case topogrid::keep_mode::nearest: return "nearest";
-    case topogrid::keep_mode::largest: return "largest";
+    case topogrid::keep_mode::all:
+      return "all";
+    case topogrid::keep_mode::nearest:
+      return "nearest";
+    case topogrid::keep_mode::largest:
+      return "largest";
   }
   return "nearest";
 }
-
 
 }  // namespace
 
@@ -47,7 +49,8 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   json params;
   params["robot_radius_px"] = run.params.robot_radius_half_px / 2.0;
   params["range_px"] = run.params.range_px;
-  params["egvg_px"] = run.params.egvg_distance_half_px ? json(run.params.egvg_distance_half_px / 2.0) : json(nullptr);
+  params["egvg_px"] =
+      run.params.egvg_distance_half_px ? json(run.params.egvg_distance_half_px / 2.0) : json(nullptr);
   params["wavefront"] = !run.params.all_occupied;
   params["unknown"] = o.unknown == topogrid::unknown_policy::free ? "free" : "occupied";
   params["keep"] = keep_name(o.keep);

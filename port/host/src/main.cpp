@@ -51,7 +51,9 @@ int main(int argc, char** argv) {
   const pipeline_output& r = run.value;
   if (o.time) print_times(r.times);
   if (r.origin_was_default)
-    fprintf(stderr, "topogrid: origin (%d, %d): the free pixel nearest the grid centre where the robot fits\n", r.params.origin_x, r.params.origin_y);
+    fprintf(stderr,
+            "topogrid: origin (%d, %d): the free pixel nearest the grid centre where the robot fits\n",
+            r.params.origin_x, r.params.origin_y);
   if (r.truncated) fprintf(stderr, "topogrid: %s: graph truncated (a pool was full)\n", o.map_path.c_str());
 
   // Every file is written whole or not at all; a failing one does not undo those before it.

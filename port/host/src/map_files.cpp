@@ -104,7 +104,8 @@ map_result read_yaml_map(const std::string& yaml_path) {
       throw yaml_problem{"'image' is not a file name"};
     }
     if (image_path.empty()) throw yaml_problem{"'image' is empty"};
-    if (image_path[0] != '/') image_path = folder_of(yaml_path) + "/" + image_path;  // Nav2: relative to the YAML
+    if (image_path[0] != '/')
+      image_path = folder_of(yaml_path) + "/" + image_path;  // Nav2: relative to the YAML
 
     resolution = number_field(doc, "resolution", true, 0);
     if (!(resolution > 0)) throw yaml_problem{"'resolution' must be positive"};
@@ -137,7 +138,8 @@ map_result read_yaml_map(const std::string& yaml_path) {
   } catch (const yaml_problem& p) {
     return map_result::failure(file_error(yaml_path, p.what));
   } catch (const YAML::Exception& e) {
-    return map_result::failure(file_error(yaml_path, "malformed YAML (line " + std::to_string(e.mark.line + 1) + ")"));
+    return map_result::failure(
+        file_error(yaml_path, "malformed YAML (line " + std::to_string(e.mark.line + 1) + ")"));
   }
 
   map_result m = map_from_image(image_path, how);
@@ -149,7 +151,9 @@ map_result read_yaml_map(const std::string& yaml_path) {
   return m;
 }
 
-map_result read_plain_image_map(const std::string& image_path) { return map_from_image(image_path, map_interpretation{}); }
+map_result read_plain_image_map(const std::string& image_path) {
+  return map_from_image(image_path, map_interpretation{});
+}
 
 map_result read_map(const std::string& path) {
   if (has_extension(path, "yaml") || has_extension(path, "yml")) return read_yaml_map(path);
@@ -166,9 +170,9 @@ result<std::string> raw_cells(const std::string& path, int32_t width, int32_t he
   if (!bytes.ok()) return bytes;
   const size_t need = static_cast<size_t>(width) * static_cast<size_t>(height) * cell_bytes;
   if (bytes.value.size() != need)
-    return result<std::string>::failure(file_error(path, "holds " + std::to_string(bytes.value.size()) + " bytes, a " +
-                                                             std::to_string(width) + "x" + std::to_string(height) +
-                                                             " grid needs " + std::to_string(need)));
+    return result<std::string>::failure(file_error(
+        path, "holds " + std::to_string(bytes.value.size()) + " bytes, a " + std::to_string(width) + "x" +
+                  std::to_string(height) + " grid needs " + std::to_string(need)));
   return bytes;
 }
 
@@ -189,17 +193,19 @@ map_result read_raw_occupancy_grid(const std::string& path, int32_t width, int32
   for (int32_t row = 0; row < height; ++row) {
     const size_t from = source_row(row, height, order) * static_cast<size_t>(width);
     for (int32_t col = 0; col < width; ++col) {
-      const int8_t v = static_cast<int8_t>(static_cast<unsigned char>(bytes.value[from + static_cast<size_t>(col)]));
+      const int8_t v =
+          static_cast<int8_t>(static_cast<unsigned char>(bytes.value[from + static_cast<size_t>(col)]));
       if (v < -1 || v > 100)
-        return map_result::failure(file_error(path, "cell value " + std::to_string(v) + " is not -1 or 0..100"));
+        return map_result::failure(
+            file_error(path, "cell value " + std::to_string(v) + " is not -1 or 0..100"));
       m.cells[static_cast<size_t>(row) * static_cast<size_t>(width) + static_cast<size_t>(col)] = v;
     }
   }
   return map_result::success(std::move(m));
 }
 
-result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, int32_t height, log_odds_type type,
-                                       row_order order) {
+result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, int32_t height,
+                                       log_odds_type type, row_order order) {
   const size_t cell_bytes = type == log_odds_type::int16 ? 2 : 1;
   result<std::string> bytes = raw_cells(path, width, height, cell_bytes);
   if (!bytes.ok()) return result<log_odds_map>::failure(bytes.error);
@@ -212,8 +218,9 @@ result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, i
     const size_t from = source_row(row, height, order) * static_cast<size_t>(width);
     for (int32_t col = 0; col < width; ++col) {
       const size_t i = from + static_cast<size_t>(col);
-      const int16_t v = type == log_odds_type::int16 ? static_cast<int16_t>(p[2 * i] | (p[2 * i + 1] << 8))  // little-endian
-                                                     : static_cast<int8_t>(p[i]);
+      const int16_t v = type == log_odds_type::int16
+                            ? static_cast<int16_t>(p[2 * i] | (p[2 * i + 1] << 8))  // little-endian
+                            : static_cast<int8_t>(p[i]);
       m.cells[static_cast<size_t>(row) * static_cast<size_t>(width) + static_cast<size_t>(col)] = v;
     }
   }

@@ -8,9 +8,12 @@ namespace topogrid_host {
 
 const char* map_mode_name(map_mode m) {
   switch (m) {
-    case map_mode::trinary: return "trinary";
-    case map_mode::scale: return "scale";
-    case map_mode::raw: return "raw";
+    case map_mode::trinary:
+      return "trinary";
+    case map_mode::scale:
+      return "scale";
+    case map_mode::raw:
+      return "raw";
   }
   return "trinary";
 }
@@ -28,7 +31,8 @@ struct shade_sum {
 
 shade_sum shade_of(const uint16_t* px, const image& img, bool fold_alpha) {
   const bool colour = img.channels >= 3;
-  uint64_t sum = colour ? uint64_t(px[0]) + px[1] + px[2] : uint64_t(px[0]) * 3u;  // grey = three equal channels
+  uint64_t sum =
+      colour ? uint64_t(px[0]) + px[1] + px[2] : uint64_t(px[0]) * 3u;  // grey = three equal channels
   uint64_t count = 3;
   if (fold_alpha && img.has_alpha()) {
     sum += px[img.channels - 1];  // alpha, opaque = maxval

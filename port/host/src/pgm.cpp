@@ -88,7 +88,8 @@ result<image> read_pgm(const std::string& path) {
   } else {
     // Every plain sample takes a digit and a separator (the last one may end the file): a header
     // that claims more than the file can hold is refused before anything is allocated.
-    if ((bytes.size() - in.pos + 1) / 2 < count) return R::failure(file_error(path, "truncated PGM pixel data"));
+    if ((bytes.size() - in.pos + 1) / 2 < count)
+      return R::failure(file_error(path, "truncated PGM pixel data"));
     img.samples.resize(count);
     for (size_t i = 0; i < count; ++i) {
       int64_t v = 0;
@@ -103,12 +104,14 @@ result<image> read_pgm(const std::string& path) {
 }
 
 std::string check_image_size(int64_t width, int64_t height) {
-  if (width < 1 || height < 1) return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is empty";
+  if (width < 1 || height < 1)
+    return "image size " + std::to_string(width) + "x" + std::to_string(height) + " is empty";
   if (width > max_image_side || height > max_image_side)
     return "image size " + std::to_string(width) + "x" + std::to_string(height) + " over the limit (side > " +
            std::to_string(max_image_side) + ")";
   if (width * height > max_image_pixels)
-    return "image size " + std::to_string(width) + "x" + std::to_string(height) + " over the limit (more than 2^28 pixels)";
+    return "image size " + std::to_string(width) + "x" + std::to_string(height) +
+           " over the limit (more than 2^28 pixels)";
   return "";
 }
 

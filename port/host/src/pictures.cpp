@@ -18,13 +18,14 @@ constexpr rgb8 graph_edge_colour{150, 0, 20};
 constexpr rgb8 origin_colour{0, 150, 60};
 
 rgb8 map_grey(int8_t v) {
-  if (v < 0) return {175, 175, 175};                        // unknown
+  if (v < 0) return {175, 175, 175};                          // unknown
   const uint8_t g = static_cast<uint8_t>(245 - v * 21 / 10);  // 0 free -> 245, 100 occupied -> 35
   return {g, g, g};
 }
 
 rgb8 tint_reached(rgb8 c) {
-  return {static_cast<uint8_t>((c.r + 165) / 2), static_cast<uint8_t>((c.g + 205) / 2), static_cast<uint8_t>((c.b + 255) / 2)};
+  return {static_cast<uint8_t>((c.r + 165) / 2), static_cast<uint8_t>((c.g + 205) / 2),
+          static_cast<uint8_t>((c.b + 255) / 2)};
 }
 
 // Picture scale: small maps are enlarged so a vertex dot does not hide its neighbourhood.
@@ -38,7 +39,8 @@ struct canvas {
   picture& pic;
   void put(int32_t x, int32_t y, rgb8 c) {
     if (x < 0 || y < 0 || x >= pic.width || y >= pic.height) return;
-    uint8_t* p = &pic.rgb[(static_cast<size_t>(y) * static_cast<size_t>(pic.width) + static_cast<size_t>(x)) * 3u];
+    uint8_t* p =
+        &pic.rgb[(static_cast<size_t>(y) * static_cast<size_t>(pic.width) + static_cast<size_t>(x)) * 3u];
     p[0] = c.r;
     p[1] = c.g;
     p[2] = c.b;
@@ -54,8 +56,10 @@ struct canvas {
     for (int32_t y = y0; y <= y1; ++y) {
       for (int32_t x = x0; x <= x1; ++x) {
         const double d = hypot(x + 0.5 - cx, y + 0.5 - cy);
-        if (d <= r) put(x, y, fill);
-        else if (d <= r + 1.0) put(x, y, rim);
+        if (d <= r)
+          put(x, y, fill);
+        else if (d <= r + 1.0)
+          put(x, y, rim);
       }
     }
   }
@@ -64,24 +68,31 @@ struct canvas {
     const int32_t steps = static_cast<int32_t>(ceil(len)) + 1;
     for (int32_t i = 0; i <= steps; ++i) {
       const double t = static_cast<double>(i) / steps;
-      put(static_cast<int32_t>(floor(ax + (bx - ax) * t)), static_cast<int32_t>(floor(ay + (by - ay) * t)), c);
+      put(static_cast<int32_t>(floor(ax + (bx - ax) * t)), static_cast<int32_t>(floor(ay + (by - ay) * t)),
+          c);
     }
   }
 };
 
 // Centre of a map position (pixel units, integer = pixel centre) in picture coordinates.
-double to_picture(double v, int32_t scale) { return (v + 0.5) * scale; }
-
+double to_picture(double v, int32_t scale) {
+  return (v + 0.5) * scale;
+}
 
 }  // namespace
 
 rgb8 degree_colour(uint32_t degree) {
   switch (degree) {
-    case 0: return {120, 120, 120};
-    case 1: return {250, 200, 0};
-    case 2: return {0, 170, 0};
-    case 3: return {0, 90, 255};
-    default: return {170, 0, 210};
+    case 0:
+      return {120, 120, 120};
+    case 1:
+      return {250, 200, 0};
+    case 2:
+      return {0, 170, 0};
+    case 3:
+      return {0, 90, 255};
+    default:
+      return {170, 0, 210};
   }
 }
 
@@ -120,14 +131,15 @@ picture render_png_picture(const occupancy_map& map, const pipeline_output& run)
     const topogrid::graph_pixel& last = run.pixels[e.first_pixel + e.pixel_count - 1];
     const topogrid::graph_vertex& a = run.vertices[e.a];
     const topogrid::graph_vertex& b = run.vertices[e.b];
-    c.line(to_picture(q4_to_px(a.x_q4), s), to_picture(q4_to_px(a.y_q4), s), to_picture(first.x, s), to_picture(first.y, s),
-           graph_edge_colour);
-    c.line(to_picture(last.x, s), to_picture(last.y, s), to_picture(q4_to_px(b.x_q4), s), to_picture(q4_to_px(b.y_q4), s),
-           graph_edge_colour);
+    c.line(to_picture(q4_to_px(a.x_q4), s), to_picture(q4_to_px(a.y_q4), s), to_picture(first.x, s),
+           to_picture(first.y, s), graph_edge_colour);
+    c.line(to_picture(last.x, s), to_picture(last.y, s), to_picture(q4_to_px(b.x_q4), s),
+           to_picture(q4_to_px(b.y_q4), s), graph_edge_colour);
   }
   const double radius = 1.5 + s;
   for (const topogrid::graph_vertex& v : run.vertices)
-    c.disk(to_picture(q4_to_px(v.x_q4), s), to_picture(q4_to_px(v.y_q4), s), radius, degree_colour(v.degree), {0, 0, 0});
+    c.disk(to_picture(q4_to_px(v.x_q4), s), to_picture(q4_to_px(v.y_q4), s), radius, degree_colour(v.degree),
+           {0, 0, 0});
   const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s);
   const double arm = 4.0 * s + 3.0;
   for (int d = -1; d <= 1; ++d) {  // a cross three pixels thick
@@ -145,7 +157,8 @@ std::string base64(const std::string& bytes) {
   out.reserve((bytes.size() + 2) / 3 * 4);
   size_t i = 0;
   for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v = (uint32_t(uint8_t(bytes[i])) << 16) | (uint32_t(uint8_t(bytes[i + 1])) << 8) | uint8_t(bytes[i + 2]);
+    const uint32_t v =
+        (uint32_t(uint8_t(bytes[i])) << 16) | (uint32_t(uint8_t(bytes[i + 1])) << 8) | uint8_t(bytes[i + 2]);
     out += digits[v >> 18];
     out += digits[(v >> 12) & 63];
     out += digits[(v >> 6) & 63];
@@ -153,7 +166,8 @@ std::string base64(const std::string& bytes) {
   }
   if (i < bytes.size()) {
     const bool two = i + 1 < bytes.size();
-    const uint32_t v = (uint32_t(uint8_t(bytes[i])) << 16) | (two ? uint32_t(uint8_t(bytes[i + 1])) << 8 : 0u);
+    const uint32_t v =
+        (uint32_t(uint8_t(bytes[i])) << 16) | (two ? uint32_t(uint8_t(bytes[i + 1])) << 8 : 0u);
     out += digits[v >> 18];
     out += digits[(v >> 12) & 63];
     out += two ? digits[(v >> 6) & 63] : '=';
@@ -184,11 +198,15 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
   svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" +
          std::to_string(raster.width) + "\" height=\"" + std::to_string(raster.height) + "\" viewBox=\"0 0 " +
          std::to_string(raster.width) + " " + std::to_string(raster.height) + "\">\n";
-  svg += "<!-- topogrid: map grey, reached zone blue, seeds orange, skeleton pink (kept darker), graph edges dark red, "
-         "vertices by degree (1 yellow, 2 green, 3 blue, 4+ purple), origin green cross -->\n";
+  svg +=
+      "<!-- topogrid: map grey, reached zone blue, seeds orange, skeleton pink (kept darker), graph edges "
+      "dark red, "
+      "vertices by degree (1 yellow, 2 green, 3 blue, 4+ purple), origin green cross -->\n";
   if (png.ok())
-    svg += "<image x=\"0\" y=\"0\" width=\"" + std::to_string(raster.width) + "\" height=\"" + std::to_string(raster.height) +
-           "\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64," + base64(png.value) + "\"/>\n";
+    svg += "<image x=\"0\" y=\"0\" width=\"" + std::to_string(raster.width) + "\" height=\"" +
+           std::to_string(raster.height) +
+           "\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64," + base64(png.value) +
+           "\"/>\n";
   svg += "<g fill=\"none\" stroke=\"" + hex(graph_edge_colour) + "\" stroke-width=\"" + num(0.6 * s + 0.6) +
          "\" stroke-linejoin=\"round\">\n";
   for (size_t i = 0; i < run.edges.size(); ++i) {
@@ -206,13 +224,15 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
   svg += "</g>\n<g stroke=\"#000\" stroke-width=\"1\">\n";
   for (size_t i = 0; i < run.vertices.size(); ++i) {
     const topogrid::graph_vertex& v = run.vertices[i];
-    svg += "<circle id=\"v" + std::to_string(i) + "\" cx=\"" + num(to_picture(q4_to_px(v.x_q4), s)) + "\" cy=\"" +
-           num(to_picture(q4_to_px(v.y_q4), s)) + "\" r=\"" + num(1.5 + s) + "\" fill=\"" + hex(degree_colour(v.degree)) +
-           "\"/>\n";
+    svg += "<circle id=\"v" + std::to_string(i) + "\" cx=\"" + num(to_picture(q4_to_px(v.x_q4), s)) +
+           "\" cy=\"" + num(to_picture(q4_to_px(v.y_q4), s)) + "\" r=\"" + num(1.5 + s) + "\" fill=\"" +
+           hex(degree_colour(v.degree)) + "\"/>\n";
   }
-  const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s), arm = 4.0 * s + 3.0;
-  svg += "</g>\n<path d=\"M" + num(ox - arm) + "," + num(oy) + " H" + num(ox + arm) + " M" + num(ox) + "," + num(oy - arm) +
-         " V" + num(oy + arm) + "\" stroke=\"" + hex(origin_colour) + "\" stroke-width=\"3\"/>\n</svg>\n";
+  const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s),
+               arm = 4.0 * s + 3.0;
+  svg += "</g>\n<path d=\"M" + num(ox - arm) + "," + num(oy) + " H" + num(ox + arm) + " M" + num(ox) + "," +
+         num(oy - arm) + " V" + num(oy + arm) + "\" stroke=\"" + hex(origin_colour) +
+         "\" stroke-width=\"3\"/>\n</svg>\n";
   return svg;
 }
 

@@ -30,14 +30,21 @@ std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p,
   using topogrid::status;
   switch (s) {
     case status::origin_outside:
-      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is outside the grid";
+      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) +
+             ") is outside the grid";
     case status::origin_occupied:
-      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) + ") is an occupied pixel";
-    case status::bad_robot_radius: return "robot radius out of range (1 .. 32767 px)";
-    case status::bad_range: return "range out of range";
-    case status::zone_too_large: return "the zone the wavefront can reach is too large for the int16 workspace";
-    case status::bad_size: return "grid size " + std::to_string(map.width) + "x" + std::to_string(map.height) + " out of range";
-    default: return std::string("core error: ") + topogrid::status_name(s);
+      return "origin (" + std::to_string(p.origin_x) + ", " + std::to_string(p.origin_y) +
+             ") is an occupied pixel";
+    case status::bad_robot_radius:
+      return "robot radius out of range (1 .. 32767 px)";
+    case status::bad_range:
+      return "range out of range";
+    case status::zone_too_large:
+      return "the zone the wavefront can reach is too large for the int16 workspace";
+    case status::bad_size:
+      return "grid size " + std::to_string(map.width) + "x" + std::to_string(map.height) + " out of range";
+    default:
+      return std::string("core error: ") + topogrid::status_name(s);
   }
 }
 
@@ -49,13 +56,15 @@ void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_opt
   if (o.median) {
     view.cells = out.cells.data();
     const topogrid::status s = topogrid::median_filter(view, scratch.data(), o.median);
-    if (s != topogrid::status::ok) throw pipeline_problem{std::string("median filter: ") + topogrid::status_name(s)};
+    if (s != topogrid::status::ok)
+      throw pipeline_problem{std::string("median filter: ") + topogrid::status_name(s)};
     out.cells.swap(scratch);
   }
   if (o.smooth) {
     view.cells = out.cells.data();
     const topogrid::status s = topogrid::binomial_smooth(view, scratch.data(), o.smooth, out.params.binarize);
-    if (s != topogrid::status::ok) throw pipeline_problem{std::string("smoothing: ") + topogrid::status_name(s)};
+    if (s != topogrid::status::ok)
+      throw pipeline_problem{std::string("smoothing: ") + topogrid::status_name(s)};
     out.cells.swap(scratch);
   }
 }
@@ -63,7 +72,8 @@ void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_opt
 void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
   int64_t x = 0, y = 0;
   if (o.origin_world) {
-    if (!map.has_world()) throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
+    if (!map.has_world())
+      throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
     map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
   } else if (o.origin_px) {
     x = static_cast<int64_t>(o.origin_px->x);
@@ -97,7 +107,8 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
     if (l_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--egvg is over the limit"};
     out.params.egvg_distance_half_px = length_to_half_px(l_px);
   }
-  double range_px = o.range ? to_px(*o.range, map, o) : static_cast<double>(map.width < map.height ? map.width : map.height);
+  double range_px = o.range ? to_px(*o.range, map, o)
+                            : static_cast<double>(map.width < map.height ? map.width : map.height);
   range_px = ceil(range_px - 1e-9);
   if (range_px < 1) throw pipeline_problem{"--range is under one pixel"};
   // A range past the largest grid side reaches no further: clamp instead of refusing.
@@ -145,8 +156,8 @@ uint32_t length_to_half_px(double px) {
   return half <= 0 ? 0u : static_cast<uint32_t>(half);
 }
 
-bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
-                    int32_t half_side, int32_t& ox, int32_t& oy) {
+bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
+                    const topogrid::binarize_params& b, int32_t half_side, int32_t& ox, int32_t& oy) {
   // blocked(x, y): not a known-free pixel. A summed-area table of it tells in O(1) whether
   // the (2k+1) x (2k+1) square around a pixel is all known-free.
   const size_t w1 = static_cast<size_t>(width) + 1;
@@ -156,7 +167,8 @@ bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t hei
     for (int32_t x = 0; x < width; ++x) {
       const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
       row += (topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value)) ? 1u : 0u;
-      sat[(static_cast<size_t>(y) + 1) * w1 + static_cast<size_t>(x) + 1] = sat[static_cast<size_t>(y) * w1 + static_cast<size_t>(x) + 1] + row;
+      sat[(static_cast<size_t>(y) + 1) * w1 + static_cast<size_t>(x) + 1] =
+          sat[static_cast<size_t>(y) * w1 + static_cast<size_t>(x) + 1] + row;
     }
   }
   auto square_is_free = [&](int32_t x, int32_t y, int32_t k) {
@@ -173,9 +185,9 @@ bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t hei
     for (int32_t y = 0; y < height; ++y) {
       for (int32_t x = 0; x < width; ++x) {
         const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-        const bool ok = pass == 0 ? square_is_free(x, y, half_side)
-                      : pass == 1 ? square_is_free(x, y, 0)
-                                  : !topogrid::is_occupied(v, b);
+        const bool ok = pass == 0   ? square_is_free(x, y, half_side)
+                        : pass == 1 ? square_is_free(x, y, 0)
+                                    : !topogrid::is_occupied(v, b);
         if (!ok) continue;
         const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
         const int64_t d = dx * dx + dy * dy;
@@ -209,7 +221,8 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     choose_origin(out, map, o);
 
     out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
-    topogrid::status s = topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
+    topogrid::status s =
+        topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
     topogrid::grid_view<int8_t> grid;
     grid.cells = out.cells.data();

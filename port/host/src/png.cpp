@@ -17,7 +17,7 @@ struct png_context {
   std::string message;
   const std::string* input = nullptr;  // reading: the whole file
   size_t pos = 0;
-  std::string* output = nullptr;       // writing: the encoded bytes
+  std::string* output = nullptr;  // writing: the encoded bytes
 };
 
 [[noreturn]] void on_png_error(png_structp png, png_const_charp msg) {
@@ -120,16 +120,18 @@ result<image> read_png(const std::string& path) {
 namespace {
 
 // Encodes to memory; "" and the bytes, or the problem.
-std::string encode_png(int32_t width, int32_t height, int color_type, int channels, const std::vector<uint8_t>& pixels,
-                       std::string& encoded) {
+std::string encode_png(int32_t width, int32_t height, int color_type, int channels,
+                       const std::vector<uint8_t>& pixels, std::string& encoded) {
   if (width < 1 || height < 1 ||
-      pixels.size() != static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels))
+      pixels.size() !=
+          static_cast<size_t>(width) * static_cast<size_t>(height) * static_cast<size_t>(channels))
     return "bad picture size";
   png_context ctx;
   ctx.output = &encoded;
   std::vector<png_const_bytep> rows(static_cast<size_t>(height));
   for (int32_t y = 0; y < height; ++y)
-    rows[static_cast<size_t>(y)] = pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(width) * static_cast<size_t>(channels);
+    rows[static_cast<size_t>(y)] =
+        pixels.data() + static_cast<size_t>(y) * static_cast<size_t>(width) * static_cast<size_t>(channels);
   png_structp png = png_create_write_struct(PNG_LIBPNG_VER_STRING, &ctx, on_png_error, on_png_warning);
   if (!png) return "libpng cannot start";
   png_infop info = png_create_info_struct(png);
@@ -168,12 +170,13 @@ result<std::string> encode_png_rgb(int32_t width, int32_t height, const std::vec
   return result<std::string>::success(std::move(encoded));
 }
 
-std::string write_png_rgb(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& rgb) {
+std::string write_png_rgb(const std::string& path, int32_t width, int32_t height,
+                          const std::vector<uint8_t>& rgb) {
   return write_png(path, width, height, PNG_COLOR_TYPE_RGB, 3, rgb);
 }
 
-std::string write_png_grey(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& grey,
-                           const std::vector<uint8_t>* alpha) {
+std::string write_png_grey(const std::string& path, int32_t width, int32_t height,
+                           const std::vector<uint8_t>& grey, const std::vector<uint8_t>* alpha) {
   if (!alpha) return write_png(path, width, height, PNG_COLOR_TYPE_GRAY, 1, grey);
   if (alpha->size() != grey.size()) return path + ": alpha size differs from the image";
   std::vector<uint8_t> ga(grey.size() * 2);

@@ -36,7 +36,7 @@ int main(void) {
   p.robot_radius_half_px = 2;
   s = topogrid_run(&grid, &p, TOPOGRID_INT8, ws_storage, sizeof ws_storage, pool_storage, sizeof pool_storage,
                    &ws, &g);
-  printf("consumer_c: %s, %u vertices, %u edges, %u cycles\n", topogrid_status_name(s), (unsigned)g.vertex_count,
-         (unsigned)g.edge_count, (unsigned)g.cycles);
+  printf("consumer_c: %s, %u vertices, %u edges, %u cycles\n", topogrid_status_name(s),
+         (unsigned)g.vertex_count, (unsigned)g.edge_count, (unsigned)g.cycles);
   return s == TOPOGRID_OK && g.cycles >= 1 ? 0 : 1;
 }

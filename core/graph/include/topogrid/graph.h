@@ -30,13 +30,13 @@ constexpr uint32_t graph_q4_one = 16;  // 1 pixel in the _q4 unit
 
 // A place: a cluster of vertex pixels.
 struct graph_vertex {
-  int32_t x_q4;         // centre = mean of the cluster's vertex pixels, in 1/16 px (rounded)
+  int32_t x_q4;  // centre = mean of the cluster's vertex pixels, in 1/16 px (rounded)
   int32_t y_q4;
-  uint32_t clearance2;  // squared distance (px^2) to the nearest obstacle at the centre pixel
-                        // (or at the cluster's vertex pixel nearest the centre when the centre
-                        // pixel was not reached by the wavefront)
-  uint32_t pixel_count; // vertex pixels in the cluster (step 7's detections, before zones)
-  uint32_t degree;      // edges ending here (an edge from v to v would count twice; there are none)
+  uint32_t clearance2;   // squared distance (px^2) to the nearest obstacle at the centre pixel
+                         // (or at the cluster's vertex pixel nearest the centre when the centre
+                         // pixel was not reached by the wavefront)
+  uint32_t pixel_count;  // vertex pixels in the cluster (step 7's detections, before zones)
+  uint32_t degree;       // edges ending here (an edge from v to v would count twice; there are none)
 };
 
 // A pixel of an edge's chain. Grid sides are at most 32767, so 16 bits hold a coordinate.
@@ -47,7 +47,7 @@ struct graph_pixel {
 
 // A passage between two distinct vertices.
 struct graph_edge {
-  uint32_t a;               // vertex ids (index into graph_pools::vertices), a != b
+  uint32_t a;  // vertex ids (index into graph_pools::vertices), a != b
   uint32_t b;
   uint32_t length_q4;       // centre of a -> chain -> centre of b, in 1/16 px (see segments.cpp)
   uint32_t min_clearance2;  // min over the chain's pixels of the squared clearance (px^2):
@@ -68,7 +68,7 @@ struct graph_cluster_work {
   int64_t sum_y;
   uint32_t edge0;  // step 10: the first two edges met at this vertex (for merging chains)
   uint32_t edge1;
-  uint32_t link;   // step 10: union-find parent for counting graph components
+  uint32_t link;  // step 10: union-find parent for counting graph components
   uint32_t spare;
 };
 
@@ -98,9 +98,9 @@ struct graph_pools {
 // Bytes of pool storage a configuration needs (to size a static buffer or a linker section).
 constexpr size_t graph_pool_bytes(size_t max_vertices, size_t max_edges, size_t max_pixels,
                                   size_t max_vertex_pixels, size_t max_queue) {
-  return max_vertices * (sizeof(graph_vertex) + sizeof(graph_cluster_work)) +
-         max_edges * sizeof(graph_edge) + max_pixels * sizeof(graph_pixel) +
-         max_vertex_pixels * sizeof(graph_vertex_pixel) + max_queue * sizeof(graph_queue_item);
+  return max_vertices * (sizeof(graph_vertex) + sizeof(graph_cluster_work)) + max_edges * sizeof(graph_edge) +
+         max_pixels * sizeof(graph_pixel) + max_vertex_pixels * sizeof(graph_vertex_pixel) +
+         max_queue * sizeof(graph_queue_item);
 }
 
 // Pools that own their storage, for firmware that knows its budget at compile time:
@@ -109,8 +109,7 @@ constexpr size_t graph_pool_bytes(size_t max_vertices, size_t max_edges, size_t 
 template <uint32_t MaxVertices, uint32_t MaxEdges, uint32_t MaxPixels, uint32_t MaxVertexPixels,
           uint32_t MaxQueue>
 struct static_graph_pools {
-  static_assert(MaxVertices > 0 && MaxEdges > 0 && MaxPixels > 0 && MaxVertexPixels > 0 &&
-                    MaxQueue > 0,
+  static_assert(MaxVertices > 0 && MaxEdges > 0 && MaxPixels > 0 && MaxVertexPixels > 0 && MaxQueue > 0,
                 "every pool needs at least one element");
   graph_vertex vertices[MaxVertices];
   graph_cluster_work clusters[MaxVertices];
@@ -153,24 +152,24 @@ struct graph_params {
 struct graph_result {
   uint32_t vertex_count = 0;
   uint32_t edge_count = 0;
-  uint32_t pixel_count = 0;         // pixels used in the pixel pool
-  uint32_t components = 0;          // connected components of the graph (vertices and edges)
-  uint32_t cycles = 0;              // independent cycles: edges - vertices + components
-  uint32_t skeleton_components = 0; // step 6: 8-connected components of edge pixels
-  uint32_t kept_pixels = 0;         // step 6: edge pixels in the kept component(s)
-  uint32_t vertex_pixels = 0;       // step 7: detected vertex pixels
-  uint32_t segments = 0;            // step 9: edge segments found
-  uint32_t pruned_dangling = 0;     // step 9: segments touching one cluster at one end only, or
-                                    // short closed rings touching none
-  uint32_t pruned_self_loops = 0;   // step 9: short segments from one cluster back to itself
-  uint32_t loops_kept = 0;          // step 9: real loops from one cluster back to itself, each
-                                    // kept as a triangle with two new degree-2 vertices, and
-                                    // closed rings with no vertex (three new vertices)
-  uint32_t pruned_multi = 0;        // step 9: segments touching three or more clusters
-  uint32_t merged_vertices = 0;     // step 10: degree-2 vertices removed by merging
-  uint32_t vertex_pixels_used = 0;  // peak use of pools.vertex_pixels
-  uint32_t queue_used = 0;          // peak use of pools.queue
-  bool truncated = false;           // a pool was full: the graph is valid but incomplete
+  uint32_t pixel_count = 0;          // pixels used in the pixel pool
+  uint32_t components = 0;           // connected components of the graph (vertices and edges)
+  uint32_t cycles = 0;               // independent cycles: edges - vertices + components
+  uint32_t skeleton_components = 0;  // step 6: 8-connected components of edge pixels
+  uint32_t kept_pixels = 0;          // step 6: edge pixels in the kept component(s)
+  uint32_t vertex_pixels = 0;        // step 7: detected vertex pixels
+  uint32_t segments = 0;             // step 9: edge segments found
+  uint32_t pruned_dangling = 0;      // step 9: segments touching one cluster at one end only, or
+                                     // short closed rings touching none
+  uint32_t pruned_self_loops = 0;    // step 9: short segments from one cluster back to itself
+  uint32_t loops_kept = 0;           // step 9: real loops from one cluster back to itself, each
+                                     // kept as a triangle with two new degree-2 vertices, and
+                                     // closed rings with no vertex (three new vertices)
+  uint32_t pruned_multi = 0;         // step 9: segments touching three or more clusters
+  uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
+  uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
+  uint32_t queue_used = 0;           // peak use of pools.queue
+  bool truncated = false;            // a pool was full: the graph is valid but incomplete
 };
 
 // Steps 6-10 on a workspace that went through step 5 (otherwise status::not_ready). Uses the

@@ -11,7 +11,7 @@ enum class status : int8_t {
   bad_size = -1,          // zero width or height, or a side over max_side
   origin_outside = -2,    // the wavefront origin is not inside the grid
   origin_occupied = -3,   // the origin pixel is occupied: nothing can be reached from it
-  bad_robot_radius = -4,    // D < 1 half-pixel... see params.h for the range
+  bad_robot_radius = -4,  // D < 1 half-pixel... see params.h for the range
   bad_range = -5,         // r < 1 or over max_range
   buffer_too_small = -6,  // the caller's storage is smaller than the grid needs
   zone_too_large = -7,    // the reached zone's box is too wide for the integer mode (int8: 128 px)
@@ -23,7 +23,9 @@ enum class status : int8_t {
 // Short, stable names ("ok", "bad_size", ...) for logs and command-line messages.
 const char* status_name(status s);
 
-inline bool succeeded(status s) { return s == status::ok; }
+inline bool succeeded(status s) {
+  return s == status::ok;
+}
 
 }  // namespace topogrid
 

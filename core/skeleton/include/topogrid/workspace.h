@@ -21,7 +21,7 @@ struct coord_traits;
 template <>
 struct coord_traits<int16_t> {
   using flags_type = uint16_t;
-  static constexpr int16_t none = -32768;   // "no vector yet" / end of the FIFO
+  static constexpr int16_t none = -32768;    // "no vector yet" / end of the FIFO
   static constexpr int32_t max_box = 32767;  // widest zone box: vectors stay within +-32766
 };
 
@@ -37,9 +37,9 @@ constexpr int32_t max_side = 32767;
 
 // Bits of the flags word. The core owns bits 0-3 (bit 3 is unused); the graph module owns 4-7.
 namespace flag {
-constexpr uint8_t reached = 1u << 0;  // free pixel reached by the wavefront: it gets a vector
-constexpr uint8_t seed = 1u << 1;     // occupied pixel next to the reached zone: vector (0, 0)
-constexpr uint8_t edge = 1u << 2;     // skeleton edge pixel (step 5)
+constexpr uint8_t reached = 1u << 0;       // free pixel reached by the wavefront: it gets a vector
+constexpr uint8_t seed = 1u << 1;          // occupied pixel next to the reached zone: vector (0, 0)
+constexpr uint8_t edge = 1u << 2;          // skeleton edge pixel (step 5)
 constexpr uint8_t graph_vertex = 1u << 4;  // steps 7-8
 constexpr uint8_t graph_zone = 1u << 5;    // step 8: inside a vertex cluster's zone
 constexpr uint8_t graph_mark = 1u << 6;    // scratch for the graph module's scans
@@ -88,7 +88,9 @@ struct workspace {
   uint32_t edges = 0;
   uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
 
-  cell<T>& at(int32_t x, int32_t y) { return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)]; }
+  cell<T>& at(int32_t x, int32_t y) {
+    return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+  }
   const cell<T>& at(int32_t x, int32_t y) const {
     return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
   }
@@ -105,7 +107,8 @@ struct workspace {
 
 // Binds caller-owned storage to a grid size. Fails with buffer_too_small rather than overrun.
 template <typename T>
-status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width, int32_t height);
+status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width,
+                      int32_t height);
 
 // A workspace that owns its storage, for firmware that knows its grid size at compile time:
 //   static topogrid::static_workspace<int16_t, 300, 300> ws;   // 540 000 bytes of .bss

@@ -30,7 +30,7 @@ struct cli_options {
   int smooth = 0;
   topogrid::keep_mode keep = topogrid::keep_mode::nearest;
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
-  std::string nodelink_path, graphml_path;  // the graph for networkx & co (graph_formats.h)
+  std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
   bool help = false;
 };

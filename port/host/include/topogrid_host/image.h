@@ -21,8 +21,8 @@ std::string check_image_size(int64_t width, int64_t height);
 struct image {
   int32_t width = 0;
   int32_t height = 0;
-  int32_t channels = 1;    // 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
-  uint32_t maxval = 255;   // largest sample value (255, 65535, or a PGM's maxval)
+  int32_t channels = 1;           // 1 grey, 2 grey+alpha, 3 RGB, 4 RGBA
+  uint32_t maxval = 255;          // largest sample value (255, 65535, or a PGM's maxval)
   std::vector<uint16_t> samples;  // row-major, row 0 at the top, `channels` samples per pixel
 
   bool has_alpha() const { return channels == 2 || channels == 4; }
@@ -42,10 +42,11 @@ result<image> read_image(const std::string& path);
 // 8-bit RGB, row-major, 3 bytes per pixel, encoded in memory (the SVG embeds it).
 result<std::string> encode_png_rgb(int32_t width, int32_t height, const std::vector<uint8_t>& rgb);
 // 8-bit RGB, row-major, 3 bytes per pixel, written atomically. Returns "" or the error line.
-std::string write_png_rgb(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& rgb);
+std::string write_png_rgb(const std::string& path, int32_t width, int32_t height,
+                          const std::vector<uint8_t>& rgb);
 // 8-bit greyscale (tests build PNG maps with it).
-std::string write_png_grey(const std::string& path, int32_t width, int32_t height, const std::vector<uint8_t>& grey,
-                           const std::vector<uint8_t>* alpha = nullptr);
+std::string write_png_grey(const std::string& path, int32_t width, int32_t height,
+                           const std::vector<uint8_t>& grey, const std::vector<uint8_t>* alpha = nullptr);
 
 }  // namespace topogrid_host
 

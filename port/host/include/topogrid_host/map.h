@@ -46,8 +46,8 @@ struct world_point {
 struct occupancy_map {
   int32_t width = 0;
   int32_t height = 0;
-  std::vector<int8_t> cells;  // width*height, row 0 = top of the image
-  std::optional<double> resolution;  // metres per pixel; none for a plain image or raw grid
+  std::vector<int8_t> cells;                          // width*height, row 0 = top of the image
+  std::optional<double> resolution;                   // metres per pixel; none for a plain image or raw grid
   double origin_x = 0, origin_y = 0, origin_yaw = 0;  // map_server origin (yaw is carried, not applied)
   map_interpretation interpretation;
   std::string image_path;  // the file the cells came from
@@ -91,8 +91,8 @@ struct log_odds_map {
   std::vector<int16_t> cells;
 };
 enum class log_odds_type { int8, int16 };
-result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, int32_t height, log_odds_type type,
-                                       row_order order = row_order::top_down);
+result<log_odds_map> read_raw_log_odds(const std::string& path, int32_t width, int32_t height,
+                                       log_odds_type type, row_order order = row_order::top_down);
 
 }  // namespace topogrid_host
 

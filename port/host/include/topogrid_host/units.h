@@ -9,7 +9,9 @@
 namespace topogrid_host {
 
 // A length or coordinate in 1/16 px (the graph module's _q4 fields) in pixels.
-inline double q4_to_px(int64_t value_q4) { return static_cast<double>(value_q4) / topogrid::graph_q4_one; }
+inline double q4_to_px(int64_t value_q4) {
+  return static_cast<double>(value_q4) / topogrid::graph_q4_one;
+}
 
 }  // namespace topogrid_host
 
