@@ -75,35 +75,14 @@ bool parse(int argc, char** argv, options& o) {
 }
 
 #ifdef TOPOGRID_BENCH_GRAPH
-// Pools sized like the command line's (port/host pipeline.cpp): no list holds more entries than
-// there are edge pixels, plus slack for the cluster centres.
+// Pools sized like the command line's (port/host pipeline.cpp), carved from one buffer.
 struct owned_pools {
-  std::vector<graph_vertex> vertices;
-  std::vector<graph_cluster_work> clusters;
-  std::vector<graph_edge> edges;
-  std::vector<graph_pixel> pixels;
-  std::vector<graph_vertex_pixel> vertex_pixels;
-  std::vector<graph_queue_item> queue;
+  std::vector<uint64_t> buffer;
   graph_pools view;
   void size_for(uint32_t edge_pixels) {
-    const uint32_t n = edge_pixels + 16u;
-    vertices.resize(n);
-    clusters.resize(n);
-    edges.resize(2u * n);
-    pixels.resize(n);
-    vertex_pixels.resize(2u * n);
-    queue.resize(n);
-    view.vertices = vertices.data();
-    view.max_vertices = n;
-    view.clusters = clusters.data();
-    view.edges = edges.data();
-    view.max_edges = 2u * n;
-    view.pixels = pixels.data();
-    view.max_pixels = n;
-    view.vertex_pixels = vertex_pixels.data();
-    view.max_vertex_pixels = 2u * n;
-    view.queue = queue.data();
-    view.max_queue = n;
+    const graph_pool_sizes sizes = graph_pool_sizes_for_skeleton(edge_pixels);
+    buffer.assign((graph_pool_bytes(sizes) + 7u) / 8u, 0);
+    carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, view);
   }
 };
 #endif
@@ -143,7 +122,7 @@ struct pipeline {
 #ifdef TOPOGRID_BENCH_GRAPH
     graph_params gp;
     const status gs = build_graph(w.ws, gp, pools.view, result);
-    if (gs != status::ok && gs != status::truncated) return false;
+    if (!succeeded(gs)) return false;
     vertices = result.vertex_count;
     graph_edges = result.edge_count;
     graph_truncated = result.truncated;

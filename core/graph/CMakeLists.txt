@@ -5,7 +5,8 @@ add_library(topogrid_graph STATIC
   src/vertices.cpp    # step 7: vertex pixels
   src/clusters.cpp    # step 8: clusters, centres, zones
   src/segments.cpp    # step 9: edges between clusters
-  src/graph.cpp)      # step 10 and build_graph
+  src/graph.cpp       # step 10 and build_graph
+  src/pools.cpp)      # the pools carved from one buffer
 add_library(topogrid::graph ALIAS topogrid_graph)
 target_include_directories(topogrid_graph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>

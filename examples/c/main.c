@@ -39,7 +39,7 @@ int main(void) {
   topogrid_port_write("status ");
   topogrid_port_write(topogrid_status_name(status));
   topogrid_port_write("\n");
-  if (status != TOPOGRID_OK && status != TOPOGRID_TRUNCATED) return 1;
+  if (status < 0) return 1; /* TOPOGRID_TRUNCATED (> 0) is a usable, incomplete graph */
 
   topogrid_port_write("skeleton: reached ");
   print_u32(ws.reached);

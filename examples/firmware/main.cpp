@@ -43,14 +43,13 @@ int main() {
   params.robot_radius_half_px = 4;  // robot radius D = 2 px, in half pixels
   params.binarize = topogrid::occupancy_grid_binarization();
 
-  topogrid::workspace<int16_t> ws = g_workspace.view();
-  const topogrid::graph_pools pools = g_pools.view();
   topogrid::graph_result graph;
 
   const uint32_t cycles0 = topogrid_port_cycles();
   const uint32_t ticks0 = topogrid_port_ticks();
-  topogrid::status s = topogrid::extract_skeleton(grid, params, ws);
-  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools, graph);
+  topogrid::status s = topogrid::extract_skeleton(grid, params, g_workspace);
+  if (s == topogrid::status::ok)
+    s = topogrid::build_graph(g_workspace, topogrid::graph_params(), g_pools, graph);
   const uint32_t ticks = topogrid_port_ticks() - ticks0;
   const uint32_t cycles = topogrid_port_cycles() - cycles0;
 
@@ -66,7 +65,7 @@ int main() {
   print_field(" (0: no cycle counter), ticks ", ticks);
   print_field(" at ", topogrid_port_tick_hz());
   topogrid_port_write(" Hz\n");
-  const bool ok = (s == topogrid::status::ok || s == topogrid::status::truncated) && graph.vertex_count > 0;
+  const bool ok = topogrid::succeeded(s) && graph.vertex_count > 0;  // ok, or truncated
   topogrid_port_write(ok ? "example ok\n" : "example FAILED\n");
   return ok ? 0 : 1;
 }

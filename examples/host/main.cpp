@@ -55,28 +55,13 @@ int main(int argc, char** argv) {
     return 1;
   }
 
-  // Pools as large as the skeleton: no pool can be full (the graph has fewer of everything).
-  const size_t n = ws.edges + 64u;
-  std::vector<topogrid::graph_vertex> vertices(n);
-  std::vector<topogrid::graph_cluster_work> clusters(n);
-  std::vector<topogrid::graph_edge> edges(2 * n);
-  std::vector<topogrid::graph_pixel> pixels(n);
-  std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2 * n);
-  std::vector<topogrid::graph_queue_item> queue(n);
+  // Pools no skeleton of this size can fill, carved from one buffer.
+  const topogrid::graph_pool_sizes sizes = topogrid::graph_pool_sizes_for_skeleton(ws.edges);
+  std::vector<uint64_t> pool_buffer((topogrid::graph_pool_bytes(sizes) + 7u) / 8u);
   topogrid::graph_pools pools;
-  pools.vertices = vertices.data();
-  pools.clusters = clusters.data();
-  pools.max_vertices = static_cast<uint32_t>(n);
-  pools.edges = edges.data();
-  pools.max_edges = static_cast<uint32_t>(2 * n);
-  pools.pixels = pixels.data();
-  pools.max_pixels = static_cast<uint32_t>(n);
-  pools.vertex_pixels = vertex_pixels.data();
-  pools.max_vertex_pixels = static_cast<uint32_t>(2 * n);
-  pools.queue = queue.data();
-  pools.max_queue = static_cast<uint32_t>(n);
+  s = topogrid::carve_graph_pools(pool_buffer.data(), pool_buffer.size() * 8u, sizes, pools);
   topogrid::graph_result g;
-  s = topogrid::build_graph(ws, topogrid::graph_params(), pools, g);
+  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools, g);
   if (s != topogrid::status::ok) {
     fprintf(stderr, "%s: graph: %s\n", argv[1], topogrid::status_name(s));
     return 1;
@@ -87,13 +72,13 @@ int main(int argc, char** argv) {
   printf("graph: %u vertices, %u edges, %u cycles\n", g.vertex_count, g.edge_count, g.cycles);
   const double q4 = topogrid::graph_q4_one;
   for (uint32_t i = 0; i < g.vertex_count; ++i) {
-    const topogrid::graph_vertex& v = vertices[i];
+    const topogrid::graph_vertex& v = pools.vertices[i];
     const topogrid_host::world_point w = map.pixel_to_world(v.x_q4 / q4, v.y_q4 / q4);
     printf("vertex %u: (%.2f, %.2f) m, clearance %.2f m, degree %u\n", i, w.x, w.y,
            sqrt(static_cast<double>(v.clearance2)) * *map.resolution, v.degree);
   }
   for (uint32_t i = 0; i < g.edge_count; ++i) {
-    const topogrid::graph_edge& e = edges[i];
+    const topogrid::graph_edge& e = pools.edges[i];
     printf("edge %u: %u - %u, length %.2f m, narrowest %.2f m\n", i, e.a, e.b,
            e.length_q4 / q4 * *map.resolution, sqrt(static_cast<double>(e.min_clearance2)) * *map.resolution);
   }

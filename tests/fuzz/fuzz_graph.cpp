@@ -127,7 +127,7 @@ void check_equal(const graph_copy& a, const graph_copy& b) {
 // build_graph twice on one workspace: checks both, the core's state, and returns the graph.
 template <typename T>
 graph_copy build_checked(workspace<T>& ws, const graph_params& gp, const graph_pools& pools) {
-  std::vector<cell<T>> before(ws.cells, ws.cells + size_t(ws.width) * size_t(ws.height));
+  std::vector<cell<T>> before(ws.data(), ws.data() + size_t(ws.width) * size_t(ws.height));
   graph_result r;
   const status s = build_graph(ws, gp, pools, r);
   check_graph(ws, pools, gp, s, r);

@@ -13,30 +13,30 @@
 
 namespace topogrid_test {
 
+// The start of one pool, readable like the std::vector the tests copy results out of.
+template <typename E>
+struct pool_start {
+  E* ptr = nullptr;
+  E* begin() const { return ptr; }
+  E* data() const { return ptr; }
+};
+
+// Pools carved from one heap buffer by the library's own helper, as every caller does.
 struct owned_pools {
-  std::vector<topogrid::graph_vertex> vertices;
-  std::vector<topogrid::graph_cluster_work> clusters;
-  std::vector<topogrid::graph_edge> edges;
-  std::vector<topogrid::graph_pixel> pixels;
-  std::vector<topogrid::graph_vertex_pixel> vertex_pixels;
-  std::vector<topogrid::graph_queue_item> queue;
+  std::vector<uint64_t> buffer;
+  topogrid::graph_pools pools;
+  pool_start<topogrid::graph_vertex> vertices;
+  pool_start<topogrid::graph_edge> edges;
+  pool_start<topogrid::graph_pixel> pixels;
   owned_pools(uint32_t v, uint32_t e, uint32_t px, uint32_t vp, uint32_t q)
-      : vertices(v), clusters(v), edges(e), pixels(px), vertex_pixels(vp), queue(q) {}
-  topogrid::graph_pools view() {
-    topogrid::graph_pools p;
-    p.vertices = vertices.data();
-    p.max_vertices = static_cast<uint32_t>(vertices.size());
-    p.clusters = clusters.data();
-    p.edges = edges.data();
-    p.max_edges = static_cast<uint32_t>(edges.size());
-    p.pixels = pixels.data();
-    p.max_pixels = static_cast<uint32_t>(pixels.size());
-    p.vertex_pixels = vertex_pixels.data();
-    p.max_vertex_pixels = static_cast<uint32_t>(vertex_pixels.size());
-    p.queue = queue.data();
-    p.max_queue = static_cast<uint32_t>(queue.size());
-    return p;
+      : buffer((topogrid::graph_pool_bytes(v, e, px, vp, q) + 7u) / 8u) {
+    topogrid::carve_graph_pools(buffer.data(), buffer.size() * 8u,
+                                topogrid::graph_pool_sizes{v, e, px, vp, q}, pools);
+    vertices.ptr = pools.vertices;
+    edges.ptr = pools.edges;
+    pixels.ptr = pools.pixels;
   }
+  const topogrid::graph_pools& view() const { return pools; }
 };
 
 // The pipeline's output, copied out of the pools.

@@ -224,7 +224,7 @@ TEST(graph_pools, static_pools_report_their_bytes) {
                           64 * sizeof(topogrid::graph_vertex_pixel) +
                           128 * sizeof(topogrid::graph_queue_item);
   LONGS_EQUAL(expected, (topogrid::static_graph_pools<16, 32, 256, 64, 128>::bytes));
-  const topogrid::graph_pools v = pools.view();
+  const topogrid::graph_pools& v = pools;
   LONGS_EQUAL(16, v.max_vertices);
   LONGS_EQUAL(128, v.max_queue);
 }

@@ -157,14 +157,14 @@ uint32_t hash_graph(const topogrid::graph_pools& pools, const topogrid::graph_re
 
 // Steps 6-10 (keep the largest skeleton component, no merging), after the core's steps.
 bool run_graph(const firmware_case& fc, topogrid::workspace<coord>& ws) {
-  const topogrid::graph_pools pools = g_pools.view();
+  const topogrid::graph_pools& pools = g_pools;
   topogrid::graph_params gp;
   gp.keep = topogrid::keep_mode::largest;  // more graph to compare than a speck near the origin
   topogrid::graph_result r;
   const uint32_t t0 = topogrid_port_ticks();
   const topogrid::status s = topogrid::build_graph(ws, gp, pools, r);
   const uint32_t ticks = topogrid_port_ticks() - t0;
-  const bool ok = s == topogrid::status::ok || s == topogrid::status::truncated;
+  const bool ok = topogrid::succeeded(s);  // ok, or truncated: a valid graph to compare
   put("graph ");
   put(fc.name);
   put(" status=");
@@ -222,9 +222,9 @@ bool run_case(const firmware_case& fc) {
   put("\n");
 
   topogrid::workspace<coord> ws;
-  topogrid::status s = topogrid::workspace_init(ws, g_workspace.storage,
-                                                sizeof(g_workspace.storage) / sizeof(g_workspace.storage[0]),
-                                                fc.width, fc.height);
+  // Each case is smaller than the static workspace: a view of its storage at the case's size.
+  topogrid::status s =
+      topogrid::workspace_init(ws, g_workspace.data(), g_workspace.capacity(), fc.width, fc.height);
   step_ticks t = {0, 0, 0, 0};
   if (s == topogrid::status::ok) s = run_steps(grid, p, ws, t);
 

@@ -4,7 +4,8 @@
  *
  * The same rules as the C++ core: no heap, no floating point; every byte of storage is the
  * caller's, usually a `static` array sized by the macros below. Every stage returns a status
- * code; topogrid_status_name() names it.
+ * code; topogrid_status_name() names it. A status >= 0 is a usable result (TOPOGRID_OK, or
+ * TOPOGRID_TRUNCATED: a valid but incomplete graph); a status < 0 is a failure.
  *
  *   static uint64_t ws_buf[TOPOGRID_WORDS(TOPOGRID_WORKSPACE_BYTES_INT16(W, H))];
  *   static uint64_t pool_buf[TOPOGRID_WORDS(TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(W, H))];
@@ -16,27 +17,24 @@
  * returns TOPOGRID_BAD_ARGUMENT.
  *
  * Units (as in the C++ headers): pixel coordinates, x = column, y = row, row 0 at the top;
- * positions and lengths in 1/16 pixel (_q4), clearances as squared pixel distances (2). */
+ * positions and lengths in 1/16 pixel (_q4), clearances as squared pixel distances (2).
+ * docs/design.md states the contracts (what each stage reads and writes, limits, ABI). */
 #include <stddef.h>
 #include <stdint.h>
+
+#include "topogrid/codes.h"
 
 #ifdef __cplusplus
 extern "C" {
 #endif
 
-/* ---- status codes (the values of topogrid::status) ---- */
+/* ---- status codes: TOPOGRID_OK, TOPOGRID_TRUNCATED, TOPOGRID_BAD_SIZE, ... ----
+ * Generated from the list in topogrid/codes.h (values and meanings are there), which the C++
+ * enum topogrid::status is generated from too. */
 typedef int32_t topogrid_status;
-#define TOPOGRID_OK 0
-#define TOPOGRID_BAD_SIZE (-1)         /* zero width or height, or a side over 32767 */
-#define TOPOGRID_ORIGIN_OUTSIDE (-2)   /* the wavefront origin is not inside the grid */
-#define TOPOGRID_ORIGIN_OCCUPIED (-3)  /* the origin pixel is occupied */
-#define TOPOGRID_BAD_ROBOT_RADIUS (-4) /* robot_radius_half_px out of 2 .. 65535 */
-#define TOPOGRID_BAD_RANGE (-5)        /* range_px < 1 or too large */
-#define TOPOGRID_BUFFER_TOO_SMALL (-6) /* the caller's storage is smaller than needed */
-#define TOPOGRID_ZONE_TOO_LARGE (-7)   /* the reachable zone is too wide for int8 mode (128 px) */
-#define TOPOGRID_BAD_ARGUMENT (-8)     /* null pointer, misaligned storage, bad kernel size... */
-#define TOPOGRID_TRUNCATED (-9)        /* a pool was full: the graph is valid but incomplete */
-#define TOPOGRID_NOT_READY (-10)       /* a stage was called before the one it depends on */
+#define TOPOGRID_C_STATUS(name, NAME, value) TOPOGRID_##NAME = (value),
+enum topogrid_status_code { TOPOGRID_STATUS_LIST(TOPOGRID_C_STATUS) };
+#undef TOPOGRID_C_STATUS
 
 /* "ok", "bad_size", ... (never NULL). */
 const char* topogrid_status_name(topogrid_status s);
@@ -46,34 +44,38 @@ const char* topogrid_status_name(topogrid_status s);
  * or int8 (3 bytes per pixel; the zone the wavefront can reach must fit in 128 x 128). */
 typedef enum topogrid_mode { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 } topogrid_mode;
 
-#define TOPOGRID_WORKSPACE_BYTES_INT16(w, h) ((size_t)(w) * (size_t)(h)*6u)
-#define TOPOGRID_WORKSPACE_BYTES_INT8(w, h) ((size_t)(w) * (size_t)(h)*3u)
+/* The sizing macros compute in 64 bits on every target: on a 32-bit MCU a size past 4 GiB
+ * makes `static uint64_t buf[TOPOGRID_WORDS(...)]` a compile error ("array too large")
+ * instead of a wrapped, small buffer. The functions below saturate at SIZE_MAX instead. */
+#define TOPOGRID_WORKSPACE_BYTES_INT16(w, h) ((uint64_t)(w) * (uint64_t)(h)*6u)
+#define TOPOGRID_WORKSPACE_BYTES_INT8(w, h) ((uint64_t)(w) * (uint64_t)(h)*3u)
 
 /* uint64_t words holding `bytes` (declare storage as uint64_t arrays: 8-byte aligned). */
-#define TOPOGRID_WORDS(bytes) (((size_t)(bytes) + 7u) / 8u)
+#define TOPOGRID_WORDS(bytes) (((uint64_t)(bytes) + 7u) / 8u)
 
 /* Bytes of graph pools for explicit capacities (elements): vertices, edges, edge pixels,
  * vertex pixels (step 8's work list) and the flood-fill queue (must hold the largest edge
  * segment). Equal to topogrid::graph_pool_bytes (checked when the library is compiled). */
-#define TOPOGRID_GRAPH_POOL_BYTES(vertices, edges, pixels, vertex_pixels, queue)                     \
-  ((size_t)(vertices)*52u + (size_t)(edges)*24u + (size_t)(pixels)*4u + (size_t)(vertex_pixels)*8u + \
-   (size_t)(queue)*8u)
+#define TOPOGRID_GRAPH_POOL_BYTES(vertices, edges, pixels, vertex_pixels, queue)                             \
+  ((uint64_t)(vertices)*52u + (uint64_t)(edges)*24u + (uint64_t)(pixels)*4u + (uint64_t)(vertex_pixels)*8u + \
+   (uint64_t)(queue)*8u)
 
 /* Capacities for a typical indoor map of w x h pixels: 1 vertex per 256 pixels (+16), two
  * edges per vertex, edge pixels for 1/8 of the grid, 4 vertex pixels per vertex, a queue of
  * 1/16 of the grid (+64). Generous for the bundled real maps; an unusual map may still fill
  * a pool, and then the graph comes back valid but marked truncated. */
-#define TOPOGRID_POOL_VERTICES_FOR_GRID(w, h) ((uint32_t)((size_t)(w) * (size_t)(h) / 256u + 16u))
+#define TOPOGRID_POOL_VERTICES_FOR_GRID(w, h) ((uint32_t)((uint64_t)(w) * (uint64_t)(h) / 256u + 16u))
 #define TOPOGRID_POOL_EDGES_FOR_GRID(w, h) (2u * TOPOGRID_POOL_VERTICES_FOR_GRID(w, h))
-#define TOPOGRID_POOL_PIXELS_FOR_GRID(w, h) ((uint32_t)((size_t)(w) * (size_t)(h) / 8u + 16u))
+#define TOPOGRID_POOL_PIXELS_FOR_GRID(w, h) ((uint32_t)((uint64_t)(w) * (uint64_t)(h) / 8u + 16u))
 #define TOPOGRID_POOL_VERTEX_PIXELS_FOR_GRID(w, h) (4u * TOPOGRID_POOL_VERTICES_FOR_GRID(w, h))
-#define TOPOGRID_POOL_QUEUE_FOR_GRID(w, h) ((uint32_t)((size_t)(w) * (size_t)(h) / 16u + 64u))
+#define TOPOGRID_POOL_QUEUE_FOR_GRID(w, h) ((uint32_t)((uint64_t)(w) * (uint64_t)(h) / 16u + 64u))
 #define TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(w, h)                                                             \
   TOPOGRID_GRAPH_POOL_BYTES(TOPOGRID_POOL_VERTICES_FOR_GRID(w, h), TOPOGRID_POOL_EDGES_FOR_GRID(w, h),       \
                             TOPOGRID_POOL_PIXELS_FOR_GRID(w, h), TOPOGRID_POOL_VERTEX_PIXELS_FOR_GRID(w, h), \
                             TOPOGRID_POOL_QUEUE_FOR_GRID(w, h))
 
-/* The same numbers as functions (for sizes known only at run time). */
+/* The same numbers as functions (for sizes known only at run time); SIZE_MAX when the size
+ * does not fit in size_t (then no buffer is large enough and the stages refuse). */
 size_t topogrid_workspace_bytes(topogrid_mode mode, int32_t width, int32_t height);
 size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pixels, uint32_t vertex_pixels,
                                  uint32_t queue);
@@ -129,9 +131,11 @@ typedef struct topogrid_workspace {
   uint32_t seeds;                         /* occupied pixels that became seeds */
   uint32_t edge_pixels;                   /* skeleton pixels (step 5) */
   int32_t box_x0, box_y0, box_x1, box_y1; /* the zone box (inclusive); outside it cells are stale */
-  /* Internal state: do not write. */
+  /* Internal state: do not write. A changed width, height or box is refused by the next
+   * stage with TOPOGRID_BAD_SIZE (they are checked against the bound size every time). */
   void* storage_;
   size_t capacity_cells_;
+  int32_t bound_width_, bound_height_;
   int32_t origin_x_, origin_y_;
   uint8_t mode_;
   uint8_t stage_;
@@ -141,13 +145,11 @@ typedef struct topogrid_workspace {
 topogrid_status topogrid_workspace_init(topogrid_workspace* ws, topogrid_mode mode, void* storage,
                                         size_t bytes, int32_t width, int32_t height);
 
-/* Per-pixel results after step 5 (0 outside the zone box). */
-#define TOPOGRID_FLAG_REACHED 0x01u
-#define TOPOGRID_FLAG_SEED 0x02u
-#define TOPOGRID_FLAG_EDGE 0x04u
-#define TOPOGRID_FLAG_GRAPH_VERTEX 0x10u
-#define TOPOGRID_FLAG_GRAPH_ZONE 0x20u
-#define TOPOGRID_FLAG_GRAPH_KEEP 0x80u
+/* Per-pixel results (0 outside the zone box): TOPOGRID_FLAG_REACHED, _SEED, _EDGE (steps
+ * 3-5), _GRAPH_VERTEX, _GRAPH_ZONE, _GRAPH_KEEP (steps 6-10); the list is in topogrid/codes.h. */
+#define TOPOGRID_C_FLAG(name, NAME, value) TOPOGRID_FLAG_##NAME = (value),
+enum topogrid_flag { TOPOGRID_FLAG_LIST(TOPOGRID_C_FLAG) };
+#undef TOPOGRID_C_FLAG
 uint8_t topogrid_pixel_flags(const topogrid_workspace* ws, int32_t x, int32_t y);
 
 /* ---- step 1 (optional, out of place): k = 3 or 5; dst holds width*height cells of the
@@ -209,7 +211,8 @@ topogrid_pool_sizes topogrid_pool_sizes_for_bytes(int32_t width, int32_t height,
 
 /* Steps 6-10 on a workspace after step 5. `pool_storage` (bytes long, 8-byte aligned) is
  * split into the pools of `sizes` (NULL: topogrid_pool_sizes_for_bytes). Returns TOPOGRID_OK
- * or TOPOGRID_TRUNCATED (graph valid, incomplete) or an error. `graph` points into the pools. */
+ * or TOPOGRID_TRUNCATED (graph valid, incomplete; both >= 0) or an error (< 0, and then
+ * `graph` is empty). `graph` points into the pools. */
 topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_params* p, void* pool_storage,
                                      size_t bytes, const topogrid_pool_sizes* sizes, topogrid_graph* graph);
 
@@ -218,6 +221,17 @@ topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_para
 topogrid_status topogrid_run(const topogrid_grid* grid, const topogrid_params* p, topogrid_mode mode,
                              void* ws_storage, size_t ws_bytes, void* pool_storage, size_t pool_bytes,
                              topogrid_workspace* ws, topogrid_graph* graph);
+
+/* Compile-time checks in every translation unit that includes this header: a compiler whose
+ * enums are not int-sized (-fshort-enums) or that packs the graph records differently would
+ * disagree with the library about every struct below; such a build fails here instead. */
+typedef char topogrid_check_enums_are_int_sized
+    [sizeof(topogrid_cell_type) == sizeof(int32_t) && sizeof(topogrid_mode) == sizeof(int32_t) ? 1 : -1];
+typedef char topogrid_check_record_sizes[sizeof(topogrid_vertex) == 20 && sizeof(topogrid_edge) == 24 &&
+                                                 sizeof(topogrid_pixel) == 4 &&
+                                                 sizeof(topogrid_pool_sizes) == 20
+                                             ? 1
+                                             : -1];
 
 #ifdef __cplusplus
 }

@@ -2,10 +2,10 @@
 // no float, only <stdint.h>/<stddef.h>.
 //
 // The C structs are plain copies of the C++ state, not the C++ objects themselves: each call
-// rebuilds a topogrid::workspace<T> from the C struct, runs the stage and copies the state back.
-// That costs some 60 bytes of copying per call and keeps C from depending on C++ layouts,
-// except for the graph records, which C reads straight from the pools: their layouts are
-// checked below.
+// binds a topogrid::workspace<T> to the C struct's storage (with the size it was bound for),
+// copies the C state in, runs the stage and copies the state back. That costs some 60 bytes of
+// copying per call and keeps C from depending on C++ layouts, except for the graph records,
+// which C reads straight from the pools: their layouts are checked below, field by field.
 #include "topogrid.h"
 
 #include <stddef.h>
@@ -20,16 +20,40 @@ namespace {
 using topogrid::status;
 
 // ---- the C records are the C++ ones, field for field ----
+#define TOPOGRID_SAME_FIELD(c_type, cpp_type, c_field, cpp_field)             \
+  static_assert(offsetof(c_type, c_field) == offsetof(cpp_type, cpp_field) && \
+                    sizeof(c_type::c_field) == sizeof(cpp_type::cpp_field),   \
+                #c_type "." #c_field " is not " #cpp_type "." #cpp_field)
 static_assert(sizeof(topogrid_vertex) == sizeof(topogrid::graph_vertex), "vertex layout");
-static_assert(offsetof(topogrid_vertex, degree) == offsetof(topogrid::graph_vertex, degree), "vertex layout");
-static_assert(offsetof(topogrid_vertex, clearance2) == offsetof(topogrid::graph_vertex, clearance2),
-              "vertex layout");
+TOPOGRID_SAME_FIELD(topogrid_vertex, topogrid::graph_vertex, x_q4, x_q4);
+TOPOGRID_SAME_FIELD(topogrid_vertex, topogrid::graph_vertex, y_q4, y_q4);
+TOPOGRID_SAME_FIELD(topogrid_vertex, topogrid::graph_vertex, clearance2, clearance2);
+TOPOGRID_SAME_FIELD(topogrid_vertex, topogrid::graph_vertex, pixel_count, pixel_count);
+TOPOGRID_SAME_FIELD(topogrid_vertex, topogrid::graph_vertex, degree, degree);
 static_assert(sizeof(topogrid_edge) == sizeof(topogrid::graph_edge), "edge layout");
-static_assert(offsetof(topogrid_edge, min_clearance2) == offsetof(topogrid::graph_edge, min_clearance2),
-              "edge layout");
-static_assert(offsetof(topogrid_edge, pixel_count) == offsetof(topogrid::graph_edge, pixel_count),
-              "edge layout");
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, a, a);
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, b, b);
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, length_q4, length_q4);
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, min_clearance2, min_clearance2);
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, first_pixel, first_pixel);
+TOPOGRID_SAME_FIELD(topogrid_edge, topogrid::graph_edge, pixel_count, pixel_count);
 static_assert(sizeof(topogrid_pixel) == sizeof(topogrid::graph_pixel), "pixel layout");
+TOPOGRID_SAME_FIELD(topogrid_pixel, topogrid::graph_pixel, x, x);
+TOPOGRID_SAME_FIELD(topogrid_pixel, topogrid::graph_pixel, y, y);
+static_assert(sizeof(topogrid_pool_sizes) == sizeof(topogrid::graph_pool_sizes), "pool sizes layout");
+TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, vertices, vertices);
+TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, edges, edges);
+TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, pixels, pixels);
+TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, vertex_pixels, vertex_pixels);
+TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, queue, queue);
+#undef TOPOGRID_SAME_FIELD
+// The per-call copies below: every field the C++ state has, the C struct holds as wide.
+static_assert(sizeof(topogrid_workspace::reached) == sizeof(topogrid::workspace<int16_t>::reached) &&
+                  sizeof(topogrid_workspace::seeds) == sizeof(topogrid::workspace<int16_t>::seeds) &&
+                  sizeof(topogrid_workspace::edge_pixels) == sizeof(topogrid::workspace<int16_t>::edges) &&
+                  sizeof(topogrid_workspace::stage_) == sizeof(topogrid::workspace<int16_t>::stage),
+              "workspace copy");
+// The storage C code may declare with the sizing macros is what the library asks for.
 static_assert(TOPOGRID_GRAPH_POOL_BYTES(1, 0, 0, 0, 0) == topogrid::graph_pool_bytes(1, 0, 0, 0, 0),
               "pool bytes");
 static_assert(TOPOGRID_GRAPH_POOL_BYTES(0, 1, 0, 0, 0) == topogrid::graph_pool_bytes(0, 1, 0, 0, 0),
@@ -44,12 +68,11 @@ static_assert(TOPOGRID_WORKSPACE_BYTES_INT16(3, 5) == topogrid::workspace_bytes<
               "workspace bytes");
 static_assert(TOPOGRID_WORKSPACE_BYTES_INT8(3, 5) == topogrid::workspace_bytes<int8_t>(3, 5),
               "workspace bytes");
-// Pools are carved in this order; only the first needs more than 4-byte alignment.
-static_assert(alignof(topogrid::graph_cluster_work) <= 8, "pool alignment");
-static_assert(alignof(topogrid::graph_vertex) <= 4 && alignof(topogrid::graph_edge) <= 4 &&
-                  alignof(topogrid::graph_vertex_pixel) <= 4 && alignof(topogrid::graph_queue_item) <= 4 &&
-                  alignof(topogrid::graph_pixel) <= 4,
-              "pool alignment");
+// Step 6's modes have the same numbers on both sides (keep_of still maps them one by one).
+static_assert(TOPOGRID_KEEP_ALL == static_cast<int>(topogrid::keep_mode::all) &&
+                  TOPOGRID_KEEP_NEAREST == static_cast<int>(topogrid::keep_mode::nearest) &&
+                  TOPOGRID_KEEP_LARGEST == static_cast<int>(topogrid::keep_mode::largest),
+              "keep modes");
 
 bool aligned8(const void* p) {
   return (reinterpret_cast<uintptr_t>(p) & 7u) == 0;
@@ -76,11 +99,13 @@ topogrid::skeleton_params skeleton_params_of(const topogrid_params& p) {
 }
 
 // ---- C workspace <-> C++ workspace ----
+// The C++ view of the C struct: bound to the storage with the size the C struct was bound
+// for, then given the C struct's (possibly changed) size and state, which the stage checks.
 template <typename T>
 topogrid::workspace<T> cpp_workspace(const topogrid_workspace& c) {
   topogrid::workspace<T> ws;
-  ws.cells = static_cast<topogrid::cell<T>*>(c.storage_);
-  ws.capacity = c.capacity_cells_;
+  topogrid::workspace_init(ws, static_cast<topogrid::cell<T>*>(c.storage_), c.capacity_cells_, c.bound_width_,
+                           c.bound_height_);
   ws.width = c.width;
   ws.height = c.height;
   ws.box = {c.box_x0, c.box_y0, c.box_x1, c.box_y1};
@@ -145,44 +170,12 @@ bool valid_grid(const topogrid_grid* g) {
          (g->cell_type == TOPOGRID_CELLS_INT8 || g->cell_type == TOPOGRID_CELLS_INT16);
 }
 
-// ---- pools ----
-uint64_t grid_cells(int32_t width, int32_t height) {
-  if (width <= 0 || height <= 0) return 0;
-  return static_cast<uint64_t>(width) * static_cast<uint64_t>(height);
+topogrid_pool_sizes c_sizes(const topogrid::graph_pool_sizes& s) {
+  return topogrid_pool_sizes{s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue};
 }
 
-uint32_t clamp_u32(uint64_t v) {
-  return v > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(v);
-}
-
-size_t pool_bytes(const topogrid_pool_sizes& s) {
-  return topogrid::graph_pool_bytes(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
-}
-
-// Splits the buffer into the pools; false when it is too small or a capacity is 0.
-bool carve_pools(void* storage, size_t bytes, const topogrid_pool_sizes& s, topogrid::graph_pools& p) {
-  if (s.vertices == 0 || s.edges == 0 || s.pixels == 0 || s.vertex_pixels == 0 || s.queue == 0) return false;
-  if (pool_bytes(s) > bytes) return false;
-  unsigned char* next = static_cast<unsigned char*>(storage);
-  auto take = [&next](size_t count, size_t size) {
-    unsigned char* here = next;
-    next += count * size;
-    return here;
-  };
-  p.clusters =
-      reinterpret_cast<topogrid::graph_cluster_work*>(take(s.vertices, sizeof(topogrid::graph_cluster_work)));
-  p.vertices = reinterpret_cast<topogrid::graph_vertex*>(take(s.vertices, sizeof(topogrid::graph_vertex)));
-  p.max_vertices = s.vertices;
-  p.edges = reinterpret_cast<topogrid::graph_edge*>(take(s.edges, sizeof(topogrid::graph_edge)));
-  p.max_edges = s.edges;
-  p.vertex_pixels = reinterpret_cast<topogrid::graph_vertex_pixel*>(
-      take(s.vertex_pixels, sizeof(topogrid::graph_vertex_pixel)));
-  p.max_vertex_pixels = s.vertex_pixels;
-  p.queue = reinterpret_cast<topogrid::graph_queue_item*>(take(s.queue, sizeof(topogrid::graph_queue_item)));
-  p.max_queue = s.queue;
-  p.pixels = reinterpret_cast<topogrid::graph_pixel*>(take(s.pixels, sizeof(topogrid::graph_pixel)));
-  p.max_pixels = s.pixels;
-  return true;
+topogrid::graph_pool_sizes cpp_sizes(const topogrid_pool_sizes& s) {
+  return topogrid::graph_pool_sizes{s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue};
 }
 
 topogrid::keep_mode keep_of(uint8_t keep) {
@@ -206,6 +199,12 @@ void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r,
   g.truncated = r.truncated ? 1u : 0u;
 }
 
+template <typename T>
+uint8_t flags_of(const topogrid_workspace& c, int32_t x, int32_t y) {
+  const topogrid::workspace<T> w = cpp_workspace<T>(c);
+  return w.check() == status::ok ? static_cast<uint8_t>(w.flags_at(x, y)) : 0;
+}
+
 }  // namespace
 
 extern "C" {
@@ -216,9 +215,10 @@ const char* topogrid_status_name(topogrid_status s) {
 }
 
 size_t topogrid_workspace_bytes(topogrid_mode mode, int32_t width, int32_t height) {
-  const size_t cells = static_cast<size_t>(grid_cells(width, height));
-  return mode == TOPOGRID_INT8 ? topogrid::workspace_bytes<int8_t>(cells, 1)
-                               : topogrid::workspace_bytes<int16_t>(cells, 1);
+  if (width <= 0 || height <= 0) return 0;
+  const size_t w = static_cast<size_t>(width), h = static_cast<size_t>(height);
+  return mode == TOPOGRID_INT8 ? topogrid::workspace_bytes<int8_t>(w, h)
+                               : topogrid::workspace_bytes<int16_t>(w, h);
 }
 
 size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pixels, uint32_t vertex_pixels,
@@ -257,25 +257,24 @@ topogrid_status topogrid_workspace_init(topogrid_workspace* ws, topogrid_mode mo
     topogrid::workspace<int16_t> w;
     s = topogrid::workspace_init(w, static_cast<topogrid::cell<int16_t>*>(storage),
                                  bytes / sizeof(topogrid::cell<int16_t>), width, height);
-    ws->capacity_cells_ = w.capacity;
+    ws->capacity_cells_ = w.capacity();
     store_workspace(w, *ws);
   } else {
     topogrid::workspace<int8_t> w;
     s = topogrid::workspace_init(w, static_cast<topogrid::cell<int8_t>*>(storage),
                                  bytes / sizeof(topogrid::cell<int8_t>), width, height);
-    ws->capacity_cells_ = w.capacity;
+    ws->capacity_cells_ = w.capacity();
     store_workspace(w, *ws);
   }
+  ws->bound_width_ = ws->width;
+  ws->bound_height_ = ws->height;
   if (s != status::ok) ws->storage_ = nullptr;  // later stages then refuse to run
   return to_c(s);
 }
 
 uint8_t topogrid_pixel_flags(const topogrid_workspace* ws, int32_t x, int32_t y) {
-  if (ws == nullptr || ws->storage_ == nullptr || x < ws->box_x0 || x > ws->box_x1 || y < ws->box_y0 ||
-      y > ws->box_y1)
-    return 0;
-  if (ws->mode_ == TOPOGRID_INT16) return static_cast<uint8_t>(cpp_workspace<int16_t>(*ws).flags_at(x, y));
-  return cpp_workspace<int8_t>(*ws).flags_at(x, y);
+  if (ws == nullptr || ws->storage_ == nullptr) return 0;
+  return ws->mode_ == TOPOGRID_INT16 ? flags_of<int16_t>(*ws, x, y) : flags_of<int8_t>(*ws, x, y);
 }
 
 topogrid_status topogrid_median_filter(const topogrid_grid* src, void* dst, int32_t k) {
@@ -315,45 +314,36 @@ topogrid_status topogrid_edge_test(topogrid_workspace* ws, const topogrid_params
 }
 
 topogrid_pool_sizes topogrid_pool_sizes_for_grid(int32_t width, int32_t height) {
-  const uint64_t n = grid_cells(width, height);
-  topogrid_pool_sizes s;
-  s.vertices = clamp_u32(n / 256u + 16u);
-  s.edges = clamp_u32(2u * static_cast<uint64_t>(s.vertices));
-  s.pixels = clamp_u32(n / 8u + 16u);
-  s.vertex_pixels = clamp_u32(4u * static_cast<uint64_t>(s.vertices));
-  s.queue = clamp_u32(n / 16u + 64u);
-  return s;
+  return c_sizes(topogrid::graph_pool_sizes_for_grid(width, height));
 }
 
 topogrid_pool_sizes topogrid_pool_sizes_for_bytes(int32_t width, int32_t height, size_t bytes) {
-  const topogrid_pool_sizes base = topogrid_pool_sizes_for_grid(width, height);
-  const uint64_t base_bytes = pool_bytes(base);
-  // Scale every capacity by bytes / base_bytes, in 1/1024 steps, rounding down.
-  const uint64_t scale = static_cast<uint64_t>(bytes) * 1024u / base_bytes;
-  topogrid_pool_sizes s;
-  s.vertices = clamp_u32(base.vertices * scale / 1024u);
-  s.edges = clamp_u32(base.edges * scale / 1024u);
-  s.pixels = clamp_u32(base.pixels * scale / 1024u);
-  s.vertex_pixels = clamp_u32(base.vertex_pixels * scale / 1024u);
-  s.queue = clamp_u32(base.queue * scale / 1024u);
-  return s;
+  return c_sizes(topogrid::graph_pool_sizes_for_bytes(width, height, bytes));
 }
 
 topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_params* p, void* pool_storage,
                                      size_t bytes, const topogrid_pool_sizes* sizes, topogrid_graph* graph) {
-  if (p == nullptr || graph == nullptr || pool_storage == nullptr || !aligned8(pool_storage) || ws == nullptr)
-    return TOPOGRID_BAD_ARGUMENT;
+  if (p == nullptr || graph == nullptr || ws == nullptr) return TOPOGRID_BAD_ARGUMENT;
   *graph = topogrid_graph{};
-  const topogrid_pool_sizes s = sizes ? *sizes : topogrid_pool_sizes_for_bytes(ws->width, ws->height, bytes);
+  topogrid::graph_pool_sizes s;
+  if (sizes != nullptr) {
+    s = cpp_sizes(*sizes);
+  } else {
+    s = topogrid::graph_pool_sizes_for_bytes(ws->width, ws->height, bytes);
+    // A capacity scaled down to 0 means the buffer holds not even one of each element.
+    if (s.vertices == 0 || s.edges == 0 || s.pixels == 0 || s.vertex_pixels == 0 || s.queue == 0)
+      return pool_storage == nullptr ? TOPOGRID_BAD_ARGUMENT : TOPOGRID_BUFFER_TOO_SMALL;
+  }
   topogrid::graph_pools pools;
-  if (!carve_pools(pool_storage, bytes, s, pools)) return TOPOGRID_BUFFER_TOO_SMALL;
+  const status carved = topogrid::carve_graph_pools(pool_storage, bytes, s, pools);
+  if (carved != status::ok) return to_c(carved);
   topogrid::graph_params gp;
   gp.keep = keep_of(p->keep);
   gp.merge_degree2 = p->merge_degree2 != 0;
   topogrid::graph_result r;
   const topogrid_status st =
       with_workspace(ws, [&](auto& w) { return topogrid::build_graph(w, gp, pools, r); });
-  if (st == TOPOGRID_OK || st == TOPOGRID_TRUNCATED) fill_graph(pools, r, *graph);
+  if (st >= 0) fill_graph(pools, r, *graph);
   return st;
 }
 

@@ -173,7 +173,8 @@ template <typename T>
 status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools,
                    graph_result& result) {
   result = graph_result();
-  if (ws.cells == nullptr) return status::bad_argument;
+  const status bound = ws.check();
+  if (bound != status::ok) return bound;
   if (pools.vertices == nullptr || pools.edges == nullptr || pools.pixels == nullptr ||
       pools.vertex_pixels == nullptr || pools.clusters == nullptr || pools.queue == nullptr ||
       pools.max_vertices == 0 || pools.max_edges == 0 || pools.max_pixels == 0 ||

@@ -39,7 +39,8 @@ inline bool on_egvg_boundary(const workspace<T>& ws, int32_t x, int32_t y, uint3
 
 template <typename T>
 status edge_test(workspace<T>& ws, const skeleton_params& p) {
-  if (ws.cells == nullptr) return status::bad_argument;
+  const status bound = ws.check();
+  if (bound != status::ok) return bound;
   if (ws.stage < 4) return status::not_ready;
   if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
   if (p.egvg_distance_half_px > max_half_px) return status::bad_range;

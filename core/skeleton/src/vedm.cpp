@@ -85,7 +85,8 @@ void init(workspace<T>& ws) {
 
 template <typename T>
 status vector_distance_map(workspace<T>& ws) {
-  if (ws.cells == nullptr) return status::bad_argument;
+  const status bound = ws.check();
+  if (bound != status::ok) return bound;
   if (ws.stage < 3) return status::not_ready;
   init(ws);
   const zone_box& box = ws.box;

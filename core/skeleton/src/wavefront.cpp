@@ -139,7 +139,10 @@ template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
   ws.stage = 0;
   ws.reached = ws.seeds = ws.edges = 0;
-  if (grid.cells == nullptr || ws.cells == nullptr || !grid.stride_fits()) return status::bad_argument;
+  ws.box = zone_box{0, 0, -1, -1};  // step 3 sets the box: an old one is no reason to refuse
+  const status bound = ws.check();
+  if (bound != status::ok) return bound;
+  if (grid.cells == nullptr || !grid.stride_fits()) return status::bad_argument;
   if (grid.width != ws.width || grid.height != ws.height) return status::bad_size;
   const status s = check_params<T>(ws.width, ws.height, p);
   if (s != status::ok) return s;

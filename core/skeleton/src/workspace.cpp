@@ -8,12 +8,15 @@ status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, 
   ws = workspace<T>();
   if (storage == nullptr) return status::bad_argument;
   if (width < 1 || height < 1 || width > max_side || height > max_side) return status::bad_size;
+  // Both sides are at most 32767: the product fits in 30 bits, so in size_t on every target.
   if (storage_cells < static_cast<size_t>(width) * static_cast<size_t>(height))
     return status::buffer_too_small;
-  ws.cells = storage;
-  ws.capacity = storage_cells;
+  ws.cells_ = storage;
+  ws.capacity_ = storage_cells;
   ws.width = width;
   ws.height = height;
+  ws.bound_width_ = width;
+  ws.bound_height_ = height;
   return status::ok;
 }
 

@@ -116,36 +116,23 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
 }
 
 void run_graph(pipeline_output& out) {
-  // Pools sized from the skeleton: no list can hold more entries than there are edge pixels
-  // (plus slack for the vertex-cluster centres), so truncation means a bug, not a full pool.
-  const uint32_t n = out.ws.edges + 16u;
-  out.vertices.resize(n);
-  out.edges.resize(2u * n);
-  out.pixels.resize(n);
-  std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2u * n);
-  std::vector<topogrid::graph_cluster_work> clusters(n);
-  std::vector<topogrid::graph_queue_item> queue(n);
+  // Pools no skeleton of this size can fill, so truncation means a bug, not a full pool.
+  const topogrid::graph_pool_sizes sizes = topogrid::graph_pool_sizes_for_skeleton(out.ws.edges);
+  std::vector<uint64_t> buffer((topogrid::graph_pool_bytes(sizes) + 7u) / 8u);
   topogrid::graph_pools pools;
-  pools.vertices = out.vertices.data();
-  pools.max_vertices = n;
-  pools.clusters = clusters.data();
-  pools.edges = out.edges.data();
-  pools.max_edges = 2u * n;
-  pools.pixels = out.pixels.data();
-  pools.max_pixels = n;
-  pools.vertex_pixels = vertex_pixels.data();
-  pools.max_vertex_pixels = 2u * n;
-  pools.queue = queue.data();
-  pools.max_queue = n;
+  const topogrid::status carved =
+      topogrid::carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, pools);
+  if (carved != topogrid::status::ok)
+    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved)};
   const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
   if (s == topogrid::status::truncated) {
     out.truncated = true;
   } else if (s != topogrid::status::ok) {
     throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s)};
   }
-  out.vertices.resize(out.graph.vertex_count);
-  out.edges.resize(out.graph.edge_count);
-  out.pixels.resize(out.graph.pixel_count);
+  out.vertices.assign(pools.vertices, pools.vertices + out.graph.vertex_count);
+  out.edges.assign(pools.edges, pools.edges + out.graph.edge_count);
+  out.pixels.assign(pools.pixels, pools.pixels + out.graph.pixel_count);
 }
 
 }  // namespace

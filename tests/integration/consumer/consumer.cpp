@@ -30,10 +30,9 @@ int main() {
   p.range_px = 40;
   p.robot_radius_half_px = 2;
   p.binarize = topogrid::occupancy_grid_binarization();
-  topogrid::workspace<int16_t> ws = workspace.view();
-  topogrid::status s = topogrid::extract_skeleton(grid, p, ws);
+  topogrid::status s = topogrid::extract_skeleton(grid, p, workspace);
   topogrid::graph_result r;
-  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools.view(), r);
+  if (s == topogrid::status::ok) s = topogrid::build_graph(workspace, topogrid::graph_params(), pools, r);
   printf("consumer_cpp: %s, %u vertices, %u edges, %u cycles\n", topogrid::status_name(s), r.vertex_count,
          r.edge_count, r.cycles);
   return s == topogrid::status::ok && r.cycles >= 1 ? 0 : 1;

@@ -81,6 +81,7 @@ struct graph_queue_item {
 };
 
 // The caller's pools. Capacities are counts of elements. `clusters` has max_vertices entries.
+// Fill it with carve_graph_pools (one buffer for every pool), or declare a static_graph_pools.
 struct graph_pools {
   graph_vertex* vertices = nullptr;
   uint32_t max_vertices = 0;
@@ -95,45 +96,89 @@ struct graph_pools {
   uint32_t max_queue = 0;
 };
 
+// Capacities of the pools, in elements (the C API's topogrid_pool_sizes, field for field).
+struct graph_pool_sizes {
+  uint32_t vertices;
+  uint32_t edges;
+  uint32_t pixels;
+  uint32_t vertex_pixels;
+  uint32_t queue;
+};
+
 // Bytes of pool storage a configuration needs (to size a static buffer or a linker section).
+// SIZE_MAX when the total does not fit in size_t (32 bits on the MCU targets): no buffer is
+// that large, so carve_graph_pools refuses it instead of accepting a wrapped, small number.
 constexpr size_t graph_pool_bytes(size_t max_vertices, size_t max_edges, size_t max_pixels,
                                   size_t max_vertex_pixels, size_t max_queue) {
-  return max_vertices * (sizeof(graph_vertex) + sizeof(graph_cluster_work)) + max_edges * sizeof(graph_edge) +
-         max_pixels * sizeof(graph_pixel) + max_vertex_pixels * sizeof(graph_vertex_pixel) +
-         max_queue * sizeof(graph_queue_item);
+  return size_add(size_add(size_add(size_mul(max_vertices, sizeof(graph_vertex) + sizeof(graph_cluster_work)),
+                                    size_mul(max_edges, sizeof(graph_edge))),
+                           size_add(size_mul(max_pixels, sizeof(graph_pixel)),
+                                    size_mul(max_vertex_pixels, sizeof(graph_vertex_pixel)))),
+                  size_mul(max_queue, sizeof(graph_queue_item)));
+}
+constexpr size_t graph_pool_bytes(const graph_pool_sizes& s) {
+  return graph_pool_bytes(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
 }
 
-// Pools that own their storage, for firmware that knows its budget at compile time:
+// Pools no skeleton of `edge_pixels` pixels can fill: no list holds more entries than there
+// are edge pixels, plus slack for the cluster centres and the vertices step 9 adds to loops.
+// For hosts, where memory follows the map; with them, `truncated` means a bug.
+constexpr graph_pool_sizes graph_pool_sizes_for_skeleton(uint32_t edge_pixels) {
+  const uint32_t n = edge_pixels > 0xFFFFFFFFu / 2u - 16u ? 0xFFFFFFFFu / 2u : edge_pixels + 16u;
+  return graph_pool_sizes{n, 2u * n, n, 2u * n, n};
+}
+
+// Capacities for a typical indoor map of width x height pixels: 1 vertex per 256 pixels (+16),
+// two edges per vertex, edge pixels for 1/8 of the grid (+16), 4 vertex pixels per vertex, a
+// queue of 1/16 of the grid (+64). The C API's TOPOGRID_POOL_*_FOR_GRID macros.
+graph_pool_sizes graph_pool_sizes_for_grid(int32_t width, int32_t height);
+
+// The largest capacities in the proportions of graph_pool_sizes_for_grid whose
+// graph_pool_bytes fit `bytes`.
+graph_pool_sizes graph_pool_sizes_for_bytes(int32_t width, int32_t height, size_t bytes);
+
+// Carves the pools of `sizes` out of one buffer of `bytes` bytes (8-byte aligned: a uint64_t
+// array is) into `pools`. bad_argument for a null or misaligned buffer or a zero capacity,
+// buffer_too_small when graph_pool_bytes(sizes) > bytes; `pools` is left empty then.
+status carve_graph_pools(void* storage, size_t bytes, const graph_pool_sizes& sizes, graph_pools& pools);
+
+// Pools that own their storage, for firmware that knows its budget at compile time. They are
+// the graph_pools (as etl::vector<T, N> is an etl::ivector<T>): pass them to build_graph.
+// Not copyable (a copy would point at the other's arrays).
 //   static topogrid::static_graph_pools<256, 512, 8192, 2048, 2048> pools;
-//   topogrid::graph_pools p = pools.view();
+//   topogrid::build_graph(ws, params, pools, result);
 template <uint32_t MaxVertices, uint32_t MaxEdges, uint32_t MaxPixels, uint32_t MaxVertexPixels,
           uint32_t MaxQueue>
-struct static_graph_pools {
+class static_graph_pools : public graph_pools {
   static_assert(MaxVertices > 0 && MaxEdges > 0 && MaxPixels > 0 && MaxVertexPixels > 0 && MaxQueue > 0,
                 "every pool needs at least one element");
-  graph_vertex vertices[MaxVertices];
-  graph_cluster_work clusters[MaxVertices];
-  graph_edge edges[MaxEdges];
-  graph_pixel pixels[MaxPixels];
-  graph_vertex_pixel vertex_pixels[MaxVertexPixels];
-  graph_queue_item queue[MaxQueue];
+
+ public:
   static constexpr size_t bytes =
       graph_pool_bytes(MaxVertices, MaxEdges, MaxPixels, MaxVertexPixels, MaxQueue);
-  graph_pools view() {
-    graph_pools p;
-    p.vertices = vertices;
-    p.max_vertices = MaxVertices;
-    p.clusters = clusters;
-    p.edges = edges;
-    p.max_edges = MaxEdges;
-    p.pixels = pixels;
-    p.max_pixels = MaxPixels;
-    p.vertex_pixels = vertex_pixels;
-    p.max_vertex_pixels = MaxVertexPixels;
-    p.queue = queue;
-    p.max_queue = MaxQueue;
-    return p;
+  static_graph_pools() {
+    vertices = vertex_storage_;
+    max_vertices = MaxVertices;
+    clusters = cluster_storage_;
+    edges = edge_storage_;
+    max_edges = MaxEdges;
+    pixels = pixel_storage_;
+    max_pixels = MaxPixels;
+    vertex_pixels = vertex_pixel_storage_;
+    max_vertex_pixels = MaxVertexPixels;
+    queue = queue_storage_;
+    max_queue = MaxQueue;
   }
+  static_graph_pools(const static_graph_pools&) = delete;
+  static_graph_pools& operator=(const static_graph_pools&) = delete;
+
+ private:
+  graph_vertex vertex_storage_[MaxVertices];
+  graph_cluster_work cluster_storage_[MaxVertices];
+  graph_edge edge_storage_[MaxEdges];
+  graph_pixel pixel_storage_[MaxPixels];
+  graph_vertex_pixel vertex_pixel_storage_[MaxVertexPixels];
+  graph_queue_item queue_storage_[MaxQueue];
 };
 
 // Step 6.

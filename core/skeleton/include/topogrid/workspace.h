@@ -35,15 +35,12 @@ struct coord_traits<int8_t> {
 // The largest grid side any mode accepts; coordinates are then always exact in int32.
 constexpr int32_t max_side = 32767;
 
-// Bits of the flags word. The core owns bits 0-3 (bit 3 is unused); the graph module owns 4-7.
+// Bits of the flags word (the list is in topogrid/codes.h, shared with the C API). The core
+// owns bits 0-3 (bit 3 is unused); the graph module owns 4-7.
 namespace flag {
-constexpr uint8_t reached = 1u << 0;       // free pixel reached by the wavefront: it gets a vector
-constexpr uint8_t seed = 1u << 1;          // occupied pixel next to the reached zone: vector (0, 0)
-constexpr uint8_t edge = 1u << 2;          // skeleton edge pixel (step 5)
-constexpr uint8_t graph_vertex = 1u << 4;  // steps 7-8
-constexpr uint8_t graph_zone = 1u << 5;    // step 8: inside a vertex cluster's zone
-constexpr uint8_t graph_mark = 1u << 6;    // scratch for the graph module's scans
-constexpr uint8_t graph_keep = 1u << 7;    // step 6: in the kept skeleton component
+#define TOPOGRID_CPP_FLAG(name, NAME, value) constexpr uint8_t name = value;
+TOPOGRID_FLAG_LIST(TOPOGRID_CPP_FLAG)
+#undef TOPOGRID_CPP_FLAG
 constexpr uint8_t core_mask = 0x0Fu;
 }  // namespace flag
 
@@ -57,10 +54,22 @@ struct cell {
 static_assert(sizeof(cell<int16_t>) == 6, "int16 mode: three 16-bit integers per pixel");
 static_assert(sizeof(cell<int8_t>) == 3, "int8 mode: three bytes per pixel");
 
-// Bytes of workspace a w x h grid needs in the mode of T (to declare a static buffer).
+// a * b, or SIZE_MAX when the product does not fit in size_t (32 bits on the MCU targets).
+// A size that saturates is larger than any buffer, so a check `needed <= bytes` refuses it
+// instead of accepting a wrapped, small number.
+constexpr size_t size_mul(size_t a, size_t b) {
+  return (a != 0 && b > SIZE_MAX / a) ? SIZE_MAX : a * b;
+}
+// a + b, or SIZE_MAX when the sum does not fit (SIZE_MAX stays SIZE_MAX).
+constexpr size_t size_add(size_t a, size_t b) {
+  return b > SIZE_MAX - a ? SIZE_MAX : a + b;
+}
+
+// Bytes of workspace a w x h grid needs in the mode of T (to declare a static buffer);
+// SIZE_MAX when that does not fit in size_t.
 template <typename T>
 constexpr size_t workspace_bytes(size_t width, size_t height) {
-  return width * height * sizeof(cell<T>);
+  return size_mul(size_mul(width, height), sizeof(cell<T>));
 }
 
 // The zone box: every pixel the wavefront may touch lies in [x0, x1] x [y0, y1] (inclusive).
@@ -72,27 +81,60 @@ struct zone_box {
   int32_t height() const { return y1 - y0 + 1; }
 };
 
-// What the caller's workspace looks like to every stage: storage, grid size, and the state
-// the stages leave for the next one. Capacity-erased, so algorithms take no size templates.
 template <typename T>
-struct workspace {
-  cell<T>* cells = nullptr;
-  size_t capacity = 0;  // cells available in the storage
-  int32_t width = 0;
+class workspace;
+
+// Binds caller-owned storage (storage_cells cells) to a width x height grid and resets every
+// count and the stage. Fails with bad_argument (null storage), bad_size or buffer_too_small
+// rather than overrun; a failed init leaves the workspace unbound, so every stage refuses it.
+template <typename T>
+status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width,
+                      int32_t height);
+
+// What every stage works on: the caller's storage, the grid size, and the state each stage
+// leaves for the next one. Capacity-erased (the owning static_workspace<T, W, H> is one), so
+// the algorithms take no size templates.
+//
+// The storage and its capacity are private: only workspace_init binds them. The grid size,
+// the box and the counts are public to read; a caller who writes width, height or box
+// afterwards gets bad_size from the next stage (check()), never an access outside the storage.
+template <typename T>
+class workspace {
+ public:
+  int32_t width = 0;  // the grid, as bound by workspace_init
   int32_t height = 0;
-  zone_box box = {0, 0, -1, -1};
-  int32_t origin_x = 0;
+  zone_box box = {0, 0, -1, -1};  // set by step 3; empty before it
+  int32_t origin_x = 0;           // the wavefront origin, set by step 3
   int32_t origin_y = 0;
   uint32_t reached = 0;  // counts left by steps 3 and 5
   uint32_t seeds = 0;
   uint32_t edges = 0;
   uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
 
+  workspace() = default;
+
+  // Cells the storage holds (at least width * height once bound).
+  size_t capacity() const { return capacity_; }
+  cell<T>* data() { return cells_; }
+  const cell<T>* data() const { return cells_; }
+
+  // The first thing every stage does: bad_argument when no storage is bound, bad_size when
+  // width, height or box no longer match what the storage was bound for. ok otherwise: then
+  // every pixel of the box lies inside the storage.
+  status check() const {
+    if (cells_ == nullptr) return status::bad_argument;
+    if (width != bound_width_ || height != bound_height_) return status::bad_size;
+    const bool empty = box.x1 < box.x0 && box.y1 < box.y0;
+    const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x0 <= box.x1 && box.y0 <= box.y1 &&
+                        box.x1 < width && box.y1 < height;
+    return empty || inside ? status::ok : status::bad_size;
+  }
+
   cell<T>& at(int32_t x, int32_t y) {
-    return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
   }
   const cell<T>& at(int32_t x, int32_t y) const {
-    return cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
   }
   // Flags of any pixel of the grid; 0 outside the zone box, whose cells hold stale data.
   uint8_t flags_at(int32_t x, int32_t y) const {
@@ -103,24 +145,32 @@ struct workspace {
   bool has_vector(int32_t x, int32_t y) const {
     return stage >= 4 && box.contains(x, y) && at(x, y).dx != coord_traits<T>::none;
   }
+
+ private:
+  friend status workspace_init<T>(workspace<T>&, cell<T>*, size_t, int32_t, int32_t);
+  cell<T>* cells_ = nullptr;
+  size_t capacity_ = 0;
+  int32_t bound_width_ = 0;  // width and height at workspace_init: what capacity_ was checked for
+  int32_t bound_height_ = 0;
 };
 
-// Binds caller-owned storage to a grid size. Fails with buffer_too_small rather than overrun.
-template <typename T>
-status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, int32_t width,
-                      int32_t height);
-
-// A workspace that owns its storage, for firmware that knows its grid size at compile time:
+// A workspace that owns its storage, for firmware that knows its grid size at compile time. It
+// is the workspace (as etl::vector<T, N> is an etl::ivector<T>): pass it to every stage; the
+// state stays with the storage. Not copyable (a copy would point at the other's storage).
 //   static topogrid::static_workspace<int16_t, 300, 300> ws;   // 540 000 bytes of .bss
+//   topogrid::extract_skeleton(grid, params, ws);
 template <typename T, int32_t W, int32_t H>
-struct static_workspace {
+class static_workspace : public workspace<T> {
   static_assert(W > 0 && H > 0 && W <= max_side && H <= max_side, "grid side out of range");
-  cell<T> storage[static_cast<size_t>(W) * static_cast<size_t>(H)];
-  workspace<T> view() {
-    workspace<T> ws;
-    workspace_init(ws, storage, static_cast<size_t>(W) * static_cast<size_t>(H), W, H);
-    return ws;
-  }
+
+ public:
+  static constexpr size_t cells = static_cast<size_t>(W) * static_cast<size_t>(H);
+  static_workspace() { workspace_init<T>(*this, storage_, cells, W, H); }
+  static_workspace(const static_workspace&) = delete;
+  static_workspace& operator=(const static_workspace&) = delete;
+
+ private:
+  cell<T> storage_[cells];
 };
 
 }  // namespace topogrid
