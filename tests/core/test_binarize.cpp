@@ -2,6 +2,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include "drawn_grid.h"
+#include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -47,7 +48,7 @@ TEST(Binarize, UnknownPolicyDecidesWhatTheWavefrontCrosses) {
     owned_workspace<int16_t> w(g.width, g.height);
     skeleton_params p = params_at(5, 10, 100, 4);
     p.binarize = occupancy_grid_binarization(policy);
-    LONGS_EQUAL(static_cast<int>(status::ok), static_cast<int>(wavefront(g.view(), p, w.ws)));
+    STATUS_EQUAL(status::ok, wavefront(g.view(), p, w.ws));
     const bool crossed = (w.ws.flags_at(30, 10) & flag::reached) != 0;
     CHECK_EQUAL(policy == unknown_policy::free, crossed);
   }

@@ -4,6 +4,7 @@
 #include <stdlib.h>
 
 #include "drawn_grid.h"
+#include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -46,7 +47,7 @@ edge_pixels edges_of(const workspace<int16_t>& ws, int32_t x0 = 0, int32_t y0 = 
 }
 
 void skeleton_of(const drawn_grid& g, const skeleton_params& p, owned_workspace<int16_t>& w) {
-  LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), p, w.ws)));
+  STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, w.ws));
 }
 
 // A closed corridor: walls on rows 0 and width + 1, free rows 1..width, 140 px long.
@@ -150,7 +151,7 @@ TEST(EdgeTest, RecomputesForAnotherRobotSizeWithoutStepsThreeAndFour) {
   skeleton_of(g, p, w);
   CHECK_TRUE(w.ws.edges > 0);
   p.robot_radius_half_px = 13;  // D = 6.5 px: 2D = 13 > 12
-  LONGS_EQUAL(0, static_cast<int>(edge_test(w.ws, p)));
+  STATUS_EQUAL(status::ok, edge_test(w.ws, p));
   LONGS_EQUAL(0, static_cast<long>(w.ws.edges));
   LONGS_EQUAL(0, static_cast<long>(edges_of(w.ws).xy.size()));
 }
@@ -202,7 +203,7 @@ TEST_GROUP(AveragePixel) {
     c.flags = f;
   }
   bool edge_at_p() {
-    LONGS_EQUAL(0, static_cast<int>(edge_test(w->ws, params_at(20, 20, 30, kD5))));
+    STATUS_EQUAL(status::ok, edge_test(w->ws, params_at(20, 20, 30, kD5)));
     return (w->ws.at(20, 20).flags & flag::edge) != 0;
   }
 };

@@ -3,6 +3,7 @@
 
 #include "drawn_grid.h"
 #include "pgm_fixture.h"
+#include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -12,8 +13,8 @@ namespace {
 void check_same(const drawn_grid& g, const skeleton_params& p) {
   owned_workspace<int16_t> wide(g.width, g.height);
   owned_workspace<int8_t> narrow(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), p, wide.ws)));
-  LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), p, narrow.ws)));
+  STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, wide.ws));
+  STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, narrow.ws));
   LONGS_EQUAL(wide.ws.reached, narrow.ws.reached);
   LONGS_EQUAL(wide.ws.seeds, narrow.ws.seeds);
   LONGS_EQUAL(wide.ws.edges, narrow.ws.edges);
@@ -58,11 +59,9 @@ TEST(Modes, Int8AndInt16AgreeOnARealMapCrop) {
 TEST(Modes, Int8RefusesAZoneWiderThan128Pixels) {
   drawn_grid g(300, 300);
   owned_workspace<int8_t> narrow(g.width, g.height);
-  LONGS_EQUAL(static_cast<int>(status::zone_too_large),
-              static_cast<int>(extract_skeleton(g.view(), params_at(150, 150, 64, 4), narrow.ws)));
-  LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), params_at(150, 150, 62, 4), narrow.ws)));
+  STATUS_EQUAL(status::zone_too_large, extract_skeleton(g.view(), params_at(150, 150, 64, 4), narrow.ws));
+  STATUS_EQUAL(status::ok, extract_skeleton(g.view(), params_at(150, 150, 62, 4), narrow.ws));
   // At a corner the box is clipped by the grid, so a longer range fits.
-  LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), params_at(0, 0, 126, 4), narrow.ws)));
-  LONGS_EQUAL(static_cast<int>(status::zone_too_large),
-              static_cast<int>(extract_skeleton(g.view(), params_at(0, 0, 127, 4), narrow.ws)));
+  STATUS_EQUAL(status::ok, extract_skeleton(g.view(), params_at(0, 0, 126, 4), narrow.ws));
+  STATUS_EQUAL(status::zone_too_large, extract_skeleton(g.view(), params_at(0, 0, 127, 4), narrow.ws));
 }

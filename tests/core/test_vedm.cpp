@@ -13,6 +13,7 @@
 
 #include "drawn_grid.h"
 #include "pgm_fixture.h"
+#include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -147,8 +148,8 @@ TEST(Vedm, SeedsAreZeroAndUnreachedHaveNoVector) {
   drawn_grid g(30, 30);
   g.box(5, 5, 20, 20);
   owned_workspace<int16_t> w(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(wavefront(g.view(), params_at(10, 10, 100, 4), w.ws)));
-  LONGS_EQUAL(0, static_cast<int>(vector_distance_map(w.ws)));
+  STATUS_EQUAL(status::ok, wavefront(g.view(), params_at(10, 10, 100, 4), w.ws));
+  STATUS_EQUAL(status::ok, vector_distance_map(w.ws));
   LONGS_EQUAL(0, w.ws.at(5, 5).dx);
   LONGS_EQUAL(0, w.ws.at(5, 5).dy);
   LONGS_EQUAL(coord_traits<int16_t>::none, w.ws.at(25, 25).dx);
@@ -165,8 +166,8 @@ TEST(Vedm, EveryVectorPointsToASeed) {
     g.scatter(rng, 30);
     g.at(20, 15) = kFree;
     owned_workspace<int16_t> w(g.width, g.height);
-    LONGS_EQUAL(0, static_cast<int>(wavefront(g.view(), params_at(20, 15, 18, 4), w.ws)));
-    LONGS_EQUAL(0, static_cast<int>(vector_distance_map(w.ws)));
+    STATUS_EQUAL(status::ok, wavefront(g.view(), params_at(20, 15, 18, 4), w.ws));
+    STATUS_EQUAL(status::ok, vector_distance_map(w.ws));
     for (int32_t y = 0; y < g.height; ++y)
       for (int32_t x = 0; x < g.width; ++x) {
         if (!(w.ws.flags_at(x, y) & flag::reached)) continue;
@@ -199,7 +200,7 @@ TEST(Vedm, MatchesExactEdtOnThousandRandomGrids) {
     }
     g.at(w / 2, h / 2) = kWall;  // at least one seed
     owned_workspace<int16_t> ws(w, h);
-    LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), whole_grid(g), ws.ws)));
+    STATUS_EQUAL(status::ok, extract_skeleton(g.view(), whole_grid(g), ws.ws));
     measure(ws.ws, acc);
   }
   report("on 1000 random grids", acc);
@@ -213,7 +214,7 @@ TEST(Vedm, MatchesExactEdtOnRealMaps) {
     drawn_grid g(1, 1);
     CHECK_TRUE(load_bundled_map(name, g));
     owned_workspace<int16_t> ws(g.width, g.height);
-    LONGS_EQUAL(0, static_cast<int>(extract_skeleton(g.view(), whole_grid(g), ws.ws)));
+    STATUS_EQUAL(status::ok, extract_skeleton(g.view(), whole_grid(g), ws.ws));
     accuracy acc;
     measure(ws.ws, acc);
     report(name, acc);

@@ -2,6 +2,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include "drawn_grid.h"
+#include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -27,7 +28,7 @@ TEST(Wavefront, StopsAtAClosedWall) {
   drawn_grid g(60, 40);
   g.box(10, 10, 30, 30);
   owned_workspace<int16_t> w(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(20, 20, 100, 4), w)));
+  STATUS_EQUAL(status::ok, run_wavefront(g, params_at(20, 20, 100, 4), w));
   CHECK_TRUE(reached(w.ws, 11, 11));
   CHECK_TRUE(reached(w.ws, 29, 29));
   CHECK_FALSE(reached(w.ws, 9, 20));
@@ -43,7 +44,7 @@ TEST(Wavefront, DoesNotSlipBetweenDiagonallyTouchingWallPixels) {
   drawn_grid g(40, 40);
   for (int32_t i = 0; i < 40; ++i) g.at(i, 39 - i) = kWall;
   owned_workspace<int16_t> w(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(5, 5, 100, 4), w)));
+  STATUS_EQUAL(status::ok, run_wavefront(g, params_at(5, 5, 100, 4), w));
   CHECK_TRUE(reached(w.ws, 10, 10));
   CHECK_FALSE(reached(w.ws, 30, 30));
   CHECK_FALSE(reached(w.ws, 39, 39));
@@ -56,11 +57,11 @@ TEST(Wavefront, LeaksThroughAOnePixelCrack) {
   drawn_grid g(60, 30);
   g.rect(30, 0, 30, 29, kWall);
   owned_workspace<int16_t> closed(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(10, 15, 100, 4), closed)));
+  STATUS_EQUAL(status::ok, run_wavefront(g, params_at(10, 15, 100, 4), closed));
   CHECK_FALSE(reached(closed.ws, 40, 15));
   g.at(30, 22) = kFree;
   owned_workspace<int16_t> open(g.width, g.height);
-  LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(10, 15, 100, 4), open)));
+  STATUS_EQUAL(status::ok, run_wavefront(g, params_at(10, 15, 100, 4), open));
   CHECK_TRUE(reached(open.ws, 30, 22));
   CHECK_TRUE(reached(open.ws, 40, 15));
   CHECK_TRUE(reached(open.ws, 59, 0));  // the wavefront goes round corners once through
@@ -70,7 +71,7 @@ TEST(Wavefront, RespectsTheEuclideanRange) {
   drawn_grid g(101, 101);
   owned_workspace<int16_t> w(g.width, g.height);
   const int32_t r = 30;
-  LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(50, 50, r, 4), w)));
+  STATUS_EQUAL(status::ok, run_wavefront(g, params_at(50, 50, r, 4), w));
   long inside = 0;
   for (int32_t y = 0; y < 101; ++y)
     for (int32_t x = 0; x < 101; ++x) {
@@ -90,7 +91,7 @@ TEST(Wavefront, WorksFromCornerAndBorderOrigins) {
   const int32_t origins[][2] = {{0, 0}, {29, 0}, {0, 19}, {29, 19}, {7, 0}, {0, 10}, {29, 10}, {20, 19}};
   for (const auto& o : origins) {
     owned_workspace<int16_t> w(g.width, g.height);
-    LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(o[0], o[1], 100, 4), w)));
+    STATUS_EQUAL(status::ok, run_wavefront(g, params_at(o[0], o[1], 100, 4), w));
     // The wall leaves a gap at the bottom: everything free is reachable from everywhere.
     LONGS_EQUAL(30 * 20 - 15, static_cast<long>(w.ws.reached));
     LONGS_EQUAL(15, static_cast<long>(w.ws.seeds));
@@ -107,7 +108,7 @@ TEST(Wavefront, ReachedZoneIsTheFourConnectedComponentInsideTheDisk) {
     const int32_t ox = 24, oy = 20, r = 15 + trial % 10;
     g.at(ox, oy) = kFree;
     owned_workspace<int16_t> w(g.width, g.height);
-    LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(ox, oy, r, 4), w)));
+    STATUS_EQUAL(status::ok, run_wavefront(g, params_at(ox, oy, r, 4), w));
     std::vector<char> mark(g.cells.size(), 0);
     std::vector<int32_t> stack = {oy * g.width + ox};
     mark[static_cast<size_t>(stack[0])] = 1;
@@ -135,31 +136,21 @@ TEST(Wavefront, RejectsBadArguments) {
   drawn_grid g(20, 20);
   g.at(3, 3) = kWall;
   owned_workspace<int16_t> w(g.width, g.height);
-  LONGS_EQUAL(static_cast<int>(status::origin_outside),
-              static_cast<int>(run_wavefront(g, params_at(20, 5, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::origin_outside),
-              static_cast<int>(run_wavefront(g, params_at(-1, 5, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::origin_occupied),
-              static_cast<int>(run_wavefront(g, params_at(3, 3, 10, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_range),
-              static_cast<int>(run_wavefront(g, params_at(5, 5, 0, 4), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius),
-              static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 1), w)));
-  LONGS_EQUAL(static_cast<int>(status::bad_robot_radius),
-              static_cast<int>(run_wavefront(g, params_at(5, 5, 10, 0), w)));
+  STATUS_EQUAL(status::origin_outside, run_wavefront(g, params_at(20, 5, 10, 4), w));
+  STATUS_EQUAL(status::origin_outside, run_wavefront(g, params_at(-1, 5, 10, 4), w));
+  STATUS_EQUAL(status::origin_occupied, run_wavefront(g, params_at(3, 3, 10, 4), w));
+  STATUS_EQUAL(status::bad_range, run_wavefront(g, params_at(5, 5, 0, 4), w));
+  STATUS_EQUAL(status::bad_robot_radius, run_wavefront(g, params_at(5, 5, 10, 1), w));
+  STATUS_EQUAL(status::bad_robot_radius, run_wavefront(g, params_at(5, 5, 10, 0), w));
   drawn_grid other(21, 20);
-  LONGS_EQUAL(static_cast<int>(status::bad_size),
-              static_cast<int>(run_wavefront(other, params_at(5, 5, 10, 4), w)));
+  STATUS_EQUAL(status::bad_size, run_wavefront(other, params_at(5, 5, 10, 4), w));
   std::vector<cell<int16_t>> small(399);
   workspace<int16_t> ws;
-  LONGS_EQUAL(static_cast<int>(status::buffer_too_small),
-              static_cast<int>(workspace_init(ws, small.data(), small.size(), 20, 20)));
-  LONGS_EQUAL(static_cast<int>(status::bad_size),
-              static_cast<int>(workspace_init(ws, small.data(), small.size(), 0, 20)));
-  LONGS_EQUAL(static_cast<int>(status::bad_argument), static_cast<int>(vector_distance_map(ws)));
+  STATUS_EQUAL(status::buffer_too_small, workspace_init(ws, small.data(), small.size(), 20, 20));
+  STATUS_EQUAL(status::bad_size, workspace_init(ws, small.data(), small.size(), 0, 20));
+  STATUS_EQUAL(status::bad_argument, vector_distance_map(ws));
   owned_workspace<int16_t> fresh(g.width, g.height);
-  LONGS_EQUAL(static_cast<int>(status::not_ready), static_cast<int>(vector_distance_map(fresh.ws)));
-  LONGS_EQUAL(static_cast<int>(status::not_ready),
-              static_cast<int>(edge_test(fresh.ws, params_at(5, 5, 10, 4))));
+  STATUS_EQUAL(status::not_ready, vector_distance_map(fresh.ws));
+  STATUS_EQUAL(status::not_ready, edge_test(fresh.ws, params_at(5, 5, 10, 4)));
   STRCMP_EQUAL("origin_occupied", status_name(status::origin_occupied));
 }

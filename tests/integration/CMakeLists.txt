@@ -1,7 +1,7 @@
 # Integration tests: the C API against the C++ API, and consumer projects that pull topogrid
 # in the ways users do (add_subdirectory, find_package on an install prefix and on the build
 # tree, pkg-config from a Makefile).
-add_executable(capi_tests ../graph/main.cpp test_capi.cpp)
+add_executable(capi_tests ../graph/main.cpp test_capi.cpp layout_c.c)
 target_include_directories(capi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support ${CMAKE_CURRENT_SOURCE_DIR}/../graph)
 target_link_libraries(capi_tests PRIVATE topogrid::c PkgConfig::CPPUTEST)
 add_test(NAME integration.capi COMMAND capi_tests -v)

@@ -7,6 +7,7 @@
 #include <vector>
 
 #include "drawn_grid.h"
+#include "status_equal.h"
 #include "topogrid/steps.h"
 
 using namespace topogrid;
@@ -32,25 +33,25 @@ status run_steps_view(const grid_view<int8_t>& v, const skeleton_params& p, owne
 TEST_GROUP(GridSide){};
 
 TEST(GridSide, LargestSideAcceptedInBothDirections) {
-  CHECK(check_params<int16_t>(max_side, 1, params_at(0, 0, 10, 2)) == status::ok);
-  CHECK(check_params<int16_t>(1, max_side, params_at(0, 0, 10, 2)) == status::ok);
-  CHECK(check_params<int8_t>(max_side, 1, params_at(0, 0, 10, 2)) == status::ok);
+  STATUS_EQUAL(status::ok, check_params<int16_t>(max_side, 1, params_at(0, 0, 10, 2)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(1, max_side, params_at(0, 0, 10, 2)));
+  STATUS_EQUAL(status::ok, check_params<int8_t>(max_side, 1, params_at(0, 0, 10, 2)));
   std::vector<cell<int16_t>> storage(max_side);
   workspace<int16_t> ws;
-  CHECK(workspace_init(ws, storage.data(), storage.size(), max_side, 1) == status::ok);
-  CHECK(workspace_init(ws, storage.data(), storage.size(), 1, max_side) == status::ok);
+  STATUS_EQUAL(status::ok, workspace_init(ws, storage.data(), storage.size(), max_side, 1));
+  STATUS_EQUAL(status::ok, workspace_init(ws, storage.data(), storage.size(), 1, max_side));
 }
 
 TEST(GridSide, OnePastTheLargestSideRefused) {
-  CHECK(check_params<int16_t>(max_side + 1, 1, params_at(0, 0, 10, 2)) == status::bad_size);
-  CHECK(check_params<int16_t>(1, max_side + 1, params_at(0, 0, 10, 2)) == status::bad_size);
-  CHECK(check_params<int8_t>(max_side + 1, 1, params_at(0, 0, 10, 2)) == status::bad_size);
+  STATUS_EQUAL(status::bad_size, check_params<int16_t>(max_side + 1, 1, params_at(0, 0, 10, 2)));
+  STATUS_EQUAL(status::bad_size, check_params<int16_t>(1, max_side + 1, params_at(0, 0, 10, 2)));
+  STATUS_EQUAL(status::bad_size, check_params<int8_t>(max_side + 1, 1, params_at(0, 0, 10, 2)));
   std::vector<cell<int16_t>> storage(max_side + 1);
   workspace<int16_t> ws;
-  CHECK(workspace_init(ws, storage.data(), storage.size(), max_side + 1, 1) == status::bad_size);
-  CHECK(workspace_init(ws, storage.data(), storage.size(), 1, max_side + 1) == status::bad_size);
-  CHECK(check_params<int16_t>(0, 1, params_at(0, 0, 10, 2)) == status::bad_size);
-  CHECK(check_params<int16_t>(1, 0, params_at(0, 0, 10, 2)) == status::bad_size);
+  STATUS_EQUAL(status::bad_size, workspace_init(ws, storage.data(), storage.size(), max_side + 1, 1));
+  STATUS_EQUAL(status::bad_size, workspace_init(ws, storage.data(), storage.size(), 1, max_side + 1));
+  STATUS_EQUAL(status::bad_size, check_params<int16_t>(0, 1, params_at(0, 0, 10, 2)));
+  STATUS_EQUAL(status::bad_size, check_params<int16_t>(1, 0, params_at(0, 0, 10, 2)));
 }
 
 // A 32767 x 2 grid, walls at both ends of the top row, origin at the left end, range the
@@ -61,7 +62,7 @@ TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
   g.at(max_side - 1, 0) = kWall;
   owned_workspace<int16_t> w(max_side, 2);
   const skeleton_params p = params_at(1, 1, max_side, 65535);
-  CHECK(run_steps(g, p, w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps(g, p, w));
   LONGS_EQUAL(max_side, w.ws.box.width());
   LONGS_EQUAL(2, w.ws.seeds);
   LONGS_EQUAL(2 * max_side - 2, w.ws.reached);
@@ -78,7 +79,7 @@ TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
   LONGS_EQUAL(0, w.ws.edges);
   skeleton_params small = p;
   small.robot_radius_half_px = 2;
-  CHECK(edge_test(w.ws, small) == status::ok);
+  STATUS_EQUAL(status::ok, edge_test(w.ws, small));
   CHECK(w.ws.edges > 0);
 }
 
@@ -86,17 +87,17 @@ TEST_GROUP(ZoneBox){};
 
 // int8: the zone box (the disk of radius r + 1 around the origin, clipped) is at most 128 wide.
 TEST(ZoneBox, Int8AcceptsA128Box) {
-  CHECK(check_params<int8_t>(128, 1, params_at(0, 0, 127, 2)) == status::ok);        // 0 .. 127
-  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 62, 2)) == status::ok);   // 2 * 63 + 1 = 127
-  CHECK(check_params<int8_t>(128, 128, params_at(64, 64, 32767, 2)) == status::ok);  // any r, clipped
+  STATUS_EQUAL(status::ok, check_params<int8_t>(128, 1, params_at(0, 0, 127, 2)));        // 0 .. 127
+  STATUS_EQUAL(status::ok, check_params<int8_t>(200, 200, params_at(100, 100, 62, 2)));   // 2 * 63 + 1 = 127
+  STATUS_EQUAL(status::ok, check_params<int8_t>(128, 128, params_at(64, 64, 32767, 2)));  // any r, clipped
 }
 
 TEST(ZoneBox, Int8RefusesA129Box) {
-  CHECK(check_params<int8_t>(129, 1, params_at(0, 0, 128, 2)) == status::zone_too_large);
-  CHECK(check_params<int8_t>(1, 129, params_at(0, 0, 128, 2)) == status::zone_too_large);
-  CHECK(check_params<int8_t>(200, 200, params_at(100, 100, 63, 2)) == status::zone_too_large);  // 129
+  STATUS_EQUAL(status::zone_too_large, check_params<int8_t>(129, 1, params_at(0, 0, 128, 2)));
+  STATUS_EQUAL(status::zone_too_large, check_params<int8_t>(1, 129, params_at(0, 0, 128, 2)));
+  STATUS_EQUAL(status::zone_too_large, check_params<int8_t>(200, 200, params_at(100, 100, 63, 2)));  // 129
   // int16 takes the same zone.
-  CHECK(check_params<int16_t>(129, 1, params_at(0, 0, 128, 2)) == status::ok);
+  STATUS_EQUAL(status::ok, check_params<int16_t>(129, 1, params_at(0, 0, 128, 2)));
 }
 
 // At 128 the int8 vectors reach +-127 and the FIFO links 0 .. 127: the run matches int16.
@@ -107,8 +108,8 @@ TEST(ZoneBox, Int8At128MatchesInt16) {
   const skeleton_params p = params_at(1, 1, 200, 2);
   owned_workspace<int8_t> w8(128, 2);
   owned_workspace<int16_t> w16(128, 2);
-  CHECK(run_steps(g, p, w8) == status::ok);
-  CHECK(run_steps(g, p, w16) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps(g, p, w8));
+  STATUS_EQUAL(status::ok, run_steps(g, p, w16));
   LONGS_EQUAL(w16.ws.reached, w8.ws.reached);
   LONGS_EQUAL(w16.ws.edges, w8.ws.edges);
   for (int32_t x = 0; x < 128; ++x) {
@@ -125,7 +126,7 @@ TEST(ZoneBox, Int8RefusalTouchesNoPixel) {
   drawn_grid g(129, 1);
   owned_workspace<int8_t> w(129, 1);
   for (auto& c : w.storage) c.flags = 0x55;
-  CHECK(run_steps(g, params_at(0, 0, 128, 2), w) == status::zone_too_large);
+  STATUS_EQUAL(status::zone_too_large, run_steps(g, params_at(0, 0, 128, 2), w));
   for (const auto& c : w.storage) LONGS_EQUAL(0x55, c.flags);
   LONGS_EQUAL(0, w.ws.stage);
 }
@@ -133,12 +134,12 @@ TEST(ZoneBox, Int8RefusalTouchesNoPixel) {
 TEST_GROUP(RobotSize){};
 
 TEST(RobotSize, HalfPixelRange) {
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0)) == status::bad_robot_radius);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 1)) == status::bad_robot_radius);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 2)) == status::ok);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65535)) == status::ok);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 65536)) == status::bad_robot_radius);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 5, 0xFFFFFFFFu)) == status::bad_robot_radius);
+  STATUS_EQUAL(status::bad_robot_radius, check_params<int16_t>(10, 10, params_at(5, 5, 5, 0)));
+  STATUS_EQUAL(status::bad_robot_radius, check_params<int16_t>(10, 10, params_at(5, 5, 5, 1)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(5, 5, 5, 2)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(5, 5, 5, 65535)));
+  STATUS_EQUAL(status::bad_robot_radius, check_params<int16_t>(10, 10, params_at(5, 5, 5, 65536)));
+  STATUS_EQUAL(status::bad_robot_radius, check_params<int16_t>(10, 10, params_at(5, 5, 5, 0xFFFFFFFFu)));
 }
 
 // edge_test checks D on its own (it can be called again with another D).
@@ -147,45 +148,119 @@ TEST(RobotSize, EdgeTestAloneChecksTheRange) {
   g.box(0, 0, 9, 9);
   owned_workspace<int16_t> w(10, 10);
   skeleton_params p = params_at(5, 5, 20, 2);
-  CHECK(run_steps(g, p, w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps(g, p, w));
   p.robot_radius_half_px = 1;
-  CHECK(edge_test(w.ws, p) == status::bad_robot_radius);
+  STATUS_EQUAL(status::bad_robot_radius, edge_test(w.ws, p));
   p.robot_radius_half_px = 65536;
-  CHECK(edge_test(w.ws, p) == status::bad_robot_radius);
+  STATUS_EQUAL(status::bad_robot_radius, edge_test(w.ws, p));
   p.robot_radius_half_px = 65535;
-  CHECK(edge_test(w.ws, p) == status::ok);
+  STATUS_EQUAL(status::ok, edge_test(w.ws, p));
   LONGS_EQUAL(0, w.ws.edges);  // nothing is 32767 px wide here
 }
 
 TEST_GROUP(Range){};
 
 TEST(Range, RangeAndEgvgLimits) {
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 0, 2)) == status::bad_range);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, -1, 2)) == status::bad_range);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, 1, 2)) == status::ok);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side, 2)) == status::ok);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 5, max_side + 1, 2)) == status::bad_range);
+  STATUS_EQUAL(status::bad_range, check_params<int16_t>(10, 10, params_at(5, 5, 0, 2)));
+  STATUS_EQUAL(status::bad_range, check_params<int16_t>(10, 10, params_at(5, 5, -1, 2)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(5, 5, 1, 2)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(5, 5, max_side, 2)));
+  STATUS_EQUAL(status::bad_range, check_params<int16_t>(10, 10, params_at(5, 5, max_side + 1, 2)));
   skeleton_params p = params_at(5, 5, 5, 2);
   p.egvg_distance_half_px = 65535;
-  CHECK(check_params<int16_t>(10, 10, p) == status::ok);
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, p));
   p.egvg_distance_half_px = 65536;
-  CHECK(check_params<int16_t>(10, 10, p) == status::bad_range);
+  STATUS_EQUAL(status::bad_range, check_params<int16_t>(10, 10, p));
 }
 
 TEST(Range, RangeOneReachesTheFourNeighbours) {
   drawn_grid g(5, 5);
   owned_workspace<int16_t> w(5, 5);
-  CHECK(run_steps(g, params_at(2, 2, 1, 2), w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps(g, params_at(2, 2, 1, 2), w));
   LONGS_EQUAL(5, w.ws.reached);
   LONGS_EQUAL(0, w.ws.seeds);
 }
 
 TEST(Range, OriginOutsideOnEverySide) {
-  CHECK(check_params<int16_t>(10, 10, params_at(-1, 5, 5, 2)) == status::origin_outside);
-  CHECK(check_params<int16_t>(10, 10, params_at(10, 5, 5, 2)) == status::origin_outside);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, -1, 5, 2)) == status::origin_outside);
-  CHECK(check_params<int16_t>(10, 10, params_at(5, 10, 5, 2)) == status::origin_outside);
-  CHECK(check_params<int16_t>(10, 10, params_at(9, 9, 5, 2)) == status::ok);
+  STATUS_EQUAL(status::origin_outside, check_params<int16_t>(10, 10, params_at(-1, 5, 5, 2)));
+  STATUS_EQUAL(status::origin_outside, check_params<int16_t>(10, 10, params_at(10, 5, 5, 2)));
+  STATUS_EQUAL(status::origin_outside, check_params<int16_t>(10, 10, params_at(5, -1, 5, 2)));
+  STATUS_EQUAL(status::origin_outside, check_params<int16_t>(10, 10, params_at(5, 10, 5, 2)));
+  STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(9, 9, 5, 2)));
+}
+
+// The workspace keeps its storage and capacity private; the grid size and the box are
+// public, so every stage checks them against what the storage was bound for. Under the
+// host-debug preset (ASan) a missing check is an overflow report, not only a wrong status.
+TEST_GROUP(WorkspaceBounds){};
+
+TEST(WorkspaceBounds, AChangedSizeIsRefusedByEveryStage) {
+  drawn_grid g(20, 20);
+  g.box(0, 0, 19, 19);
+  std::vector<cell<int16_t>> storage(20 * 20);  // exactly the grid: any overrun leaves the vector
+  workspace<int16_t> ws;
+  STATUS_EQUAL(status::ok, workspace_init(ws, storage.data(), storage.size(), 20, 20));
+  LONGS_EQUAL(400, ws.capacity());
+  const skeleton_params p = params_at(10, 10, 30, 2);
+  drawn_grid taller(20, 40);
+  ws.height = 40;
+  STATUS_EQUAL(status::bad_size, wavefront(taller.view(), p, ws));
+  ws.height = 20;
+  STATUS_EQUAL(status::ok, wavefront(g.view(), p, ws));
+  ws.width = 30;
+  STATUS_EQUAL(status::bad_size, vector_distance_map(ws));
+  ws.width = 10;  // smaller is refused too: the box was made for 20 columns
+  STATUS_EQUAL(status::bad_size, vector_distance_map(ws));
+  ws.width = 20;
+  STATUS_EQUAL(status::ok, vector_distance_map(ws));
+  ws.box.y1 = 25;
+  STATUS_EQUAL(status::bad_size, edge_test(ws, p));
+  ws.box.y1 = 19;
+  ws.box.x0 = -1;
+  STATUS_EQUAL(status::bad_size, edge_test(ws, p));
+  ws.box.x0 = 0;
+  STATUS_EQUAL(status::ok, edge_test(ws, p));
+  CHECK(ws.edges > 0);
+}
+
+TEST(WorkspaceBounds, AFailedInitLeavesNothingToRunOn) {
+  std::vector<cell<int16_t>> storage(10);
+  workspace<int16_t> ws;
+  STATUS_EQUAL(status::buffer_too_small, workspace_init(ws, storage.data(), storage.size(), 4, 3));
+  LONGS_EQUAL(0, ws.capacity());
+  CHECK(ws.data() == nullptr);
+  ws.width = 2;  // a caller ignoring the status and shrinking the grid to fit
+  ws.height = 2;
+  ws.stage = 4;
+  STATUS_EQUAL(status::bad_argument, vector_distance_map(ws));
+  STATUS_EQUAL(status::bad_argument, edge_test(ws, params_at(0, 0, 5, 2)));
+}
+
+TEST(WorkspaceBounds, StaticWorkspaceIsTheWorkspace) {
+  static static_workspace<int8_t, 24, 16> sws;
+  LONGS_EQUAL(24 * 16, sws.capacity());
+  LONGS_EQUAL(24, sws.width);
+  LONGS_EQUAL(16, sws.height);
+  drawn_grid g(24, 16);
+  g.box(0, 0, 23, 15);
+  const skeleton_params p = params_at(12, 8, 30, 2);
+  STATUS_EQUAL(status::ok, wavefront(g.view(), p, sws));  // no view: the state stays in sws
+  STATUS_EQUAL(status::ok, vector_distance_map(sws));
+  STATUS_EQUAL(status::ok, edge_test(sws, p));
+  LONGS_EQUAL(5, sws.stage);
+  workspace<int8_t>& as_base = sws;
+  CHECK(as_base.edges > 0);
+  LONGS_EQUAL(as_base.edges, topogrid_test::count_flag(sws, flag::edge));
+}
+
+TEST(WorkspaceBounds, SizesSaturateInsteadOfWrapping) {
+  CHECK(workspace_bytes<int16_t>(SIZE_MAX / 2, 2) == SIZE_MAX);
+  CHECK(workspace_bytes<int8_t>(2, SIZE_MAX / 2) == SIZE_MAX);
+  CHECK(workspace_bytes<int16_t>(32767, 32767) == size_mul(size_mul(32767, 32767), 6));
+  CHECK(size_mul(0, SIZE_MAX) == 0);
+  CHECK(size_add(SIZE_MAX - 1, 1) == SIZE_MAX);
+  CHECK(size_add(SIZE_MAX, 0) == SIZE_MAX);
+  CHECK(size_add(SIZE_MAX - 1, 2) == SIZE_MAX);
 }
 
 TEST_GROUP(Stride){};
@@ -198,17 +273,17 @@ TEST(Stride, NarrowOrOverflowingStrideRefused) {
   std::vector<int8_t> out(30);
   topogrid::grid_view<int8_t> v = g.view();
   v.stride = 9;
-  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
-  CHECK(median_filter(v, out.data(), 3) == status::bad_argument);
+  STATUS_EQUAL(status::bad_argument, run_steps_view(v, params_at(1, 1, 5, 2), w));
+  STATUS_EQUAL(status::bad_argument, median_filter(v, out.data(), 3));
   v.stride = -10;
-  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
+  STATUS_EQUAL(status::bad_argument, run_steps_view(v, params_at(1, 1, 5, 2), w));
   v.stride = 1 << 30;  // row 2 would start at 2^31
-  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::bad_argument);
-  CHECK(binomial_smooth(v, out.data(), 3, log_odds_binarization()) == status::bad_argument);
+  STATUS_EQUAL(status::bad_argument, run_steps_view(v, params_at(1, 1, 5, 2), w));
+  STATUS_EQUAL(status::bad_argument, binomial_smooth(v, out.data(), 3, log_odds_binarization()));
   v.stride = 10;
-  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps_view(v, params_at(1, 1, 5, 2), w));
   v.stride = 0;
-  CHECK(run_steps_view(v, params_at(1, 1, 5, 2), w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps_view(v, params_at(1, 1, 5, 2), w));
 }
 
 TEST(Stride, LargestStrideThatFitsAccepted) {
@@ -230,7 +305,7 @@ IGNORE_TEST(KnownFinding, EveryReachedPixelGetsAVectorWhenThereAreSeeds) {
   drawn_grid g(5, 3);
   g.at(0, 2) = kWall;
   owned_workspace<int16_t> w(5, 3);
-  CHECK(run_steps(g, params_at(2, 0, 2, 2), w) == status::ok);
+  STATUS_EQUAL(status::ok, run_steps(g, params_at(2, 0, 2, 2), w));
   LONGS_EQUAL(1, w.ws.seeds);
   CHECK(w.ws.at(2, 2).dx != coord_traits<int16_t>::none);
 }
