@@ -124,3 +124,14 @@ add_test(NAME target.no_heap_link
   COMMAND ${CMAKE_COMMAND} --build ${PROJECT_BINARY_DIR} --target fw_heap_probe)
 set_tests_properties(target.no_heap_link PROPERTIES
   PASS_REGULAR_EXPRESSION "undefined reference to .malloc.")
+
+# Size arithmetic at the 32-bit wrap points, run on the board (sizes_probe.cpp): saturating
+# sizes, and the stages refusing buffers that a wrapped size would have accepted.
+if(TARGET topogrid_c)
+  topogrid_add_firmware(fw_sizes_probe SOURCES sizes_probe.cpp LIBRARIES topogrid_c topogrid_graph topogrid_core)
+  target_compile_options(fw_sizes_probe PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS> -ffreestanding)
+  add_test(NAME target.sizes_wrap
+    COMMAND sh -c "timeout 120 \"$@\" >\"$0\" 2>&1; rc=$?; cat \"$0\"; [ $rc -eq 0 ] && grep -q '^sizes ok$' \"$0\""
+            ${CMAKE_CURRENT_BINARY_DIR}/sizes_probe.log ${TOPOGRID_QEMU_COMMAND} $<TARGET_FILE:fw_sizes_probe>)
+  set_tests_properties(target.sizes_wrap PROPERTIES TIMEOUT 180 LABELS target)
+endif()

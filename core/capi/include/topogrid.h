@@ -42,7 +42,11 @@ const char* topogrid_status_name(topogrid_status s);
 /* ---- sizing storage ---- */
 /* Integer mode of the workspace: int16 (any grid up to 32767 px a side, 6 bytes per pixel)
  * or int8 (3 bytes per pixel; the zone the wavefront can reach must fit in 128 x 128). */
-typedef enum topogrid_mode { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 } topogrid_mode;
+/* Plain int32_t, not an enum type, in every signature and struct of this header: enum sizes
+ * differ between compilers (arm-none-eabi GCC uses the smallest type that fits, -fshort-enums),
+ * and a struct laid out by one would be misread by the other. */
+typedef int32_t topogrid_mode;
+enum { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 };
 
 /* The sizing macros compute in 64 bits on every target: on a 32-bit MCU a size past 4 GiB
  * makes `static uint64_t buf[TOPOGRID_WORDS(...)]` a compile error ("array too large")
@@ -81,7 +85,8 @@ size_t topogrid_graph_pool_bytes(uint32_t vertices, uint32_t edges, uint32_t pix
                                  uint32_t queue);
 
 /* ---- the input grid ---- */
-typedef enum topogrid_cell_type { TOPOGRID_CELLS_INT8 = 0, TOPOGRID_CELLS_INT16 = 1 } topogrid_cell_type;
+typedef int32_t topogrid_cell_type; /* TOPOGRID_CELLS_* */
+enum { TOPOGRID_CELLS_INT8 = 0, TOPOGRID_CELLS_INT16 = 1 };
 
 typedef struct topogrid_grid {
   const void* cells; /* row-major, row 0 at the top; int8_t or int16_t values */
@@ -222,11 +227,9 @@ topogrid_status topogrid_run(const topogrid_grid* grid, const topogrid_params* p
                              void* ws_storage, size_t ws_bytes, void* pool_storage, size_t pool_bytes,
                              topogrid_workspace* ws, topogrid_graph* graph);
 
-/* Compile-time checks in every translation unit that includes this header: a compiler whose
- * enums are not int-sized (-fshort-enums) or that packs the graph records differently would
- * disagree with the library about every struct below; such a build fails here instead. */
-typedef char topogrid_check_enums_are_int_sized
-    [sizeof(topogrid_cell_type) == sizeof(int32_t) && sizeof(topogrid_mode) == sizeof(int32_t) ? 1 : -1];
+/* Compile-time check in every translation unit that includes this header: a compiler that
+ * packs the records C reads straight from the graph pools differently from the library fails
+ * here instead of misreading them. */
 typedef char topogrid_check_record_sizes[sizeof(topogrid_vertex) == 20 && sizeof(topogrid_edge) == 24 &&
                                                  sizeof(topogrid_pixel) == 4 &&
                                                  sizeof(topogrid_pool_sizes) == 20
