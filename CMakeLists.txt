@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(topogrid VERSION 0.1.0 LANGUAGES C CXX)
+project(topogrid VERSION 0.2.0 LANGUAGES C CXX)
 
 # topogrid: occupancy grid -> vector distance map -> skeleton -> graph.
 # The same tree builds the host tools and tests (preset `host`, `host-debug`) and the
@@ -35,7 +35,7 @@ endif()
 
 set(CMAKE_RUNTIME_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/bin)
 
-# The rules of core/ (design.md): warnings as errors, no exceptions, no RTTI.
+# The rules of core/ (docs/design.md, "Rules of the core"): warnings as errors, no exceptions, no RTTI.
 add_library(topogrid_rules INTERFACE)
 target_compile_options(topogrid_rules INTERFACE
   -Wall -Wextra -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti

@@ -15,7 +15,7 @@ else()
 endif()
 
 # -icount makes virtual time advance 2^7 ns per guest instruction: runs are repeatable and the
-# tick counters count instructions (toolchains.md, section 3).
+# tick counters count instructions (docs/design.md, "Measuring under QEMU").
 set(icount -icount shift=7,align=off,sleep=off)
 if(board STREQUAL "riscv-virt")
   set(sources riscv-virt/start.S riscv-virt/port_riscv_virt.cpp)

@@ -33,7 +33,7 @@ inline nlohmann::json run_to_json(const std::vector<std::string>& args, std::str
   return nlohmann::json::parse(graph_json(m.value, o.value, r.value));
 }
 
-// Checks the graph JSON against design.md's format; returns "" or the first problem.
+// Checks the graph JSON against the format of docs/design.md ("The graph JSON"); returns "" or the first problem.
 inline std::string validate_graph_json(const nlohmann::json& j) {
   if (j.value("format", "") != "topogrid-graph" || j.value("version", 0) != 1) return "format/version";
   const auto& vs = j.at("vertices");

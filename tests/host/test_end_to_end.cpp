@@ -1,6 +1,6 @@
 // End to end on every real map: the bundled ones (tests/data/maps) and the GPL ones in
 // ../shared/maps when that folder exists (read in place, never copied). Each run's JSON must
-// validate against design.md's format, and its counts must match golden_summary.tsv, so that a
+// validate against the format of docs/design.md, and its counts must match golden_summary.tsv, so that a
 // change to the pipeline cannot alter a real map's graph silently.
 // To accept new counts on purpose: TOPOGRID_UPDATE_GOLDEN=1 ./host_tests -g EndToEnd
 #include <dirent.h>

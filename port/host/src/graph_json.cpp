@@ -1,4 +1,4 @@
-// The graph JSON (design.md "The graph JSON").
+// The graph JSON (docs/design.md, "The graph JSON").
 //
 // Coordinates: x = column, y = row, integer values at pixel centres. The graph module's
 // skeleton pixels come from the paper's biased Jacobian, which compares a pixel with its

@@ -7,7 +7,7 @@ project(topogrid_consumer LANGUAGES C CXX)
 if(TOPOGRID_SOURCE_DIR)
   add_subdirectory(${TOPOGRID_SOURCE_DIR} topogrid EXCLUDE_FROM_ALL)
 else()
-  find_package(topogrid 0.1 REQUIRED)
+  find_package(topogrid 0.2 REQUIRED)
 endif()
 
 add_executable(consumer_cpp consumer.cpp)

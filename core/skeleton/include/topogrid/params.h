@@ -1,7 +1,7 @@
 #ifndef TOPOGRID_PARAMS_H
 #define TOPOGRID_PARAMS_H
 // Parameters of steps 2-5. Lengths that may be fractional are in half pixels, so that the
-// tests stay in integers (design.md: "half pixels are handled by doubling coordinates").
+// tests stay in integers (docs/design.md, "Units and coordinates").
 #include <stdint.h>
 
 #include "topogrid/grid.h"

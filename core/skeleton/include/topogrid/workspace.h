@@ -1,6 +1,6 @@
 #ifndef TOPOGRID_WORKSPACE_H
 #define TOPOGRID_WORKSPACE_H
-// Per-pixel state of steps 3-5: exactly three integers per pixel (design.md).
+// Per-pixel state of steps 3-5: exactly three integers per pixel (docs/design.md, "The workspace").
 //
 //   dx, dy  the vector from the pixel to its nearest seed (step 4); during step 3 the same two
 //           integers hold the link of the wavefront's FIFO, so the wavefront needs no queue.

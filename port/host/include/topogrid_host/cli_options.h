@@ -1,6 +1,6 @@
 #ifndef TOPOGRID_HOST_CLI_OPTIONS_H
 #define TOPOGRID_HOST_CLI_OPTIONS_H
-// The command line of design.md ("The command line"), parsed into values, not yet into pixels:
+// The command line (`topogrid --help`; docs/design.md, "The command line and files"), parsed into values, not yet into pixels:
 // which unit a length is in depends on the map (metres for a YAML map unless --px).
 #include <optional>
 #include <string>

@@ -2,7 +2,7 @@
 #define TOPOGRID_HOST_MAP_H
 // Occupancy maps as the host reads them: ROS map_server YAML + image, plain PGM/PNG images,
 // and raw grids. Every reader gives nav_msgs/OccupancyGrid values (-1 unknown, 0..100) in
-// IMAGE row order: row 0 is the top of the picture (design.md: y down). The world frame of a
+// IMAGE row order: row 0 is the top of the picture (docs/design.md, "Units and coordinates": y down). The world frame of a
 // YAML map follows map_server: the origin is the lower-left corner of the lower-left pixel.
 //
 // Pixel -> occupancy follows Nav2's map_io (nav2_map_server/src/map_io.cpp):

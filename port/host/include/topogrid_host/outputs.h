@@ -1,6 +1,6 @@
 #ifndef TOPOGRID_HOST_OUTPUTS_H
 #define TOPOGRID_HOST_OUTPUTS_H
-// What `topogrid` writes: the graph JSON and the vEDM dump (design.md contracts), and the
+// What `topogrid` writes: the graph JSON and the vEDM dump (docs/design.md, "The command line and files"), and the
 // pictures (SVG with an embedded PNG raster, and PNG).
 #include <string>
 #include <vector>
@@ -11,7 +11,7 @@
 
 namespace topogrid_host {
 
-// "The graph JSON" of design.md, plus: wx/wy (YAML maps), "pixel_offset", "origin_default",
+// "The graph JSON" of docs/design.md, plus: wx/wy (YAML maps), "pixel_offset", "origin_default",
 // "map" and "skeleton" counts. Pretty-printed, ends with a newline.
 std::string graph_json(const occupancy_map& map, const cli_options& options, const pipeline_output& run);
 
