@@ -9,7 +9,7 @@
 set -euo pipefail
 
 declare -A profile=(
-  [base]="cmake make g++ pkg-config python3 cpputest libyaml-cpp-dev nlohmann-json3-dev libpng-dev"
+  [base]="cmake make g++ pkg-config python3 python3-networkx cpputest libyaml-cpp-dev nlohmann-json3-dev libpng-dev libcli11-dev libcairo2-dev"
   [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"

@@ -3,7 +3,8 @@
 find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
-find_package(nlohmann_json 3 REQUIRED)
+find_package(CLI11 2 REQUIRED CONFIG)  # Debian's libcli11-dev: the option parser
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # libcairo2-dev: the pictures, PNG and SVG
 
 add_library(topogrid_host STATIC
   src/file_bytes.cpp
@@ -21,9 +22,12 @@ add_library(topogrid_cli STATIC
   src/cli_options.cpp
   src/pipeline.cpp
   src/graph_json.cpp
+  src/run_notes.cpp
   src/graph_formats.cpp
   src/pictures.cpp)
-target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph
+  PRIVATE CLI11::CLI11 PkgConfig::CAIRO)
+target_compile_definitions(topogrid_cli PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
 target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)
 
 add_executable(topogrid src/main.cpp)

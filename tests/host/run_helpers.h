@@ -35,9 +35,26 @@ inline nlohmann::json run_to_json(const std::vector<std::string>& args, std::str
 
 // Checks the graph JSON against design.md's format; returns "" or the first problem.
 inline std::string validate_graph_json(const nlohmann::json& j) {
-  if (j.value("format", "") != "topogrid-graph" || j.value("version", 0) != 1) return "format/version";
+  if (j.value("format", "") != "topogrid-graph" || j.value("version", 0) != 2) return "format/version";
   const auto& vs = j.at("vertices");
   const auto& es = j.at("edges");
+  // Version 2: metre twins beside every pixel length when the map has a resolution, rounded
+  // to the metre_decimals of the resolution (at most half a unit of the last digit off).
+  const bool world = !j.at("resolution").is_null();
+  const double res = world ? j["resolution"].get<double>() : 1.0;
+  auto metre_twin_ok = [&](const nlohmann::json& o, const char* px_key, const char* m_key) {
+    if (!world) return !o.contains(m_key);
+    return o.contains(m_key) &&
+           fabs(o[m_key].get<double>() - o[px_key].get<double>() * res) <= 0.0005 + 0.005 * res;
+  };
+  if (!metre_twin_ok(j.at("params"), "robot_radius_px", "robot_radius_m")) return "robot_radius_m";
+  if (world && !j.at("map").contains("origin")) return "the map's YAML origin is missing";
+  for (const auto& v : vs)
+    if (!metre_twin_ok(v, "clearance_px", "clearance_m")) return "vertex clearance_m";
+  for (const auto& e : es)
+    if (!metre_twin_ok(e, "length_px", "length_m") ||
+        !metre_twin_ok(e, "min_clearance_px", "min_clearance_m"))
+      return "edge length_m / min_clearance_m";
   std::vector<int> degree(vs.size(), 0);
   for (size_t i = 0; i < vs.size(); ++i)
     if (vs[i].at("id").get<size_t>() != i) return "vertex ids are not 0..n-1";

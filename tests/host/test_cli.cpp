@@ -140,3 +140,120 @@ TEST(Cli, JsonToStdout) {
   CHECK(j["origin_default"].get<bool>());
   CHECK_TRUE_TEXT(r.err.find("the free pixel nearest the grid centre") != std::string::npos, r.err.c_str());
 }
+
+// ---- conventions: --version, --opt=value, short forms, repeats refused ----
+
+TEST(Cli, Version) {
+  const run_result r = run_topogrid("--version");
+  LONGS_EQUAL(0, r.exit_code);
+  CHECK_TRUE_TEXT(r.out.compare(0, 9, "topogrid ") == 0 && r.out.back() == '\n', r.out.c_str());
+  CHECK(r.err.empty());
+}
+
+TEST(Cli, HelpStatesTheDefaultsByInputKind) {
+  const run_result r = run_topogrid("--help");
+  LONGS_EQUAL(0, r.exit_code);
+  for (const char* text : {"-r,--robot-radius", "-o,--json", "--version",
+                           "YAML map (a saved map): --unknown occupied, --range the whole map",
+                           "plain PGM/PNG image (a local grid, as in the paper): --unknown free"})
+    CHECK_TRUE_TEXT(r.out.find(text) != std::string::npos, text);
+}
+
+TEST(Cli, EqualsFormAndShortFormsGiveTheSameGraph) {
+  const run_result a = run_topogrid(tb3_yaml() + " -r 0.15 -o " + dir.file("a.json"));
+  const run_result b = run_topogrid(tb3_yaml() + " --robot-radius=0.15 --json=" + dir.file("b.json"));
+  LONGS_EQUAL(0, a.exit_code);
+  LONGS_EQUAL(0, b.exit_code);
+  const std::string ja = host_test::read_all(dir.file("a.json"));
+  CHECK(ja.size() > 1000);
+  CHECK(ja == host_test::read_all(dir.file("b.json")));
+}
+
+TEST(Cli, RepeatedOptionRefused) {
+  check_refused(tb3_yaml() + " -r 0.1 --robot-radius 0.2", "--robot-radius given more than once", {});
+}
+
+TEST(Cli, RepeatedFlagRefused) {
+  check_refused(tb3_yaml() + " -r 2 --px --px", "--px given more than once", {});
+}
+
+TEST(Cli, SecondMapRefused) {
+  check_refused(tb3_yaml() + " " + tb3_yaml() + " -r 0.2", "a second map", {});
+}
+
+// ---- defaults by input kind, printed once ----
+
+TEST(Cli, SavedMapDefaultsPrintedOnce) {
+  const run_result r = run_topogrid(tb3_yaml() + " -r 0.15 -o " + dir.file("g.json"));
+  LONGS_EQUAL(0, r.exit_code);
+  LONGS_EQUAL(1, std::count(r.err.begin(), r.err.end(), '\n'));  // one line: the defaults
+  for (const char* text : {"defaults for a YAML map", "--unknown occupied", "--range 544 px (the whole map)",
+                           "the free pixel nearest the grid centre"})
+    CHECK_TRUE_TEXT(r.err.find(text) != std::string::npos, r.err.c_str());
+  const nlohmann::json j = nlohmann::json::parse(host_test::read_all(dir.file("g.json")));
+  CHECK(j["defaults"] == nlohmann::json({"origin", "range", "unknown"}));
+}
+
+TEST(Cli, PlainImageDefaultsPrintedOnce) {
+  const std::string pgm = std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.pgm";
+  const run_result r = run_topogrid(pgm + " -r 3 -o " + dir.file("g.json"));
+  LONGS_EQUAL(0, r.exit_code);
+  LONGS_EQUAL(1, std::count(r.err.begin(), r.err.end(), '\n'));
+  for (const char* text : {"defaults for a plain image", "--unknown free", "--range 384 px"})
+    CHECK_TRUE_TEXT(r.err.find(text) != std::string::npos, r.err.c_str());
+}
+
+TEST(Cli, NothingChosenNothingPrinted) {
+  const run_result r = run_topogrid(
+      tb3_yaml() + " -r 0.15 --unknown occupied --range 10 --origin 191,191 -o " + dir.file("g.json"));
+  LONGS_EQUAL(0, r.exit_code);
+  STRCMP_EQUAL("", r.err.c_str());
+}
+
+// ---- warnings: one line each, exit 0 ----
+
+TEST(Cli, WarnsWhenTheRobotFitsNowhere) {
+  // A 5 m robot on the 19 m TurtleBot3 arena, whose passages are under 1.5 m wide.
+  const run_result r = run_topogrid(tb3_yaml() + " -r 5 -o " + dir.file("g.json"));
+  LONGS_EQUAL(0, r.exit_code);
+  CHECK_TRUE_TEXT(r.err.find("warning: ") != std::string::npos, r.err.c_str());
+  CHECK_TRUE_TEXT(r.err.find("the robot (radius 5.00 m (100.0 px)) is larger than every free region") !=
+                      std::string::npos,
+                  r.err.c_str());
+  LONGS_EQUAL(0, nlohmann::json::parse(host_test::read_all(dir.file("g.json")))["vertices"].size());
+}
+
+TEST(Cli, WarnsWhenNoOutputIsRequested) {
+  const run_result r = run_topogrid(tb3_yaml() + " -r 0.15 --unknown occupied --range 10 --origin 191,191");
+  LONGS_EQUAL(0, r.exit_code);
+  CHECK_TRUE_TEXT(r.err.find("warning: no output requested: nothing written") != std::string::npos,
+                  r.err.c_str());
+  LONGS_EQUAL(1, std::count(r.err.begin(), r.err.end(), '\n'));
+  CHECK(r.out.empty());
+}
+
+TEST(Cli, WarnsThatTheYawIsIgnored) {
+  const std::string image = std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.pgm";
+  dir.write("yaw.yaml", host_test::yaml_text(image, "", "0.05", "[-10.0, -10.0, 0.7]"));
+  const run_result r = run_topogrid(dir.file("yaw.yaml") + " -r 0.15 -o " + dir.file("g.json"));
+  LONGS_EQUAL(0, r.exit_code);
+  CHECK_TRUE_TEXT(r.err.find("the map's origin yaw (0.7000 rad) is ignored") != std::string::npos,
+                  r.err.c_str());
+  const nlohmann::json j = nlohmann::json::parse(host_test::read_all(dir.file("g.json")));
+  DOUBLES_EQUAL(0.7, j["map"]["origin"][2].get<double>(), 0);
+}
+
+// ---- --origin-world answers in metres ----
+
+TEST(Cli, OriginWorldOutsideTheMapInMetres) {
+  check_refused(
+      tb3_yaml() + " -r 0.15 --origin-world 100,2.5",
+      "--origin-world (100.000, 2.500) m is outside the map (x -10.000 .. 9.200 m, y -10.000 .. 9.200 m)",
+      {});
+}
+
+TEST(Cli, OriginWorldOnAnOccupiedPixelInMetres) {
+  // Pixel (0, 0), the top-left corner, is unknown: occupied for a saved map.
+  check_refused(tb3_yaml() + " -r 0.15 --origin-world -9.975,9.175",
+                "--origin-world (-9.975, 9.175) m is on an occupied pixel (0, 0)", {});
+}

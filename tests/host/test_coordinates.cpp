@@ -64,10 +64,10 @@ TEST(Coordinates, CrossingOfTwoCorridorsComesOutAtItsWorldPosition) {
   }
   CHECK_TRUE_TEXT(best <= 0.15,
                   ("nearest vertex at " + std::to_string(bx) + ", " + std::to_string(by)).c_str());
-  // And the world coordinates are those of x, y.
+  // And the world coordinates are those of x, y, to the JSON's 3 decimals at 0.1 m/px.
   const auto& v0 = j["vertices"][0];
-  DOUBLES_EQUAL(-1.0 + (v0["x"].get<double>() + 0.5) * 0.1, v0["wx"].get<double>(), 1e-9);
-  DOUBLES_EQUAL(-2.0 + (61 - v0["y"].get<double>() - 0.5) * 0.1, v0["wy"].get<double>(), 1e-9);
+  DOUBLES_EQUAL(-1.0 + (v0["x"].get<double>() + 0.5) * 0.1, v0["wx"].get<double>(), 0.0005 + 1e-12);
+  DOUBLES_EQUAL(-2.0 + (61 - v0["y"].get<double>() - 0.5) * 0.1, v0["wy"].get<double>(), 0.0005 + 1e-12);
 }
 
 TEST(Coordinates, OriginWorldSelectsThePixelContainingThePoint) {

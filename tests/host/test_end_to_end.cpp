@@ -5,7 +5,10 @@
 // To accept new counts on purpose: TOPOGRID_UPDATE_GOLDEN=1 ./host_tests -g EndToEnd
 #include <dirent.h>
 #include <stdlib.h>
+#include <ctype.h>
+#include <math.h>
 
+#include <algorithm>
 #include <fstream>
 #include <map>
 #include <sstream>
@@ -33,9 +36,17 @@ std::vector<std::string> yaml_files(const std::string& folder) {
 }
 
 // The settings every map runs with: a 0.15 m robot (a small platform such as a TurtleBot),
-// unknown space treated as an obstacle, every skeleton component kept.
-const std::vector<std::string> run_options = {"--robot-radius", "0.15",   "--unknown",
-                                              "occupied",       "--keep", "all"};
+// every skeleton component kept, and the defaults of a saved map (unknown occupied, the range
+// covering the whole map, the origin nearest the centre), which each run checks it was given.
+const std::vector<std::string> run_options = {"--robot-radius", "0.15", "--keep", "all"};
+
+void check_saved_map_defaults(const std::string& name, const nlohmann::json& j) {
+  const nlohmann::json defaults = {"origin", "range", "unknown"};
+  CHECK_TRUE_TEXT(j["defaults"] == defaults, (name + ": " + j["defaults"].dump()).c_str());
+  STRCMP_EQUAL("occupied", j["params"]["unknown"].get<std::string>().c_str());
+  const double diagonal = ceil(hypot(j["width"].get<double>(), j["height"].get<double>()));
+  DOUBLES_EQUAL(diagonal, j["params"]["range_px"].get<double>(), 0);
+}
 
 std::string summary_line(const std::string& key, const nlohmann::json& j) {
   return key + "\t" + std::to_string(j["vertices"].size()) + "\t" + std::to_string(j["edges"].size()) + "\t" +
@@ -63,6 +74,7 @@ void run_folder(const std::string& folder, const std::string& prefix, std::vecto
     const std::string problem = host_test::validate_graph_json(j);
     CHECK_TRUE_TEXT(problem.empty(), (name + ": " + problem).c_str());
     STRCMP_EQUAL("ok", j["status"].get<std::string>().c_str());
+    check_saved_map_defaults(name, j);
     CHECK_TRUE_TEXT(j["vertices"].size() >= 2, name.c_str());  // every real map has some structure
     summary.push_back(summary_line(prefix + name.substr(0, name.size() - 5), j));
   }
@@ -81,7 +93,8 @@ TEST(EndToEnd, EveryMapValidatesAndMatchesTheGoldenSummary) {
 
   if (getenv("TOPOGRID_UPDATE_GOLDEN")) {
     std::ofstream out(TOPOGRID_GOLDEN_FILE);
-    out << "# map\tvertices\tedges\tcycles  (topogrid --robot-radius 0.15 --unknown occupied --keep all)\n";
+    out << "# map\tvertices\tedges\tcycles  (topogrid --robot-radius 0.15 --keep all: a saved map's "
+           "defaults)\n";
     for (const std::string& line : summary) out << line << "\n";
     return;
   }
@@ -92,4 +105,74 @@ TEST(EndToEnd, EveryMapValidatesAndMatchesTheGoldenSummary) {
     CHECK_TRUE_TEXT(it != golden.end(), ("no golden line for " + key).c_str());
     if (it != golden.end()) STRCMP_EQUAL(it->second.c_str(), line.c_str());
   }
+}
+
+namespace {
+
+// The longest run of digits after a decimal point in a JSON text.
+size_t most_decimals(const std::string& text) {
+  size_t most = 0;
+  for (size_t i = 0; i < text.size(); ++i) {
+    if (text[i] != '.') continue;
+    size_t k = i + 1;
+    while (k < text.size() && isdigit(static_cast<unsigned char>(text[k]))) ++k;
+    most = std::max(most, k - i - 1);
+  }
+  return most;
+}
+
+std::string map_json_text(const std::vector<std::string>& args) {
+  using namespace topogrid_host;
+  const result<cli_options> o = parse_cli(args);
+  const result<occupancy_map> m = read_map(o.value.map_path);
+  const result<pipeline_output> r = run_pipeline(m.value, o.value);
+  CHECK_TRUE_TEXT(r.ok(), r.error.c_str());
+  return graph_json(m.value, o.value, r.value);
+}
+
+}  // namespace
+
+// Version 2's layout: one header member group per line, then one vertex or edge per line, and
+// no float noise (0.05 m/px resolves a 16th of a pixel with 3 decimals; px values use 4 at most).
+TEST(EndToEnd, CompactJsonOneVertexOrEdgePerLine) {
+  const std::string text =
+      map_json_text({std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/nav2_warehouse.yaml", "-r", "0.2"});
+  const nlohmann::json j = nlohmann::json::parse(text);
+  const size_t lines = static_cast<size_t>(std::count(text.begin(), text.end(), '\n'));
+  const size_t header_lines = 10;  // "{", 7 header lines, "vertices":[ ... "edges":[ ... "]", "}"
+  LONGS_EQUAL(header_lines + j["vertices"].size() + j["edges"].size(), lines);
+  CHECK(j["edges"].size() > 50);
+  CHECK_TRUE_TEXT(most_decimals(text) <= 4, text.substr(0, 400).c_str());
+  for (const auto& e : j["edges"]) {
+    CHECK(text.find("\"id\":" + std::to_string(e["id"].get<int>()) + ",\"a\":") != std::string::npos);
+  }
+}
+
+// A plain image is a local grid: the paper's defaults (unknown free, range min(w, h)).
+TEST(EndToEnd, PlainImageKeepsThePapersDefaults) {
+  std::string error;
+  const nlohmann::json j =
+      host_test::run_to_json({std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.pgm", "-r", "3"}, error);
+  CHECK_TRUE_TEXT(error.empty(), error.c_str());
+  STRCMP_EQUAL("free", j["params"]["unknown"].get<std::string>().c_str());
+  LONGS_EQUAL(384, j["params"]["range_px"].get<int>());
+  CHECK(j["resolution"].is_null());
+  CHECK(!j["params"].contains("robot_radius_m"));
+  CHECK(j["defaults"] == nlohmann::json({"origin", "range", "unknown"}));
+  STRCMP_EQUAL("", host_test::validate_graph_json(j).c_str());
+}
+
+// What the user gives is not a default, and is not listed as one.
+TEST(EndToEnd, GivenSettingsAreNotDefaults) {
+  std::string error;
+  const nlohmann::json j =
+      host_test::run_to_json({std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.yaml", "-r", "0.15",
+                              "--unknown", "free", "--range=5", "--origin", "191,191"},
+                             error);
+  CHECK_TRUE_TEXT(error.empty(), error.c_str());
+  CHECK(j["defaults"].empty());
+  STRCMP_EQUAL("free", j["params"]["unknown"].get<std::string>().c_str());
+  LONGS_EQUAL(100, j["params"]["range_px"].get<int>());  // 5 m at 0.05 m/px
+  DOUBLES_EQUAL(5.0, j["params"]["range_m"].get<double>(), 0);
+  CHECK(j["map"]["origin"] == nlohmann::json({-10.0, -10.0, 0.0}));
 }

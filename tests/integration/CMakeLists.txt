@@ -49,6 +49,11 @@ set_tests_properties(integration.find_package_install integration.find_package_b
 # with the graph JSON of the same run (a YAML map with world coordinates, and a plain image
 # keeping every component). Skipped (exit 77) when python3-networkx is missing.
 if(TARGET topogrid)
+  # Debian's interpreter sees Debian's python3-networkx; a pyenv or venv python first on PATH
+  # would not, and the tests would be skipped.
+  if(NOT Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+    set(Python3_EXECUTABLE /usr/bin/python3)
+  endif()
   find_package(Python3 COMPONENTS Interpreter)
   if(Python3_Interpreter_FOUND)
     set(check_formats ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/check_graph_formats.py $<TARGET_FILE:topogrid>)

@@ -1,8 +1,18 @@
+// The command line, parsed with CLI11 (Debian's libcli11-dev): it gives --opt=value, short
+// options and the generated --help; the numbers and names are checked here, so that every
+// error keeps the project's one-line form ("--range: 'x' is not a number").
 #include "topogrid_host/cli_options.h"
 
 #include <errno.h>
 #include <math.h>
 #include <stdlib.h>
+
+#include <CLI/CLI.hpp>
+#include <memory>
+
+#ifndef TOPOGRID_VERSION
+#define TOPOGRID_VERSION "unknown"
+#endif
 
 namespace topogrid_host {
 namespace {
@@ -40,102 +50,125 @@ double parse_length(const std::string& option, const std::string& text) {
   return v;
 }
 
+// The option values as the user typed them; converted and checked after the parse.
+struct raw_options {
+  std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep;
+};
+
+const char* const usage_footer =
+    "\nLengths (--robot-radius, --range, --egvg) are in metres for a YAML map and in pixels for a\n"
+    "plain image; --px reads them in pixels in both cases. --opt=value works for every option;\n"
+    "each option may be given once.\n"
+    "\nDefaults by input kind (the ones the tool chose are printed on stderr and listed in the\n"
+    "JSON's \"defaults\"):\n"
+    "  YAML map (a saved map): --unknown occupied, --range the whole map (its diagonal)\n"
+    "  plain PGM/PNG image (a local grid, as in the paper): --unknown free, --range min(w, h) px\n"
+    "  both: --origin the free pixel nearest the grid centre where the robot fits, --keep nearest,\n"
+    "        plain GVG (no --egvg)\n"
+    "\nWith no output option the graph is computed and a warning says nothing was written.\n";
+
+// Builds the parser over `raw` and `o`; the help text and the parse share it.
+std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
+  auto app = std::make_unique<CLI::App>("topogrid: occupancy map in, topological graph out", "topogrid");
+  // Repeats pass the parse and are refused afterwards with the option's name (parse_cli).
+  app->option_defaults()->multi_option_policy(CLI::MultiOptionPolicy::TakeLast);
+  app->allow_extras();  // unknown options: reported by parse_cli in the project's words
+  app->set_help_flag("-h,--help", "this text");
+  app->footer(usage_footer);
+  app->get_formatter()->column_width(34);
+  app->add_option("map", o.map_path, "MAP.yaml (map_server), MAP.pgm or MAP.png")->type_name("");
+  app->add_flag("--version", o.version, "print the version and exit");
+  app->add_option("-r,--robot-radius", raw.robot_radius,
+                  "robot radius D (required; rounded up to a half pixel)")
+      ->type_name("R");
+  app->add_flag("--px", o.lengths_in_px, "lengths in pixels even with a YAML map");
+  app->add_option("--origin", raw.origin, "wavefront origin in pixels (column,row)")->type_name("X,Y");
+  app->add_option("--origin-world", raw.origin_world, "the same in map coordinates (metres), YAML map")
+      ->type_name("X,Y");
+  app->add_option("--range", raw.range, "Euclidean range r of the wavefront")->type_name("R");
+  app->add_option("--egvg", raw.egvg, "Extended GVG distance L (default: plain GVG)")->type_name("L");
+  app->add_flag("--all-occupied", o.all_occupied, "step 3': every occupied pixel is a seed");
+  app->add_option("--unknown", raw.unknown, "how unknown cells count")->type_name("free|occupied");
+  app->add_option("--median", raw.median, "step 1 median filter, K = 3 or 5")->type_name("K");
+  app->add_option("--smooth", raw.smooth, "step 1 binomial smoothing, K = 3 or 5")->type_name("K");
+  app->add_option("--keep", raw.keep, "skeleton components kept (default nearest)")
+      ->type_name("nearest|largest|all");
+  // dev-graph: --leaves robot|paper and --merge / --no-merge are declared here at merge.
+  app->add_option("-o,--json", o.json_path, "the graph JSON ('-' for stdout)")->type_name("FILE");
+  app->add_option("--svg", o.svg_path, "picture: map, skeleton, graph, legend, scale bar")->type_name("FILE");
+  app->add_option("--png", o.png_path, "the same picture as PNG")->type_name("FILE");
+  app->add_option("--nodelink", o.nodelink_path, "the graph as networkx node-link JSON")->type_name("FILE");
+  app->add_option("--graphml", o.graphml_path, "the graph as GraphML")->type_name("FILE");
+  app->add_option("--dump-vedm", o.vedm_path, "the vector field (design.md format)")->type_name("FILE");
+  app->add_flag("--time", o.time, "per-step timings (microseconds) on stderr");
+  return app;
+}
+
+void convert(const raw_options& raw, cli_options& o) {
+  if (!raw.robot_radius.empty()) o.robot_radius = parse_length("--robot-radius", raw.robot_radius);
+  if (!raw.range.empty()) o.range = parse_length("--range", raw.range);
+  if (!raw.egvg.empty()) o.egvg = parse_length("--egvg", raw.egvg);
+  if (!raw.origin.empty()) {
+    const point2 p = parse_pair("--origin", raw.origin);
+    if (p.x != floor(p.x) || p.y != floor(p.y))
+      throw usage_error{"--origin: pixel coordinates must be integers"};
+    o.origin_px = p;
+  }
+  if (!raw.origin_world.empty()) o.origin_world = parse_pair("--origin-world", raw.origin_world);
+  if (raw.unknown == "free")
+    o.unknown = topogrid::unknown_policy::free;
+  else if (raw.unknown == "occupied")
+    o.unknown = topogrid::unknown_policy::occupied;
+  else if (!raw.unknown.empty())
+    throw usage_error{"--unknown: expected free or occupied, got '" + raw.unknown + "'"};
+  if (!raw.median.empty()) o.median = parse_kernel("--median", raw.median);
+  if (!raw.smooth.empty()) o.smooth = parse_kernel("--smooth", raw.smooth);
+  if (raw.keep == "nearest")
+    o.keep = topogrid::keep_mode::nearest;
+  else if (raw.keep == "largest")
+    o.keep = topogrid::keep_mode::largest;
+  else if (raw.keep == "all")
+    o.keep = topogrid::keep_mode::all;
+  else if (!raw.keep.empty())
+    throw usage_error{"--keep: expected nearest, largest or all, got '" + raw.keep + "'"};
+}
+
 }  // namespace
 
-const char* cli_usage() {
-  return "usage: topogrid MAP.yaml|MAP.pgm|MAP.png [options]\n"
-         "Lengths are in metres for a YAML map and in pixels for a plain image (--px: pixels always).\n"
-         "  --robot-radius R      robot radius D (required; rounded up to the next half pixel)\n"
-         "  --px                  lengths in pixels even with a YAML map\n"
-         "  --origin X,Y          wavefront origin in pixels (default: the free pixel nearest the centre)\n"
-         "  --origin-world X,Y    the same in map coordinates (metres), for a YAML map\n"
-         "  --range R             Euclidean range r (default: min(width, height) pixels)\n"
-         "  --egvg L              Extended GVG distance L (default: plain GVG)\n"
-         "  --all-occupied        step 3': every occupied pixel is a seed\n"
-         "  --unknown free|occupied   how unknown cells count (default free)\n"
-         "  --median K  --smooth K    step 1 filters, K = 3 or 5\n"
-         "  --keep nearest|largest|all  skeleton components kept (default nearest)\n"
-         "  --json FILE           the graph ('-' for stdout)\n"
-         "  --svg FILE  --png FILE    pictures of the map, skeleton and graph\n"
-         "  --nodelink FILE       the graph as networkx node-link JSON\n"
-         "  --graphml FILE        the graph as GraphML\n"
-         "  --dump-vedm FILE      the vector field\n"
-         "  --time                per-step timings (microseconds) on stderr\n";
+const char* cli_version() {
+  return "topogrid " TOPOGRID_VERSION;
+}
+
+std::string cli_usage() {
+  raw_options raw;
+  cli_options o;
+  return make_parser(raw, o)->help();
 }
 
 result<cli_options> parse_cli(const std::vector<std::string>& args) {
+  raw_options raw;
   cli_options o;
+  const std::unique_ptr<CLI::App> app = make_parser(raw, o);
   try {
-    for (size_t i = 0; i < args.size(); ++i) {
-      const std::string& a = args[i];
-      auto value = [&]() -> const std::string& {
-        if (i + 1 >= args.size()) throw usage_error{a + ": missing value"};
-        return args[++i];
-      };
-      if (a == "-h" || a == "--help") {
-        o.help = true;
-      } else if (a == "--robot-radius") {
-        o.robot_radius = parse_length(a, value());
-      } else if (a == "--px") {
-        o.lengths_in_px = true;
-      } else if (a == "--origin") {
-        const point2 p = parse_pair(a, value());
-        if (p.x != floor(p.x) || p.y != floor(p.y))
-          throw usage_error{a + ": pixel coordinates must be integers"};
-        o.origin_px = p;
-      } else if (a == "--origin-world") {
-        o.origin_world = parse_pair(a, value());
-      } else if (a == "--range") {
-        o.range = parse_length(a, value());
-      } else if (a == "--egvg") {
-        o.egvg = parse_length(a, value());
-      } else if (a == "--all-occupied") {
-        o.all_occupied = true;
-      } else if (a == "--unknown") {
-        const std::string& v = value();
-        if (v == "free")
-          o.unknown = topogrid::unknown_policy::free;
-        else if (v == "occupied")
-          o.unknown = topogrid::unknown_policy::occupied;
-        else
-          throw usage_error{a + ": expected free or occupied, got '" + v + "'"};
-      } else if (a == "--median") {
-        o.median = parse_kernel(a, value());
-      } else if (a == "--smooth") {
-        o.smooth = parse_kernel(a, value());
-      } else if (a == "--keep") {
-        const std::string& v = value();
-        if (v == "nearest")
-          o.keep = topogrid::keep_mode::nearest;
-        else if (v == "largest")
-          o.keep = topogrid::keep_mode::largest;
-        else if (v == "all")
-          o.keep = topogrid::keep_mode::all;
-        else
-          throw usage_error{a + ": expected nearest, largest or all, got '" + v + "'"};
-      } else if (a == "--json") {
-        o.json_path = value();
-      } else if (a == "--svg") {
-        o.svg_path = value();
-      } else if (a == "--png") {
-        o.png_path = value();
-      } else if (a == "--nodelink") {
-        o.nodelink_path = value();
-      } else if (a == "--graphml") {
-        o.graphml_path = value();
-      } else if (a == "--dump-vedm") {
-        o.vedm_path = value();
-      } else if (a == "--time") {
-        o.time = true;
-      } else if (a.size() > 1 && a[0] == '-') {
-        throw usage_error{"unknown option " + a};
-      } else if (o.map_path.empty()) {
-        o.map_path = a;
-      } else {
-        throw usage_error{"a second map '" + a + "' (only one map per run)"};
-      }
+    try {
+      std::vector<std::string> reversed(args.rbegin(), args.rend());  // CLI11 pops from the back
+      app->parse(reversed);
+    } catch (const CLI::CallForHelp&) {
+      o.help = true;
+      return result<cli_options>::success(o);
+    } catch (const CLI::ParseError& e) {
+      throw usage_error{e.what()};
     }
-    if (o.help) return result<cli_options>::success(o);
+    for (const CLI::Option* opt : app->get_options())
+      if (opt->count() > 1) throw usage_error{opt->get_name() + " given more than once"};
+    const std::vector<std::string> extras = app->remaining();
+    if (!extras.empty()) {
+      const std::string& a = extras.front();
+      if (a.size() > 1 && a[0] == '-') throw usage_error{"unknown option " + a.substr(0, a.find('='))};
+      throw usage_error{"a second map '" + a + "' (only one map per run)"};
+    }
+    if (o.version) return result<cli_options>::success(o);
+    convert(raw, o);
     if (o.map_path.empty()) throw usage_error{"no map given"};
     if (!o.robot_radius) throw usage_error{"--robot-radius is required"};
     if (o.origin_px && o.origin_world) throw usage_error{"--origin and --origin-world exclude each other"};

@@ -1,34 +1,58 @@
 // networkx node-link JSON and GraphML (graph_formats.h). The attributes are listed once, as
-// (name, value) records, and each format renders the same list, so the two cannot drift apart.
+// (name, value) records, and each format renders the same list with the same digits
+// (number_text.h), so the two cannot drift apart from each other or from the graph JSON.
 #include "topogrid_host/graph_formats.h"
-#include "topogrid_host/units.h"
 
 #include <math.h>
-#include <stdio.h>
 
-#include <nlohmann/json.hpp>
 #include <string>
 #include <vector>
+
+#include "number_text.h"
+#include "topogrid_host/units.h"
 
 namespace topogrid_host {
 namespace {
 
 struct attribute {
-  enum kind { integer, real, text } type;
+  enum kind { integer, real, text, polyline } type = integer;
   std::string name;
   long long i = 0;
   double d = 0;
+  int decimals = -1;  // real: -1 = the shortest round-trip digits
   std::string s;
+  std::vector<double> points;  // polyline: x0, y0, x1, y1, ...
 };
 
 attribute int_attr(const char* name, long long v) {
-  return {attribute::integer, name, v, 0, {}};
+  attribute a;
+  a.type = attribute::integer;
+  a.name = name;
+  a.i = v;
+  return a;
 }
-attribute real_attr(const char* name, double v) {
-  return {attribute::real, name, 0, v, {}};
+attribute real_attr(const char* name, double v, int decimals) {
+  attribute a;
+  a.type = attribute::real;
+  a.name = name;
+  a.d = v;
+  a.decimals = decimals;
+  return a;
 }
 attribute text_attr(const char* name, std::string v) {
-  return {attribute::text, name, 0, 0, std::move(v)};
+  attribute a;
+  a.type = attribute::text;
+  a.name = name;
+  a.s = std::move(v);
+  return a;
+}
+attribute polyline_attr(const char* name, std::vector<double> points, int decimals) {
+  attribute a;
+  a.type = attribute::polyline;
+  a.name = name;
+  a.points = std::move(points);
+  a.decimals = decimals;
+  return a;
 }
 
 using attributes = std::vector<attribute>;
@@ -44,55 +68,111 @@ struct graph_records {
 };
 
 graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
+  const bool world = map.has_world();
+  const double res = world ? *map.resolution : 1.0;
+  const int md = metre_decimals(res);
   graph_records g;
   g.graph = {int_attr("width", map.width), int_attr("height", map.height)};
-  if (map.has_world()) g.graph.push_back(real_attr("resolution", *map.resolution));
-  g.graph.push_back(int_attr("origin_x", run.params.origin_x));
-  g.graph.push_back(int_attr("origin_y", run.params.origin_y));
-  g.graph.push_back(real_attr("robot_radius_px", run.params.robot_radius_half_px / 2.0));
-  g.graph.push_back(real_attr("pixel_offset", 0.5));
+  if (world) {
+    g.graph.push_back(real_attr("resolution", res, -1));
+    // The map's own origin (the YAML's), not the wavefront's.
+    g.graph.push_back(real_attr("map_origin_x", map.origin_x, -1));
+    g.graph.push_back(real_attr("map_origin_y", map.origin_y, -1));
+    g.graph.push_back(real_attr("map_origin_yaw", map.origin_yaw, -1));
+  }
+  g.graph.push_back(int_attr("wavefront_origin_x_px", run.params.origin_x));
+  g.graph.push_back(int_attr("wavefront_origin_y_px", run.params.origin_y));
+  if (world) {
+    const world_point w = map.pixel_to_world(run.params.origin_x, run.params.origin_y);
+    g.graph.push_back(real_attr("wavefront_origin_wx", w.x, md));
+    g.graph.push_back(real_attr("wavefront_origin_wy", w.y, md));
+  }
+  const double robot_px = run.params.robot_radius_half_px / 2.0;
+  g.graph.push_back(real_attr("robot_radius_px", robot_px, 1));
+  if (world) g.graph.push_back(real_attr("robot_radius_m", robot_px * res, md));
+  g.graph.push_back(text_attr("weight_unit", world ? "m" : "px"));
+  g.graph.push_back(real_attr("pixel_offset", 0.5, 1));
   g.graph.push_back(text_attr("status", run.truncated ? "truncated" : "ok"));
 
   for (const topogrid::graph_vertex& v : run.vertices) {
-    attributes a = {real_attr("x", q4_to_px(v.x_q4)), real_attr("y", q4_to_px(v.y_q4))};
-    if (map.has_world()) {
-      const world_point w = map.pixel_to_world(q4_to_px(v.x_q4), q4_to_px(v.y_q4));
-      a.push_back(real_attr("wx", w.x));
-      a.push_back(real_attr("wy", w.y));
+    const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4),
+                 clearance = sqrt(static_cast<double>(v.clearance2));
+    attributes a = {real_attr("x", x, q4_decimals), real_attr("y", y, q4_decimals)};
+    if (world) {
+      const world_point w = map.pixel_to_world(x, y);
+      a.push_back(real_attr("wx", w.x, md));
+      a.push_back(real_attr("wy", w.y, md));
     }
-    a.push_back(real_attr("clearance_px", sqrt(static_cast<double>(v.clearance2))));
+    a.push_back(real_attr("clearance_px", clearance, root_decimals));
+    if (world) a.push_back(real_attr("clearance_m", clearance * res, md));
     a.push_back(int_attr("degree", v.degree));
     g.nodes.push_back(a);
   }
   for (size_t i = 0; i < run.edges.size(); ++i) {
     const topogrid::graph_edge& e = run.edges[i];
-    g.edges.push_back(
-        {e.a,
-         e.b,
-         {int_attr("id", static_cast<long long>(i)), real_attr("length_px", q4_to_px(e.length_q4)),
-          real_attr("min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))),
-          int_attr("pixel_count", e.pixel_count)}});
+    const double length = q4_to_px(e.length_q4), clearance = sqrt(static_cast<double>(e.min_clearance2));
+    attributes a = {int_attr("id", static_cast<long long>(i))};
+    // `weight` is what networkx's shortest paths add up by default name: metres on a map.
+    a.push_back(world ? real_attr("weight", length * res, md) : real_attr("weight", length, q4_decimals));
+    a.push_back(real_attr("length_px", length, q4_decimals));
+    if (world) a.push_back(real_attr("length_m", length * res, md));
+    a.push_back(real_attr("min_clearance_px", clearance, root_decimals));
+    if (world) a.push_back(real_attr("min_clearance_m", clearance * res, md));
+    a.push_back(int_attr("pixel_count", e.pixel_count));
+    std::vector<double> px, wo;
+    for (uint32_t k = 0; k < e.pixel_count; ++k) {
+      const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
+      px.push_back(p.x);
+      px.push_back(p.y);
+      if (world) {
+        const world_point w = map.pixel_to_world(p.x, p.y);
+        wo.push_back(w.x);
+        wo.push_back(w.y);
+      }
+    }
+    a.push_back(polyline_attr("polyline_px", std::move(px), 0));
+    if (world) a.push_back(polyline_attr("polyline_m", std::move(wo), md));
+    g.edges.push_back({e.a, e.b, std::move(a)});
   }
   return g;
 }
 
-// ---- node-link JSON ----
-using json = nlohmann::ordered_json;
+void put_number(std::string& out, double v, int decimals) {
+  if (decimals < 0)
+    put_shortest(out, v);
+  else
+    put_fixed(out, v, decimals);
+}
 
-void put_json(json& j, const attributes& attrs) {
+// ---- node-link JSON ----
+void put_json(std::string& out, const attributes& attrs, bool first) {
   for (const attribute& a : attrs) {
-    if (a.type == attribute::integer)
-      j[a.name] = a.i;
-    else if (a.type == attribute::real)
-      j[a.name] = a.d;
-    else
-      j[a.name] = a.s;
+    if (!first) out += ',';
+    first = false;
+    put_json_string(out, a.name);
+    out += ':';
+    if (a.type == attribute::integer) {
+      put_int(out, a.i);
+    } else if (a.type == attribute::real) {
+      put_number(out, a.d, a.decimals);
+    } else if (a.type == attribute::text) {
+      put_json_string(out, a.s);
+    } else {  // [[x, y], ...]
+      out += '[';
+      for (size_t k = 0; k + 1 < a.points.size(); k += 2) {
+        out += k ? ",[" : "[";
+        put_number(out, a.points[k], a.decimals);
+        out += ',';
+        put_number(out, a.points[k + 1], a.decimals);
+        out += ']';
+      }
+      out += ']';
+    }
   }
 }
 
 // ---- GraphML ----
-std::string xml_escaped(const std::string& s) {
-  std::string out;
+void put_xml_escaped(std::string& out, const std::string& s) {
   for (char c : s) {
     if (c == '&')
       out += "&amp;";
@@ -105,18 +185,23 @@ std::string xml_escaped(const std::string& s) {
     else
       out += c;
   }
-  return out;
 }
 
-std::string value_text(const attribute& a) {
-  char buf[40];
-  if (a.type == attribute::integer)
-    snprintf(buf, sizeof buf, "%lld", a.i);
-  else if (a.type == attribute::real)
-    snprintf(buf, sizeof buf, "%.17g", a.d);  // round-trips exactly
-  else
-    return xml_escaped(a.s);
-  return buf;
+void put_value_text(std::string& out, const attribute& a) {
+  if (a.type == attribute::integer) {
+    put_int(out, a.i);
+  } else if (a.type == attribute::real) {
+    put_number(out, a.d, a.decimals);
+  } else if (a.type == attribute::text) {
+    put_xml_escaped(out, a.s);
+  } else {  // "x,y x,y ...", as SVG's points
+    for (size_t k = 0; k + 1 < a.points.size(); k += 2) {
+      if (k) out += ' ';
+      put_number(out, a.points[k], a.decimals);
+      out += ',';
+      put_number(out, a.points[k + 1], a.decimals);
+    }
+  }
 }
 
 const char* graphml_type(attribute::kind k) {
@@ -138,36 +223,44 @@ void declare_keys(std::string& out, const char* domain, const std::vector<const 
 }
 
 void put_data(std::string& out, const char* domain, const attributes& attrs, const char* indent) {
-  for (const attribute& a : attrs)
-    out +=
-        std::string(indent) + "<data key=\"" + domain[0] + "_" + a.name + "\">" + value_text(a) + "</data>\n";
+  for (const attribute& a : attrs) {
+    out += indent;
+    out += "<data key=\"";
+    out += domain[0];
+    out += '_';
+    out += a.name;
+    out += "\">";
+    put_value_text(out, a);
+    out += "</data>\n";
+  }
 }
 
 }  // namespace
 
 std::string graph_node_link_json(const occupancy_map& map, const pipeline_output& run) {
   const graph_records g = records_of(map, run);
-  json j;
-  j["directed"] = false;
-  j["multigraph"] = true;
-  json graph = json::object();
-  put_json(graph, g.graph);
-  j["graph"] = graph;
-  json nodes = json::array();
+  std::string out = "{\"directed\":false,\"multigraph\":true,\n\"graph\":{";
+  put_json(out, g.graph, true);
+  out += "},\n\"nodes\":[";
   for (size_t i = 0; i < g.nodes.size(); ++i) {
-    json n = {{"id", i}};
-    put_json(n, g.nodes[i]);
-    nodes.push_back(n);
+    out += i ? ",\n{\"id\":" : "\n{\"id\":";
+    put_int(out, static_cast<long long>(i));
+    put_json(out, g.nodes[i], false);
+    out += '}';
   }
-  j["nodes"] = nodes;
-  json edges = json::array();
+  out += "],\n\"edges\":[";
   for (size_t i = 0; i < g.edges.size(); ++i) {
-    json e = {{"source", g.edges[i].source}, {"target", g.edges[i].target}, {"key", i}};
-    put_json(e, g.edges[i].attrs);
-    edges.push_back(e);
+    out += i ? ",\n{\"source\":" : "\n{\"source\":";
+    put_int(out, g.edges[i].source);
+    out += ",\"target\":";
+    put_int(out, g.edges[i].target);
+    out += ",\"key\":";
+    put_int(out, static_cast<long long>(i));
+    put_json(out, g.edges[i].attrs, false);
+    out += '}';
   }
-  j["edges"] = edges;
-  return j.dump(1) + "\n";
+  out += "]\n}\n";
+  return out;
 }
 
 std::string graph_graphml(const occupancy_map& map, const pipeline_output& run) {

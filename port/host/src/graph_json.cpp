@@ -1,22 +1,21 @@
-// The graph JSON (design.md "The graph JSON").
+// The graph JSON (design.md "The graph JSON"), version 2, written by hand into one string:
+// the header members one per line, then one vertex or edge per line. No DOM: at 4000x4000 a
+// JSON DOM cost about 300 instructions per pixel (issue 13), this writer a few per number.
 //
 // Coordinates: x = column, y = row, integer values at pixel centres. The graph module's
 // skeleton pixels come from the paper's biased Jacobian, which compares a pixel with its
 // right and lower neighbours: the skeleton really passes between them, half a pixel right
 // of / below the listed pixel. The JSON keeps pixel indices and states this as
 // "pixel_offset": 0.5 (add it to x and y for the unbiased position). wx/wy are the world
-// coordinates of x/y exactly as given (map_server pixel centres), without the offset.
+// coordinates (metres) of x/y exactly as given (map_server pixel centres), without the offset.
 #include <math.h>
 
-#include <nlohmann/json.hpp>
-
+#include "number_text.h"
 #include "topogrid_host/outputs.h"
 #include "topogrid_host/units.h"
 
 namespace topogrid_host {
 namespace {
-
-using json = nlohmann::ordered_json;
 
 const char* keep_name(topogrid::keep_mode k) {
   switch (k) {
@@ -30,92 +29,287 @@ const char* keep_name(topogrid::keep_mode k) {
   return "nearest";
 }
 
+// Appends `"name":` (after a comma unless first in its object).
+struct json_text {
+  std::string out;
+  bool first = true;
+
+  json_text& key(const char* name) {
+    if (!first) out += ',';
+    first = false;
+    out += '"';
+    out += name;
+    out += "\":";
+    return *this;
+  }
+  void open(char c) {
+    out += c;
+    first = true;
+  }
+  void close(char c) {
+    out += c;
+    first = false;
+  }
+  void line() { out += '\n'; }
+  void boolean(bool b) { out += b ? "true" : "false"; }
+  void null() { out += "null"; }
+};
+
 }  // namespace
+
+std::vector<std::string> defaulted_settings(const pipeline_output& run) {
+  std::vector<std::string> names;
+  if (run.origin_was_default) names.push_back("origin");
+  if (run.range_was_default) names.push_back("range");
+  if (run.unknown_was_default) names.push_back("unknown");
+  return names;
+}
 
 std::string graph_json(const occupancy_map& map, const cli_options& o, const pipeline_output& run) {
   const bool world = map.has_world();
-  json j;
-  j["format"] = "topogrid-graph";
-  j["version"] = 1;
-  j["width"] = map.width;
-  j["height"] = map.height;
-  j["resolution"] = world ? json(*map.resolution) : json(nullptr);
-  j["origin_px"] = {run.params.origin_x, run.params.origin_y};
-  j["origin_default"] = run.origin_was_default;  // true: the free pixel nearest the centre
+  const double res = world ? *map.resolution : 1.0;
+  const int md = metre_decimals(res);
+  json_text j;
+  std::string& out = j.out;
+  out.reserve(4096 + run.vertices.size() * 128 + run.edges.size() * 160 +
+              run.pixels.size() * (world ? 40 : 12));
+  auto metres = [&](double px) { put_fixed(out, px * res, md); };
+
+  j.open('{');
+  j.line();
+  j.key("format");
+  put_json_string(out, "topogrid-graph");
+  j.key("version");
+  put_int(out, 2);
+  j.key("generator");
+  put_json_string(out, cli_version());
+  out += ",\n";
+  j.first = true;
+  j.key("width");
+  put_int(out, map.width);
+  j.key("height");
+  put_int(out, map.height);
+  j.key("resolution");
+  if (world)
+    put_shortest(out, res);
+  else
+    j.null();
+  out += ",\n";
+  j.first = true;
+  // The wavefront origin (the robot's pixel), not the map's YAML origin (in "map").
+  j.key("origin_px");
+  out += '[';
+  put_int(out, run.params.origin_x);
+  out += ',';
+  put_int(out, run.params.origin_y);
+  out += ']';
   if (world) {
     const world_point w = map.pixel_to_world(run.params.origin_x, run.params.origin_y);
-    j["origin_world"] = {w.x, w.y};
+    j.key("origin_world");
+    out += '[';
+    put_fixed(out, w.x, md);
+    out += ',';
+    put_fixed(out, w.y, md);
+    out += ']';
   }
-  json params;
-  params["robot_radius_px"] = run.params.robot_radius_half_px / 2.0;
-  params["range_px"] = run.params.range_px;
-  params["egvg_px"] =
-      run.params.egvg_distance_half_px ? json(run.params.egvg_distance_half_px / 2.0) : json(nullptr);
-  params["wavefront"] = !run.params.all_occupied;
-  params["unknown"] = o.unknown == topogrid::unknown_policy::free ? "free" : "occupied";
-  params["keep"] = keep_name(o.keep);
-  params["median"] = o.median ? json(o.median) : json(nullptr);
-  params["smooth"] = o.smooth ? json(o.smooth) : json(nullptr);
-  j["params"] = params;
-  j["map"] = {{"file", o.map_path},
-              {"mode", map_mode_name(map.interpretation.mode)},
-              {"negate", map.interpretation.negate},
-              {"occupied_thresh", map.interpretation.occupied_thresh},
-              {"free_thresh", map.interpretation.free_thresh}};
-  j["pixel_offset"] = 0.5;
-  j["skeleton"] = {{"reached", run.ws.reached},
-                   {"seeds", run.ws.seeds},
-                   {"edge_pixels", run.ws.edges},
-                   {"components", run.graph.skeleton_components},
-                   {"kept_pixels", run.graph.kept_pixels}};
-  j["graph"] = {{"components", run.graph.components}, {"cycles", run.graph.cycles}};
-  j["status"] = run.truncated ? "truncated" : "ok";
+  j.key("origin_default");
+  j.boolean(run.origin_was_default);
+  j.key("defaults");  // the settings the tool chose by input kind, not the user
+  out += '[';
+  const std::vector<std::string> defaults = defaulted_settings(run);
+  for (size_t i = 0; i < defaults.size(); ++i) {
+    if (i) out += ',';
+    put_json_string(out, defaults[i]);
+  }
+  out += "],\n";
 
-  json vertices = json::array();
+  j.first = true;
+  j.key("params");
+  j.open('{');
+  const double robot_px = run.params.robot_radius_half_px / 2.0;
+  j.key("robot_radius_px");
+  put_fixed(out, robot_px, 1);
+  if (world) {
+    j.key("robot_radius_m");
+    metres(robot_px);
+  }
+  j.key("range_px");
+  put_int(out, run.params.range_px);
+  if (world) {
+    j.key("range_m");
+    metres(run.params.range_px);
+  }
+  j.key("egvg_px");
+  if (run.params.egvg_distance_half_px)
+    put_fixed(out, run.params.egvg_distance_half_px / 2.0, 1);
+  else
+    j.null();
+  if (world) {
+    j.key("egvg_m");
+    if (run.params.egvg_distance_half_px)
+      metres(run.params.egvg_distance_half_px / 2.0);
+    else
+      j.null();
+  }
+  j.key("wavefront");
+  j.boolean(!run.params.all_occupied);
+  j.key("unknown");
+  put_json_string(out, run.unknown == topogrid::unknown_policy::free ? "free" : "occupied");
+  j.key("keep");
+  put_json_string(out, keep_name(o.keep));
+  // dev-graph: "leaves" and "merge" are written here at merge.
+  j.key("median");
+  if (o.median)
+    put_int(out, o.median);
+  else
+    j.null();
+  j.key("smooth");
+  if (o.smooth)
+    put_int(out, o.smooth);
+  else
+    j.null();
+  j.close('}');
+  out += ",\n";
+
+  j.first = true;
+  j.key("map");
+  j.open('{');
+  j.key("file");
+  put_json_string(out, o.map_path);
+  j.key("mode");
+  put_json_string(out, map_mode_name(map.interpretation.mode));
+  j.key("negate");
+  j.boolean(map.interpretation.negate);
+  j.key("occupied_thresh");
+  put_shortest(out, map.interpretation.occupied_thresh);
+  j.key("free_thresh");
+  put_shortest(out, map.interpretation.free_thresh);
+  if (world) {  // the YAML's own origin: the lower-left corner of the lower-left pixel, metres
+    j.key("origin");
+    out += '[';
+    put_shortest(out, map.origin_x);
+    out += ',';
+    put_shortest(out, map.origin_y);
+    out += ',';
+    put_shortest(out, map.origin_yaw);
+    out += ']';
+  }
+  j.close('}');
+  out += ",\n";
+
+  j.first = true;
+  j.key("pixel_offset");
+  out += "0.5";
+  j.key("skeleton");
+  j.open('{');
+  j.key("reached");
+  put_int(out, run.ws.reached);
+  j.key("seeds");
+  put_int(out, run.ws.seeds);
+  j.key("edge_pixels");
+  put_int(out, run.ws.edges);
+  j.key("components");
+  put_int(out, run.graph.skeleton_components);
+  j.key("kept_pixels");
+  put_int(out, run.graph.kept_pixels);
+  j.close('}');
+  j.key("graph");
+  j.open('{');
+  j.key("components");
+  put_int(out, run.graph.components);
+  j.key("cycles");
+  put_int(out, run.graph.cycles);
+  j.close('}');
+  j.key("status");
+  put_json_string(out, run.truncated ? "truncated" : "ok");
+  out += ",\n";
+
+  out += "\"vertices\":[";
   for (size_t i = 0; i < run.vertices.size(); ++i) {
     const topogrid::graph_vertex& v = run.vertices[i];
-    json jv = {{"id", i},
-               {"x", q4_to_px(v.x_q4)},
-               {"y", q4_to_px(v.y_q4)},
-               {"clearance_px", sqrt(static_cast<double>(v.clearance2))},
-               {"degree", v.degree}};
+    out += i ? ",\n" : "\n";
+    j.open('{');
+    j.key("id");
+    put_int(out, static_cast<long long>(i));
+    const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4);
+    j.key("x");
+    put_fixed(out, x, q4_decimals);
+    j.key("y");
+    put_fixed(out, y, q4_decimals);
+    const double clearance = sqrt(static_cast<double>(v.clearance2));
+    j.key("clearance_px");
+    put_fixed(out, clearance, root_decimals);
     if (world) {
-      const world_point w = map.pixel_to_world(q4_to_px(v.x_q4), q4_to_px(v.y_q4));
-      jv["wx"] = w.x;
-      jv["wy"] = w.y;
+      j.key("clearance_m");
+      metres(clearance);
     }
-    vertices.push_back(jv);
+    j.key("degree");
+    put_int(out, v.degree);
+    if (world) {
+      const world_point w = map.pixel_to_world(x, y);
+      j.key("wx");
+      put_fixed(out, w.x, md);
+      j.key("wy");
+      put_fixed(out, w.y, md);
+    }
+    j.close('}');
   }
-  j["vertices"] = vertices;
-
-  json edges = json::array();
+  out += "],\n\"edges\":[";
   for (size_t i = 0; i < run.edges.size(); ++i) {
     const topogrid::graph_edge& e = run.edges[i];
-    json pixels = json::array();
-    json wx = json::array(), wy = json::array();
+    out += i ? ",\n" : "\n";
+    j.open('{');
+    j.key("id");
+    put_int(out, static_cast<long long>(i));
+    j.key("a");
+    put_int(out, e.a);
+    j.key("b");
+    put_int(out, e.b);
+    const double length = q4_to_px(e.length_q4), clearance = sqrt(static_cast<double>(e.min_clearance2));
+    j.key("length_px");
+    put_fixed(out, length, q4_decimals);
+    if (world) {
+      j.key("length_m");
+      metres(length);
+    }
+    j.key("min_clearance_px");
+    put_fixed(out, clearance, root_decimals);
+    if (world) {
+      j.key("min_clearance_m");
+      metres(clearance);
+    }
+    const topogrid::graph_pixel* px = run.pixels.data() + e.first_pixel;
+    j.key("pixels");
+    out += '[';
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
-      const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
-      pixels.push_back({p.x, p.y});
-      if (world) {
-        const world_point w = map.pixel_to_world(p.x, p.y);
-        wx.push_back(w.x);
-        wy.push_back(w.y);
-      }
+      if (k) out += ',';
+      out += '[';
+      put_int(out, px[k].x);
+      out += ',';
+      put_int(out, px[k].y);
+      out += ']';
     }
-    json je = {{"id", i},
-               {"a", e.a},
-               {"b", e.b},
-               {"length_px", q4_to_px(e.length_q4)},
-               {"min_clearance_px", sqrt(static_cast<double>(e.min_clearance2))},
-               {"pixels", pixels}};
+    out += ']';
     if (world) {  // world coordinates of `pixels`, element by element
-      je["wx"] = wx;
-      je["wy"] = wy;
+      j.key("wx");
+      out += '[';
+      for (uint32_t k = 0; k < e.pixel_count; ++k) {
+        if (k) out += ',';
+        put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).x, md);
+      }
+      out += ']';
+      j.key("wy");
+      out += '[';
+      for (uint32_t k = 0; k < e.pixel_count; ++k) {
+        if (k) out += ',';
+        put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).y, md);
+      }
+      out += ']';
     }
-    edges.push_back(je);
+    j.close('}');
   }
-  j["edges"] = edges;
-  return j.dump(1) + "\n";
+  out += "]\n}\n";
+  return out;
 }
 
 std::string vedm_dump(const pipeline_output& run) {

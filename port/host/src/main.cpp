@@ -40,7 +40,11 @@ int main(int argc, char** argv) {
   if (!parsed.ok()) return fail(parsed.error + " (see topogrid --help)", exit_usage);
   const cli_options& o = parsed.value;
   if (o.help) {
-    fputs(cli_usage(), stdout);
+    fputs(cli_usage().c_str(), stdout);
+    return 0;
+  }
+  if (o.version) {
+    printf("%s\n", cli_version());
     return 0;
   }
 
@@ -50,11 +54,7 @@ int main(int argc, char** argv) {
   if (!run.ok()) return fail(run.error, exit_failure);
   const pipeline_output& r = run.value;
   if (o.time) print_times(r.times);
-  if (r.origin_was_default)
-    fprintf(stderr,
-            "topogrid: origin (%d, %d): the free pixel nearest the grid centre where the robot fits\n",
-            r.params.origin_x, r.params.origin_y);
-  if (r.truncated) fprintf(stderr, "topogrid: %s: graph truncated (a pool was full)\n", o.map_path.c_str());
+  for (const std::string& note : run_notes(map.value, o, r)) fprintf(stderr, "topogrid: %s\n", note.c_str());
 
   // Every file is written whole or not at all; a failing one does not undo those before it.
   if (!o.vedm_path.empty()) {

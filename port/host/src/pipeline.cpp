@@ -1,6 +1,7 @@
 #include "topogrid_host/pipeline.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include <chrono>
 
@@ -69,12 +70,36 @@ void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_opt
   }
 }
 
+std::string metres(double v) {
+  char buf[32];
+  snprintf(buf, sizeof buf, "%.3f", v);
+  return buf;
+}
+
+// --origin-world errors answer in the unit the user gave: metres, with the map's extent.
+void check_world_origin(const pipeline_output& out, const occupancy_map& map, point2 w, int64_t x,
+                        int64_t y) {
+  const std::string at = "--origin-world (" + metres(w.x) + ", " + metres(w.y) + ") m";
+  if (x < 0 || y < 0 || x >= map.width || y >= map.height) {
+    const double res = *map.resolution;
+    throw pipeline_problem{at + " is outside the map (x " + metres(map.origin_x) + " .. " +
+                           metres(map.origin_x + map.width * res) + " m, y " + metres(map.origin_y) + " .. " +
+                           metres(map.origin_y + map.height * res) + " m)"};
+  }
+  if (topogrid::is_occupied(
+          out.cells[static_cast<size_t>(y) * static_cast<size_t>(map.width) + static_cast<size_t>(x)],
+          out.params.binarize))
+    throw pipeline_problem{at + " is on an occupied pixel (" + std::to_string(x) + ", " + std::to_string(y) +
+                           ")"};
+}
+
 void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
   int64_t x = 0, y = 0;
   if (o.origin_world) {
     if (!map.has_world())
       throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
     map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
+    check_world_origin(out, map, *o.origin_world, x, y);
   } else if (o.origin_px) {
     x = static_cast<int64_t>(o.origin_px->x);
     y = static_cast<int64_t>(o.origin_px->y);
@@ -107,8 +132,11 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
     if (l_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--egvg is over the limit"};
     out.params.egvg_distance_half_px = length_to_half_px(l_px);
   }
-  double range_px = o.range ? to_px(*o.range, map, o)
-                            : static_cast<double>(map.width < map.height ? map.width : map.height);
+  // The whole map: the diagonal reaches every pixel from any origin.
+  const double whole_map = ceil(hypot(static_cast<double>(map.width), static_cast<double>(map.height)));
+  const double local_grid = static_cast<double>(map.width < map.height ? map.width : map.height);
+  out.range_was_default = !o.range;
+  double range_px = o.range ? to_px(*o.range, map, o) : map.has_world() ? whole_map : local_grid;
   range_px = ceil(range_px - 1e-9);
   if (range_px < 1) throw pipeline_problem{"--range is under one pixel"};
   // A range past the largest grid side reaches no further: clamp instead of refusing.
@@ -208,7 +236,11 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
   using R = result<pipeline_output>;
   pipeline_output out;
   try {
-    out.params.binarize = topogrid::occupancy_grid_binarization(o.unknown);
+    out.unknown_was_default = !o.unknown;
+    out.unknown = o.unknown         ? *o.unknown
+                  : map.has_world() ? topogrid::unknown_policy::occupied
+                                    : topogrid::unknown_policy::free;
+    out.params.binarize = topogrid::occupancy_grid_binarization(out.unknown);
     out.params.all_occupied = o.all_occupied;
     out.graph_params.keep = o.keep;
     out.cells = map.cells;

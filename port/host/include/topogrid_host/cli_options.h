@@ -1,7 +1,8 @@
 #ifndef TOPOGRID_HOST_CLI_OPTIONS_H
 #define TOPOGRID_HOST_CLI_OPTIONS_H
 // The command line of design.md ("The command line"), parsed into values, not yet into pixels:
-// which unit a length is in depends on the map (metres for a YAML map unless --px).
+// which unit a length is in depends on the map (metres for a YAML map unless --px), and so do
+// the defaults left empty here (pipeline.h resolves them by input kind).
 #include <optional>
 #include <string>
 #include <vector>
@@ -19,26 +20,39 @@ struct point2 {
 struct cli_options {
   std::string map_path;
   std::optional<double> robot_radius;  // D, in the map's length unit
-  std::optional<double> range;         // r
+  std::optional<double> range;         // r; none: the whole map (YAML) or min(w, h) px (plain image)
   std::optional<double> egvg;          // L
   bool lengths_in_px = false;          // --px
   std::optional<point2> origin_px;     // --origin (integers)
   std::optional<point2> origin_world;  // --origin-world (metres)
   bool all_occupied = false;
-  topogrid::unknown_policy unknown = topogrid::unknown_policy::free;
-  int median = 0;  // 0 = off, otherwise 3 or 5
+  std::optional<topogrid::unknown_policy> unknown;  // none: occupied (YAML) or free (plain image)
+  int median = 0;                                   // 0 = off, otherwise 3 or 5
   int smooth = 0;
   topogrid::keep_mode keep = topogrid::keep_mode::nearest;
+  // dev-graph's step 10 options go here at merge: --leaves robot|paper and --merge/--no-merge
+  // (fields `leaves` and `merge`, declared with the graph module's types).
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
   bool help = false;
+  bool version = false;
+
+  bool any_output() const {
+    return !json_path.empty() || !svg_path.empty() || !png_path.empty() || !vedm_path.empty() ||
+           !nodelink_path.empty() || !graphml_path.empty();
+  }
 };
 
-// Parses argv[1..]. The error is one line naming the option and the problem.
+// Parses argv[1..]: long options as "--opt value" or "--opt=value", the short forms of
+// cli_usage(), each option at most once. The error is one line naming the option and the problem.
 result<cli_options> parse_cli(const std::vector<std::string>& args);
 
-const char* cli_usage();
+// The --help text: every option, its short form and the defaults by input kind.
+std::string cli_usage();
+
+// "topogrid 0.1.0" (the project version), for --version and the outputs.
+const char* cli_version();
 
 }  // namespace topogrid_host
 

@@ -11,9 +11,20 @@
 
 namespace topogrid_host {
 
-// "The graph JSON" of design.md, plus: wx/wy (YAML maps), "pixel_offset", "origin_default",
-// "map" and "skeleton" counts. Pretty-printed, ends with a newline.
+// "The graph JSON" of design.md, version 2, plus: "generator", "origin_default", "defaults",
+// "map" (with the YAML's own origin), "pixel_offset" and "skeleton" counts. One header member
+// per line, then one vertex or edge per line; ends with a newline. Numbers are rounded as the
+// README's "Outputs" says.
 std::string graph_json(const occupancy_map& map, const cli_options& options, const pipeline_output& run);
+
+// The settings the tool chose by input kind rather than the user: "origin", "range", "unknown".
+std::vector<std::string> defaulted_settings(const pipeline_output& run);
+
+// The stderr lines of a run, without the "topogrid: " prefix: the defaults chosen (one line),
+// then one line per warning (a yaw not applied, a truncated or empty graph, a robot larger
+// than every free region, no output requested).
+std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& options,
+                                   const pipeline_output& run);
 
 // "TGVEDM1\n", "W H\n", then W*H little-endian int16 pairs (dx, dy), row-major;
 // (-32768, -32768) where no vector was computed.

@@ -36,6 +36,12 @@ struct pipeline_output {
   pipeline_output& operator=(const pipeline_output&) = delete;
 
   topogrid::skeleton_params params;
+  // The defaults by input kind (design.md "The command line"): a YAML map is a saved map, so
+  // unknown cells are occupied and the range covers the whole map; a plain image is a local
+  // grid as in the paper (unknown free, range min(w, h)). The flags say which the tool chose.
+  topogrid::unknown_policy unknown = topogrid::unknown_policy::free;
+  bool unknown_was_default = false;
+  bool range_was_default = false;
   bool origin_was_default = false;
   topogrid::graph_params graph_params;
   std::vector<int8_t> cells;  // the grid the steps saw (after step 1)
