@@ -176,3 +176,114 @@ TEST(EndToEnd, GivenSettingsAreNotDefaults) {
   DOUBLES_EQUAL(5.0, j["params"]["range_m"].get<double>(), 0);
   CHECK(j["map"]["origin"] == nlohmann::json({-10.0, -10.0, 0.0}));
 }
+
+// ---- pictures: the legend and the scale bar are drawn ----
+
+namespace {
+
+struct rendered {
+  topogrid_host::occupancy_map map;
+  topogrid_host::pipeline_output run;
+};
+
+rendered run_map(const std::vector<std::string>& args) {
+  using namespace topogrid_host;
+  const result<cli_options> o = parse_cli(args);
+  rendered r;
+  r.map = read_map(o.value.map_path).value;
+  result<pipeline_output> p = run_pipeline(r.map, o.value);
+  CHECK_TRUE_TEXT(p.ok(), p.error.c_str());
+  r.run = std::move(p.value);
+  return r;
+}
+
+// Pixels of exactly colour c in rows [y0, y1).
+size_t count_colour(const topogrid_host::picture& pic, topogrid_host::rgb8 c, int32_t y0, int32_t y1) {
+  size_t n = 0;
+  for (int32_t y = y0; y < y1; ++y)
+    for (int32_t x = 0; x < pic.width; ++x) {
+      const uint8_t* p =
+          &pic.rgb[(static_cast<size_t>(y) * static_cast<size_t>(pic.width) + static_cast<size_t>(x)) * 3u];
+      n += p[0] == c.r && p[1] == c.g && p[2] == c.b;
+    }
+  return n;
+}
+
+// The longest horizontal run of black pixels in rows [y0, y1).
+int32_t longest_black_run(const topogrid_host::picture& pic, int32_t y0, int32_t y1) {
+  int32_t best = 0;
+  for (int32_t y = y0; y < y1; ++y) {
+    int32_t run = 0;
+    for (int32_t x = 0; x < pic.width; ++x) {
+      const uint8_t* p =
+          &pic.rgb[(static_cast<size_t>(y) * static_cast<size_t>(pic.width) + static_cast<size_t>(x)) * 3u];
+      run = (p[0] == 0 && p[1] == 0 && p[2] == 0) ? run + 1 : 0;
+      best = std::max(best, run);
+    }
+  }
+  return best;
+}
+
+}  // namespace
+
+TEST_GROUP(Pictures){};
+
+TEST(Pictures, PngHasALegendOfEveryColourAndAScaleBarInMetres) {
+  const rendered r = run_map({std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.yaml", "-r", "0.15"});
+  const topogrid_host::picture pic = topogrid_host::render_png_picture(r.map, r.run);
+  LONGS_EQUAL(3, pic.scale);  // 384 px map, enlarged 3 times
+  LONGS_EQUAL(384 * 3, pic.map_height);
+  CHECK(pic.height > pic.map_height + 40);  // the legend strip below the map
+  // Every legend colour stands in the strip, as a swatch of at least 8 x 8 exact pixels
+  // (antialiasing touches only the rims).
+  const std::vector<topogrid_host::rgb8> legend = {{235, 130, 30},
+                                                   {250, 165, 200},
+                                                   {225, 70, 150},
+                                                   {150, 0, 20},
+                                                   {0, 150, 60},
+                                                   topogrid_host::degree_colour(1),
+                                                   topogrid_host::degree_colour(2),
+                                                   topogrid_host::degree_colour(3),
+                                                   topogrid_host::degree_colour(4)};
+  for (const topogrid_host::rgb8& c : legend) {
+    const size_t n = count_colour(pic, c, pic.map_height, pic.height);
+    CHECK_TRUE_TEXT(n >= 20, ("legend colour " + std::to_string(c.r) + "," + std::to_string(c.g) + "," +
+                              std::to_string(c.b) + ": " + std::to_string(n) + " px")
+                                 .c_str());
+  }
+  // The scale bar: a solid black bar whose length is 1, 2 or 5 times a power of ten metres.
+  const int32_t bar = longest_black_run(pic, pic.map_height, pic.height);
+  CHECK_TRUE_TEXT(bar >= 40, std::to_string(bar).c_str());
+  const double metres = bar * 0.05 / pic.scale;
+  const double mantissa = metres / pow(10.0, floor(log10(metres) + 1e-9));
+  CHECK_TRUE_TEXT(fabs(mantissa - 1) < 0.02 || fabs(mantissa - 2) < 0.04 || fabs(mantissa - 5) < 0.1,
+                  std::to_string(metres).c_str());
+  // And none of the legend is painted over the map: the map area's top-left pixel is unknown grey.
+  LONGS_EQUAL(175, pic.rgb[0]);
+}
+
+// cairo writes SVG colours as percentages: "rgb(0%,35.294118%,100%)".
+std::string cairo_svg_colour(topogrid_host::rgb8 c) {
+  auto pct = [](uint8_t v) {
+    char buf[32];
+    snprintf(buf, sizeof buf, "%.6f", v * 100.0 / 255.0);
+    std::string s = buf;
+    while (s.back() == '0') s.pop_back();
+    if (s.back() == '.') s.pop_back();
+    return s + "%";
+  };
+  return "rgb(" + pct(c.r) + "," + pct(c.g) + "," + pct(c.b) + ")";
+}
+
+TEST(Pictures, SvgDrawsTheLegendAndTheGraphAsVectors) {
+  const rendered r = run_map({std::string(TOPOGRID_TEST_DATA_DIR) + "/maps/tb3_world.yaml", "-r", "0.15"});
+  const std::string svg = topogrid_host::svg_picture(r.map, r.run);
+  CHECK(svg.find("<svg") != std::string::npos);
+  CHECK(svg.find("width=\"1152px\"") != std::string::npos);
+  CHECK(svg.find("data:image/png;base64,") != std::string::npos);  // the map layers
+  CHECK(svg.find("<symbol") != std::string::npos);                 // the legend's glyphs
+  for (uint32_t degree = 1; degree <= 4; ++degree) {
+    const std::string colour = cairo_svg_colour(topogrid_host::degree_colour(degree));
+    CHECK_TRUE_TEXT(svg.find(colour) != std::string::npos, colour.c_str());
+  }
+}

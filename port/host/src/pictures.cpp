@@ -1,12 +1,19 @@
-// Pictures a person can judge a skeleton by: the map in grey, the reached zone tinted blue,
-// seeds orange, skeleton pixels pink (kept component darker), graph edges dark red, vertices
-// as dots coloured by degree, the origin as a green cross.
+// Pictures a person can judge a skeleton by, drawn with cairo (Debian's libcairo2-dev) so the
+// PNG and the SVG come from the same drawing code, antialiased: the map in grey, the reached
+// zone tinted blue, seeds orange, skeleton pixels pink (kept component darker) as a raster of
+// map pixels; over it the graph edges dark red, vertices as dots coloured by degree, the
+// origin as a green cross; below the map a legend of every colour (with the counts) and a
+// scale bar in metres (pixels for a plain image).
+#include <cairo-svg.h>
+#include <cairo.h>
 #include <math.h>
 #include <stdio.h>
 
+#include <memory>
+
 #include "topogrid_host/image.h"
-#include "topogrid_host/units.h"
 #include "topogrid_host/outputs.h"
+#include "topogrid_host/units.h"
 
 namespace topogrid_host {
 namespace {
@@ -16,6 +23,9 @@ constexpr rgb8 skeleton_colour{250, 165, 200};
 constexpr rgb8 kept_colour{225, 70, 150};
 constexpr rgb8 graph_edge_colour{150, 0, 20};
 constexpr rgb8 origin_colour{0, 150, 60};
+constexpr rgb8 free_grey{245, 245, 245};
+constexpr rgb8 legend_paper{255, 255, 255};
+constexpr rgb8 ink{0, 0, 0};
 
 rgb8 map_grey(int8_t v) {
   if (v < 0) return {175, 175, 175};                          // unknown
@@ -35,48 +45,269 @@ int32_t picture_scale(const occupancy_map& map) {
   return s < 1 ? 1 : s > 4 ? 4 : s;
 }
 
-struct canvas {
-  picture& pic;
-  void put(int32_t x, int32_t y, rgb8 c) {
-    if (x < 0 || y < 0 || x >= pic.width || y >= pic.height) return;
-    uint8_t* p =
-        &pic.rgb[(static_cast<size_t>(y) * static_cast<size_t>(pic.width) + static_cast<size_t>(x)) * 3u];
-    p[0] = c.r;
-    p[1] = c.g;
-    p[2] = c.b;
-  }
-  // A map pixel as an s x s block.
-  void block(int32_t mx, int32_t my, rgb8 c) {
-    for (int32_t dy = 0; dy < pic.scale; ++dy)
-      for (int32_t dx = 0; dx < pic.scale; ++dx) put(mx * pic.scale + dx, my * pic.scale + dy, c);
-  }
-  void disk(double cx, double cy, double r, rgb8 fill, rgb8 rim) {
-    const int32_t x0 = static_cast<int32_t>(floor(cx - r - 1)), x1 = static_cast<int32_t>(ceil(cx + r + 1));
-    const int32_t y0 = static_cast<int32_t>(floor(cy - r - 1)), y1 = static_cast<int32_t>(ceil(cy + r + 1));
-    for (int32_t y = y0; y <= y1; ++y) {
-      for (int32_t x = x0; x <= x1; ++x) {
-        const double d = hypot(x + 0.5 - cx, y + 0.5 - cy);
-        if (d <= r)
-          put(x, y, fill);
-        else if (d <= r + 1.0)
-          put(x, y, rim);
-      }
-    }
-  }
-  void line(double ax, double ay, double bx, double by, rgb8 c) {
-    const double len = hypot(bx - ax, by - ay);
-    const int32_t steps = static_cast<int32_t>(ceil(len)) + 1;
-    for (int32_t i = 0; i <= steps; ++i) {
-      const double t = static_cast<double>(i) / steps;
-      put(static_cast<int32_t>(floor(ax + (bx - ax) * t)), static_cast<int32_t>(floor(ay + (by - ay) * t)),
-          c);
-    }
-  }
-};
-
 // Centre of a map position (pixel units, integer = pixel centre) in picture coordinates.
 double to_picture(double v, int32_t scale) {
   return (v + 0.5) * scale;
+}
+
+void set_colour(cairo_t* cr, rgb8 c) {
+  cairo_set_source_rgb(cr, c.r / 255.0, c.g / 255.0, c.b / 255.0);
+}
+
+using surface_ptr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
+using context_ptr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
+
+// The map layers as a cairo image (xRGB, native order).
+surface_ptr raster_surface(const picture& raster) {
+  surface_ptr s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, raster.width, raster.height),
+                cairo_surface_destroy);
+  cairo_surface_flush(s.get());
+  unsigned char* data = cairo_image_surface_get_data(s.get());
+  const int stride = cairo_image_surface_get_stride(s.get());
+  for (int32_t y = 0; y < raster.height; ++y) {
+    uint32_t* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * static_cast<size_t>(stride));
+    for (int32_t x = 0; x < raster.width; ++x) {
+      const uint8_t* p =
+          &raster.rgb[(static_cast<size_t>(y) * static_cast<size_t>(raster.width) + static_cast<size_t>(x)) *
+                      3u];
+      row[x] = (uint32_t(p[0]) << 16) | (uint32_t(p[1]) << 8) | p[2];
+    }
+  }
+  cairo_surface_mark_dirty(s.get());
+  return s;
+}
+
+// ---- the legend: entries laid out in rows under the map, then the scale bar ----
+
+struct legend_entry {
+  enum shape { square, line, disk, cross } kind;
+  rgb8 colour;
+  std::string label;
+};
+
+struct layout {
+  int32_t scale = 1;
+  int32_t map_width = 0, map_height = 0;  // the map area, picture pixels
+  int32_t width = 0, height = 0;          // the whole picture
+  double font = 13, row = 20, pad = 8;
+  std::vector<legend_entry> entries;
+  std::vector<std::pair<double, double>> at;  // each entry's top-left corner
+  std::string title;
+  double scale_bar_px = 0;  // picture pixels
+  std::string scale_label;
+  double scale_x = 0, scale_y = 0;
+};
+
+std::string count_text(const char* what, size_t n) {
+  return std::string(what) + " (" + std::to_string(n) + ")";
+}
+
+std::vector<legend_entry> legend_entries(const pipeline_output& run) {
+  size_t by_degree[5] = {0, 0, 0, 0, 0};
+  for (const topogrid::graph_vertex& v : run.vertices) ++by_degree[v.degree < 4 ? v.degree : 4];
+  std::vector<legend_entry> e = {
+      {legend_entry::square, tint_reached(free_grey), "reached zone"},
+      {legend_entry::square, seed_colour, "seeds"},
+      {legend_entry::square, skeleton_colour, "skeleton"},
+      {legend_entry::square, kept_colour, "kept skeleton"},
+      {legend_entry::line, graph_edge_colour, count_text("graph edges", run.edges.size())},
+  };
+  if (by_degree[0]) e.push_back({legend_entry::disk, degree_colour(0), count_text("degree 0", by_degree[0])});
+  e.push_back({legend_entry::disk, degree_colour(1), count_text("degree 1", by_degree[1])});
+  e.push_back({legend_entry::disk, degree_colour(2), count_text("degree 2", by_degree[2])});
+  e.push_back({legend_entry::disk, degree_colour(3), count_text("degree 3", by_degree[3])});
+  e.push_back({legend_entry::disk, degree_colour(4), count_text("degree 4+", by_degree[4])});
+  e.push_back({legend_entry::cross, origin_colour, "origin"});
+  return e;
+}
+
+// 1, 2 or 5 times a power of ten, at most `limit`.
+double nice_length(double limit) {
+  const double p = pow(10.0, floor(log10(limit)));
+  for (double m : {5.0, 2.0, 1.0})
+    if (m * p <= limit) return m * p;
+  return p;
+}
+
+std::string length_label(double v, const char* unit) {
+  char buf[48];
+  snprintf(buf, sizeof buf, v >= 1 ? "%.0f %s" : "%g %s", v, unit);
+  return buf;
+}
+
+layout make_layout(cairo_t* measure, const occupancy_map& map, const pipeline_output& run) {
+  layout L;
+  L.scale = picture_scale(map);
+  L.map_width = map.width * L.scale;
+  L.map_height = map.height * L.scale;
+  L.width = L.map_width < 360 ? 360 : L.map_width;  // room for the legend under a narrow map
+  L.font = L.width >= 900 ? 15 : 12;
+  L.row = L.font * 1.6;
+  L.pad = L.font * 0.6;
+  L.entries = legend_entries(run);
+  cairo_select_font_face(measure, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(measure, L.font);
+
+  const double robot_px = run.params.robot_radius_half_px / 2.0;
+  char d[96];
+  if (map.has_world())
+    snprintf(d, sizeof d, "robot radius D = %.2f m (%.1f px), %.3g m/px", robot_px * *map.resolution,
+             robot_px, *map.resolution);
+  else
+    snprintf(d, sizeof d, "robot radius D = %.1f px", robot_px);
+  L.title = d;
+
+  // Entries flow left to right, wrapping; the first row is the title line.
+  double x = L.pad, y = L.map_height + L.pad + L.row;
+  const double swatch = L.font;
+  for (const legend_entry& e : L.entries) {
+    cairo_text_extents_t t;
+    cairo_text_extents(measure, e.label.c_str(), &t);
+    const double w = swatch + L.font * 0.5 + t.x_advance + L.font * 1.2;
+    if (x + w > L.width - L.pad && x > L.pad) {
+      x = L.pad;
+      y += L.row;
+    }
+    L.at.push_back({x, y});
+    x += w;
+  }
+  // The scale bar on its own row: a quarter of the width at most, in map units.
+  const double unit_px = map.has_world() ? L.scale / *map.resolution : L.scale;  // picture px per m (or px)
+  const double bar_units = nice_length((L.width / 4.0) / unit_px);
+  L.scale_bar_px = bar_units * unit_px;
+  L.scale_label = length_label(bar_units, map.has_world() ? "m" : "px");
+  L.scale_x = L.pad;
+  L.scale_y = y + L.row;
+  L.height = static_cast<int32_t>(ceil(L.scale_y + L.row + L.pad));
+  return L;
+}
+
+void draw_entry(cairo_t* cr, const layout& L, const legend_entry& e, double x, double y) {
+  const double s = L.font, cy = y + s / 2;
+  cairo_new_path(cr);  // the previous label left a current point: no line from it
+  switch (e.kind) {
+    case legend_entry::square:
+      cairo_rectangle(cr, floor(x), floor(y), s, s);
+      set_colour(cr, e.colour);
+      cairo_fill_preserve(cr);
+      set_colour(cr, {90, 90, 90});
+      cairo_set_line_width(cr, 1);
+      cairo_stroke(cr);
+      break;
+    case legend_entry::line:
+      cairo_rectangle(cr, floor(x), floor(cy) - 1, s, 3);
+      set_colour(cr, e.colour);
+      cairo_fill(cr);
+      break;
+    case legend_entry::disk:
+      cairo_arc(cr, x + s / 2, cy, s / 2, 0, 2 * M_PI);
+      set_colour(cr, e.colour);
+      cairo_fill_preserve(cr);
+      set_colour(cr, ink);
+      cairo_set_line_width(cr, 1);
+      cairo_stroke(cr);
+      break;
+    case legend_entry::cross:
+      set_colour(cr, e.colour);
+      cairo_rectangle(cr, floor(x), floor(cy) - 1, s, 3);
+      cairo_rectangle(cr, floor(x + s / 2) - 1, floor(y), 3, s);
+      cairo_fill(cr);
+      break;
+  }
+  set_colour(cr, ink);
+  cairo_move_to(cr, x + s * 1.5, y + s * 0.85);
+  cairo_show_text(cr, e.label.c_str());
+}
+
+void draw_legend(cairo_t* cr, const layout& L) {
+  cairo_rectangle(cr, 0, L.map_height, L.width, L.height - L.map_height);
+  set_colour(cr, legend_paper);
+  cairo_fill(cr);
+  cairo_select_font_face(cr, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+  cairo_set_font_size(cr, L.font);
+  set_colour(cr, ink);
+  cairo_move_to(cr, L.pad, L.map_height + L.pad + L.font * 0.85);
+  cairo_show_text(cr, L.title.c_str());
+  for (size_t i = 0; i < L.entries.size(); ++i)
+    draw_entry(cr, L, L.entries[i], L.at[i].first, L.at[i].second);
+  // Scale bar: a black bar with end ticks, the length above its right end.
+  const double x0 = floor(L.scale_x), y0 = floor(L.scale_y + L.font * 0.6);
+  set_colour(cr, ink);
+  cairo_rectangle(cr, x0, y0, round(L.scale_bar_px), 4);
+  cairo_rectangle(cr, x0, y0 - 5, 2, 9);
+  cairo_rectangle(cr, x0 + round(L.scale_bar_px) - 2, y0 - 5, 2, 9);
+  cairo_fill(cr);
+  cairo_move_to(cr, x0 + round(L.scale_bar_px) + L.font * 0.6, y0 + 5);
+  cairo_show_text(cr, L.scale_label.c_str());
+}
+
+// The graph over the map layers: edges from vertex centre through the pixels to vertex centre.
+void draw_graph(cairo_t* cr, const layout& L, const pipeline_output& run) {
+  const int32_t s = L.scale;
+  set_colour(cr, graph_edge_colour);
+  cairo_set_line_width(cr, 0.6 * s + 0.6);
+  cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const topogrid::graph_edge& e : run.edges) {
+    const topogrid::graph_vertex& a = run.vertices[e.a];
+    const topogrid::graph_vertex& b = run.vertices[e.b];
+    cairo_move_to(cr, to_picture(q4_to_px(a.x_q4), s), to_picture(q4_to_px(a.y_q4), s));
+    for (uint32_t k = 0; k < e.pixel_count; ++k) {
+      const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
+      cairo_line_to(cr, to_picture(p.x, s), to_picture(p.y, s));
+    }
+    cairo_line_to(cr, to_picture(q4_to_px(b.x_q4), s), to_picture(q4_to_px(b.y_q4), s));
+    cairo_stroke(cr);
+  }
+  const double radius = 1.5 + s;
+  cairo_set_line_width(cr, 1);
+  for (const topogrid::graph_vertex& v : run.vertices) {
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, to_picture(q4_to_px(v.x_q4), s), to_picture(q4_to_px(v.y_q4), s), radius, 0, 2 * M_PI);
+    set_colour(cr, degree_colour(v.degree));
+    cairo_fill_preserve(cr);
+    set_colour(cr, ink);
+    cairo_stroke(cr);
+  }
+  // The origin: a green cross with a white halo, visible on any colour.
+  const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s);
+  const double arm = 4.0 * s + 3.0;
+  cairo_move_to(cr, ox - arm, oy);
+  cairo_line_to(cr, ox + arm, oy);
+  cairo_move_to(cr, ox, oy - arm);
+  cairo_line_to(cr, ox, oy + arm);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_BUTT);
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_set_line_width(cr, 5);
+  cairo_stroke_preserve(cr);
+  set_colour(cr, origin_colour);
+  cairo_set_line_width(cr, 3);
+  cairo_stroke(cr);
+}
+
+void draw_picture(cairo_t* cr, const layout& L, const occupancy_map& map, const pipeline_output& run) {
+  cairo_set_source_rgb(cr, 1, 1, 1);
+  cairo_paint(cr);
+  // Enlarged before cairo sees it: SVG viewers would smooth a scaled image (cairo writes no
+  // image-rendering hint), and map pixels must stay square.
+  const picture raster = render_raster(map, run, L.scale);
+  const surface_ptr image = raster_surface(raster);
+  cairo_set_source_surface(cr, image.get(), 0, 0);
+  cairo_rectangle(cr, 0, 0, raster.width, raster.height);
+  cairo_fill(cr);
+  draw_graph(cr, L, run);
+  draw_legend(cr, L);
+}
+
+layout measured_layout(const occupancy_map& map, const pipeline_output& run) {
+  const surface_ptr scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), cairo_surface_destroy);
+  const context_ptr cr(cairo_create(scratch.get()), cairo_destroy);
+  return make_layout(cr.get(), map, run);
+}
+
+cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
+  static_cast<std::string*>(closure)->append(reinterpret_cast<const char*>(data), length);
+  return CAIRO_STATUS_SUCCESS;
 }
 
 }  // namespace
@@ -102,7 +333,6 @@ picture render_raster(const occupancy_map& map, const pipeline_output& run, int3
   pic.width = map.width * scale;
   pic.height = map.height * scale;
   pic.rgb.assign(static_cast<size_t>(pic.width) * static_cast<size_t>(pic.height) * 3u, 0);
-  canvas c{pic};
   for (int32_t y = 0; y < map.height; ++y) {
     for (int32_t x = 0; x < map.width; ++x) {
       const uint8_t f = run.ws.flags_at(x, y);
@@ -110,129 +340,64 @@ picture render_raster(const occupancy_map& map, const pipeline_output& run, int3
       if (f & topogrid::flag::reached) col = tint_reached(col);
       if (f & topogrid::flag::seed) col = seed_colour;
       if (f & topogrid::flag::edge) col = (f & topogrid::flag::graph_keep) ? kept_colour : skeleton_colour;
-      c.block(x, y, col);
+      for (int32_t dy = 0; dy < scale; ++dy) {
+        uint8_t* p =
+            &pic.rgb[((static_cast<size_t>(y) * static_cast<size_t>(scale) + static_cast<size_t>(dy)) *
+                          static_cast<size_t>(pic.width) +
+                      static_cast<size_t>(x) * static_cast<size_t>(scale)) *
+                     3u];
+        for (int32_t dx = 0; dx < scale; ++dx, p += 3) {
+          p[0] = col.r;
+          p[1] = col.g;
+          p[2] = col.b;
+        }
+      }
     }
   }
   return pic;
 }
 
 picture render_png_picture(const occupancy_map& map, const pipeline_output& run) {
-  picture pic = render_raster(map, run, picture_scale(map));
-  canvas c{pic};
-  const int32_t s = pic.scale;
-  for (const topogrid::graph_edge& e : run.edges) {
-    for (uint32_t k = 0; k < e.pixel_count; ++k) {
-      const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
-      c.block(p.x, p.y, graph_edge_colour);
-    }
-    // The chain stops at the vertex zones: join its ends to the vertex centres.
-    if (e.pixel_count == 0) continue;
-    const topogrid::graph_pixel& first = run.pixels[e.first_pixel];
-    const topogrid::graph_pixel& last = run.pixels[e.first_pixel + e.pixel_count - 1];
-    const topogrid::graph_vertex& a = run.vertices[e.a];
-    const topogrid::graph_vertex& b = run.vertices[e.b];
-    c.line(to_picture(q4_to_px(a.x_q4), s), to_picture(q4_to_px(a.y_q4), s), to_picture(first.x, s),
-           to_picture(first.y, s), graph_edge_colour);
-    c.line(to_picture(last.x, s), to_picture(last.y, s), to_picture(q4_to_px(b.x_q4), s),
-           to_picture(q4_to_px(b.y_q4), s), graph_edge_colour);
+  const layout L = measured_layout(map, run);
+  const surface_ptr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, L.width, L.height),
+                            cairo_surface_destroy);
+  {
+    const context_ptr cr(cairo_create(surface.get()), cairo_destroy);
+    draw_picture(cr.get(), L, map, run);
   }
-  const double radius = 1.5 + s;
-  for (const topogrid::graph_vertex& v : run.vertices)
-    c.disk(to_picture(q4_to_px(v.x_q4), s), to_picture(q4_to_px(v.y_q4), s), radius, degree_colour(v.degree),
-           {0, 0, 0});
-  const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s);
-  const double arm = 4.0 * s + 3.0;
-  for (int d = -1; d <= 1; ++d) {  // a cross three pixels thick
-    c.line(ox - arm, oy + d, ox + arm, oy + d, origin_colour);
-    c.line(ox + d, oy - arm, ox + d, oy + arm, origin_colour);
+  cairo_surface_flush(surface.get());
+  picture pic;
+  pic.width = L.width;
+  pic.height = L.height;
+  pic.scale = L.scale;
+  pic.map_height = L.map_height;
+  pic.rgb.resize(static_cast<size_t>(L.width) * static_cast<size_t>(L.height) * 3u);
+  const unsigned char* data = cairo_image_surface_get_data(surface.get());
+  const int stride = cairo_image_surface_get_stride(surface.get());
+  uint8_t* out = pic.rgb.data();
+  for (int32_t y = 0; y < L.height; ++y) {
+    const uint32_t* row =
+        reinterpret_cast<const uint32_t*>(data + static_cast<size_t>(y) * static_cast<size_t>(stride));
+    for (int32_t x = 0; x < L.width; ++x) {
+      *out++ = static_cast<uint8_t>(row[x] >> 16);
+      *out++ = static_cast<uint8_t>(row[x] >> 8);
+      *out++ = static_cast<uint8_t>(row[x]);
+    }
   }
   return pic;
 }
 
-namespace {
-
-std::string base64(const std::string& bytes) {
-  static const char digits[] = "ABCDEFGHIJKLMNOPQRSTUVWXYZabcdefghijklmnopqrstuvwxyz0123456789+/";
-  std::string out;
-  out.reserve((bytes.size() + 2) / 3 * 4);
-  size_t i = 0;
-  for (; i + 2 < bytes.size(); i += 3) {
-    const uint32_t v =
-        (uint32_t(uint8_t(bytes[i])) << 16) | (uint32_t(uint8_t(bytes[i + 1])) << 8) | uint8_t(bytes[i + 2]);
-    out += digits[v >> 18];
-    out += digits[(v >> 12) & 63];
-    out += digits[(v >> 6) & 63];
-    out += digits[v & 63];
-  }
-  if (i < bytes.size()) {
-    const bool two = i + 1 < bytes.size();
-    const uint32_t v =
-        (uint32_t(uint8_t(bytes[i])) << 16) | (two ? uint32_t(uint8_t(bytes[i + 1])) << 8 : 0u);
-    out += digits[v >> 18];
-    out += digits[(v >> 12) & 63];
-    out += two ? digits[(v >> 6) & 63] : '=';
-    out += '=';
-  }
-  return out;
-}
-
-std::string hex(rgb8 c) {
-  char buf[8];
-  snprintf(buf, sizeof buf, "#%02x%02x%02x", c.r, c.g, c.b);
-  return buf;
-}
-
-std::string num(double v) {
-  char buf[32];
-  snprintf(buf, sizeof buf, "%.2f", v);
-  return buf;
-}
-
-}  // namespace
-
 std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
-  const int32_t s = picture_scale(map);
-  const picture raster = render_raster(map, run, s);
-  result<std::string> png = encode_png_rgb(raster.width, raster.height, raster.rgb);
-  std::string svg = "<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n";
-  svg += "<svg xmlns=\"http://www.w3.org/2000/svg\" xmlns:xlink=\"http://www.w3.org/1999/xlink\" width=\"" +
-         std::to_string(raster.width) + "\" height=\"" + std::to_string(raster.height) + "\" viewBox=\"0 0 " +
-         std::to_string(raster.width) + " " + std::to_string(raster.height) + "\">\n";
-  svg +=
-      "<!-- topogrid: map grey, reached zone blue, seeds orange, skeleton pink (kept darker), graph edges "
-      "dark red, "
-      "vertices by degree (1 yellow, 2 green, 3 blue, 4+ purple), origin green cross -->\n";
-  if (png.ok())
-    svg += "<image x=\"0\" y=\"0\" width=\"" + std::to_string(raster.width) + "\" height=\"" +
-           std::to_string(raster.height) +
-           "\" style=\"image-rendering:pixelated\" xlink:href=\"data:image/png;base64," + base64(png.value) +
-           "\"/>\n";
-  svg += "<g fill=\"none\" stroke=\"" + hex(graph_edge_colour) + "\" stroke-width=\"" + num(0.6 * s + 0.6) +
-         "\" stroke-linejoin=\"round\">\n";
-  for (size_t i = 0; i < run.edges.size(); ++i) {
-    const topogrid::graph_edge& e = run.edges[i];
-    const topogrid::graph_vertex& a = run.vertices[e.a];
-    const topogrid::graph_vertex& b = run.vertices[e.b];
-    std::string points = num(to_picture(q4_to_px(a.x_q4), s)) + "," + num(to_picture(q4_to_px(a.y_q4), s));
-    for (uint32_t k = 0; k < e.pixel_count; ++k) {
-      const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
-      points += " " + num(to_picture(p.x, s)) + "," + num(to_picture(p.y, s));
-    }
-    points += " " + num(to_picture(q4_to_px(b.x_q4), s)) + "," + num(to_picture(q4_to_px(b.y_q4), s));
-    svg += "<polyline id=\"e" + std::to_string(i) + "\" points=\"" + points + "\"/>\n";
-  }
-  svg += "</g>\n<g stroke=\"#000\" stroke-width=\"1\">\n";
-  for (size_t i = 0; i < run.vertices.size(); ++i) {
-    const topogrid::graph_vertex& v = run.vertices[i];
-    svg += "<circle id=\"v" + std::to_string(i) + "\" cx=\"" + num(to_picture(q4_to_px(v.x_q4), s)) +
-           "\" cy=\"" + num(to_picture(q4_to_px(v.y_q4), s)) + "\" r=\"" + num(1.5 + s) + "\" fill=\"" +
-           hex(degree_colour(v.degree)) + "\"/>\n";
-  }
-  const double ox = to_picture(run.params.origin_x, s), oy = to_picture(run.params.origin_y, s),
-               arm = 4.0 * s + 3.0;
-  svg += "</g>\n<path d=\"M" + num(ox - arm) + "," + num(oy) + " H" + num(ox + arm) + " M" + num(ox) + "," +
-         num(oy - arm) + " V" + num(oy + arm) + "\" stroke=\"" + hex(origin_colour) +
-         "\" stroke-width=\"3\"/>\n</svg>\n";
+  const layout L = measured_layout(map, run);
+  std::string svg;
+  {
+    const surface_ptr surface(cairo_svg_surface_create_for_stream(append_to_string, &svg, L.width, L.height),
+                              cairo_surface_destroy);
+    cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);  // as the PNG: 1 unit = 1 pixel
+    const context_ptr cr(cairo_create(surface.get()), cairo_destroy);
+    draw_picture(cr.get(), L, map, run);
+    cairo_show_page(cr.get());
+  }  // the surface writes its last bytes when destroyed
   return svg;
 }
 

@@ -31,17 +31,20 @@ std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& 
 std::string vedm_dump(const pipeline_output& run);
 
 // The picture as RGB pixels, `scale` picture pixels per map pixel: map in grey, reached zone
-// tinted, seeds, skeleton pixels, graph edges, vertices coloured by degree, origin marked.
+// tinted, seeds, skeleton pixels, graph edges, vertices coloured by degree, origin marked; rows
+// from map_height on hold the legend (every colour, with counts) and a scale bar in metres.
 struct picture {
   int32_t width = 0, height = 0, scale = 1;
+  int32_t map_height = 0;  // rows of the map area; the legend is below it
   std::vector<uint8_t> rgb;
 };
-// Only the map layers (grey map, zone, seeds, skeleton): the SVG draws the graph as vectors.
+// Only the map layers (grey map, zone, seeds, skeleton), `scale` pixels per map pixel.
 picture render_raster(const occupancy_map& map, const pipeline_output& run, int32_t scale);
+// The whole picture (cairo, antialiased); the SVG draws the same with the graph as vectors.
 picture render_png_picture(const occupancy_map& map, const pipeline_output& run);
 std::string svg_picture(const occupancy_map& map, const pipeline_output& run);
 
-// The colour of a vertex of a given degree (shared by the PNG and the SVG legend).
+// The colour of a vertex of a given degree (the dots and the legend).
 struct rgb8 {
   uint8_t r, g, b;
 };
