@@ -10,6 +10,8 @@
 // coordinates (metres) of x/y exactly as given (map_server pixel centres), without the offset.
 #include <math.h>
 
+#include <utility>
+
 #include "number_text.h"
 #include "topogrid_host/outputs.h"
 #include "topogrid_host/units.h"
@@ -51,6 +53,19 @@ struct json_text {
     first = false;
   }
   void line() { out += '\n'; }
+  // The next group of header members on its own line.
+  void next_line() {
+    out += ",\n";
+    first = true;
+  }
+  void integer(const char* name, long long v) {
+    key(name);
+    put_int(out, v);
+  }
+  void text(const char* name, const std::string& v) {
+    key(name);
+    put_json_string(out, v);
+  }
   void boolean(bool b) { out += b ? "true" : "false"; }
   void null() { out += "null"; }
 };
@@ -74,28 +89,30 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   out.reserve(4096 + run.vertices.size() * 128 + run.edges.size() * 160 +
               run.pixels.size() * (world ? 40 : 12));
   auto metres = [&](double px) { put_fixed(out, px * res, md); };
+  // A pixel length and, with a resolution, its metre twin.
+  auto length_pair = [&](const char* px_key, const char* m_key, double px, int decimals) {
+    j.key(px_key);
+    put_fixed(out, px, decimals);
+    if (world) {
+      j.key(m_key);
+      metres(px);
+    }
+  };
 
   j.open('{');
   j.line();
-  j.key("format");
-  put_json_string(out, "topogrid-graph");
-  j.key("version");
-  put_int(out, 2);
-  j.key("generator");
-  put_json_string(out, cli_version());
-  out += ",\n";
-  j.first = true;
-  j.key("width");
-  put_int(out, map.width);
-  j.key("height");
-  put_int(out, map.height);
+  j.text("format", "topogrid-graph");
+  j.integer("version", 2);
+  j.text("generator", cli_version());
+  j.next_line();
+  j.integer("width", map.width);
+  j.integer("height", map.height);
   j.key("resolution");
   if (world)
     put_shortest(out, res);
   else
     j.null();
-  out += ",\n";
-  j.first = true;
+  j.next_line();
   // The wavefront origin (the robot's pixel), not the map's YAML origin (in "map").
   j.key("origin_px");
   out += '[';
@@ -127,18 +144,8 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   j.key("params");
   j.open('{');
   const double robot_px = run.params.robot_radius_half_px / 2.0;
-  j.key("robot_radius_px");
-  put_fixed(out, robot_px, 1);
-  if (world) {
-    j.key("robot_radius_m");
-    metres(robot_px);
-  }
-  j.key("range_px");
-  put_int(out, run.params.range_px);
-  if (world) {
-    j.key("range_m");
-    metres(run.params.range_px);
-  }
+  length_pair("robot_radius_px", "robot_radius_m", robot_px, 1);
+  length_pair("range_px", "range_m", run.params.range_px, 0);
   j.key("egvg_px");
   if (run.params.egvg_distance_half_px)
     put_fixed(out, run.params.egvg_distance_half_px / 2.0, 1);
@@ -153,10 +160,8 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   }
   j.key("wavefront");
   j.boolean(!run.params.all_occupied);
-  j.key("unknown");
-  put_json_string(out, run.unknown == topogrid::unknown_policy::free ? "free" : "occupied");
-  j.key("keep");
-  put_json_string(out, keep_name(o.keep));
+  j.text("unknown", run.unknown == topogrid::unknown_policy::free ? "free" : "occupied");
+  j.text("keep", keep_name(o.keep));
   // dev-graph: "leaves" and "merge" are written here at merge.
   j.key("median");
   if (o.median)
@@ -169,15 +174,12 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   else
     j.null();
   j.close('}');
-  out += ",\n";
+  j.next_line();
 
-  j.first = true;
   j.key("map");
   j.open('{');
-  j.key("file");
-  put_json_string(out, o.map_path);
-  j.key("mode");
-  put_json_string(out, map_mode_name(map.interpretation.mode));
+  j.text("file", o.map_path);
+  j.text("mode", map_mode_name(map.interpretation.mode));
   j.key("negate");
   j.boolean(map.interpretation.negate);
   j.key("occupied_thresh");
@@ -195,33 +197,24 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     out += ']';
   }
   j.close('}');
-  out += ",\n";
+  j.next_line();
 
-  j.first = true;
   j.key("pixel_offset");
   out += "0.5";
   j.key("skeleton");
   j.open('{');
-  j.key("reached");
-  put_int(out, run.ws.reached);
-  j.key("seeds");
-  put_int(out, run.ws.seeds);
-  j.key("edge_pixels");
-  put_int(out, run.ws.edges);
-  j.key("components");
-  put_int(out, run.graph.skeleton_components);
-  j.key("kept_pixels");
-  put_int(out, run.graph.kept_pixels);
+  j.integer("reached", run.ws.reached);
+  j.integer("seeds", run.ws.seeds);
+  j.integer("edge_pixels", run.ws.edges);
+  j.integer("components", run.graph.skeleton_components);
+  j.integer("kept_pixels", run.graph.kept_pixels);
   j.close('}');
   j.key("graph");
   j.open('{');
-  j.key("components");
-  put_int(out, run.graph.components);
-  j.key("cycles");
-  put_int(out, run.graph.cycles);
+  j.integer("components", run.graph.components);
+  j.integer("cycles", run.graph.cycles);
   j.close('}');
-  j.key("status");
-  put_json_string(out, run.truncated ? "truncated" : "ok");
+  j.text("status", run.truncated ? "truncated" : "ok");
   out += ",\n";
 
   out += "\"vertices\":[";
@@ -229,22 +222,15 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     const topogrid::graph_vertex& v = run.vertices[i];
     out += i ? ",\n" : "\n";
     j.open('{');
-    j.key("id");
-    put_int(out, static_cast<long long>(i));
+    j.integer("id", static_cast<long long>(i));
     const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4);
     j.key("x");
     put_fixed(out, x, q4_decimals);
     j.key("y");
     put_fixed(out, y, q4_decimals);
     const double clearance = sqrt(static_cast<double>(v.clearance2));
-    j.key("clearance_px");
-    put_fixed(out, clearance, root_decimals);
-    if (world) {
-      j.key("clearance_m");
-      metres(clearance);
-    }
-    j.key("degree");
-    put_int(out, v.degree);
+    length_pair("clearance_px", "clearance_m", clearance, root_decimals);
+    j.integer("degree", v.degree);
     if (world) {
       const world_point w = map.pixel_to_world(x, y);
       j.key("wx");
@@ -259,25 +245,12 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     const topogrid::graph_edge& e = run.edges[i];
     out += i ? ",\n" : "\n";
     j.open('{');
-    j.key("id");
-    put_int(out, static_cast<long long>(i));
-    j.key("a");
-    put_int(out, e.a);
-    j.key("b");
-    put_int(out, e.b);
+    j.integer("id", static_cast<long long>(i));
+    j.integer("a", e.a);
+    j.integer("b", e.b);
     const double length = q4_to_px(e.length_q4), clearance = sqrt(static_cast<double>(e.min_clearance2));
-    j.key("length_px");
-    put_fixed(out, length, q4_decimals);
-    if (world) {
-      j.key("length_m");
-      metres(length);
-    }
-    j.key("min_clearance_px");
-    put_fixed(out, clearance, root_decimals);
-    if (world) {
-      j.key("min_clearance_m");
-      metres(clearance);
-    }
+    length_pair("length_px", "length_m", length, q4_decimals);
+    length_pair("min_clearance_px", "min_clearance_m", clearance, root_decimals);
     const topogrid::graph_pixel* px = run.pixels.data() + e.first_pixel;
     j.key("pixels");
     out += '[';
@@ -291,20 +264,15 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     }
     out += ']';
     if (world) {  // world coordinates of `pixels`, element by element
-      j.key("wx");
-      out += '[';
-      for (uint32_t k = 0; k < e.pixel_count; ++k) {
-        if (k) out += ',';
-        put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).x, md);
+      for (const auto& [name, axis] : {std::pair{"wx", &world_point::x}, std::pair{"wy", &world_point::y}}) {
+        j.key(name);
+        out += '[';
+        for (uint32_t k = 0; k < e.pixel_count; ++k) {
+          if (k) out += ',';
+          put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).*axis, md);
+        }
+        out += ']';
       }
-      out += ']';
-      j.key("wy");
-      out += '[';
-      for (uint32_t k = 0; k < e.pixel_count; ++k) {
-        if (k) out += ',';
-        put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).y, md);
-      }
-      out += ']';
     }
     j.close('}');
   }
