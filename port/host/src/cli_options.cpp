@@ -82,13 +82,16 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
                   "robot radius D (required; rounded up to a half pixel)")
       ->type_name("R");
   app->add_flag("--px", o.lengths_in_px, "lengths in pixels even with a YAML map");
-  app->add_option("--origin", raw.origin, "wavefront origin in pixels (column,row)")->type_name("X,Y");
+  app->add_option("--origin", raw.origin, "wavefront origin in pixels (column,row); default below")
+      ->type_name("X,Y");
   app->add_option("--origin-world", raw.origin_world, "the same in map coordinates (metres), YAML map")
       ->type_name("X,Y");
-  app->add_option("--range", raw.range, "Euclidean range r of the wavefront")->type_name("R");
+  app->add_option("--range", raw.range, "Euclidean range r of the wavefront; default by input kind")
+      ->type_name("R");
   app->add_option("--egvg", raw.egvg, "Extended GVG distance L (default: plain GVG)")->type_name("L");
   app->add_flag("--all-occupied", o.all_occupied, "step 3': every occupied pixel is a seed");
-  app->add_option("--unknown", raw.unknown, "how unknown cells count")->type_name("free|occupied");
+  app->add_option("--unknown", raw.unknown, "how unknown cells count; default by input kind")
+      ->type_name("free|occupied");
   app->add_option("--median", raw.median, "step 1 median filter, K = 3 or 5")->type_name("K");
   app->add_option("--smooth", raw.smooth, "step 1 binomial smoothing, K = 3 or 5")->type_name("K");
   app->add_option("--keep", raw.keep, "skeleton components kept (default nearest)")
