@@ -8,6 +8,7 @@
 #include <cairo.h>
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
 #include <memory>
 
@@ -57,24 +58,30 @@ void set_colour(cairo_t* cr, rgb8 c) {
 using surface_ptr = std::unique_ptr<cairo_surface_t, decltype(&cairo_surface_destroy)>;
 using context_ptr = std::unique_ptr<cairo_t, decltype(&cairo_destroy)>;
 
-// The map layers as a cairo image (xRGB, native order).
-surface_ptr raster_surface(const picture& raster) {
-  surface_ptr s(cairo_image_surface_create(CAIRO_FORMAT_RGB24, raster.width, raster.height),
-                cairo_surface_destroy);
-  cairo_surface_flush(s.get());
-  unsigned char* data = cairo_image_surface_get_data(s.get());
-  const int stride = cairo_image_surface_get_stride(s.get());
-  for (int32_t y = 0; y < raster.height; ++y) {
-    uint32_t* row = reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * static_cast<size_t>(stride));
-    for (int32_t x = 0; x < raster.width; ++x) {
-      const uint8_t* p =
-          &raster.rgb[(static_cast<size_t>(y) * static_cast<size_t>(raster.width) + static_cast<size_t>(x)) *
-                      3u];
-      row[x] = (uint32_t(p[0]) << 16) | (uint32_t(p[1]) << 8) | p[2];
+// The map layers (grey map, zone, seeds, skeleton), `scale` x `scale` pixels per map pixel,
+// written straight into the top rows of a cairo image surface (xRGB words, native order).
+void paint_map_layers(cairo_surface_t* surface, const occupancy_map& map, const pipeline_output& run,
+                      int32_t scale) {
+  cairo_surface_flush(surface);
+  unsigned char* data = cairo_image_surface_get_data(surface);
+  const size_t stride = static_cast<size_t>(cairo_image_surface_get_stride(surface));
+  for (int32_t y = 0; y < map.height; ++y) {
+    uint32_t* first =
+        reinterpret_cast<uint32_t*>(data + static_cast<size_t>(y) * static_cast<size_t>(scale) * stride);
+    for (int32_t x = 0; x < map.width; ++x) {
+      const uint8_t f = run.ws.flags_at(x, y);
+      rgb8 c = map_grey(map.at(x, y));
+      if (f & topogrid::flag::reached) c = tint_reached(c);
+      if (f & topogrid::flag::seed) c = seed_colour;
+      if (f & topogrid::flag::edge) c = (f & topogrid::flag::graph_keep) ? kept_colour : skeleton_colour;
+      const uint32_t word = (uint32_t(c.r) << 16) | (uint32_t(c.g) << 8) | c.b;
+      for (int32_t dx = 0; dx < scale; ++dx) first[x * scale + dx] = word;
     }
+    for (int32_t dy = 1; dy < scale; ++dy)  // the other rows of the block repeat the first
+      memcpy(data + (static_cast<size_t>(y) * static_cast<size_t>(scale) + static_cast<size_t>(dy)) * stride,
+             first, static_cast<size_t>(map.width) * static_cast<size_t>(scale) * 4u);
   }
-  cairo_surface_mark_dirty(s.get());
-  return s;
+  cairo_surface_mark_dirty(surface);
 }
 
 // ---- the legend: entries laid out in rows under the map, then the scale bar ----
@@ -285,16 +292,13 @@ void draw_graph(cairo_t* cr, const layout& L, const pipeline_output& run) {
   cairo_stroke(cr);
 }
 
-void draw_picture(cairo_t* cr, const layout& L, const occupancy_map& map, const pipeline_output& run) {
-  cairo_set_source_rgb(cr, 1, 1, 1);
-  cairo_paint(cr);
-  // Enlarged before cairo sees it: SVG viewers would smooth a scaled image (cairo writes no
-  // image-rendering hint), and map pixels must stay square.
-  const picture raster = render_raster(map, run, L.scale);
-  const surface_ptr image = raster_surface(raster);
-  cairo_set_source_surface(cr, image.get(), 0, 0);
-  cairo_rectangle(cr, 0, 0, raster.width, raster.height);
-  cairo_fill(cr);
+// Everything drawn over the map layers: white beside a narrow map, the graph, the legend.
+void draw_over_map(cairo_t* cr, const layout& L, const pipeline_output& run) {
+  if (L.width > L.map_width) {
+    cairo_rectangle(cr, L.map_width, 0, L.width - L.map_width, L.map_height);
+    set_colour(cr, legend_paper);
+    cairo_fill(cr);
+  }
   draw_graph(cr, L, run);
   draw_legend(cr, L);
 }
@@ -327,43 +331,14 @@ rgb8 degree_colour(uint32_t degree) {
   }
 }
 
-picture render_raster(const occupancy_map& map, const pipeline_output& run, int32_t scale) {
-  picture pic;
-  pic.scale = scale;
-  pic.width = map.width * scale;
-  pic.height = map.height * scale;
-  pic.rgb.assign(static_cast<size_t>(pic.width) * static_cast<size_t>(pic.height) * 3u, 0);
-  for (int32_t y = 0; y < map.height; ++y) {
-    for (int32_t x = 0; x < map.width; ++x) {
-      const uint8_t f = run.ws.flags_at(x, y);
-      rgb8 col = map_grey(map.at(x, y));
-      if (f & topogrid::flag::reached) col = tint_reached(col);
-      if (f & topogrid::flag::seed) col = seed_colour;
-      if (f & topogrid::flag::edge) col = (f & topogrid::flag::graph_keep) ? kept_colour : skeleton_colour;
-      for (int32_t dy = 0; dy < scale; ++dy) {
-        uint8_t* p =
-            &pic.rgb[((static_cast<size_t>(y) * static_cast<size_t>(scale) + static_cast<size_t>(dy)) *
-                          static_cast<size_t>(pic.width) +
-                      static_cast<size_t>(x) * static_cast<size_t>(scale)) *
-                     3u];
-        for (int32_t dx = 0; dx < scale; ++dx, p += 3) {
-          p[0] = col.r;
-          p[1] = col.g;
-          p[2] = col.b;
-        }
-      }
-    }
-  }
-  return pic;
-}
-
 picture render_png_picture(const occupancy_map& map, const pipeline_output& run) {
   const layout L = measured_layout(map, run);
   const surface_ptr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, L.width, L.height),
                             cairo_surface_destroy);
+  paint_map_layers(surface.get(), map, run, L.scale);
   {
     const context_ptr cr(cairo_create(surface.get()), cairo_destroy);
-    draw_picture(cr.get(), L, map, run);
+    draw_over_map(cr.get(), L, run);
   }
   cairo_surface_flush(surface.get());
   picture pic;
@@ -394,8 +369,16 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
     const surface_ptr surface(cairo_svg_surface_create_for_stream(append_to_string, &svg, L.width, L.height),
                               cairo_surface_destroy);
     cairo_svg_surface_set_document_unit(surface.get(), CAIRO_SVG_UNIT_PX);  // as the PNG: 1 unit = 1 pixel
+    // The map layers enlarged before cairo embeds them: SVG viewers would smooth a scaled
+    // image (cairo writes no image-rendering hint), and map pixels must stay square.
+    const surface_ptr layers(cairo_image_surface_create(CAIRO_FORMAT_RGB24, L.map_width, L.map_height),
+                             cairo_surface_destroy);
+    paint_map_layers(layers.get(), map, run, L.scale);
     const context_ptr cr(cairo_create(surface.get()), cairo_destroy);
-    draw_picture(cr.get(), L, map, run);
+    cairo_set_source_surface(cr.get(), layers.get(), 0, 0);
+    cairo_rectangle(cr.get(), 0, 0, L.map_width, L.map_height);
+    cairo_fill(cr.get());
+    draw_over_map(cr.get(), L, run);
     cairo_show_page(cr.get());
   }  // the surface writes its last bytes when destroyed
   return svg;

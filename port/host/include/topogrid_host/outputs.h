@@ -38,8 +38,6 @@ struct picture {
   int32_t map_height = 0;  // rows of the map area; the legend is below it
   std::vector<uint8_t> rgb;
 };
-// Only the map layers (grey map, zone, seeds, skeleton), `scale` pixels per map pixel.
-picture render_raster(const occupancy_map& map, const pipeline_output& run, int32_t scale);
 // The whole picture (cairo, antialiased); the SVG draws the same with the graph as vectors.
 picture render_png_picture(const occupancy_map& map, const pipeline_output& run);
 std::string svg_picture(const occupancy_map& map, const pipeline_output& run);
