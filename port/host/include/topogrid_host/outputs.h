@@ -11,26 +11,38 @@
 
 namespace topogrid_host {
 
-// "The graph JSON" of docs/design.md, plus: wx/wy (YAML maps), "pixel_offset", "origin_default",
-// "map" and "skeleton" counts. Pretty-printed, ends with a newline.
+// "The graph JSON" of docs/design.md, version 2, plus: "generator", "origin_default", "defaults",
+// "map" (with the YAML's own origin), "pixel_offset" and "skeleton" counts. One header member
+// per line, then one vertex or edge per line; ends with a newline. Numbers are rounded as the
+// README's "Outputs" says.
 std::string graph_json(const occupancy_map& map, const cli_options& options, const pipeline_output& run);
+
+// The settings the tool chose by input kind rather than the user: "origin", "range", "unknown".
+std::vector<std::string> defaulted_settings(const pipeline_output& run);
+
+// The stderr lines of a run, without the "topogrid: " prefix: the defaults chosen (one line),
+// then one line per warning (a yaw not applied, a truncated or empty graph, a robot larger
+// than every free region, no output requested).
+std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& options,
+                                   const pipeline_output& run);
 
 // "TGVEDM1\n", "W H\n", then W*H little-endian int16 pairs (dx, dy), row-major;
 // (-32768, -32768) where no vector was computed.
 std::string vedm_dump(const pipeline_output& run);
 
 // The picture as RGB pixels, `scale` picture pixels per map pixel: map in grey, reached zone
-// tinted, seeds, skeleton pixels, graph edges, vertices coloured by degree, origin marked.
+// tinted, seeds, skeleton pixels, graph edges, vertices coloured by degree, origin marked; rows
+// from map_height on hold the legend (every colour, with counts) and a scale bar in metres.
 struct picture {
   int32_t width = 0, height = 0, scale = 1;
+  int32_t map_height = 0;  // rows of the map area; the legend is below it
   std::vector<uint8_t> rgb;
 };
-// Only the map layers (grey map, zone, seeds, skeleton): the SVG draws the graph as vectors.
-picture render_raster(const occupancy_map& map, const pipeline_output& run, int32_t scale);
+// The whole picture (cairo, antialiased); the SVG draws the same with the graph as vectors.
 picture render_png_picture(const occupancy_map& map, const pipeline_output& run);
 std::string svg_picture(const occupancy_map& map, const pipeline_output& run);
 
-// The colour of a vertex of a given degree (shared by the PNG and the SVG legend).
+// The colour of a vertex of a given degree (the dots and the legend).
 struct rgb8 {
   uint8_t r, g, b;
 };
