@@ -4,7 +4,7 @@ find_package(PkgConfig REQUIRED)
 find_package(PNG REQUIRED)
 find_package(yaml-cpp REQUIRED)
 find_package(CLI11 2 REQUIRED CONFIG)  # Debian's libcli11-dev: the option parser
-pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo)  # libcairo2-dev: the pictures, PNG and SVG
+pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)  # libcairo2-dev: the pictures, PNG and SVG
 
 add_library(topogrid_host STATIC
   src/file_bytes.cpp

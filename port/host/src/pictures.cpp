@@ -6,8 +6,10 @@
 // scale bar in metres (pixels for a plain image).
 #include <cairo-svg.h>
 #include <cairo.h>
+#include <fontconfig/fontconfig.h>
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include <memory>
@@ -303,7 +305,17 @@ void draw_over_map(cairo_t* cr, const layout& L, const pipeline_output& run) {
   draw_legend(cr, L);
 }
 
+// cairo's text keeps fonts (and fontconfig's patterns) in static caches for the life of the
+// process, which a leak checker (LeakSanitizer in the host-debug preset) reports at exit:
+// they are released then, once the pictures are written.
+void release_font_caches() {
+  cairo_debug_reset_static_data();
+  FcFini();
+}
+
 layout measured_layout(const occupancy_map& map, const pipeline_output& run) {
+  static const bool registered = atexit(release_font_caches) == 0;
+  (void)registered;
   const surface_ptr scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), cairo_surface_destroy);
   const context_ptr cr(cairo_create(scratch.get()), cairo_destroy);
   return make_layout(cr.get(), map, run);
