@@ -42,15 +42,17 @@ target_compile_options(topogrid_rules INTERFACE
   $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 
 add_subdirectory(core)
-if(TOPOGRID_INSTALL)
-  include(cmake/topogrid_install.cmake)
-endif()
-
+# The port API for this build (port/CMakeLists.txt: stdout on a host, the board when cross).
+add_subdirectory(port)
 if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt)
   add_subdirectory(port/host)
 endif()
-if(CMAKE_CROSSCOMPILING AND EXISTS ${PROJECT_SOURCE_DIR}/port/CMakeLists.txt)
-  add_subdirectory(port)
+if(TARGET topogrid_host AND NOT TARGET topogrid::host)
+  add_library(topogrid::host ALIAS topogrid_host)
+endif()
+include(cmake/topogrid_kit.cmake)
+if(TOPOGRID_INSTALL)
+  include(cmake/topogrid_install.cmake)
 endif()
 if(EXISTS ${PROJECT_SOURCE_DIR}/hls/CMakeLists.txt AND NOT CMAKE_CROSSCOMPILING)
   add_subdirectory(hls)

@@ -3,8 +3,9 @@
 # images of the first two and run them in QEMU. With tests on, each run is a ctest test.
 set(run_example sh ${CMAKE_CURRENT_SOURCE_DIR}/run_example.sh)
 set(port_include ${PROJECT_SOURCE_DIR}/port/include)
-# The port API on a host (console = stdout, counters read 0), shared with the target tests.
-set(host_port ${PROJECT_SOURCE_DIR}/tests/target/host_port.cpp)
+# The port API on a host (console = stdout, counters read 0): topogrid_port in a host build,
+# its source for the host reference of a cross build.
+set(host_port ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp)
 
 # C with the flags the issue asks of C firmware: -std=c99 -Wall -Wextra -Werror (and -pedantic).
 function(example_c_flags target)
@@ -13,14 +14,12 @@ function(example_c_flags target)
 endfunction()
 
 if(NOT CMAKE_CROSSCOMPILING)
-  add_executable(example_c c/main.c ${host_port})
-  target_link_libraries(example_c PRIVATE topogrid::c)
-  target_include_directories(example_c PRIVATE ${port_include})
+  add_executable(example_c c/main.c)
+  target_link_libraries(example_c PRIVATE topogrid::c topogrid_port)
   example_c_flags(example_c)
 
-  add_executable(example_firmware firmware/main.cpp ${host_port})
-  target_link_libraries(example_firmware PRIVATE topogrid::graph)
-  target_include_directories(example_firmware PRIVATE ${port_include})
+  add_executable(example_firmware firmware/main.cpp)
+  target_link_libraries(example_firmware PRIVATE topogrid::graph topogrid_port)
   target_compile_options(example_firmware PRIVATE -Wall -Wextra -Wconversion -Wshadow -Werror)
 
   if(TARGET topogrid_cli)
@@ -42,7 +41,7 @@ if(NOT CMAKE_CROSSCOMPILING)
     endif()
   endif()
 elseif(COMMAND topogrid_add_firmware)
-  topogrid_add_firmware(example_firmware SOURCES firmware/main.cpp LIBRARIES topogrid_graph topogrid_core)
+  topogrid_add_firmware(example_firmware SOURCES firmware/main.cpp LIBRARIES topogrid_graph)
   target_compile_options(example_firmware PRIVATE -Wall -Wextra -Wconversion -Wshadow -Werror -ffreestanding)
 
   topogrid_add_firmware(example_c SOURCES c/main.c LIBRARIES topogrid_c)
@@ -50,8 +49,8 @@ elseif(COMMAND topogrid_add_firmware)
   target_compile_options(example_c PRIVATE -ffreestanding)
 
   if(TOPOGRID_BUILD_TESTS)
-    # The host build of the C example, by the host compilers: its graph is the reference the
-    # QEMU run must print line for line.
+    # The host builds of both examples, by the host compilers: their graphs are the references
+    # the QEMU runs must print line for line.
     find_program(TOPOGRID_HOST_CC NAMES cc gcc REQUIRED)
     find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
     file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp
@@ -70,11 +69,21 @@ elseif(COMMAND topogrid_add_firmware)
       DEPENDS ${c_main} ${host_port} ${library_sources}
       COMMENT "Building and running the host reference of the C example")
     add_custom_target(example_c_reference ALL DEPENDS ${host_c}.expected)
+    set(host_fw ${CMAKE_CURRENT_BINARY_DIR}/host_example_firmware)
+    set(fw_main ${CMAKE_CURRENT_SOURCE_DIR}/firmware/main.cpp)
+    add_custom_command(OUTPUT ${host_fw} ${host_fw}.expected
+      COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Wconversion -Werror ${includes} ${fw_main}
+              ${host_port} ${library_sources} -o ${host_fw}
+      COMMAND ${host_fw} > ${host_fw}.expected
+      WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
+      DEPENDS ${fw_main} ${CMAKE_CURRENT_SOURCE_DIR}/common/print.h ${host_port} ${library_sources}
+      COMMENT "Building and running the host reference of the C++ firmware example")
+    add_custom_target(example_firmware_reference ALL DEPENDS ${host_fw}.expected)
 
     add_test(NAME example.c.qemu COMMAND ${run_example} ${CMAKE_CURRENT_BINARY_DIR}/example_c.qemu.log
              ${host_c}.expected ${TOPOGRID_QEMU_COMMAND} $<TARGET_FILE:example_c>)
     add_test(NAME example.firmware.qemu COMMAND ${run_example} ${CMAKE_CURRENT_BINARY_DIR}/example_firmware.qemu.log
-             - ${TOPOGRID_QEMU_COMMAND} $<TARGET_FILE:example_firmware>)
+             ${host_fw}.expected ${TOPOGRID_QEMU_COMMAND} $<TARGET_FILE:example_firmware>)
     set_tests_properties(example.c.qemu example.firmware.qemu PROPERTIES TIMEOUT 400 LABELS target)
   endif()
 endif()

@@ -1,5 +1,5 @@
 # Host tests run under CppUTest (found through pkg-config: Debian's CMake package for it is
-# broken). Cross builds add the QEMU-run target tests instead.
+# broken). Cross builds add the QEMU-run target tests and the firmware consumers instead.
 if(NOT CMAKE_CROSSCOMPILING)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
@@ -7,7 +7,7 @@ endif()
 
 foreach(area core graph host rules hls integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    if(NOT CMAKE_CROSSCOMPILING OR area STREQUAL "target")
+    if(NOT CMAKE_CROSSCOMPILING OR area STREQUAL "integration")
       add_subdirectory(${area})
     endif()
   endif()

@@ -47,4 +47,34 @@ static inline void print_q4(int32_t v) {
   }
 }
 
+/* The graph's lines, in the form the QEMU runs are compared with (run_example.sh):
+ *   vertex 3 at 48.5,36 degree 3 clearance^2 52      (centre in pixels, squared px)
+ *   edge 0-3 length 20.25 min clearance^2 9          (length in pixels) */
+static inline void print_vertex(uint32_t id, int32_t x_q4, int32_t y_q4, uint32_t degree,
+                                uint32_t clearance2) {
+  topogrid_port_write("vertex ");
+  print_u32(id);
+  topogrid_port_write(" at ");
+  print_q4(x_q4);
+  topogrid_port_write(",");
+  print_q4(y_q4);
+  topogrid_port_write(" degree ");
+  print_u32(degree);
+  topogrid_port_write(" clearance^2 ");
+  print_u32(clearance2);
+  topogrid_port_write("\n");
+}
+
+static inline void print_edge(uint32_t a, uint32_t b, uint32_t length_q4, uint32_t min_clearance2) {
+  topogrid_port_write("edge ");
+  print_u32(a);
+  topogrid_port_write("-");
+  print_u32(b);
+  topogrid_port_write(" length ");
+  print_q4((int32_t)length_q4);
+  topogrid_port_write(" min clearance^2 ");
+  print_u32(min_clearance2);
+  topogrid_port_write("\n");
+}
+
 #endif

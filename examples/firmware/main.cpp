@@ -1,7 +1,8 @@
 // topogrid in C++ firmware: the workspace and the graph pools are static objects whose sizes
 // are template arguments, so the linker map shows the whole memory budget; the skeleton
-// (steps 3-5) and the graph (steps 6-10) are one call each, and the cycle count around them
-// is printed through the port API.
+// (steps 3-5) and the graph (steps 6-10) are one call each. The graph (every vertex and
+// edge), the memory used and the cycle count around the two calls are printed through the
+// port API.
 //
 // On QEMU the cycle counter reads 0 (QEMU does not model DWT CYCCNT); the tick count is then
 // the one to read: under -icount it counts guest instructions (see port/include/topogrid/port.h).
@@ -59,7 +60,16 @@ int main() {
   print_field("\ngraph: vertices ", graph.vertex_count);
   print_field(" edges ", graph.edge_count);
   print_field(" cycles ", graph.cycles);
-  print_field("\nmemory: workspace ", static_cast<uint32_t>(sizeof(g_workspace)));
+  topogrid_port_write("\n");
+  for (uint32_t i = 0; i < graph.vertex_count; ++i) {
+    const topogrid::graph_vertex& v = pools.vertices[i];
+    print_vertex(i, v.x_q4, v.y_q4, v.degree, v.clearance2);
+  }
+  for (uint32_t i = 0; i < graph.edge_count; ++i) {
+    const topogrid::graph_edge& e = pools.edges[i];
+    print_edge(e.a, e.b, e.length_q4, e.min_clearance2);
+  }
+  print_field("memory: workspace ", static_cast<uint32_t>(sizeof(g_workspace)));
   print_field(" bytes, pools ", static_cast<uint32_t>(decltype(g_pools)::bytes));
   print_field(" bytes, stack used ", topogrid_port_stack_used());
   print_field(" bytes\ntime: cpu cycles ", cycles);

@@ -1,13 +1,25 @@
 # Integration tests: the C API against the C++ API, and consumer projects that pull topogrid
 # in the ways users do (add_subdirectory, find_package on an install prefix and on the build
-# tree, pkg-config from a Makefile).
+# tree, pkg-config from a Makefile). A cross build installs its prefix and builds firmware
+# consumers against it, run in QEMU (firmware_consumers.cmake).
+set(work ${CMAKE_CURRENT_BINARY_DIR})
+set(prefix ${work}/prefix)
+# The install prefix the other tests use, written by `cmake --install` of this build.
+add_test(NAME integration.install
+  COMMAND sh -c "rm -rf \"$1\" && \"$0\" --install \"$2\" --prefix \"$1\" && test -f \"$1\"/include/topogrid.h"
+          ${CMAKE_COMMAND} ${prefix} ${PROJECT_BINARY_DIR})
+set_tests_properties(integration.install PROPERTIES FIXTURES_SETUP topogrid_prefix)
+if(CMAKE_CROSSCOMPILING)
+  include(${CMAKE_CURRENT_SOURCE_DIR}/firmware_consumers.cmake)
+  return()
+endif()
+
 add_executable(capi_tests ../graph/main.cpp test_capi.cpp)
 target_include_directories(capi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support ${CMAKE_CURRENT_SOURCE_DIR}/../graph)
 target_link_libraries(capi_tests PRIVATE topogrid::c PkgConfig::CPPUTEST)
 add_test(NAME integration.capi COMMAND capi_tests -v)
 
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)
-set(work ${CMAKE_CURRENT_BINARY_DIR})
 # A sanitized build installs sanitized archives: their consumers must link the runtimes too.
 set(consumer_flags "")
 set(consumer_ldflags "")
@@ -16,20 +28,25 @@ if(TOPOGRID_SANITIZE)
   set(consumer_flags "-DCMAKE_EXE_LINKER_FLAGS=${consumer_ldflags}")
 endif()
 set(build_consumer sh ${CMAKE_CURRENT_SOURCE_DIR}/consumer_build.sh ${consumer})
-set(prefix ${work}/prefix)
+set(map ${PROJECT_SOURCE_DIR}/tests/data/maps/tb3_world.yaml)
 
-# The install prefix the other tests use, written by `cmake --install` of this build.
-add_test(NAME integration.install
-  COMMAND sh -c "rm -rf \"$1\" && \"$0\" --install \"$2\" --prefix \"$1\" && test -f \"$1\"/include/topogrid.h"
-          ${CMAKE_COMMAND} ${prefix} ${PROJECT_BINARY_DIR})
-set_tests_properties(integration.install PROPERTIES FIXTURES_SETUP topogrid_prefix)
-
+# Every component of the installed prefix (the host map reader included) and its command.
 add_test(NAME integration.find_package_install
-  COMMAND ${build_consumer} ${work}/consumer_installed -DCMAKE_PREFIX_PATH=${prefix} ${consumer_flags})
-set_tests_properties(integration.find_package_install PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
+  COMMAND ${build_consumer} ${work}/consumer_installed -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_MAP=${map}
+          ${consumer_flags})
+add_test(NAME integration.installed_command
+  COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/installed_command.sh ${prefix} ${map} ${work}/installed_command)
+set_tests_properties(integration.find_package_install integration.installed_command PROPERTIES
+  FIXTURES_REQUIRED topogrid_prefix)
+# An unknown component makes the package NOT FOUND with a reason that names it.
+add_test(NAME integration.find_package_unknown_component
+  COMMAND ${build_consumer} ${work}/consumer_unknown -DCMAKE_PREFIX_PATH=${prefix} -DCONSUMER_EXTRA_COMPONENT=kernel)
+set_tests_properties(integration.find_package_unknown_component PROPERTIES FIXTURES_REQUIRED topogrid_prefix
+  PASS_REGULAR_EXPRESSION "'kernel' is not a component of topogrid")
 
 add_test(NAME integration.find_package_build_tree
-  COMMAND ${build_consumer} ${work}/consumer_build_tree -Dtopogrid_DIR=${PROJECT_BINARY_DIR} ${consumer_flags})
+  COMMAND ${build_consumer} ${work}/consumer_build_tree -Dtopogrid_DIR=${PROJECT_BINARY_DIR} -DCONSUMER_MAP=${map}
+          ${consumer_flags})
 
 add_test(NAME integration.add_subdirectory
   COMMAND ${build_consumer} ${work}/consumer_subdirectory -DTOPOGRID_SOURCE_DIR=${PROJECT_SOURCE_DIR} ${consumer_flags})
@@ -38,7 +55,7 @@ find_program(TOPOGRID_MAKE NAMES make gmake)
 find_program(TOPOGRID_PKG_CONFIG NAMES pkg-config pkgconf)
 if(TOPOGRID_MAKE AND TOPOGRID_PKG_CONFIG)
   add_test(NAME integration.pkg_config_makefile
-    COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && PKG_CONFIG_PATH=\"$1/lib/pkgconfig\" \"$0\" -C \"$3\" OUT=\"$2\" LDFLAGS=\"$4\" && \"$2/consumer_c\""
+    COMMAND sh -c "rm -rf \"$2\" && mkdir -p \"$2\" && PKG_CONFIG_PATH=\"$1/lib/pkgconfig\" \"$0\" -C \"$3\" OUT=\"$2\" LDFLAGS=\"$4\" && \"$2/consumer_c\" && \"$2/example_c\" | tail -n 1 | grep -x 'example ok'"
             ${TOPOGRID_MAKE} ${prefix} ${work}/consumer_makefile ${CMAKE_CURRENT_SOURCE_DIR}/makefile_consumer "${consumer_ldflags}")
   set_tests_properties(integration.pkg_config_makefile PROPERTIES FIXTURES_REQUIRED topogrid_prefix)
 endif()

@@ -9,3 +9,5 @@ cmake -S "$src" -B "$build" "$@"
 cmake --build "$build" -j2
 "$build/consumer_cpp"
 "$build/consumer_c"
+"$build/consumer_example_c" | tail -n 1 | grep -x 'example ok'
+if [ -x "$build/consumer_host" ]; then "$build/consumer_host"; fi

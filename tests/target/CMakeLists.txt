@@ -68,9 +68,9 @@ function(topogrid_target_image name)
     COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs}
             -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include
             -I${PROJECT_SOURCE_DIR}/port/include ${graph_include}
-            ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${CMAKE_CURRENT_SOURCE_DIR}/host_port.cpp
+            ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp
             ${gen} ${core_sources} ${graph_sources} -o ${host}
-    DEPENDS firmware_main.cpp host_port.cpp firmware_case.h ${gen} ${core_sources} ${graph_sources}
+    DEPENDS firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp firmware_case.h ${gen} ${core_sources} ${graph_sources}
     COMMENT "Building the host reference of ${name}")
   add_custom_command(OUTPUT ${expected}
     COMMAND ${host} > ${expected}

@@ -1,11 +1,10 @@
-/* The QEMU RISC-V virt machine: one RAM region at 0x80000000 (128 MiB by default) that holds
- * the image as loaded by -kernel. The same guarantees as the Cortex-M script:
+/* Sections of the RISC-V images: everything in the one RAM region that memory.ld (found
+ * through -L) names, loaded in place by QEMU's -kernel. The same guarantees as the Cortex-M
+ * script:
  *  - no heap: no heap section, no `end` symbol, no C library linked, so malloc, free, _sbrk
  *    or operator new are undefined references and the link fails;
  *  - a RAM budget: --defsym=__ram_budget=N fails the link when data + bss + stack exceed N. */
-MEMORY {
-  RAM (rwx) : ORIGIN = 0x80000000, LENGTH = 128M
-}
+INCLUDE memory.ld
 ENTRY(_start)
 
 __stack_size = DEFINED(__stack_size) ? __stack_size : 0x2000;

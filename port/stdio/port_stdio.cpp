@@ -1,5 +1,7 @@
-// The port API on the host, so that firmware_main.cpp builds as a host program whose output
-// is the reference the QEMU runs are compared with. Counters read 0 here.
+// The port API on a hosted system, over the C standard library: console = stdout, exit =
+// exit(), the counters read 0. Firmware sources (the examples, the target tests'
+// firmware_main.cpp) build with it as host programs, whose output is the reference the QEMU
+// runs are compared with; installed as topogrid::port (topogrid-port.pc) by host builds.
 #include <cstdio>
 #include <cstdlib>
 
