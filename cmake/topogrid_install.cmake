@@ -42,10 +42,10 @@ export(EXPORT topogridTargets NAMESPACE topogrid:: FILE ${PROJECT_BINARY_DIR}/to
 
 foreach(abi ${TOPOGRID_OTHER_ABIS})
   list(TRANSFORM topogrid_libraries APPEND _${abi} OUTPUT_VARIABLE twins)
-  install(TARGETS ${twins} EXPORT topogridTargets-${abi}
+  install(TARGETS ${twins} EXPORT topogrid-${abi}-float-targets
     ARCHIVE DESTINATION ${CMAKE_INSTALL_LIBDIR}/${abi})
-  install(EXPORT topogridTargets-${abi} NAMESPACE topogrid:: DESTINATION ${topogrid_cmake_dir})
-  export(EXPORT topogridTargets-${abi} NAMESPACE topogrid:: FILE ${PROJECT_BINARY_DIR}/topogridTargets-${abi}.cmake)
+  install(EXPORT topogrid-${abi}-float-targets NAMESPACE topogrid:: DESTINATION ${topogrid_cmake_dir})
+  export(EXPORT topogrid-${abi}-float-targets NAMESPACE topogrid:: FILE ${PROJECT_BINARY_DIR}/topogrid-${abi}-float-targets.cmake)
 endforeach()
 
 # The host component: the map readers (topogrid::host, the headers of port/host/include that

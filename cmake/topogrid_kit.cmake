@@ -4,8 +4,10 @@
 #    and libgcc (ARMv6-M divides through __aeabi_uidiv; the port links no C library);
 #  - for a core with both float ABIs (cortex-m4, cortex-m7), the libraries and the port a
 #    second time for the other ABI, in lib/<abi>/ of the build and of the prefix, exported
-#    under the same names (topogridTargets-<abi>.cmake): the package config picks the set that
-#    matches the consumer's -mfloat-abi (docs/integration.md, "Float ABI").
+#    under the same names (topogrid-<abi>-float-targets.cmake; not topogridTargets-<abi>:
+#    topogridTargets.cmake loads every topogridTargets-*.cmake as a configuration of its own).
+#    The package config picks the set that matches the consumer's -mfloat-abi
+#    (docs/integration.md, "Float ABI").
 # Sets TOPOGRID_OTHER_ABIS (empty when the target has one ABI) and, per ABI, the targets
 # topogrid_<lib>_<abi>.
 set(TOPOGRID_OTHER_ABIS "")
