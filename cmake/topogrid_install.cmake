@@ -133,7 +133,7 @@ foreach(abi "" ${TOPOGRID_OTHER_ABIS})
   set(cpu ${flags} ${TOPOGRID_EXTRA_LINK_FLAGS})
   set(inc "-I\${includedir}")
   topogrid_pc(topogrid-core ${libdir} "topogrid steps 1-5: grid to skeleton (no heap, no float) for ${what}"
-    CFLAGS ${inc} ${flags} LIBS ${cpu} "-L\${libdir}" ${core_libs})
+    CFLAGS ${inc} ${flags} ${TOPOGRID_EXTRA_FLAGS} LIBS ${cpu} "-L\${libdir}" ${core_libs})
   topogrid_pc(topogrid-graph ${libdir} "topogrid steps 6-10: skeleton to graph (bounded pools) for ${what}"
     REQUIRES topogrid-core CFLAGS ${inc} LIBS "-L\${libdir}" -ltopogrid_graph)
   if(TARGET topogrid_c)

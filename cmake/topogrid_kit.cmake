@@ -1,7 +1,8 @@
 # The firmware kit of a cross build (included after core/ and port/):
 #  - the flags the libraries need of whoever links them, as usage requirements of
 #    topogrid_core (so of every library): the CPU and float-ABI flags of the toolchain file,
-#    and libgcc (ARMv6-M divides through __aeabi_uidiv; the port links no C library);
+#    its extra compile flags (rv32: -ffreestanding, for Debian's compiler has no C library
+#    headers and the core's headers include <stdint.h>), and libgcc (ARMv6-M divides through __aeabi_uidiv; the port links no C library);
 #  - for a core with both float ABIs (cortex-m4, cortex-m7), the libraries and the port a
 #    second time for the other ABI, in lib/<abi>/ of the build and of the prefix, exported
 #    under the same names (topogrid-<abi>-float-targets.cmake; not topogridTargets-<abi>:
@@ -16,8 +17,9 @@ if(NOT CMAKE_CROSSCOMPILING)
 endif()
 
 separate_arguments(topogrid_cpu_flags UNIX_COMMAND "${TOPOGRID_CPU_FLAGS}")
+separate_arguments(topogrid_extra_flags UNIX_COMMAND "${TOPOGRID_EXTRA_FLAGS}")
 separate_arguments(topogrid_extra_link_flags UNIX_COMMAND "${TOPOGRID_EXTRA_LINK_FLAGS}")
-target_compile_options(topogrid_core INTERFACE ${topogrid_cpu_flags})
+target_compile_options(topogrid_core INTERFACE ${topogrid_cpu_flags} ${topogrid_extra_flags})
 target_link_options(topogrid_core INTERFACE ${topogrid_cpu_flags} ${topogrid_extra_link_flags})
 target_link_libraries(topogrid_core INTERFACE gcc)
 
@@ -68,7 +70,7 @@ function(topogrid_abi_variant target abi)
   endforeach()
   target_link_libraries(${twin} PUBLIC ${twin_links})
   if(target STREQUAL "topogrid_core")
-    target_compile_options(${twin} INTERFACE ${flags})
+    target_compile_options(${twin} INTERFACE ${flags} ${topogrid_extra_flags})
     target_link_options(${twin} INTERFACE ${flags} ${topogrid_extra_link_flags})
   endif()
   string(REGEX REPLACE "^topogrid_" "" export_name ${target})

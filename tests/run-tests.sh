@@ -10,7 +10,19 @@ cd "$(dirname "$0")/.."
 presets=("$@")
 [[ ${#presets[@]} -gt 0 ]] || presets=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32)
 
-toolchains/install-deps.sh base cross fpga analysis || exit 1
+# Only the packages the listed presets need (toolchains/install-deps.sh): host builds run the
+# Verilator checks of hls/ (fpga); the host preset also runs the static analysis below (lint);
+# the bare-metal presets need the cross compilers and QEMU (cross).
+profiles=(base)
+for preset in "${presets[@]}"; do
+  case $preset in
+    host) profiles+=(fpga lint) ;;
+    host-*) profiles+=(fpga) ;;
+    *) profiles+=(cross) ;;
+  esac
+done
+mapfile -t profiles < <(printf '%s\n' "${profiles[@]}" | awk '!seen[$0]++')
+toolchains/install-deps.sh "${profiles[@]}" || exit 1
 
 passed=0 failed=0 failed_presets=()
 for preset in "${presets[@]}"; do

@@ -1,10 +1,11 @@
 #!/usr/bin/env bash
 # Installs the Debian packages a part of topogrid needs, only those missing.
-#   toolchains/install-deps.sh [base] [cross] [fpga] [analysis]    (default: base)
+#   toolchains/install-deps.sh [base] [cross] [fpga] [lint] [analysis]    (default: base)
 #   base      host build, tests and the command line
 #   cross     arm-none-eabi and riscv64-unknown-elf compilers, QEMU for the target tests
 #   fpga      Verilator, Yosys, nextpnr-ice40 and icestorm for hls/
-#   analysis  clang (sanitizers, libFuzzer), clang-tidy, cppcheck, valgrind
+#   lint      cppcheck and clang-tidy: tests/analysis.sh, the static analysis of core/
+#   analysis  lint, and clang (sanitizers, libFuzzer) and valgrind
 #   bench     the peers and plotting of the host benchmark (Debian's python3 packages)
 set -euo pipefail
 
@@ -12,6 +13,7 @@ declare -A profile=(
   [base]="cmake make g++ pkg-config python3 cpputest libyaml-cpp-dev nlohmann-json3-dev libpng-dev"
   [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
+  [lint]="clang-tidy cppcheck"
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
   [bench]="python3-numpy python3-scipy python3-opencv python3-skimage python3-matplotlib python3-networkx"
 )
