@@ -9,8 +9,16 @@
 #    topogridTargets.cmake loads every topogridTargets-*.cmake as a configuration of its own).
 #    The package config picks the set that matches the consumer's -mfloat-abi
 #    (docs/integration.md, "Float ABI").
-# Sets TOPOGRID_OTHER_ABIS (empty when the target has one ABI) and, per ABI, the targets
+# Sets TOPOGRID_LIBRARIES (the library targets a prefix gets, host or cross),
+# TOPOGRID_OTHER_ABIS (empty when the target has one ABI) and, per ABI, the targets
 # topogrid_<lib>_<abi>.
+set(TOPOGRID_LIBRARIES topogrid_core topogrid_graph)
+if(TARGET topogrid_c)
+  list(APPEND TOPOGRID_LIBRARIES topogrid_c)
+endif()
+if(TARGET topogrid_port)
+  list(APPEND TOPOGRID_LIBRARIES topogrid_port)
+endif()
 set(TOPOGRID_OTHER_ABIS "")
 if(NOT CMAKE_CROSSCOMPILING)
   return()
@@ -22,14 +30,6 @@ separate_arguments(topogrid_extra_link_flags UNIX_COMMAND "${TOPOGRID_EXTRA_LINK
 target_compile_options(topogrid_core INTERFACE ${topogrid_cpu_flags} ${topogrid_extra_flags})
 target_link_options(topogrid_core INTERFACE ${topogrid_cpu_flags} ${topogrid_extra_link_flags})
 target_link_libraries(topogrid_core INTERFACE gcc)
-
-set(topogrid_kit_libraries topogrid_core topogrid_graph)
-if(TARGET topogrid_c)
-  list(APPEND topogrid_kit_libraries topogrid_c)
-endif()
-if(TARGET topogrid_port)
-  list(APPEND topogrid_kit_libraries topogrid_port)
-endif()
 
 # topogrid_abi_variant(<target> <abi>): <target>_<abi> from the same sources, options and
 # dependencies (each topogrid_* dependency replaced by its <abi> twin), built with the ABI's
@@ -81,7 +81,7 @@ endfunction()
 foreach(abi ${TOPOGRID_FLOAT_ABIS})
   if(NOT abi STREQUAL TOPOGRID_FLOAT_ABI)
     list(APPEND TOPOGRID_OTHER_ABIS ${abi})
-    foreach(lib ${topogrid_kit_libraries})
+    foreach(lib ${TOPOGRID_LIBRARIES})
       topogrid_abi_variant(${lib} ${abi})
     endforeach()
   endif()

@@ -1,6 +1,6 @@
 // The target firmware: runs steps 3-5 on every map compiled into the image and prints, per
 // map, the counts and an FNV-1a hash of the per-pixel result. Built twice from this source:
-// for the board (port/<board>/) and for the host (host_port.cpp); the "case" and "result"
+// for the board (port/<board>/) and for the host (port/stdio/); the "case" and "result"
 // lines must then be equal byte for byte. "measure" lines are target-only numbers.
 //
 // TOPOGRID_FW_INT8 selects the int8 workspace mode (default int16); TOPOGRID_FW_MAX_W/H size
