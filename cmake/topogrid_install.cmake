@@ -106,7 +106,7 @@ set(port_libs)
 if(CMAKE_CROSSCOMPILING)
   set(port_dir "\${datadir}/topogrid/port")
   set(port_libs -T${port_dir}/${TOPOGRID_PORT_SECTIONS} -L${port_dir}/${TOPOGRID_BOARD}
-      -Wl,-u,${TOPOGRID_PORT_ENTRY},-u,memcpy,-u,memmove,-u,memset,-u,memcmp -nostdlib -nostartfiles
+      -Wl,-u,${TOPOGRID_PORT_ENTRY},-u,memcpy -nostdlib -nostartfiles
       -Wl,--gc-sections -lgcc)
 endif()
 foreach(abi "" ${TOPOGRID_OTHER_ABIS})

@@ -2,7 +2,8 @@
 #  - the flags the libraries need of whoever links them, as usage requirements of
 #    topogrid_core (so of every library): the CPU and float-ABI flags of the toolchain file,
 #    its extra compile flags (rv32: -ffreestanding, for Debian's compiler has no C library
-#    headers and the core's headers include <stdint.h>), and libgcc (ARMv6-M divides through __aeabi_uidiv; the port links no C library);
+#    headers and the core's headers include <stdint.h>), and libgcc (ARMv6-M divides
+#    through __aeabi_uidiv; the port links no C library);
 #  - for a core with both float ABIs (cortex-m4, cortex-m7), the libraries and the port a
 #    second time for the other ABI, in lib/<abi>/ of the build and of the prefix, exported
 #    under the same names (topogrid-<abi>-float-targets.cmake; not topogridTargets-<abi>:

@@ -71,15 +71,16 @@ target_compile_options(topogrid_port PRIVATE
 # What the link of an image needs, in the build tree and in an installed prefix alike:
 #  - the linker script, and the folder of memory.ld it includes (a project's own -L, given
 #    before these, wins: that is how a board of one's own replaces the regions);
-#  - the entry symbol and the memory functions as undefined symbols, so the archive's reset
-#    code, vector table and mem.c are pulled in wherever the archive stands on the line;
+#  - the entry symbol and memcpy as undefined symbols, so the archive's reset code, vector
+#    table and mem.c are pulled in wherever the archive stands on the line (the core, linked
+#    after it, calls the memory functions; those it does not call go with --gc-sections);
 #  - no C library (malloc is then an undefined reference: the no-heap proof) and no crt0.
 target_link_options(topogrid_port INTERFACE
   "$<BUILD_INTERFACE:-T${CMAKE_CURRENT_SOURCE_DIR}/${sections}>"
   "$<BUILD_INTERFACE:-L${CMAKE_CURRENT_SOURCE_DIR}/${board}>"
   "$<INSTALL_INTERFACE:-T$<INSTALL_PREFIX>/${port_share}/${sections}>"
   "$<INSTALL_INTERFACE:-L$<INSTALL_PREFIX>/${port_share}/${board}>"
-  "LINKER:-u,${entry},-u,memcpy,-u,memmove,-u,memset,-u,memcmp"
+  "LINKER:-u,${entry},-u,memcpy"
   -nostdlib -nostartfiles "LINKER:--gc-sections")
 target_link_libraries(topogrid_port INTERFACE gcc)
 
