@@ -61,11 +61,11 @@ int main() {
   print_field(" cycles ", graph.cycles);
   topogrid_port_write("\n");
   for (uint32_t i = 0; i < graph.vertex_count; ++i) {
-    const topogrid::graph_vertex& v = pools.vertices[i];
+    const topogrid::graph_vertex& v = g_pools.vertices[i];
     print_vertex(i, v.x_q4, v.y_q4, v.degree, v.clearance2);
   }
   for (uint32_t i = 0; i < graph.edge_count; ++i) {
-    const topogrid::graph_edge& e = pools.edges[i];
+    const topogrid::graph_edge& e = g_pools.edges[i];
     print_edge(e.a, e.b, e.length_q4, e.min_clearance2);
   }
   print_field("memory: workspace ", static_cast<uint32_t>(sizeof(g_workspace)));
