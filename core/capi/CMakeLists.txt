@@ -11,3 +11,9 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_c PRIVATE -ffreestanding)
 endif()
 set_target_properties(topogrid_c PROPERTIES OUTPUT_NAME topogrid_c)
+if(CMAKE_CROSSCOMPILING)
+  # The graph module's 64-bit divisions call libgcc helpers (__aeabi_uldivmod on Arm), so
+  # libgcc must follow its archive on the link line: a C firmware names only topogrid::c, and
+  # CMake orders libgcc after the graph archive only when the graph target says it needs it.
+  target_link_libraries(topogrid_graph INTERFACE gcc)
+endif()

@@ -635,15 +635,13 @@ TEST(capi, a_changed_width_or_box_is_refused_not_overrun) {
 
 TEST(capi, full_pools_give_a_valid_truncated_graph) {
   const drawn_grid g = two_rooms();
-  const topogrid_grid grid = c_grid(g);
   const topogrid_params p = c_params();
-  c_storage st(TOPOGRID_WORKSPACE_BYTES_INT16(80, 50), 8192);
-  topogrid_workspace ws;
+  c_skeleton c(c_grid(g), p);
+  STATUS_EQUAL(TOPOGRID_OK, c.status);
+  std::vector<uint64_t> pools(1024);
   topogrid_graph graph;
   const topogrid_pool_sizes tiny = {3, 2, 20, 64, 256};
-  STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(), nullptr, 0,
-                                         &ws, nullptr));
-  const topogrid_status s = topogrid_build_graph(&ws, &p, st.pools.data(), 8192, &tiny, &graph);
+  const topogrid_status s = topogrid_build_graph(&c.ws, &p, pools.data(), 8192, &tiny, &graph);
   STATUS_EQUAL(TOPOGRID_TRUNCATED, s);
   CHECK(s >= 0);  // a usable result
   LONGS_EQUAL(1, graph.truncated);
