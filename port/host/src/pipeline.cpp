@@ -24,9 +24,11 @@ double to_px(double length, const occupancy_map& map, const cli_options& o) {
 
 struct pipeline_problem {
   std::string what;
+  topogrid::status code = topogrid::status::bad_argument;
 };
 
-std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p, const occupancy_map& map) {
+std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p, const occupancy_map& map,
+                         workspace_mode mode) {
   using topogrid::status;
   switch (s) {
     case status::origin_outside:
@@ -40,7 +42,9 @@ std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p,
     case status::bad_range:
       return "range out of range";
     case status::zone_too_large:
-      return "the zone the wavefront can reach is too large for the int16 workspace";
+      return mode == workspace_mode::int8
+                 ? "the zone the wavefront can reach is too large for the int8 workspace (128 x 128 px)"
+                 : "the zone the wavefront can reach is too large for the int16 workspace";
     case status::bad_size:
       return "grid size " + std::to_string(map.width) + "x" + std::to_string(map.height) + " out of range";
     default:
@@ -48,28 +52,35 @@ std::string core_problem(topogrid::status s, const topogrid::skeleton_params& p,
   }
 }
 
-void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+// Step 1 writes out.cells; returns the grid the later steps read (the input when no filter).
+const int8_t* apply_filters(pipeline_output& out, const occupancy_map& map, const cli_options& o,
+                            const int8_t* input) {
   topogrid::grid_view<int8_t> view;
   view.width = map.width;
   view.height = map.height;
-  std::vector<int8_t> scratch(out.cells.size());
+  view.cells = input;
+  const size_t n = static_cast<size_t>(map.width) * static_cast<size_t>(map.height);
+  std::vector<int8_t> scratch;
   if (o.median) {
-    view.cells = out.cells.data();
-    const topogrid::status s = topogrid::median_filter(view, scratch.data(), o.median);
+    out.cells.resize(n);
+    const topogrid::status s = topogrid::median_filter(view, out.cells.data(), o.median);
     if (s != topogrid::status::ok)
-      throw pipeline_problem{std::string("median filter: ") + topogrid::status_name(s)};
-    out.cells.swap(scratch);
+      throw pipeline_problem{std::string("median filter: ") + topogrid::status_name(s), s};
+    view.cells = out.cells.data();
   }
   if (o.smooth) {
-    view.cells = out.cells.data();
+    scratch.resize(n);
     const topogrid::status s = topogrid::binomial_smooth(view, scratch.data(), o.smooth, out.params.binarize);
     if (s != topogrid::status::ok)
-      throw pipeline_problem{std::string("smoothing: ") + topogrid::status_name(s)};
+      throw pipeline_problem{std::string("smoothing: ") + topogrid::status_name(s), s};
     out.cells.swap(scratch);
+    view.cells = out.cells.data();
   }
+  return view.cells;
 }
 
-void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o,
+                   const int8_t* cells) {
   int64_t x = 0, y = 0;
   if (o.origin_world) {
     if (!map.has_world())
@@ -82,8 +93,8 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
     int32_t dx = 0, dy = 0;
     // The robot's square: side 2 * ceil(D) + 1 pixels around the origin, all known free.
     const int32_t k = static_cast<int32_t>((out.params.robot_radius_half_px + 1) / 2);
-    if (!default_origin(out.cells, map.width, map.height, out.params.binarize, k, dx, dy))
-      throw pipeline_problem{"no free pixel for the wavefront origin"};
+    if (!default_origin(cells, map.width, map.height, out.params.binarize, k, dx, dy))
+      throw pipeline_problem{"no free pixel for the wavefront origin", topogrid::status::origin_occupied};
     out.params.origin_x = dx;
     out.params.origin_y = dy;
     out.origin_was_default = true;
@@ -91,17 +102,20 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
   }
   if (x < 0 || y < 0 || x >= map.width || y >= map.height)
     throw pipeline_problem{"origin (" + std::to_string(x) + ", " + std::to_string(y) + ") is outside the " +
-                           std::to_string(map.width) + "x" + std::to_string(map.height) + " grid"};
+                               std::to_string(map.width) + "x" + std::to_string(map.height) + " grid",
+                           topogrid::status::origin_outside};
   out.params.origin_x = static_cast<int32_t>(x);
   out.params.origin_y = static_cast<int32_t>(y);
 }
 
 void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
   const double robot_px = to_px(*o.robot_radius, map, o);
-  if (robot_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--robot-radius is over the limit"};
+  if (robot_px > topogrid::max_half_px / 2.0)
+    throw pipeline_problem{"--robot-radius is over the limit", topogrid::status::bad_robot_radius};
   out.params.robot_radius_half_px = length_to_half_px(robot_px);
   if (out.params.robot_radius_half_px < 2)
-    throw pipeline_problem{"--robot-radius is under one pixel (" + std::to_string(robot_px) + " px)"};
+    throw pipeline_problem{"--robot-radius is under one pixel (" + std::to_string(robot_px) + " px)",
+                           topogrid::status::bad_robot_radius};
   if (o.egvg) {
     const double l_px = to_px(*o.egvg, map, o);
     if (l_px > topogrid::max_half_px / 2.0) throw pipeline_problem{"--egvg is over the limit"};
@@ -110,7 +124,7 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
   double range_px = o.range ? to_px(*o.range, map, o)
                             : static_cast<double>(map.width < map.height ? map.width : map.height);
   range_px = ceil(range_px - 1e-9);
-  if (range_px < 1) throw pipeline_problem{"--range is under one pixel"};
+  if (range_px < 1) throw pipeline_problem{"--range is under one pixel", topogrid::status::bad_range};
   // A range past the largest grid side reaches no further: clamp instead of refusing.
   out.params.range_px = range_px > topogrid::max_side ? topogrid::max_side : static_cast<int32_t>(range_px);
 }
@@ -141,11 +155,51 @@ void run_graph(pipeline_output& out) {
   if (s == topogrid::status::truncated) {
     out.truncated = true;
   } else if (s != topogrid::status::ok) {
-    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s)};
+    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s), s};
   }
   out.vertices.resize(out.graph.vertex_count);
   out.edges.resize(out.graph.edge_count);
   out.pixels.resize(out.graph.pixel_count);
+}
+
+// Steps 3, 4 and 5, timed; the first status that is not ok.
+template <typename T>
+topogrid::status run_steps(const topogrid::grid_view<int8_t>& grid, pipeline_output& out,
+                           topogrid::workspace<T>& ws) {
+  auto t = clock_type::now();
+  topogrid::status s = topogrid::wavefront(grid, out.params, ws);
+  out.times.wavefront = micros_since(t);
+  if (s != topogrid::status::ok) return s;
+  t = clock_type::now();
+  s = topogrid::vector_distance_map(ws);
+  out.times.vedm = micros_since(t);
+  if (s != topogrid::status::ok) return s;
+  t = clock_type::now();
+  s = topogrid::edge_test(ws, out.params);
+  out.times.edges = micros_since(t);
+  return s;
+}
+
+// An int8 workspace as the int16 one every output reads: the same flags and vectors, "no
+// vector" mapped to its int16 value. Cells outside the zone box are stale in both.
+void widen(const topogrid::workspace<int8_t>& narrow, topogrid::workspace<int16_t>& wide) {
+  wide.box = narrow.box;
+  wide.origin_x = narrow.origin_x;
+  wide.origin_y = narrow.origin_y;
+  wide.reached = narrow.reached;
+  wide.seeds = narrow.seeds;
+  wide.edges = narrow.edges;
+  wide.stage = narrow.stage;
+  auto to16 = [](int8_t v) {
+    return v == topogrid::coord_traits<int8_t>::none ? topogrid::coord_traits<int16_t>::none
+                                                     : static_cast<int16_t>(v);
+  };
+  for (int32_t y = narrow.box.y0; y <= narrow.box.y1; ++y) {
+    for (int32_t x = narrow.box.x0; x <= narrow.box.x1; ++x) {
+      const topogrid::cell<int8_t>& c = narrow.at(x, y);
+      wide.at(x, y) = {to16(c.dx), to16(c.dy), c.flags};
+    }
+  }
 }
 
 }  // namespace
@@ -156,8 +210,8 @@ uint32_t length_to_half_px(double px) {
   return half <= 0 ? 0u : static_cast<uint32_t>(half);
 }
 
-bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
-                    const topogrid::binarize_params& b, int32_t half_side, int32_t& ox, int32_t& oy) {
+bool default_origin(const int8_t* cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
+                    int32_t half_side, int32_t& ox, int32_t& oy) {
   // blocked(x, y): not a known-free pixel. A summed-area table of it tells in O(1) whether
   // the (2k+1) x (2k+1) square around a pixel is all known-free.
   const size_t w1 = static_cast<size_t>(width) + 1;
@@ -205,49 +259,53 @@ bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t hei
 }
 
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
+  return run_pipeline(map, o, pipeline_input());
+}
+
+result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o, const pipeline_input& in,
+                                     topogrid::status* why) {
   using R = result<pipeline_output>;
   pipeline_output out;
   try {
     out.params.binarize = topogrid::occupancy_grid_binarization(o.unknown);
     out.params.all_occupied = o.all_occupied;
     out.graph_params.keep = o.keep;
-    out.cells = map.cells;
     resolve_lengths(out, map, o);
 
     const auto t1 = clock_type::now();
-    apply_filters(out, map, o);
+    const int8_t* cells = apply_filters(out, map, o, in.cells ? in.cells : map.cells.data());
     if (o.median || o.smooth) out.times.filter = micros_since(t1);
 
-    choose_origin(out, map, o);
+    choose_origin(out, map, o, cells);
 
     out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
-    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};
     topogrid::grid_view<int8_t> grid;
-    grid.cells = out.cells.data();
+    grid.cells = cells;
     grid.width = map.width;
     grid.height = map.height;
 
-    auto t = clock_type::now();
-    s = topogrid::wavefront(grid, out.params, out.ws);
-    out.times.wavefront = micros_since(t);
-    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
-    t = clock_type::now();
-    s = topogrid::vector_distance_map(out.ws);
-    out.times.vedm = micros_since(t);
-    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
-    t = clock_type::now();
-    s = topogrid::edge_test(out.ws, out.params);
-    out.times.edges = micros_since(t);
-    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
+    if (in.mode == workspace_mode::int8) {
+      std::vector<topogrid::cell<int8_t>> narrow(out.storage.size());
+      topogrid::workspace<int8_t> ws8;
+      s = topogrid::workspace_init(ws8, narrow.data(), narrow.size(), map.width, map.height);
+      if (s == topogrid::status::ok) s = run_steps(grid, out, ws8);
+      widen(ws8, out.ws);
+    } else {
+      s = run_steps(grid, out, out.ws);
+    }
+    if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};
 
-    t = clock_type::now();
+    const auto t = clock_type::now();
     run_graph(out);
     out.times.graph = micros_since(t);
   } catch (const pipeline_problem& p) {
+    if (why) *why = p.code;
     return R::failure(o.map_path + ": " + p.what);
   }
+  if (why) *why = topogrid::status::ok;
   return R::success(std::move(out));
 }
 

@@ -1,7 +1,8 @@
 #ifndef TOPOGRID_HOST_PIPELINE_H
 #define TOPOGRID_HOST_PIPELINE_H
 // One run of the pipeline on a loaded map: the options turned into pixel parameters, steps
-// 1-5 of the core in int16 mode, steps 6-10 of the graph module, and the per-step times.
+// 1-5 of the core (int16 mode unless asked for int8), steps 6-10 of the graph module, and the
+// per-step times.
 #include <stdint.h>
 
 #include <string>
@@ -9,6 +10,7 @@
 
 #include "topogrid/graph.h"
 #include "topogrid/params.h"
+#include "topogrid/status.h"
 #include "topogrid/workspace.h"
 #include "topogrid_host/cli_options.h"
 #include "topogrid_host/map.h"
@@ -38,9 +40,10 @@ struct pipeline_output {
   topogrid::skeleton_params params;
   bool origin_was_default = false;
   topogrid::graph_params graph_params;
-  std::vector<int8_t> cells;  // the grid the steps saw (after step 1)
+  std::vector<int8_t> cells;  // the grid step 1 made; empty without step 1 (the input is read in place)
   std::vector<topogrid::cell<int16_t>> storage;
-  topogrid::workspace<int16_t> ws;  // points into storage (a move keeps the buffer)
+  topogrid::workspace<int16_t>
+      ws;  // points into storage (a move keeps the buffer); int8 runs are widened into it
   std::vector<topogrid::graph_vertex> vertices;
   std::vector<topogrid::graph_edge> edges;
   std::vector<topogrid::graph_pixel> pixels;
@@ -49,16 +52,36 @@ struct pipeline_output {
   step_times_us times;
 };
 
-// Errors are one line "MAP: problem".
+// The integer width of the core's workspace for steps 3-5 (design.md: int16, or int8 as on a
+// small MCU, whose zone box must fit in 128 x 128). An int8 run is widened into the int16
+// workspace afterwards, so every output reads one type; the values are the same.
+enum class workspace_mode { int16, int8 };
+
+// What run_pipeline reads besides the map's metadata: `cells` (map.width * map.height values,
+// row 0 on top) instead of map.cells when not null, so a caller's buffer (the Python package's
+// numpy array) is read in place, never copied.
+struct pipeline_input {
+  const int8_t* cells = nullptr;
+  workspace_mode mode = workspace_mode::int16;
+};
+
+// Errors are one line "MAP: problem"; `why`, when not null, receives the core status the
+// problem corresponds to (bad_argument for an option the core never sees).
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options);
+result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options,
+                                     const pipeline_input& input, topogrid::status* why = nullptr);
 
 // The default origin: the free pixel nearest the grid centre where the robot fits, i.e. whose
 // (2k+1) x (2k+1) square (k = D rounded up) is all known free (0..50), so that a speck of
 // free noise in a wall is not chosen; failing that, the known-free pixel nearest the centre;
 // failing that, any pixel the unknown policy counts free. Ties: first in raster order.
 // False when no pixel is free.
-bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
-                    const topogrid::binarize_params& b, int32_t half_side, int32_t& x, int32_t& y);
+bool default_origin(const int8_t* cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
+                    int32_t half_side, int32_t& x, int32_t& y);
+inline bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
+                           const topogrid::binarize_params& b, int32_t half_side, int32_t& x, int32_t& y) {
+  return default_origin(cells.data(), width, height, b, half_side, x, y);
+}
 
 }  // namespace topogrid_host
 
