@@ -23,6 +23,7 @@ option(TOPOGRID_BUILD_HOST "Build the host port (command line, map readers)" ${t
 option(TOPOGRID_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(TOPOGRID_INSTALL "Install rules and package files (find_package, pkg-config)" ${topogrid_is_top})
 option(TOPOGRID_BUILD_EXAMPLES "Build the examples in examples/" ${topogrid_is_top})
+option(TOPOGRID_BUILD_PYTHON "Build the Python package's extension (python/, needs pybind11)" OFF)
 
 if(CMAKE_CROSSCOMPILING)
   set(TOPOGRID_BUILD_HOST OFF)
@@ -41,6 +42,11 @@ target_compile_options(topogrid_rules INTERFACE
   -Wall -Wextra -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
   $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 
+# The Python extension is a shared object: the static libraries it links must be PIC.
+if(TOPOGRID_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(core)
 if(TOPOGRID_INSTALL)
   include(cmake/topogrid_install.cmake)
@@ -48,6 +54,9 @@ endif()
 
 if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt)
   add_subdirectory(port/host)
+endif()
+if(TOPOGRID_BUILD_PYTHON AND TOPOGRID_BUILD_HOST)
+  add_subdirectory(python)
 endif()
 if(CMAKE_CROSSCOMPILING AND EXISTS ${PROJECT_SOURCE_DIR}/port/CMakeLists.txt)
   add_subdirectory(port)

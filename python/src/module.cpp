@@ -1,0 +1,321 @@
+// topogrid._core: the host port's map readers, pipeline and JSON writer (port/host) for the
+// Python package. The package's Python layer (python/topogrid/__init__.py) turns arguments into
+// the command line's options and the results into numpy arrays; this file only crosses the
+// language boundary, so that a run from Python is the command line's run (docs/python.md).
+#include <pybind11/numpy.h>
+#include <pybind11/pybind11.h>
+#include <pybind11/stl.h>
+
+#include <math.h>
+#include <stdint.h>
+
+#include <memory>
+#include <optional>
+#include <string>
+#include <tuple>
+#include <vector>
+
+#include "topogrid/status.h"
+#include "topogrid_host/cli_options.h"
+#include "topogrid_host/map.h"
+#include "topogrid_host/outputs.h"
+#include "topogrid_host/pipeline.h"
+#include "topogrid_host/units.h"
+
+namespace py = pybind11;
+using namespace topogrid_host;
+
+namespace {
+
+using map_ptr = std::shared_ptr<const occupancy_map>;
+
+// One finished run: what graph_json needs (the map's metadata, the options, the output) kept
+// together, so Graph.to_json() is the command line's writer on the very same run.
+struct run_state {
+  map_ptr map;
+  cli_options options;
+  pipeline_output out;
+  uintptr_t grid_address = 0;  // the first cell the pipeline read (zero-copy check)
+  bool int8_mode = false;
+};
+
+// extract()'s leaves= and merge= onto the command line's options. This branch's cli_options
+// has neither field and the graph module has no leaf rule: the behaviour it has (no merging)
+// is accepted, anything else is refused. With the graph module's leaf_rule and the options'
+// `leaves` and `merge` fields, the body is:
+//   if (leaves) o.leaves = *leaves == "paper" ? topogrid::leaf_rule::paper : topogrid::leaf_rule::robot;
+//   if (merge) o.merge = *merge;
+void apply_graph_options(cli_options& o, const std::optional<std::string>& leaves,
+                         std::optional<bool> merge) {
+  (void)o;
+  const char* refused = leaves ? "leaves=: this build's graph module has no leaf rule (only leaves=None)"
+                        : merge && *merge ? "merge=True: this build's command line has no --merge"
+                                          : nullptr;
+  if (refused) {
+    PyErr_SetString(PyExc_NotImplementedError, refused);
+    throw py::error_already_set();
+  }
+}
+
+py::tuple load(const std::string& path) {
+  result<occupancy_map> r;
+  {
+    py::gil_scoped_release unlocked;
+    r = read_map(path);
+  }
+  if (!r.ok()) return py::make_tuple(py::none(), r.error);
+  return py::make_tuple(std::make_shared<const occupancy_map>(std::move(r.value)), "");
+}
+
+// Map metadata for a numpy grid: no cells (the pipeline reads the array), a world frame only
+// with a resolution.
+map_ptr array_map(int32_t width, int32_t height, std::optional<double> resolution, double ox, double oy,
+                  double yaw) {
+  auto m = std::make_shared<occupancy_map>();
+  m->width = width;
+  m->height = height;
+  m->resolution = resolution;
+  m->origin_x = ox;
+  m->origin_y = oy;
+  m->origin_yaw = yaw;
+  return m;
+}
+
+// A grey (uint8) image -> OccupancyGrid values, as the command line reads a plain PGM.
+py::array_t<int8_t> grey_to_occupancy(py::array_t<uint8_t, py::array::c_style> grey) {
+  if (grey.ndim() != 2) throw py::value_error("bad_size: a grey image is a 2-D array");
+  image img;
+  img.height = static_cast<int32_t>(grey.shape(0));
+  img.width = static_cast<int32_t>(grey.shape(1));
+  img.channels = 1;
+  img.maxval = 255;
+  img.samples.assign(grey.data(), grey.data() + grey.size());
+  const std::vector<int8_t> cells = image_to_occupancy(img, map_interpretation());
+  py::array_t<int8_t> out({grey.shape(0), grey.shape(1)});
+  std::copy(cells.begin(), cells.end(), out.mutable_data());
+  return out;
+}
+
+// Runs the pipeline with the GIL released. Returns (run, "ok", "") or (None, status, message).
+py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>> grid,
+              const std::vector<std::string>& args, bool int8_mode, const std::optional<std::string>& leaves,
+              std::optional<bool> merge) {
+  const result<cli_options> parsed = parse_cli(args);
+  if (!parsed.ok()) return py::make_tuple(py::none(), "bad_argument", parsed.error);
+  auto state = std::make_unique<run_state>();
+  state->options = parsed.value;
+  apply_graph_options(state->options, leaves, merge);
+  state->map = map;
+  state->int8_mode = int8_mode;
+
+  pipeline_input in;
+  in.mode = int8_mode ? workspace_mode::int8 : workspace_mode::int16;
+  if (grid) {
+    if (grid->ndim() != 2 || grid->shape(0) != map->height || grid->shape(1) != map->width)
+      throw py::value_error("bad_size: the grid is not the map's shape");
+    in.cells = grid->data();
+  } else {
+    in.cells = map->cells.data();
+  }
+  state->grid_address = reinterpret_cast<uintptr_t>(in.cells);
+
+  topogrid::status why = topogrid::status::ok;
+  result<pipeline_output> r;
+  {
+    py::gil_scoped_release unlocked;
+    r = run_pipeline(*map, state->options, in, &why);
+  }
+  if (!r.ok()) return py::make_tuple(py::none(), topogrid::status_name(why), r.error);
+  state->out = std::move(r.value);
+  return py::make_tuple(py::cast(state.release(), py::return_value_policy::take_ownership), "ok", "");
+}
+
+template <typename T>
+py::array_t<T> vector_array(const std::vector<T>& v) {
+  py::array_t<T> a(static_cast<py::ssize_t>(v.size()));
+  std::copy(v.begin(), v.end(), a.mutable_data());
+  return a;
+}
+
+py::dict vertices(const run_state& s) {
+  const auto& vs = s.out.vertices;
+  std::vector<double> x, y, wx, wy, clearance;
+  std::vector<uint32_t> degree;
+  for (const topogrid::graph_vertex& v : vs) {
+    x.push_back(q4_to_px(v.x_q4));
+    y.push_back(q4_to_px(v.y_q4));
+    clearance.push_back(sqrt(static_cast<double>(v.clearance2)));
+    degree.push_back(v.degree);
+    if (s.map->has_world()) {
+      const world_point w = s.map->pixel_to_world(x.back(), y.back());
+      wx.push_back(w.x);
+      wy.push_back(w.y);
+    }
+  }
+  py::dict d;
+  d["x"] = vector_array(x);
+  d["y"] = vector_array(y);
+  d["clearance_px"] = vector_array(clearance);
+  d["degree"] = vector_array(degree);
+  if (s.map->has_world()) {
+    d["wx"] = vector_array(wx);
+    d["wy"] = vector_array(wy);
+  }
+  return d;
+}
+
+py::dict edges(const run_state& s) {
+  const auto& es = s.out.edges;
+  std::vector<uint32_t> a, b;
+  std::vector<double> length, clearance;
+  std::vector<int64_t> start{0};
+  std::vector<int32_t> pixels;
+  std::vector<double> world;
+  for (const topogrid::graph_edge& e : es) {
+    a.push_back(e.a);
+    b.push_back(e.b);
+    length.push_back(q4_to_px(e.length_q4));
+    clearance.push_back(sqrt(static_cast<double>(e.min_clearance2)));
+    for (uint32_t k = 0; k < e.pixel_count; ++k) {
+      const topogrid::graph_pixel& p = s.out.pixels[e.first_pixel + k];
+      pixels.push_back(p.x);
+      pixels.push_back(p.y);
+      if (s.map->has_world()) {
+        const world_point w = s.map->pixel_to_world(p.x, p.y);
+        world.push_back(w.x);
+        world.push_back(w.y);
+      }
+    }
+    start.push_back(start.back() + e.pixel_count);
+  }
+  py::dict d;
+  d["a"] = vector_array(a);
+  d["b"] = vector_array(b);
+  d["length_px"] = vector_array(length);
+  d["min_clearance_px"] = vector_array(clearance);
+  d["pixel_start"] = vector_array(start);
+  d["pixels"] = vector_array(pixels).reshape({static_cast<py::ssize_t>(pixels.size() / 2), py::ssize_t(2)});
+  if (s.map->has_world())
+    d["world"] = vector_array(world).reshape({static_cast<py::ssize_t>(world.size() / 2), py::ssize_t(2)});
+  return d;
+}
+
+// The vector field as vedm_dump writes it: (dx, dy) per pixel, "no vector" where none.
+py::array_t<int16_t> vedm_field(const run_state& s) {
+  const topogrid::workspace<int16_t>& ws = s.out.ws;
+  py::array_t<int16_t> a(
+      {static_cast<py::ssize_t>(ws.height), static_cast<py::ssize_t>(ws.width), py::ssize_t(2)});
+  int16_t* p = a.mutable_data();
+  const int16_t none = topogrid::coord_traits<int16_t>::none;
+  for (int32_t y = 0; y < ws.height; ++y) {
+    for (int32_t x = 0; x < ws.width; ++x) {
+      const bool has = ws.has_vector(x, y);
+      *p++ = has ? ws.at(x, y).dx : none;
+      *p++ = has ? ws.at(x, y).dy : none;
+    }
+  }
+  return a;
+}
+
+py::array_t<uint8_t> flags(const run_state& s) {
+  const topogrid::workspace<int16_t>& ws = s.out.ws;
+  py::array_t<uint8_t> a({static_cast<py::ssize_t>(ws.height), static_cast<py::ssize_t>(ws.width)});
+  uint8_t* p = a.mutable_data();
+  for (int32_t y = 0; y < ws.height; ++y)
+    for (int32_t x = 0; x < ws.width; ++x) *p++ = ws.flags_at(x, y);
+  return a;
+}
+
+py::dict counts(const run_state& s) {
+  py::dict d;
+  d["reached"] = s.out.ws.reached;
+  d["seeds"] = s.out.ws.seeds;
+  d["edge_pixels"] = s.out.ws.edges;
+  d["skeleton_components"] = s.out.graph.skeleton_components;
+  d["kept_pixels"] = s.out.graph.kept_pixels;
+  d["components"] = s.out.graph.components;
+  d["cycles"] = s.out.graph.cycles;
+  d["vertices"] = s.out.graph.vertex_count;
+  d["edges"] = s.out.graph.edge_count;
+  return d;
+}
+
+py::dict params(const run_state& s) {
+  const topogrid::skeleton_params& p = s.out.params;
+  py::dict d;
+  d["robot_radius_px"] = p.robot_radius_half_px / 2.0;
+  d["range_px"] = p.range_px;
+  d["egvg_px"] = p.egvg_distance_half_px ? py::cast(p.egvg_distance_half_px / 2.0) : py::none();
+  d["wavefront"] = !p.all_occupied;
+  d["unknown"] = p.binarize.unknown == topogrid::unknown_policy::occupied ? "occupied" : "free";
+  d["workspace"] = s.int8_mode ? "int8" : "int16";
+  return d;
+}
+
+py::dict times(const run_state& s) {
+  const step_times_us& t = s.out.times;
+  py::dict d;
+  d["filter_us"] = t.filter;
+  d["wavefront_us"] = t.wavefront;
+  d["vedm_us"] = t.vedm;
+  d["edges_us"] = t.edges;
+  d["graph_us"] = t.graph;
+  return d;
+}
+
+}  // namespace
+
+PYBIND11_MODULE(_core, m) {
+  m.doc() =
+      "topogrid's host pipeline (port/host) for the topogrid package; use the package, not this module.";
+
+  py::class_<occupancy_map, std::shared_ptr<occupancy_map>>(m, "CoreMap")
+      .def_readonly("width", &occupancy_map::width)
+      .def_readonly("height", &occupancy_map::height)
+      .def_readonly("resolution", &occupancy_map::resolution)
+      .def_readonly("origin_x", &occupancy_map::origin_x)
+      .def_readonly("origin_y", &occupancy_map::origin_y)
+      .def_readonly("origin_yaw", &occupancy_map::origin_yaw)
+      .def_readonly("image_path", &occupancy_map::image_path)
+      .def_property_readonly("mode",
+                             [](const occupancy_map& mp) { return map_mode_name(mp.interpretation.mode); })
+      .def_property_readonly("negate", [](const occupancy_map& mp) { return mp.interpretation.negate; })
+      .def_property_readonly("occupied_thresh",
+                             [](const occupancy_map& mp) { return mp.interpretation.occupied_thresh; })
+      .def_property_readonly("free_thresh",
+                             [](const occupancy_map& mp) { return mp.interpretation.free_thresh; })
+      // The cells in place: a read-only view whose base keeps the map alive.
+      .def_property_readonly("cells", [](py::object self) {
+        const occupancy_map& mp = self.cast<const occupancy_map&>();
+        py::array_t<int8_t> a({static_cast<py::ssize_t>(mp.height), static_cast<py::ssize_t>(mp.width)},
+                              mp.cells.data(), self);
+        py::detail::array_proxy(a.ptr())->flags &= ~py::detail::npy_api::NPY_ARRAY_WRITEABLE_;
+        return a;
+      });
+
+  py::class_<run_state>(m, "CoreRun")
+      .def("vertices", &vertices)
+      .def("edges", &edges)
+      .def("vedm", &vedm_field)
+      .def("flags", &flags)
+      .def("counts", &counts)
+      .def("params", &params)
+      .def("times", &times)
+      .def("json", [](const run_state& s) { return graph_json(*s.map, s.options, s.out); })
+      .def_property_readonly(
+          "origin_px",
+          [](const run_state& s) { return std::make_tuple(s.out.params.origin_x, s.out.params.origin_y); })
+      .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
+      .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
+      .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; });
+
+  m.def("load_map", &load, py::arg("path"));
+  m.def("array_map", &array_map);
+  m.def("grey_to_occupancy", &grey_to_occupancy, py::arg("grey").noconvert());
+  m.def("run", &run, py::arg("map"), py::arg("grid").noconvert(), py::arg("args"), py::arg("int8"),
+        py::arg("leaves"), py::arg("merge"));
+  m.attr("NO_VECTOR") = topogrid::coord_traits<int16_t>::none;
+  m.attr("FLAG_REACHED") = topogrid::flag::reached;
+  m.attr("FLAG_SEED") = topogrid::flag::seed;
+  m.attr("FLAG_EDGE") = topogrid::flag::edge;
+}

@@ -1,0 +1,537 @@
+"""topogrid: occupancy grids in, topological graphs (in metres) out.
+
+The C++ host pipeline of the ``topogrid`` command (port/host) behind a numpy API:
+
+    >>> import topogrid
+    >>> m = topogrid.load_map("tests/data/maps/aws_small_house.yaml")
+    >>> g = topogrid.extract(m, robot_radius=0.2)          # metres: the map has a resolution
+    >>> nxg = g.to_networkx()                              # weight = length in metres
+
+A run from Python is the command line's run: the same readers, the same options and defaults
+(the arguments become the command line's options), the same pipeline, and ``Graph.to_json()``
+is the command line's JSON writer. docs/python.md has the worked example and the conventions
+(pixel coordinates, row 0 at the top, the "no vector" value, how arrays are read).
+"""
+
+from __future__ import annotations
+
+import os
+from dataclasses import dataclass
+from typing import TYPE_CHECKING, Any, Literal, Optional, Sequence, Tuple, Union
+
+import numpy as np
+
+from . import _core
+
+if TYPE_CHECKING:  # networkx is imported only by Graph.to_networkx()
+    import networkx
+
+__all__ = [
+    "NO_VECTOR",
+    "Edges",
+    "Graph",
+    "Map",
+    "StatusError",
+    "Vertices",
+    "extract",
+    "load_map",
+    "vedm",
+]
+__version__ = "0.1.0"
+
+#: The value of both components of a vedm() vector where no vector was computed (not reached).
+NO_VECTOR: int = int(_core.NO_VECTOR)
+
+Workspace = Literal["int16", "int8"]
+Unknown = Literal["free", "occupied"]
+Keep = Literal["nearest", "largest", "all"]
+Leaves = Literal["robot", "paper"]
+
+
+class StatusError(ValueError):
+    """A bad argument or a run the core refused; ``status`` is the core's status name.
+
+    The names are the core's (``bad_size``, ``origin_outside``, ``origin_occupied``,
+    ``bad_robot_radius``, ``bad_range``, ``zone_too_large``, ``bad_argument``, ...); the
+    message is the command line's one-line error.
+    """
+
+    def __init__(self, status: str, message: str) -> None:
+        super().__init__(f"{status}: {message}")
+        self.status = status
+
+
+class Map:
+    """An occupancy map read by the host port's readers (the command line's semantics).
+
+    ``cells`` is the (height, width) int8 grid in the nav_msgs/OccupancyGrid convention
+    (-1 unknown, 0 free .. 100 occupied), row 0 at the TOP of the image; a read-only view of
+    the map's own memory (``cells.copy()`` to edit). ``resolution`` is metres per pixel (None
+    for a plain image), ``origin`` the map_server origin (x, y, yaw): the world position of the
+    lower-left corner of the lower-left pixel.
+    """
+
+    def __init__(self, core: Any, path: str) -> None:
+        self._core = core
+        self.path = path
+
+    @property
+    def cells(self) -> np.ndarray:
+        return self._core.cells
+
+    @property
+    def width(self) -> int:
+        return int(self._core.width)
+
+    @property
+    def height(self) -> int:
+        return int(self._core.height)
+
+    @property
+    def shape(self) -> Tuple[int, int]:
+        return (self.height, self.width)
+
+    @property
+    def resolution(self) -> Optional[float]:
+        return self._core.resolution
+
+    @property
+    def origin(self) -> Tuple[float, float, float]:
+        return (self._core.origin_x, self._core.origin_y, self._core.origin_yaw)
+
+    @property
+    def image_path(self) -> str:
+        return self._core.image_path
+
+    @property
+    def mode(self) -> str:
+        """map_server's mode: ``trinary``, ``scale`` or ``raw``."""
+        return self._core.mode
+
+    @property
+    def negate(self) -> bool:
+        return bool(self._core.negate)
+
+    @property
+    def occupied_thresh(self) -> float:
+        return self._core.occupied_thresh
+
+    @property
+    def free_thresh(self) -> float:
+        return self._core.free_thresh
+
+    def pixel_to_world(self, col: Any, row: Any) -> Tuple[np.ndarray, np.ndarray]:
+        """World (x, y) in metres of pixel positions (integers = pixel centres); vectorised."""
+        return _pixel_to_world(self.resolution, self.origin, self.height, col, row)
+
+    def __repr__(self) -> str:
+        res = "no resolution" if self.resolution is None else f"{self.resolution} m/px"
+        return f"<topogrid.Map {self.path!r} {self.width}x{self.height}, {res}>"
+
+
+def _pixel_to_world(resolution: Optional[float], origin: Sequence[float], height: int, col: Any, row: Any):
+    if resolution is None:
+        raise ValueError("bad_argument: a grid without a resolution has no world frame")
+    col = np.asarray(col, dtype=np.float64)
+    row = np.asarray(row, dtype=np.float64)
+    # map.h's occupancy_map::pixel_to_world, operation for operation.
+    return origin[0] + (col + 0.5) * resolution, origin[1] + (height - row - 0.5) * resolution
+
+
+def load_map(path: Union[str, os.PathLike]) -> Map:
+    """Reads a ROS map_server YAML (+ its PGM/PNG) or a plain PGM/PNG image, as ``topogrid`` does.
+
+    Raises FileNotFoundError when the file (or the YAML's image) does not exist, OSError for
+    any other unreadable or malformed file; the message is the command line's.
+    """
+    path = os.fspath(path)
+    core, error = _core.load_map(path)
+    if core is None:
+        if error.endswith("no such file"):
+            raise FileNotFoundError(2, error, path)
+        raise OSError(error)
+    return Map(core, path)
+
+
+@dataclass(frozen=True)
+class Vertices:
+    """The graph's vertices, one entry per vertex in each array (index = vertex id).
+
+    x, y: pixel position (float, pixel centres at integers, row 0 at the top; the skeleton's
+    half-pixel offset is ``Graph.pixel_offset``); wx, wy: world position in metres (None
+    without a resolution); clearance_px / clearance_m: distance to the nearest obstacle;
+    degree: number of edge ends at the vertex.
+    """
+
+    id: np.ndarray
+    x: np.ndarray
+    y: np.ndarray
+    wx: Optional[np.ndarray]
+    wy: Optional[np.ndarray]
+    clearance_px: np.ndarray
+    clearance_m: Optional[np.ndarray]
+    degree: np.ndarray
+
+    def __len__(self) -> int:
+        return len(self.id)
+
+    @property
+    def xy(self) -> np.ndarray:
+        """(N, 2) pixel positions (x, y)."""
+        return np.column_stack([self.x, self.y])
+
+
+@dataclass(frozen=True)
+class Edges:
+    """The graph's edges (index = edge id) and their polylines.
+
+    a, b: vertex ids; length_px / length_m; min_clearance_px / min_clearance_m (the narrowest
+    point of the passage). The polylines are stored flat: ``pixel_coords`` (P, 2) int32 (x, y)
+    and ``world_coords`` (P, 2) metres, edge i being rows ``pixel_start[i]:pixel_start[i+1]``,
+    in order from a to b; ``pixels(i)`` and ``world(i)`` slice them (views, no copy).
+    """
+
+    id: np.ndarray
+    a: np.ndarray
+    b: np.ndarray
+    length_px: np.ndarray
+    length_m: Optional[np.ndarray]
+    min_clearance_px: np.ndarray
+    min_clearance_m: Optional[np.ndarray]
+    pixel_start: np.ndarray
+    pixel_coords: np.ndarray
+    world_coords: Optional[np.ndarray]
+
+    def __len__(self) -> int:
+        return len(self.id)
+
+    def pixels(self, i: int) -> np.ndarray:
+        """(k, 2) int32 pixel polyline (x, y) of edge i, from a to b."""
+        return self.pixel_coords[self.pixel_start[i] : self.pixel_start[i + 1]]
+
+    def world(self, i: int) -> np.ndarray:
+        """(k, 2) world polyline (x, y) of edge i in metres."""
+        if self.world_coords is None:
+            raise ValueError("bad_argument: a grid without a resolution has no world frame")
+        return self.world_coords[self.pixel_start[i] : self.pixel_start[i + 1]]
+
+
+class Graph:
+    """The result of extract(): the graph, the skeleton and the run's counts.
+
+    ``vertices`` and ``edges`` hold numpy arrays; ``status`` is ``"ok"`` or ``"truncated"``
+    (a pool was full: the graph is valid but incomplete); ``counts`` the run's counts (reached
+    pixels, seeds, skeleton pixels, components, cycles), ``params`` the pixel parameters the
+    core ran with, ``times_us`` the per-step times. ``to_json()`` is the command line's JSON.
+    """
+
+    #: The skeleton passes half a pixel right of and below the listed pixels (README).
+    pixel_offset: float = 0.5
+
+    def __init__(self, run: Any, resolution: Optional[float], width: int, height: int, source: Any) -> None:
+        self._run = run
+        self.resolution = resolution
+        self.width = width
+        self.height = height
+        self.source = source  # the Map or array extract() read
+        v = run.vertices()
+        e = run.edges()
+        res = resolution
+        self.vertices = Vertices(
+            id=np.arange(len(v["x"]), dtype=np.int64),
+            x=v["x"],
+            y=v["y"],
+            wx=v.get("wx"),
+            wy=v.get("wy"),
+            clearance_px=v["clearance_px"],
+            clearance_m=None if res is None else v["clearance_px"] * res,
+            degree=v["degree"],
+        )
+        self.edges = Edges(
+            id=np.arange(len(e["a"]), dtype=np.int64),
+            a=e["a"],
+            b=e["b"],
+            length_px=e["length_px"],
+            length_m=None if res is None else e["length_px"] * res,
+            min_clearance_px=e["min_clearance_px"],
+            min_clearance_m=None if res is None else e["min_clearance_px"] * res,
+            pixel_start=e["pixel_start"],
+            pixel_coords=e["pixels"],
+            world_coords=e.get("world"),
+        )
+        self.origin_px: Tuple[int, int] = tuple(run.origin_px)
+        self.origin_default: bool = bool(run.origin_default)
+        self.truncated: bool = bool(run.truncated)
+        self.status: str = "truncated" if self.truncated else "ok"
+        self.counts: dict = run.counts()
+        self.params: dict = run.params()
+        self.times_us: dict = run.times()
+
+    def __repr__(self) -> str:
+        return (
+            f"<topogrid.Graph {len(self.vertices)} vertices, {len(self.edges)} edges, "
+            f"status {self.status}, origin {self.origin_px}>"
+        )
+
+    def to_json(self) -> str:
+        """The command line's graph JSON for this run (``topogrid MAP --json``), byte for byte."""
+        return self._run.json()
+
+    def vedm(self) -> np.ndarray:
+        """The (height, width, 2) int16 vector field (dx, dy) from each pixel to its nearest seed.
+
+        NO_VECTOR in both components where no vector was computed (the pixel was not reached);
+        seeds hold (0, 0). The same values as ``topogrid --dump-vedm``.
+        """
+        return self._run.vedm()
+
+    def _flag_mask(self, bit: int) -> np.ndarray:
+        return (self._run.flags() & bit) != 0
+
+    @property
+    def skeleton(self) -> np.ndarray:
+        """(height, width) bool: the skeleton pixels of step 5 (before steps 6-10 prune them)."""
+        return self._flag_mask(_core.FLAG_EDGE)
+
+    @property
+    def reached(self) -> np.ndarray:
+        """(height, width) bool: the free pixels the wavefront reached (step 3)."""
+        return self._flag_mask(_core.FLAG_REACHED)
+
+    @property
+    def seeds(self) -> np.ndarray:
+        """(height, width) bool: the occupied pixels that seed the distance map."""
+        return self._flag_mask(_core.FLAG_SEED)
+
+    @property
+    def _grid_address(self) -> int:
+        """The address of the first cell the pipeline read (tests check zero-copy with it)."""
+        return int(self._run.grid_address)
+
+    def to_networkx(self) -> "networkx.Graph":
+        """The graph as networkx: a Graph, or a MultiGraph (keys = edge ids) when two edges join
+        the same two vertices.
+
+        Nodes are vertex ids with x, y, clearance_px, degree, pos (and wx, wy, clearance_m
+        with a resolution); pos is (wx, wy) in metres with a resolution, else (x, y) in
+        pixels. Edges carry id, weight (length_m with a resolution, else length_px),
+        length_px, min_clearance_px (and the _m twins), pixels ((k, 2) array) and, with a
+        resolution, world ((k, 2) metres). The graph's attributes: width, height, resolution,
+        origin_px, robot_radius_px, pixel_offset, status.
+        """
+        import networkx as nx
+
+        v, e = self.vertices, self.edges
+        pairs = [(min(a, b), max(a, b)) for a, b in zip(e.a.tolist(), e.b.tolist())]
+        multi = len(set(pairs)) != len(pairs)
+        g = nx.MultiGraph() if multi else nx.Graph()
+        g.graph.update(
+            width=self.width,
+            height=self.height,
+            resolution=self.resolution,
+            origin_px=self.origin_px,
+            robot_radius_px=self.params["robot_radius_px"],
+            pixel_offset=self.pixel_offset,
+            status=self.status,
+        )
+        world = self.resolution is not None
+        for i in range(len(v)):
+            attrs = dict(x=float(v.x[i]), y=float(v.y[i]), clearance_px=float(v.clearance_px[i]), degree=int(v.degree[i]))
+            if world:
+                attrs.update(wx=float(v.wx[i]), wy=float(v.wy[i]), clearance_m=float(v.clearance_m[i]))
+                attrs["pos"] = (attrs["wx"], attrs["wy"])
+            else:
+                attrs["pos"] = (attrs["x"], attrs["y"])
+            g.add_node(i, **attrs)
+        for i in range(len(e)):
+            attrs = dict(
+                id=i,
+                length_px=float(e.length_px[i]),
+                min_clearance_px=float(e.min_clearance_px[i]),
+                pixels=e.pixels(i),
+            )
+            if world:
+                attrs.update(length_m=float(e.length_m[i]), min_clearance_m=float(e.min_clearance_m[i]), world=e.world(i))
+            attrs["weight"] = attrs["length_m"] if world else attrs["length_px"]
+            if multi:
+                g.add_edge(int(e.a[i]), int(e.b[i]), key=i, **attrs)
+            else:
+                g.add_edge(int(e.a[i]), int(e.b[i]), **attrs)
+        return g
+
+
+def _occupancy_cells(grid: Any, copy: Optional[bool]) -> Tuple[np.ndarray, bool]:
+    """The int8 C-contiguous (H, W) grid the pipeline reads, and whether it is a copy."""
+    a = np.asarray(grid)
+    if a.ndim != 2:
+        raise StatusError("bad_size", f"a grid is a 2-D array, got {a.ndim} dimensions")
+    if a.shape[0] == 0 or a.shape[1] == 0:
+        raise StatusError("bad_size", f"empty grid {a.shape[1]}x{a.shape[0]}")
+    if a.dtype == np.int8 and a.flags.c_contiguous:
+        return a, False
+    if copy is False:
+        raise ValueError(
+            f"copy=False: a {a.dtype} array{'' if a.flags.c_contiguous else ' (not C-contiguous)'} "
+            "cannot be read in place; only C-contiguous int8 arrays can"
+        )
+    if a.dtype == np.int8:
+        return np.ascontiguousarray(a), True
+    if a.dtype == np.bool_:
+        # scikit-image's convention: True is the shape to skeletonize, here the free space.
+        return np.where(a, np.int8(0), np.int8(100)), True
+    if a.dtype == np.uint8:
+        return _core.grey_to_occupancy(np.ascontiguousarray(a)), True
+    if np.issubdtype(a.dtype, np.integer):
+        lo, hi = int(a.min()), int(a.max())
+        if lo < -1 or hi > 100:
+            raise StatusError(
+                "bad_argument", f"{a.dtype} grid holds {lo}..{hi}; OccupancyGrid values are -1 or 0..100"
+            )
+        return a.astype(np.int8, order="C"), True
+    raise TypeError(
+        f"a {a.dtype} grid: pass int8 OccupancyGrid values (-1, 0..100), a bool free-space mask or a uint8 grey image"
+    )
+
+
+def _number(name: str, value: float) -> str:
+    # repr() of a float is its shortest round-trip text: strtod gives back the very same double.
+    if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
+        raise TypeError(f"{name} must be a number, got {type(value).__name__}")
+    return repr(float(value))
+
+
+def _pair(name: str, value: Sequence[float], integers: bool) -> str:
+    if len(value) != 2:
+        raise ValueError(f"bad_argument: {name} is a pair (x, y)")
+    if integers:
+        x, y = value
+        if int(x) != x or int(y) != y:
+            raise StatusError("bad_argument", f"{name}: pixel coordinates must be integers")
+        return f"{int(x)},{int(y)}"
+    return f"{_number(name, value[0])},{_number(name, value[1])}"
+
+
+def _choice(name: str, value: Optional[str], allowed: Sequence[str]) -> Optional[str]:
+    if value is not None and value not in allowed:
+        raise StatusError("bad_argument", f"{name}={value!r}: expected one of {', '.join(allowed)}")
+    return value
+
+
+# The status of an option the command line refuses before the core sees it.
+_OPTION_STATUS = {"--robot-radius": "bad_robot_radius", "--range": "bad_range"}
+
+
+def extract(
+    grid_or_map: Union[Map, np.ndarray],
+    robot_radius: float,
+    *,
+    resolution: Optional[float] = None,
+    map_origin: Sequence[float] = (0.0, 0.0, 0.0),
+    origin: Optional[Tuple[int, int]] = None,
+    origin_world: Optional[Tuple[float, float]] = None,
+    range: Optional[float] = None,
+    egvg: Optional[float] = None,
+    unknown: Optional[Unknown] = None,
+    keep: Optional[Keep] = None,
+    all_occupied: bool = False,
+    median: Optional[int] = None,
+    smooth: Optional[int] = None,
+    px: bool = False,
+    leaves: Optional[Leaves] = None,
+    merge: Optional[bool] = None,
+    workspace: Workspace = "int16",
+    copy: Optional[bool] = None,
+) -> Graph:
+    """Extracts the topological graph of a map or a numpy grid (steps 1-10 of the paper).
+
+    grid_or_map: a Map from load_map() (its resolution and world origin apply, and every
+        default is the command line's for that map), or a (height, width) array, row 0 at
+        the top. Arrays: int8 holds OccupancyGrid values (-1 unknown, 0..100, occupied above
+        50) and is read IN PLACE when C-contiguous (no copy; do not write to it meanwhile);
+        a non-contiguous int8 array, a bool mask (True = free, as skeletonize's foreground),
+        a uint8 grey image (read as a plain PGM: dark occupied, ROS's 205 unknown, light
+        free) and other integer arrays holding -1..100 are converted to a new int8 array;
+        floats are refused (TypeError). copy=False refuses every conversion (ValueError).
+    robot_radius: D. Lengths (robot_radius, range, egvg) are in metres when there is a
+        resolution (the Map's or ``resolution=``) and px is False, else in pixels.
+    resolution, map_origin: metres per pixel and the map_server origin (x, y, yaw) of an
+        array (a Map has its own).
+    origin / origin_world: the wavefront origin in pixels (x, y) or in metres (default: the
+        free pixel nearest the centre where the robot fits; ``Graph.origin_default``).
+    range: r (default: the command line's for the map); egvg: L (default: plain GVG).
+    unknown: "free" or "occupied" (default: the command line's for the map).
+    keep: "nearest", "largest" or "all" skeleton components (step 6).
+    all_occupied: step 3' (every occupied pixel is a seed) instead of the wavefront.
+    median, smooth: step 1 filters, kernel 3 or 5.
+    leaves, merge: dead-end rule ("robot" or "paper") and step 10's merging of degree-2
+        chains; None keeps the command line's default.
+    workspace: "int16" (default) or "int8", the core's workspace width for steps 3-5 (int8 as
+        small MCUs run it: the reached zone must fit in 128 x 128 pixels).
+
+    The GIL is released while the pipeline runs. Raises StatusError (a ValueError) naming
+    the core's status for a bad argument or a refused run, TypeError for a wrong type.
+    """
+    if workspace not in ("int16", "int8"):
+        raise StatusError("bad_argument", f"workspace={workspace!r}: expected 'int16' or 'int8'")
+    _choice("unknown", unknown, ("free", "occupied"))
+    _choice("keep", keep, ("nearest", "largest", "all"))
+    _choice("leaves", leaves, ("robot", "paper"))
+    if merge is not None and not isinstance(merge, bool):
+        raise TypeError("merge must be True, False or None")
+
+    if isinstance(grid_or_map, Map):
+        if resolution is not None or tuple(map_origin) != (0.0, 0.0, 0.0):
+            raise StatusError("bad_argument", "resolution= and map_origin= are for arrays; a Map has its own")
+        core_map, cells, name = grid_or_map._core, None, grid_or_map.path
+        height, width, res = grid_or_map.height, grid_or_map.width, grid_or_map.resolution
+    else:
+        cells, _ = _occupancy_cells(grid_or_map, copy)
+        height, width = cells.shape
+        if resolution is not None and not resolution > 0:
+            raise StatusError("bad_argument", f"resolution={resolution!r}: metres per pixel must be positive")
+        mo = tuple(float(c) for c in map_origin) + (0.0,) * (3 - len(map_origin))
+        if len(mo) != 3:
+            raise StatusError("bad_argument", "map_origin is (x, y) or (x, y, yaw)")
+        core_map = _core.array_map(width, height, None if resolution is None else float(resolution), *mo)
+        name, res = "<array>", (None if resolution is None else float(resolution))
+
+    args = [name, "--robot-radius", _number("robot_radius", robot_radius)]
+    if px:
+        args.append("--px")
+    if origin is not None:
+        args += ["--origin", _pair("origin", origin, True)]
+    if origin_world is not None:
+        args += ["--origin-world", _pair("origin_world", origin_world, False)]
+    if range is not None:
+        args += ["--range", _number("range", range)]
+    if egvg is not None:
+        args += ["--egvg", _number("egvg", egvg)]
+    if all_occupied:
+        args.append("--all-occupied")
+    if unknown is not None:
+        args += ["--unknown", unknown]
+    if keep is not None:
+        args += ["--keep", keep]
+    if median is not None:
+        args += ["--median", _number("median", median)]
+    if smooth is not None:
+        args += ["--smooth", _number("smooth", smooth)]
+
+    run, status, message = _core.run(core_map, cells, args, workspace == "int8", leaves, merge)
+    if run is None:
+        if status == "bad_argument":
+            status = next((s for o, s in _OPTION_STATUS.items() if message.startswith(o + ":")), status)
+        raise StatusError(status, message)
+    return Graph(run, res, width, height, grid_or_map)
+
+
+def vedm(grid_or_map: Union[Map, np.ndarray], robot_radius: Optional[float] = None, **options: Any) -> np.ndarray:
+    """The (height, width, 2) int16 vector field of step 4 (``topogrid --dump-vedm``).
+
+    Takes extract()'s arguments. The robot radius only moves the default origin (the robot
+    must fit there); without one it is one pixel. NO_VECTOR marks pixels without a vector.
+    """
+    if robot_radius is None:
+        res = grid_or_map.resolution if isinstance(grid_or_map, Map) else options.get("resolution")
+        robot_radius = 1.0 if (res is None or options.get("px")) else res
+    return extract(grid_or_map, robot_radius, **options).vedm()
