@@ -9,6 +9,7 @@
 #include <math.h>
 #include <stdint.h>
 
+#include <chrono>
 #include <memory>
 #include <optional>
 #include <string>
@@ -37,7 +38,16 @@ struct run_state {
   pipeline_output out;
   uintptr_t grid_address = 0;  // the first cell the pipeline read (zero-copy check)
   bool int8_mode = false;
+  // When the pipeline started and ended (steady clock, ns): two threads' runs overlap in time
+  // only if the GIL was released meanwhile (python/tests/test_gil.py).
+  int64_t started_ns = 0, finished_ns = 0;
 };
+
+int64_t steady_ns() {
+  return std::chrono::duration_cast<std::chrono::nanoseconds>(
+             std::chrono::steady_clock::now().time_since_epoch())
+      .count();
+}
 
 // extract()'s leaves= and merge= onto the command line's options. This branch's cli_options
 // has neither field and the graph module has no leaf rule: the behaviour it has (no merging)
@@ -123,7 +133,9 @@ py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>
   result<pipeline_output> r;
   {
     py::gil_scoped_release unlocked;
+    state->started_ns = steady_ns();
     r = run_pipeline(*map, state->options, in, &why);
+    state->finished_ns = steady_ns();
   }
   if (!r.ok()) return py::make_tuple(py::none(), topogrid::status_name(why), r.error);
   state->out = std::move(r.value);
@@ -307,7 +319,9 @@ PYBIND11_MODULE(_core, m) {
           [](const run_state& s) { return std::make_tuple(s.out.params.origin_x, s.out.params.origin_y); })
       .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
       .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
-      .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; });
+      .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; })
+      .def_property_readonly("interval_ns",
+                             [](const run_state& s) { return std::make_tuple(s.started_ns, s.finished_ns); });
 
   m.def("load_map", &load, py::arg("path"));
   m.def("array_map", &array_map);

@@ -308,6 +308,11 @@ class Graph:
         """The address of the first cell the pipeline read (tests check zero-copy with it)."""
         return int(self._run.grid_address)
 
+    @property
+    def _interval_ns(self) -> Tuple[int, int]:
+        """When the C++ pipeline started and ended (steady clock, ns; tests check the GIL with it)."""
+        return tuple(self._run.interval_ns)
+
     def to_networkx(self) -> "networkx.Graph":
         """The graph as networkx: a Graph, or a MultiGraph (keys = edge ids) when two edges join
         the same two vertices.

@@ -1,0 +1,113 @@
+"""The graph from Python is the command line's graph: the same JSON, the same numbers."""
+
+import json
+
+import numpy as np
+import pytest
+
+import topogrid
+from conftest import MAPS, ROBOT_RADIUS_M, YAML_MAPS, graph_lists
+
+
+@pytest.mark.parametrize("yaml", YAML_MAPS, ids=lambda p: p.stem)
+def test_every_bundled_map_gives_the_command_lines_json(yaml, cli):
+    expected = cli.json_text(str(yaml), "--robot-radius", str(ROBOT_RADIUS_M))
+    g = topogrid.extract(topogrid.load_map(str(yaml)), ROBOT_RADIUS_M)
+    assert g.to_json() == expected
+    assert len(g.edges) > 0
+
+
+@pytest.mark.parametrize("yaml", YAML_MAPS, ids=lambda p: p.stem)
+def test_numpy_arrays_hold_the_jsons_values(yaml, cli):
+    doc = json.loads(cli.json_text(str(yaml), "--robot-radius", str(ROBOT_RADIUS_M)))
+    g = topogrid.extract(topogrid.load_map(str(yaml)), ROBOT_RADIUS_M)
+    v, e = g.vertices, g.edges
+    assert len(v) == len(doc["vertices"]) and len(e) == len(doc["edges"])
+    for name in ("x", "y", "wx", "wy", "clearance_px", "degree"):
+        if name in doc["vertices"][0]:
+            assert getattr(v, name).tolist() == [jv[name] for jv in doc["vertices"]], name
+    for name in ("a", "b", "length_px", "min_clearance_px"):
+        if name in doc["edges"][0]:
+            assert getattr(e, name).tolist() == [je[name] for je in doc["edges"]], name
+    for i, je in enumerate(doc["edges"]):
+        assert e.pixels(i).tolist() == je["pixels"]
+        if "wx" in je:
+            assert e.world(i)[:, 0].tolist() == je["wx"] and e.world(i)[:, 1].tolist() == je["wy"]
+    res = g.resolution
+    assert np.array_equal(e.length_m, e.length_px * res)
+    assert np.array_equal(v.clearance_m, v.clearance_px * res)
+
+
+OPTION_CASES = {
+    "origin": (dict(origin=(250, 240)), ["--origin", "250,240"]),
+    "origin_world": (dict(origin_world=(0.3, -0.4)), ["--origin-world", "0.3,-0.4"]),
+    "range_egvg": (dict(range=6.0, egvg=0.5), ["--range", "6.0", "--egvg", "0.5"]),
+    "px": (dict(px=True, range=120), ["--px", "--range", "120"]),
+    "unknown_keep": (dict(unknown="occupied", keep="all"), ["--unknown", "occupied", "--keep", "all"]),
+    "largest": (dict(keep="largest"), ["--keep", "largest"]),
+    "all_occupied": (dict(all_occupied=True), ["--all-occupied"]),
+    "filters": (dict(median=3, smooth=5), ["--median", "3", "--smooth", "5"]),
+}
+
+
+@pytest.mark.parametrize("case", sorted(OPTION_CASES))
+def test_keywords_are_the_command_lines_options(case, cli):
+    kwargs, flags = OPTION_CASES[case]
+    yaml = MAPS / "aws_small_house.yaml"
+    radius = 4 if kwargs.get("px") else ROBOT_RADIUS_M
+    expected = cli.json_text(str(yaml), "--robot-radius", str(radius), *flags)
+    assert topogrid.extract(topogrid.load_map(yaml), radius, **kwargs).to_json() == expected
+
+
+def test_an_array_with_a_resolution_is_the_yaml_map(cli):
+    yaml = MAPS / "tb3_world.yaml"
+    m = topogrid.load_map(yaml)
+    expected = cli.json_text(str(yaml), "--robot-radius", "0.15")
+    g = topogrid.extract(m.cells, 0.15, resolution=m.resolution, map_origin=m.origin)
+    assert graph_lists(g.to_json()) == graph_lists(expected)
+
+
+def test_a_plain_image_and_its_grey_array_are_the_command_lines_pgm(cli):
+    pgm = MAPS / "intel_lab.pgm"
+    expected = cli.json_text(str(pgm), "--robot-radius", "4")
+    assert topogrid.extract(topogrid.load_map(pgm), 4).to_json() == expected
+    grey = read_pgm(pgm)
+    g = topogrid.extract(grey, 4)  # uint8: read as the command line reads the PGM
+    assert graph_lists(g.to_json()) == graph_lists(expected)
+    assert g.resolution is None and g.vertices.wx is None
+
+
+def read_pgm(path):
+    """An 8-bit binary PGM as a uint8 array (comments skipped), independent of the package."""
+    data = path.read_bytes()
+    fields, pos = [], 0
+    while len(fields) < 4:
+        while data[pos : pos + 1].isspace():
+            pos += 1
+        if data[pos : pos + 1] == b"#":
+            pos = data.index(b"\n", pos) + 1
+            continue
+        end = pos
+        while not data[end : end + 1].isspace():
+            end += 1
+        fields.append(data[pos:end])
+        pos = end
+    assert fields[0] == b"P5" and fields[3] == b"255"
+    w, h = int(fields[1]), int(fields[2])
+    return np.frombuffer(data[pos + 1 : pos + 1 + w * h], dtype=np.uint8).reshape(h, w)
+
+
+def test_vedm_is_the_command_lines_dump(cli):
+    yaml = MAPS / "aws_small_house.yaml"
+    dump = cli.run(str(yaml), "--robot-radius", "0.2", outputs=("vedm",))["vedm"]
+    header_end = dump.index(b"\n", dump.index(b"\n") + 1) + 1
+    assert dump[:header_end] == b"TGVEDM1\n500 500\n"
+    expected = np.frombuffer(dump[header_end:], dtype="<i2").reshape(500, 500, 2)
+    field = topogrid.vedm(topogrid.load_map(yaml), 0.2)
+    assert field.dtype == np.int16 and field.shape == (500, 500, 2)
+    assert np.array_equal(field, expected)
+    g = topogrid.extract(topogrid.load_map(yaml), 0.2)
+    assert np.array_equal(g.vedm(), field)
+    none = (field == topogrid.NO_VECTOR).all(axis=2)
+    assert np.array_equal(~none, g.reached | g.seeds)  # on this map every reached pixel has one
+    assert (field[g.seeds] == 0).all()
