@@ -1,19 +1,64 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then builds and runs every test suite:
-# host (Release), host-debug (ASan + UBSan), the four bare-metal targets under QEMU, and the
-# static analysis of core/ (cppcheck, clang-tidy).
+# host (Release), host-debug (ASan + UBSan), the four bare-metal targets under QEMU, the
+# static analysis of core/ (cppcheck, clang-tidy) and the Python package (pytest).
 #   tests/run-tests.sh            everything
-#   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ...)
+#   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ... python)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
 presets=("$@")
-[[ ${#presets[@]} -gt 0 ]] || presets=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32)
+[[ ${#presets[@]} -gt 0 ]] || presets=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32 python)
 
-toolchains/install-deps.sh base cross fpga analysis || exit 1
+toolchains/install-deps.sh base cross fpga analysis python || exit 1
 
 passed=0 failed=0 failed_presets=()
+
+# The Python package (python/, docs/python.md): its pytest suite against the python preset's
+# build (the extension and the command line it is compared with), then the README's install
+# command into a scratch folder and an import from there.
+run_python() {
+  local log=build/python.log out rc n
+  if ! { cmake --preset python && cmake --build --preset python; } >"$log" 2>&1; then
+    tail -n 40 "$log"
+    echo "preset python: build FAILED (log: $log)"
+    failed=$((failed + 1)); failed_presets+=("python:build")
+    return
+  fi
+  out=$(TOPOGRID_CLI=build/python/bin/topogrid PYTHONPATH=build/python/python \
+        /usr/bin/python3 -m pytest -q -p no:cacheprovider python/tests 2>&1)
+  rc=$?
+  echo "$out" | tail -n 60
+  # pytest's last line: "N passed", "N failed", "N error(s)", comma-separated, in any mix.
+  local summary
+  summary=$(echo "$out" | grep -E '^=*[ ]*[0-9]+ (passed|failed|errors?)' | tail -n 1)
+  n=$(echo "$summary" | sed -nE 's/(^|.*[^0-9])([0-9]+) passed.*/\2/p'); passed=$((passed + ${n:-0}))
+  n=$(echo "$summary" | sed -nE 's/(^|.*[^0-9])([0-9]+) failed.*/\2/p'); failed=$((failed + ${n:-0}))
+  n=$(echo "$summary" | sed -nE 's/(^|.*[^0-9])([0-9]+) errors?.*/\2/p'); failed=$((failed + ${n:-0}))
+  if [[ $rc -ne 0 ]]; then
+    [[ -n "$summary" ]] || failed=$((failed + 1))
+    failed_presets+=("python")
+  fi
+  local site=build/python-site
+  rm -rf "$site"
+  if /usr/bin/python3 -m pip install -q --no-build-isolation --no-index --no-deps --target "$site" ./python \
+       >>"$log" 2>&1 && PYTHONPATH="$site" /usr/bin/python3 -c "import topogrid, topogrid._core" >>"$log" 2>&1; then
+    echo "python: pip install --no-build-isolation ./python: ok"
+    passed=$((passed + 1))
+  else
+    tail -n 20 "$log"
+    echo "python: pip install --no-build-isolation ./python FAILED (log: $log)"
+    failed=$((failed + 1)); failed_presets+=("python:install")
+  fi
+}
+
 for preset in "${presets[@]}"; do
+  if [[ $preset == python ]]; then
+    echo "=== preset python"
+    mkdir -p build
+    run_python
+    continue
+  fi
   echo "=== preset $preset"
   mkdir -p build
   log="build/$preset.log"

@@ -1,11 +1,12 @@
 #!/usr/bin/env bash
 # Installs the Debian packages a part of topogrid needs, only those missing.
-#   toolchains/install-deps.sh [base] [cross] [fpga] [analysis]    (default: base)
+#   toolchains/install-deps.sh [base] [cross] [fpga] [analysis] [bench] [python]    (default: base)
 #   base      host build, tests and the command line
 #   cross     arm-none-eabi and riscv64-unknown-elf compilers, QEMU for the target tests
 #   fpga      Verilator, Yosys, nextpnr-ice40 and icestorm for hls/
 #   analysis  clang (sanitizers, libFuzzer), clang-tidy, cppcheck, valgrind
 #   bench     the peers and plotting of the host benchmark (Debian's python3 packages)
+#   python    the Python package (python/): pybind11, pip/setuptools for the offline install, pytest
 set -euo pipefail
 
 declare -A profile=(
@@ -13,6 +14,7 @@ declare -A profile=(
   [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
+  [python]="python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pip python3-setuptools python3-wheel python3-pytest python3-networkx python3-matplotlib"
   [bench]="python3-numpy python3-scipy python3-opencv python3-skimage python3-matplotlib python3-networkx"
 )
 
