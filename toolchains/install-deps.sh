@@ -14,7 +14,7 @@ declare -A profile=(
   [cross]="gcc-arm-none-eabi libnewlib-arm-none-eabi libstdc++-arm-none-eabi-newlib picolibc-arm-none-eabi qemu-system-arm qemu-system-misc gcc-riscv64-unknown-elf picolibc-riscv64-unknown-elf"
   [fpga]="verilator yosys nextpnr-ice40 fpga-icestorm fpga-icestorm-chipdb"
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
-  [python]="python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pip python3-setuptools python3-wheel python3-pytest python3-networkx python3-matplotlib"
+  [python]="python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pip python3-setuptools python3-wheel python3-pytest python3-networkx python3-matplotlib python3-pil"
   [bench]="python3-numpy python3-scipy python3-opencv python3-skimage python3-matplotlib python3-networkx"
 )
 

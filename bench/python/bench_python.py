@@ -8,16 +8,19 @@ outside the map unknown), and the eight bundled maps whole. Each grid is an int8
 read in place; lengths in pixels: D = 4 px, origin and range the defaults (the free pixel
 nearest the centre where the robot fits, r = min(w, h)), unknown cells free, int16 workspace.
 
-  call       wall time of topogrid.extract() as a Python caller sees it (perf_counter): the
-             arguments, the command line's option parser, the pipeline, the numpy arrays of
-             the Graph
-  pipeline   wall time of the C++ run_pipeline inside that same call (steady clock, measured
-             in the extension around it, with the GIL released)
+  call       thread CPU time of topogrid.extract() as a Python caller sees it
+             (time.thread_time_ns): the arguments, the command line's option parser, the
+             pipeline, the numpy arrays of the Graph
+  pipeline   thread CPU time of the C++ run_pipeline inside that same call (measured in the
+             extension around it, with the GIL released)
   overhead   median over the calls of (call - pipeline) / pipeline
   skeletonize  skimage.morphology.skeletonize(free) on the same cells binarized by topogrid's
-             rule (occupied above 50, unknown free): a skeleton image, no distances, no graph
+             rule (occupied above 50, unknown free), thread CPU time: a skeleton image, no
+             distances, no graph
 
-Every figure is a median over --repeats runs after one warm-up run. Nothing is asserted.
+Thread CPU time, not wall time: the machine is shared, and wall time would count the time a
+run waited for a core (both pipelines and skeletonize run on one thread). Every figure is a
+median over --repeats runs after one warm-up run. Nothing is asserted.
 --write-doc replaces the python-bench block of docs/benchmarks.md and writes
 bench/python/results.csv.
 """
@@ -67,13 +70,13 @@ def time_extract(cells, repeats):
     calls, pipes, ratios = [], [], []
     g = None
     for _ in range(repeats):
-        t0 = time.perf_counter_ns()
+        t0 = time.thread_time_ns()
         g = topogrid.extract(cells, ROBOT_RADIUS_PX)
-        call = time.perf_counter_ns() - t0
-        s, e = g._interval_ns
+        call = time.thread_time_ns() - t0
+        pipe = g._cpu_ns
         calls.append(call)
-        pipes.append(e - s)
-        ratios.append((call - (e - s)) / (e - s))
+        pipes.append(pipe)
+        ratios.append((call - pipe) / pipe)
     return g, statistics.median(calls), statistics.median(pipes), statistics.median(ratios)
 
 
@@ -84,9 +87,9 @@ def time_skeletonize(cells, repeats):
     skel = skeletonize(free)  # warm-up
     walls = []
     for _ in range(repeats):
-        t0 = time.perf_counter_ns()
+        t0 = time.thread_time_ns()
         skeletonize(free)
-        walls.append(time.perf_counter_ns() - t0)
+        walls.append(time.thread_time_ns() - t0)
     return int(skel.sum()), statistics.median(walls)
 
 
@@ -128,6 +131,8 @@ def main():
 
     lines = [
         f"Measured by `bench/python/bench_python.py --repeats {args.repeats}` ({about}).",
+        "",
+        "Thread CPU time, medians.",
         "",
         "| grid | pixels | C++ pipeline (ms) | Python call (ms) | overhead | skimage skeletonize (ms) "
         "| skeletonize / call | skeleton px: skimage | topogrid (kept) | vertices | edges |",

@@ -8,6 +8,7 @@
 
 #include <math.h>
 #include <stdint.h>
+#include <time.h>
 
 #include <chrono>
 #include <memory>
@@ -41,7 +42,14 @@ struct run_state {
   // When the pipeline started and ended (steady clock, ns): two threads' runs overlap in time
   // only if the GIL was released meanwhile (python/tests/test_gil.py).
   int64_t started_ns = 0, finished_ns = 0;
+  int64_t cpu_ns = 0;  // the calling thread's CPU time in the pipeline (bench/python)
 };
+
+int64_t thread_cpu_ns() {
+  timespec t{};
+  clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
+  return int64_t(t.tv_sec) * 1000000000 + t.tv_nsec;
+}
 
 int64_t steady_ns() {
   return std::chrono::duration_cast<std::chrono::nanoseconds>(
@@ -133,9 +141,11 @@ py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>
   result<pipeline_output> r;
   {
     py::gil_scoped_release unlocked;
+    const int64_t cpu0 = thread_cpu_ns();
     state->started_ns = steady_ns();
     r = run_pipeline(*map, state->options, in, &why);
     state->finished_ns = steady_ns();
+    state->cpu_ns = thread_cpu_ns() - cpu0;
   }
   if (!r.ok()) return py::make_tuple(py::none(), topogrid::status_name(why), r.error);
   state->out = std::move(r.value);
@@ -320,6 +330,7 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
       .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
       .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; })
+      .def_property_readonly("cpu_ns", [](const run_state& s) { return s.cpu_ns; })
       .def_property_readonly("interval_ns",
                              [](const run_state& s) { return std::make_tuple(s.started_ns, s.finished_ns); });
 

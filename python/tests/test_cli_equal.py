@@ -78,23 +78,12 @@ def test_a_plain_image_and_its_grey_array_are_the_command_lines_pgm(cli):
 
 
 def read_pgm(path):
-    """An 8-bit binary PGM as a uint8 array (comments skipped), independent of the package."""
-    data = path.read_bytes()
-    fields, pos = [], 0
-    while len(fields) < 4:
-        while data[pos : pos + 1].isspace():
-            pos += 1
-        if data[pos : pos + 1] == b"#":
-            pos = data.index(b"\n", pos) + 1
-            continue
-        end = pos
-        while not data[end : end + 1].isspace():
-            end += 1
-        fields.append(data[pos:end])
-        pos = end
-    assert fields[0] == b"P5" and fields[3] == b"255"
-    w, h = int(fields[1]), int(fields[2])
-    return np.frombuffer(data[pos + 1 : pos + 1 + w * h], dtype=np.uint8).reshape(h, w)
+    """The PGM as a uint8 array, decoded by Pillow (matplotlib's image reader), not by topogrid."""
+    from PIL import Image
+
+    grey = np.asarray(Image.open(path))
+    assert grey.dtype == np.uint8 and grey.ndim == 2
+    return grey
 
 
 def test_vedm_is_the_command_lines_dump(cli):

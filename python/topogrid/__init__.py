@@ -313,6 +313,11 @@ class Graph:
         """When the C++ pipeline started and ended (steady clock, ns; tests check the GIL with it)."""
         return tuple(self._run.interval_ns)
 
+    @property
+    def _cpu_ns(self) -> int:
+        """The calling thread's CPU time in the C++ pipeline, ns (bench/python reads it)."""
+        return int(self._run.cpu_ns)
+
     def to_networkx(self) -> "networkx.Graph":
         """The graph as networkx: a Graph, or a MultiGraph (keys = edge ids) when two edges join
         the same two vertices.
