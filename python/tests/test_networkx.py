@@ -49,7 +49,7 @@ def test_shortest_paths_are_in_metres(depot):
     assert first["world"].shape == first["pixels"].shape
 
 
-def test_nodes_carry_the_jsons_attributes_and_pos(depot):
+def test_nodes_and_edges_carry_the_jsons_attributes(depot):
     m, g = depot
     nxg = g.to_networkx()
     doc = json.loads(g.to_json())
@@ -62,6 +62,13 @@ def test_nodes_carry_the_jsons_attributes_and_pos(depot):
         assert n["pos"] == (n["wx"], n["wy"])
         assert n["degree"] == nxg.degree(jv["id"])
     assert nxg.graph["resolution"] == m.resolution and nxg.graph["status"] == "ok"
+    for je in doc["edges"]:
+        d = nxg.edges[je["a"], je["b"], je["id"]] if nxg.is_multigraph() else nxg.edges[je["a"], je["b"]]
+        for key, value in je.items():
+            if key in ("a", "b"):
+                continue
+            ours = d[key]
+            assert (ours.tolist() if isinstance(ours, np.ndarray) else ours) == value, key
 
 
 def test_the_graph_equals_the_command_lines_node_link_file(depot, cli):

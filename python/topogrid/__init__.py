@@ -326,7 +326,7 @@ class Graph:
         with a resolution); pos is (wx, wy) in metres with a resolution, else (x, y) in
         pixels. Edges carry id, weight (length_m with a resolution, else length_px),
         length_px, min_clearance_px (and the _m twins), pixels ((k, 2) array) and, with a
-        resolution, world ((k, 2) metres). The graph's attributes: width, height, resolution,
+        resolution, world ((k, 2) metres) and the JSON's wx, wy (its two columns). The graph's attributes: width, height, resolution,
         origin_px, robot_radius_px, pixel_offset, status.
         """
         import networkx as nx
@@ -361,7 +361,14 @@ class Graph:
                 pixels=e.pixels(i),
             )
             if world:
-                attrs.update(length_m=float(e.length_m[i]), min_clearance_m=float(e.min_clearance_m[i]), world=e.world(i))
+                world_line = e.world(i)
+                attrs.update(
+                    length_m=float(e.length_m[i]),
+                    min_clearance_m=float(e.min_clearance_m[i]),
+                    world=world_line,
+                    wx=world_line[:, 0],
+                    wy=world_line[:, 1],
+                )
             attrs["weight"] = attrs["length_m"] if world else attrs["length_px"]
             if multi:
                 g.add_edge(int(e.a[i]), int(e.b[i]), key=i, **attrs)
