@@ -70,6 +70,9 @@ def time_extract(cells, repeats):
     calls, pipes, ratios = [], [], []
     g = None
     for _ in range(repeats):
+        # The previous run's buffers are freed before the clock starts, as the command line
+        # frees its run after run_pipeline has returned.
+        g = None
         t0 = time.thread_time_ns()
         g = topogrid.extract(cells, ROBOT_RADIUS_PX)
         call = time.thread_time_ns() - t0
