@@ -23,6 +23,7 @@ option(TOPOGRID_BUILD_HOST "Build the host port (command line, map readers)" ${t
 option(TOPOGRID_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(TOPOGRID_INSTALL "Install rules and package files (find_package, pkg-config)" ${topogrid_is_top})
 option(TOPOGRID_BUILD_EXAMPLES "Build the examples in examples/" ${topogrid_is_top})
+option(TOPOGRID_BUILD_PYTHON "Build the Python package's extension (python/, needs pybind11)" OFF)
 
 if(CMAKE_CROSSCOMPILING)
   set(TOPOGRID_BUILD_HOST OFF)
@@ -41,6 +42,11 @@ target_compile_options(topogrid_rules INTERFACE
   -Wall -Wextra -Wconversion -Wshadow -Werror -fno-exceptions -fno-rtti
   $<$<COMPILE_LANGUAGE:CXX>:-fno-threadsafe-statics>)
 
+# The Python extension is a shared object: the static libraries it links must be PIC.
+if(TOPOGRID_BUILD_PYTHON)
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+endif()
+
 add_subdirectory(core)
 # The port API for this build (port/CMakeLists.txt: stdout on a host, the board when cross).
 add_subdirectory(port)
@@ -49,6 +55,9 @@ if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt
 endif()
 if(TARGET topogrid_host AND NOT TARGET topogrid::host)
   add_library(topogrid::host ALIAS topogrid_host)
+endif()
+if(TOPOGRID_BUILD_PYTHON AND TOPOGRID_BUILD_HOST)
+  add_subdirectory(python)
 endif()
 include(cmake/topogrid_kit.cmake)
 if(TOPOGRID_INSTALL)
