@@ -33,7 +33,8 @@ inline nlohmann::json run_to_json(const std::vector<std::string>& args, std::str
   return nlohmann::json::parse(graph_json(m.value, o.value, r.value));
 }
 
-// Checks the graph JSON against design.md's format; returns "" or the first problem.
+// Checks the graph JSON against design.md's format; returns "" or the first problem. Every edge's
+// polyline must start within 1.5 px (Chebyshev) of vertex a's centre and end within 1.5 px of b's.
 inline std::string validate_graph_json(const nlohmann::json& j) {
   if (j.value("format", "") != "topogrid-graph" || j.value("version", 0) != 1) return "format/version";
   const auto& vs = j.at("vertices");
@@ -67,6 +68,12 @@ inline std::string validate_graph_json(const nlohmann::json& j) {
     };
     if (dist(px.front(), a) > dist(px.front(), b) + 1e-9 && dist(px.back(), b) > dist(px.back(), a) + 1e-9)
       return "edge " + std::to_string(i) + " pixels run from b to a";
+    auto chebyshev = [&](const nlohmann::json& p, size_t v) {
+      return fmax(fabs(p[0].get<double>() - vs[v]["x"].get<double>()),
+                  fabs(p[1].get<double>() - vs[v]["y"].get<double>()));
+    };
+    if (chebyshev(px.front(), a) > 1.5 + 1e-9 || chebyshev(px.back(), b) > 1.5 + 1e-9)
+      return "edge " + std::to_string(i) + " polyline ends more than 1.5 px from its vertices";
   }
   for (size_t v = 0; v < vs.size(); ++v)
     if (vs[v].at("degree").get<int>() != degree[v])

@@ -1,7 +1,8 @@
 // Step 8: clusters of vertex pixels, their centres and zones.
 //
-// - Step 8 joins vertex pixels at L1 <= 3, or L1 = 4 off the row and column, with a union-find
-//   whose pairs come from a 41-pixel window read in the flags image: linear in practice.
+// - Step 8 joins vertex pixels at L1 <= cluster_l1, or <= cluster_l1_off_axis off the row and
+//   column (the paper's 3 and 4 by default), with a union-find whose pairs come from a window
+//   read in the flags image (41 pixels by default): linear in practice.
 #include "internal.h"
 
 namespace topogrid {
@@ -89,14 +90,16 @@ void builder<T>::cluster_vertices() {
   });
   vertex_pixel_count_ = n;
   // Join each pixel with the earlier ones (in raster order) in its clustering window.
+  const int32_t on_axis = static_cast<int32_t>(params_.cluster_l1);
+  const int32_t window = static_cast<int32_t>(params_.cluster_l1_off_axis);
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t x = key_x(e[i].key), y = key_y(e[i].key);
-    for (int32_t dy = -4; dy <= 0; ++dy) {
+    for (int32_t dy = -window; dy <= 0; ++dy) {
       const int32_t ady = -dy;
-      const int32_t reach = 4 - ady;
+      const int32_t reach = window - ady;
       for (int32_t dx = -reach; dx <= (dy == 0 ? -1 : reach); ++dx) {
         const int32_t adx = dx < 0 ? -dx : dx;
-        if ((dx == 0 && ady == 4) || (dy == 0 && adx == 4)) continue;  // on-axis: L1 <= 3 only
+        if ((dx == 0 && ady > on_axis) || (dy == 0 && adx > on_axis)) continue;  // on-axis: L1 <= cluster_l1
         if (!(flags(x + dx, y + dy) & flag::graph_vertex)) continue;
         const uint32_t j = find_key(key(x + dx, y + dy), n);
         if (j == none_id) continue;

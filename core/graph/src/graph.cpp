@@ -2,7 +2,18 @@
 //
 // The steps live in their own files, sharing the builder of internal.h: step 6 in components.cpp,
 // step 7 in vertices.cpp, step 8 in clusters.cpp, step 9 in segments.cpp; step 10 (degrees,
-// merging of degree-2 chains, counts) and build_graph, which runs them in order, here.
+// merging of degree-2 chains, counts), the robot leaf rule and build_graph, which runs them in
+// order, here.
+//
+// - The robot leaf rule (graph_params::leaves, docs/graph.md "Dead ends"): a dead end is the
+//   chain from a degree-1 vertex t (its tip) through degree-2 vertices to its junction j. It is
+//   dropped when length + clearance(t) < clearance(j) + 2D, i.e. when the tip's clearance disk
+//   reaches less than 2D out of the junction's: the robot at j already covers that place. All
+//   the dead ends of the graph are judged against the same graph, then dropped together (so a
+//   hall end's two corner spurs go in the same pass and the junction becomes the dead end), and
+//   that repeats until no dead end goes. Only dead ends go, so cycles never change; a junction
+//   all of whose edges go stays as a lone vertex; a path with two tips is judged from the tip
+//   with less clearance, the other end standing for the junction, so one vertex always stays.
 // Choices where the paper leaves room are explained at the top of each step's file (docs/graph.md
 // explains them for users).
 #include "internal.h"
@@ -42,6 +53,96 @@ void builder<T>::count_degrees() {
   }
 }
 
+// From a degree-1 vertex along its dead end (count_degrees's edge0/edge1) to the first vertex
+// whose degree is not 2, which it returns; length_q4 is the dead end's length. With remove, the
+// dead end's edges and every vertex on it but the last are marked removed (a = none_id, link =
+// none_id). Bounded by the edge count (a chain through degree-2 vertices cannot come back).
+template <typename T>
+uint32_t builder<T>::walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove) {
+  uint64_t length = 0;
+  uint32_t v = tip, e = pools_.clusters[tip].edge0;
+  for (uint32_t steps = 0; steps < res_.edge_count; ++steps) {
+    length += pools_.edges[e].length_q4;
+    const uint32_t next = other_end(e, v);
+    if (remove) {
+      pools_.clusters[v].link = none_id;
+      pools_.edges[e].a = pools_.edges[e].b = none_id;
+      pools_.edges[e].pixel_count = 0;
+    }
+    v = next;
+    if (pools_.vertices[v].degree != 2) break;
+    const graph_cluster_work& w = pools_.clusters[v];
+    e = w.edge0 == e ? w.edge1 : w.edge0;
+  }
+  length_q4 = length > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(length);
+  return v;
+}
+
+// True when the dead end from `tip` goes (the rule above), on the graph count_degrees saw.
+template <typename T>
+bool builder<T>::judge_dead_end(uint32_t tip) {
+  uint32_t length_q4 = 0;
+  const uint32_t j = walk_dead_end(tip, length_q4, false);
+  const graph_vertex& t = pools_.vertices[tip];
+  const graph_vertex& jv = pools_.vertices[j];
+  // A path with two tips: judged once, from the end with less clearance (ties: the later id).
+  if (jv.degree == 1 && (jv.clearance2 < t.clearance2 || (jv.clearance2 == t.clearance2 && j > tip)))
+    return false;
+  auto clearance_q4 = [](uint32_t c2) {
+    return uint64_t(isqrt64(uint64_t(c2) * graph_q4_one * graph_q4_one));
+  };
+  // 2D in 1/16 px: D is robot_radius_half_px / 2 px.
+  const uint64_t two_d_q4 = uint64_t(params_.robot_radius_half_px) * graph_q4_one;
+  return uint64_t(length_q4) + clearance_q4(t.clearance2) < clearance_q4(jv.clearance2) + two_d_q4;
+}
+
+template <typename T>
+void builder<T>::prune_leaves() {
+  if (params_.leaves != leaf_rule::robot || params_.robot_radius_half_px == 0) return;
+  for (;;) {
+    count_degrees();
+    uint32_t dropped = 0;
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+      const bool go = pools_.vertices[v].degree == 1 && judge_dead_end(v);
+      pools_.clusters[v].spare = go ? 1u : 0u;
+    }
+    for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+      if (pools_.clusters[v].spare == 0) continue;
+      pools_.clusters[v].spare = 0;
+      uint32_t length_q4 = 0;
+      walk_dead_end(v, length_q4, true);
+      ++dropped;
+    }
+    if (dropped == 0) return;
+    res_.pruned_leaves += dropped;
+    drop_removed();
+  }
+}
+
+// Renumbers the vertices left (those whose link is not none_id) and drops the removed edges
+// (a == none_id), keeping both in order.
+template <typename T>
+void builder<T>::drop_removed() {
+  uint32_t nv = 0;
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+    if (pools_.clusters[v].link == none_id) continue;
+    pools_.clusters[v].link = nv;
+    pools_.vertices[nv] = pools_.vertices[v];
+    ++nv;
+  }
+  uint32_t ne = 0;
+  for (uint32_t i = 0; i < res_.edge_count; ++i) {
+    graph_edge e = pools_.edges[i];
+    if (e.a == none_id) continue;
+    e.a = pools_.clusters[e.a].link;
+    e.b = pools_.clusters[e.b].link;
+    pools_.edges[ne++] = e;
+  }
+  for (uint32_t v = 0; v < nv; ++v) pools_.clusters[v].link = v;
+  res_.vertex_count = nv;
+  res_.edge_count = ne;
+}
+
 // Copies an edge's chain to the pixel pool's free end, oriented to start at vertex `from`.
 template <typename T>
 void builder<T>::append_chain(const graph_edge& e, uint32_t from) {
@@ -61,16 +162,14 @@ bool builder<T>::merge_at(uint32_t v) {
   const uint32_t w = e2.a == v ? e2.b : e2.a;
   if (u == w) return false;  // would make a loop u - u: keep the cycle visible
   const uint32_t need = e1.pixel_count + 1u + e2.pixel_count;
+  if (pools_.max_pixels - res_.pixel_count < need) compact_pixels();  // reuse the merged chains' room
   if (pools_.max_pixels - res_.pixel_count < need) {
     res_.truncated = true;
     return false;
   }
   const uint32_t first = res_.pixel_count;
   append_chain(e1, u);
-  const graph_vertex& c = pools_.vertices[v];
-  pools_.pixels[res_.pixel_count++] =
-      graph_pixel{static_cast<uint16_t>((c.x_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one)),
-                  static_cast<uint16_t>((c.y_q4 + int32_t(graph_q4_one / 2)) / int32_t(graph_q4_one))};
+  pools_.pixels[res_.pixel_count++] = centre_pixel(v);
   append_chain(e2, v);
   e1.a = u;
   e1.b = w;
@@ -80,6 +179,7 @@ bool builder<T>::merge_at(uint32_t v) {
   if (e2.min_clearance2 < e1.min_clearance2) e1.min_clearance2 = e2.min_clearance2;
   const uint32_t gone = wv.edge1;
   e2.a = e2.b = none_id;
+  e2.pixel_count = 0;
   graph_cluster_work& ww = pools_.clusters[w];
   if (ww.edge0 == gone) ww.edge0 = wv.edge0;
   if (ww.edge1 == gone) ww.edge1 = wv.edge0;
@@ -95,38 +195,22 @@ void builder<T>::merge_degree2() {
     if (pools_.vertices[v].degree != 2 || w.edge1 == none_id) continue;
     if (merge_at(v)) ++res_.merged_vertices;
   }
-  // Renumber the vertices that are left, then drop the removed edges.
-  uint32_t nv = 0;
-  for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-    if (pools_.clusters[v].link == none_id) continue;
-    pools_.clusters[v].link = nv;
-    pools_.vertices[nv] = pools_.vertices[v];
-    ++nv;
-  }
-  uint32_t ne = 0;
-  for (uint32_t i = 0; i < res_.edge_count; ++i) {
-    graph_edge e = pools_.edges[i];
-    if (e.a == none_id) continue;
-    e.a = pools_.clusters[e.a].link;
-    e.b = pools_.clusters[e.b].link;
-    pools_.edges[ne++] = e;
-  }
-  res_.vertex_count = nv;
-  res_.edge_count = ne;
-  compact_pixels();
+  drop_removed();
 }
 
-// Moves the live chains down over the ones merging left behind, in order of position, using
-// the vertex-pixel pool (free after step 9) to sort them. Skipped if that pool is too small.
+// Moves the live chains (edges whose a is not none_id) down over the ones merging and the leaf
+// rule left behind, in order of position, using the vertex-pixel pool (free after step 9) to
+// sort them. Skipped if that pool is too small.
 template <typename T>
 void builder<T>::compact_pixels() {
   if (res_.edge_count > pools_.max_vertex_pixels) return;
   graph_vertex_pixel* order = pools_.vertex_pixels;
+  uint32_t live = 0;
   for (uint32_t i = 0; i < res_.edge_count; ++i)
-    order[i] = graph_vertex_pixel{pools_.edges[i].first_pixel, i};
-  sort_by_key(order, res_.edge_count);
+    if (pools_.edges[i].a != none_id) order[live++] = graph_vertex_pixel{pools_.edges[i].first_pixel, i};
+  sort_by_key(order, live);
   uint32_t used = 0;
-  for (uint32_t k = 0; k < res_.edge_count; ++k) {
+  for (uint32_t k = 0; k < live; ++k) {
     graph_edge& e = pools_.edges[order[k].link];
     for (uint32_t p = 0; p < e.pixel_count; ++p) pools_.pixels[used + p] = pools_.pixels[e.first_pixel + p];
     e.first_pixel = used;
@@ -159,11 +243,13 @@ void builder<T>::count_components() {
 
 template <typename T>
 void builder<T>::finish_graph() {
+  prune_leaves();
   count_degrees();
   if (params_.merge_degree2) {
     merge_degree2();
     count_degrees();
   }
+  if (res_.pruned_leaves != 0 || res_.merged_vertices != 0) compact_pixels();
   count_components();
 }
 
@@ -179,6 +265,10 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
       pools.max_vertices == 0 || pools.max_edges == 0 || pools.max_pixels == 0 ||
       pools.max_vertex_pixels == 0 || pools.max_queue == 0)
     return status::bad_argument;
+  if ((params.leaves != leaf_rule::robot && params.leaves != leaf_rule::paper) || params.loop_min_chain < 6 ||
+      params.max_touched < 2 || params.max_touched > graph_max_touched ||
+      params.cluster_l1 > params.cluster_l1_off_axis || params.cluster_l1_off_axis > graph_max_cluster_l1)
+    return status::bad_argument;  // loops shorter than 6 pixels could not be split into three edges
   if (ws.stage < 5) return status::not_ready;
   graph_detail::builder<T>(ws, params, pools, result).run();
   return result.truncated ? status::truncated : status::ok;

@@ -20,6 +20,22 @@ constexpr uint32_t none_id = 0xFFFFFFFFu;
 constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 
+inline uint32_t isqrt64(uint64_t v) {
+  uint64_t r = 0;
+  uint64_t bit = uint64_t(1) << 62;
+  while (bit > v) bit >>= 2;
+  while (bit != 0) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<uint32_t>(r);
+}
+
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 
@@ -153,13 +169,30 @@ class builder {
   bool keep_loop(uint32_t a, uint32_t size);
   bool keep_ring(uint32_t size);
   uint32_t add_chain_vertex(const graph_pixel& p);
+  // The pixel holding the centre of vertex v (centres are never negative).
+  graph_pixel centre_pixel(uint32_t v) const {
+    const int32_t half = int32_t(graph_q4_one / 2), one = int32_t(graph_q4_one);
+    return graph_pixel{static_cast<uint16_t>((pools_.vertices[v].x_q4 + half) / one),
+                       static_cast<uint16_t>((pools_.vertices[v].y_q4 + half) / one)};
+  }
+  static uint32_t join_count(const graph_pixel& c, const graph_pixel& p);
+  void store_join(const graph_pixel& c, const graph_pixel& p, uint32_t count, bool from_centre);
   uint32_t centre_gap_q4(uint32_t v, const graph_pixel& p) const;
   uint32_t store_chain(uint32_t end, uint32_t count);
-  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count);
+  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count, uint32_t segment,
+                       uint32_t segment_count);
   void add_edge(uint32_t a, uint32_t b, uint32_t end);
 
   // ---- step 10 (graph.cpp) ----
   void count_degrees();
+  uint32_t other_end(uint32_t edge, uint32_t v) const {
+    const graph_edge& e = pools_.edges[edge];
+    return e.a == v ? e.b : e.a;
+  }
+  uint32_t walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove);
+  bool judge_dead_end(uint32_t tip);
+  void prune_leaves();
+  void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);
   void merge_degree2();

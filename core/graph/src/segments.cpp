@@ -9,6 +9,10 @@
 //   no vertex: kept the same way, with a third new vertex at its first pixel, if long enough. A segment
 //   touching k >= 3 clusters (the second clustering rule broken) gives k - 1 edges from the first cluster it
 //   touches, so that the graph stays connected.
+// - Joins: a segment starts next to its cluster's zone, which can lie several pixels from the
+//   cluster's centre. So that a drawn edge meets its vertex and edges can be chained, the stored
+//   chain is the segment with a straight 8-connected join at each end: the pixels between the
+//   vertex's centre pixel and the segment's end pixel (none when they are neighbours already).
 // - Lengths: each chain step counts 16 (straight) or 16*sqrt(2) (diagonal, summed exactly as
 //   round(d * 2896 / 128)), plus the straight-line distances from the centre of a to the first
 //   pixel and from the last pixel to the centre of b (integer square root), all in 1/16 px.
@@ -18,34 +22,14 @@ namespace topogrid {
 namespace graph_detail {
 namespace {
 
-// Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its chain
-// has at least this many pixels: four clustering radii (3 px), about the smallest ring a robot of
-// D >= 2 px can drive around a pillar. Shorter ones are spurs bent back to their own vertex.
-constexpr uint32_t loop_min_chain = 12;
 // A pixel of step 9's segments has edge and graph_keep and none of the others.
 constexpr uint8_t segment_bits =
     flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
 
-inline uint32_t isqrt64(uint64_t v) {
-  uint64_t r = 0;
-  uint64_t bit = uint64_t(1) << 62;
-  while (bit > v) bit >>= 2;
-  while (bit != 0) {
-    if (v >= r + bit) {
-      v -= r + bit;
-      r = (r >> 1) + bit;
-    } else {
-      r >>= 1;
-    }
-    bit >>= 2;
-  }
-  return static_cast<uint32_t>(r);
-}
-
-constexpr int max_touched = 8;
 struct touched_set {
-  uint32_t ids[max_touched];
+  uint32_t ids[graph_max_touched];
   int count = 0;
+  int max_touched = static_cast<int>(graph_max_touched);  // graph_params::max_touched
   bool overflow = false;
   bool has(uint32_t c) const {
     for (int i = 0; i < count; ++i)
@@ -124,6 +108,7 @@ void builder<T>::extract_edges() {
     set(x, y, flag::graph_mark);
     q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     touched_set touched;
+    touched.max_touched = static_cast<int>(params_.max_touched);
     const uint32_t size =
         grow(1, [&](uint32_t i) { for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); }); });
     if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
@@ -157,7 +142,7 @@ void builder<T>::extract_edges() {
       q[i].parent = i;
       set(q[i].x, q[i].y, flag::graph_mark);
     }
-    bool done[max_touched] = {};
+    bool done[graph_max_touched] = {};
     grow(sources, [&](uint32_t i) {
       for_touched(q[i].x, q[i].y, [&](uint32_t c) {
         for (int t = 1; t < touched.count; ++t) {
@@ -201,21 +186,35 @@ uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, ui
 // simple (no self-loop, no parallel edges). With new_a, vertex a is made first at that pixel.
 template <typename T>
 bool builder<T>::split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a) {
-  if (count < loop_min_chain) return false;
+  if (count < params_.loop_min_chain) return false;
   const uint32_t vertices = new_a ? 3u : 2u;
-  if (pools_.max_vertices - res_.vertex_count < vertices || pools_.max_edges - res_.edge_count < 3u ||
-      pools_.max_pixels - res_.pixel_count < count) {
+  if (pools_.max_vertices - res_.vertex_count < vertices || pools_.max_edges - res_.edge_count < 3u) {
     res_.truncated = true;  // a real loop, but no room for it: left out
     return false;
   }
+  // Vertex a of a ring is its first pixel, whose zone the chain goes around: joined like a cluster.
+  const graph_queue_item* q = pools_.queue;
+  uint32_t source = far_end;
+  while (q[source].parent != source) source = q[source].parent;
+  const graph_pixel start = {q[source].x, q[source].y}, end = {q[far_end].x, q[far_end].y};
+  const uint32_t join_start = new_a ? join_count(*new_a, start) : join_count(centre_pixel(a), start);
+  const uint32_t join_end = new_a ? join_count(*new_a, end) : join_count(centre_pixel(a), end);
+  if (pools_.max_pixels - res_.pixel_count < join_start + count + join_end) {
+    res_.truncated = true;
+    return false;
+  }
   if (new_a) a = add_chain_vertex(*new_a);
-  const uint32_t first = store_chain(far_end, count);
-  const uint32_t cut1 = count / 3u, cut2 = 2u * count / 3u;
-  const uint32_t v1 = add_chain_vertex(pools_.pixels[first + cut1]);
-  const uint32_t v2 = add_chain_vertex(pools_.pixels[first + cut2]);
-  add_stored_edge(a, v1, first, cut1);
-  add_stored_edge(v1, v2, first + cut1 + 1u, cut2 - cut1 - 1u);
-  add_stored_edge(v2, a, first + cut2 + 1u, count - cut2 - 1u);
+  const uint32_t first = res_.pixel_count;
+  store_join(centre_pixel(a), start, join_start, true);
+  const uint32_t segment = store_chain(far_end, count);
+  store_join(centre_pixel(a), end, join_end, false);
+  const uint32_t cut1 = segment + count / 3u, cut2 = segment + 2u * count / 3u;
+  const uint32_t last = res_.pixel_count;
+  const uint32_t v1 = add_chain_vertex(pools_.pixels[cut1]);
+  const uint32_t v2 = add_chain_vertex(pools_.pixels[cut2]);
+  add_stored_edge(a, v1, first, cut1 - first, segment, count);
+  add_stored_edge(v1, v2, cut1 + 1u, cut2 - cut1 - 1u, segment, count);
+  add_stored_edge(v2, a, cut2 + 1u, last - cut2 - 1u, segment, count);
   return true;
 }
 
@@ -265,6 +264,34 @@ uint32_t builder<T>::add_chain_vertex(const graph_pixel& p) {
   return v;
 }
 
+// Pixels of the straight join from centre pixel c to the segment's end pixel p, both excluded.
+template <typename T>
+uint32_t builder<T>::join_count(const graph_pixel& c, const graph_pixel& p) {
+  const int32_t dx = int32_t(p.x) - int32_t(c.x), dy = int32_t(p.y) - int32_t(c.y);
+  const int32_t ax = dx < 0 ? -dx : dx, ay = dy < 0 ? -dy : dy;
+  const int32_t n = ax > ay ? ax : ay;
+  return n > 1 ? static_cast<uint32_t>(n - 1) : 0u;
+}
+
+// Appends the join's `count` pixels: the line c -> p with the nearest pixel to each of its n
+// steps (floor(v + 1/2), so that consecutive pixels stay 8-adjacent), ordered from c to p when
+// from_centre, else from p to c. The caller checked the room.
+template <typename T>
+void builder<T>::store_join(const graph_pixel& c, const graph_pixel& p, uint32_t count, bool from_centre) {
+  if (count == 0) return;
+  const int32_t n = static_cast<int32_t>(count) + 1;
+  const int32_t dx = int32_t(p.x) - int32_t(c.x), dy = int32_t(p.y) - int32_t(c.y);
+  auto step = [n](int32_t d, int32_t k) {  // floor((2 k d + n) / 2n)
+    const int32_t num = 2 * k * d + n, den = 2 * n;
+    return num >= 0 ? num / den : -((-num + den - 1) / den);
+  };
+  for (int32_t i = 1; i < n; ++i) {
+    const int32_t k = from_centre ? i : n - i;
+    pools_.pixels[res_.pixel_count++] = graph_pixel{static_cast<uint16_t>(int32_t(c.x) + step(dx, k)),
+                                                    static_cast<uint16_t>(int32_t(c.y) + step(dy, k))};
+  }
+}
+
 template <typename T>
 uint32_t builder<T>::centre_gap_q4(uint32_t v, const graph_pixel& p) const {
   const int64_t dx = static_cast<int64_t>(p.x) * graph_q4_one - pools_.vertices[v].x_q4;
@@ -284,20 +311,30 @@ uint32_t builder<T>::store_chain(uint32_t end, uint32_t count) {
   return first;
 }
 
-// The edge a -> b along pixels[first, first + count), already in the pool and 8-connected.
+// The edge a -> b along pixels[first, first + count), already in the pool and 8-connected, of
+// which pixels[segment, segment + segment_count) are the segment's (the rest are joins).
 template <typename T>
-void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count) {
+void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count, uint32_t segment,
+                                 uint32_t segment_count) {
   graph_edge& e = pools_.edges[res_.edge_count++];
   e.a = a;
   e.b = b;
   e.first_pixel = first;
   e.pixel_count = count;
   e.min_clearance2 = 0xFFFFFFFFu;
+  const uint32_t lo = segment > first ? segment : first;
+  const uint32_t hi = segment + segment_count < first + count ? segment + segment_count : first + count;
+  for (uint32_t k = lo; k < hi; ++k) {
+    const uint32_t c2 = clearance2(pools_.pixels[k].x, pools_.pixels[k].y);
+    if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+  }
   uint32_t straight = 0, diagonal = 0;
   for (uint32_t k = 0; k < count; ++k) {
     const graph_pixel& p = pools_.pixels[first + k];
-    const uint32_t c2 = clearance2(p.x, p.y);
-    if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+    if (lo >= hi) {  // no segment pixel in this edge: the joins are all it has
+      const uint32_t c2 = clearance2(p.x, p.y);
+      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+    }
     if (k == 0) continue;
     const graph_pixel& prev = pools_.pixels[first + k - 1u];
     if (prev.x != p.x && prev.y != p.y)
@@ -315,13 +352,20 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
 template <typename T>
 void builder<T>::add_edge(uint32_t a, uint32_t b, uint32_t end) {
   const graph_queue_item* q = pools_.queue;
-  uint32_t count = 1;
-  for (uint32_t i = end; q[i].parent != i; i = q[i].parent) ++count;
-  if (res_.edge_count == pools_.max_edges || pools_.max_pixels - res_.pixel_count < count) {
+  uint32_t count = 1, source = end;
+  for (; q[source].parent != source; source = q[source].parent) ++count;
+  const graph_pixel ca = centre_pixel(a), cb = centre_pixel(b);
+  const graph_pixel start = {q[source].x, q[source].y}, last = {q[end].x, q[end].y};
+  const uint32_t join_a = join_count(ca, start), join_b = join_count(cb, last);
+  if (res_.edge_count == pools_.max_edges || pools_.max_pixels - res_.pixel_count < join_a + count + join_b) {
     res_.truncated = true;
     return;
   }
-  add_stored_edge(a, b, store_chain(end, count), count);
+  const uint32_t first = res_.pixel_count;
+  store_join(ca, start, join_a, true);
+  const uint32_t segment = store_chain(end, count);
+  store_join(cb, last, join_b, false);
+  add_stored_edge(a, b, first, join_a + count + join_b, segment, count);
 }
 
 template void builder<int16_t>::extract_edges();

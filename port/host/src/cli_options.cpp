@@ -55,6 +55,8 @@ const char* cli_usage() {
          "  --unknown free|occupied   how unknown cells count (default free)\n"
          "  --median K  --smooth K    step 1 filters, K = 3 or 5\n"
          "  --keep nearest|largest|all  skeleton components kept (default nearest)\n"
+         "  --leaves robot|paper  dead ends judged by robot size (default) or the paper's exact output\n"
+         "  --merge / --no-merge  merge chains of degree-2 vertices into one edge (default: merge)\n"
          "  --json FILE           the graph ('-' for stdout)\n"
          "  --svg FILE  --png FILE    pictures of the map, skeleton and graph\n"
          "  --nodelink FILE       the graph as networkx node-link JSON\n"
@@ -113,6 +115,16 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
           o.keep = topogrid::keep_mode::all;
         else
           throw usage_error{a + ": expected nearest, largest or all, got '" + v + "'"};
+      } else if (a == "--leaves") {
+        const std::string& v = value();
+        if (v == "robot")
+          o.leaves = topogrid::leaf_rule::robot;
+        else if (v == "paper")
+          o.leaves = topogrid::leaf_rule::paper;
+        else
+          throw usage_error{a + ": expected robot or paper, got '" + v + "'"};
+      } else if (a == "--merge" || a == "--no-merge") {
+        o.merge = a == "--merge";
       } else if (a == "--json") {
         o.json_path = value();
       } else if (a == "--svg") {

@@ -54,6 +54,8 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   params["wavefront"] = !run.params.all_occupied;
   params["unknown"] = o.unknown == topogrid::unknown_policy::free ? "free" : "occupied";
   params["keep"] = keep_name(o.keep);
+  params["leaves"] = o.leaves == topogrid::leaf_rule::robot ? "robot" : "paper";
+  params["merge"] = o.merge;
   params["median"] = o.median ? json(o.median) : json(nullptr);
   params["smooth"] = o.smooth ? json(o.smooth) : json(nullptr);
   j["params"] = params;

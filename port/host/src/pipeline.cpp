@@ -118,10 +118,11 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
 void run_graph(pipeline_output& out) {
   // Pools sized from the skeleton: no list can hold more entries than there are edge pixels
   // (plus slack for the vertex-cluster centres), so truncation means a bug, not a full pool.
+  // The pixel pool also holds the joins from the segments to the vertex centres: twice as many.
   const uint32_t n = out.ws.edges + 16u;
   out.vertices.resize(n);
   out.edges.resize(2u * n);
-  out.pixels.resize(n);
+  out.pixels.resize(2u * n);
   std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2u * n);
   std::vector<topogrid::graph_cluster_work> clusters(n);
   std::vector<topogrid::graph_queue_item> queue(n);
@@ -132,7 +133,7 @@ void run_graph(pipeline_output& out) {
   pools.edges = out.edges.data();
   pools.max_edges = 2u * n;
   pools.pixels = out.pixels.data();
-  pools.max_pixels = n;
+  pools.max_pixels = 2u * n;
   pools.vertex_pixels = vertex_pixels.data();
   pools.max_vertex_pixels = 2u * n;
   pools.queue = queue.data();
@@ -211,8 +212,11 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.params.binarize = topogrid::occupancy_grid_binarization(o.unknown);
     out.params.all_occupied = o.all_occupied;
     out.graph_params.keep = o.keep;
+    out.graph_params.leaves = o.leaves;
+    out.graph_params.merge_degree2 = o.merge;
     out.cells = map.cells;
     resolve_lengths(out, map, o);
+    out.graph_params.robot_radius_half_px = out.params.robot_radius_half_px;
 
     const auto t1 = clock_type::now();
     apply_filters(out, map, o);

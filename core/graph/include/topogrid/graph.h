@@ -50,10 +50,13 @@ struct graph_edge {
   uint32_t a;  // vertex ids (index into graph_pools::vertices), a != b
   uint32_t b;
   uint32_t length_q4;       // centre of a -> chain -> centre of b, in 1/16 px (see segments.cpp)
-  uint32_t min_clearance2;  // min over the chain's pixels of the squared clearance (px^2):
-                            // the narrowest point of the passage
+  uint32_t min_clearance2;  // min over the segment's pixels of the squared clearance (px^2):
+                            // the narrowest point of the passage (the joins to the vertices,
+                            // which cross the vertex clusters, are not counted)
   uint32_t first_pixel;     // the chain: pixels[first_pixel .. first_pixel + pixel_count),
-  uint32_t pixel_count;     // ordered from a to b, 8-connected, without the vertex zones
+  uint32_t pixel_count;     // ordered from a to b, 8-connected; its first pixel lies within
+                            // 1 px (Chebyshev) of a's centre pixel, its last within 1 px of b's,
+                            // so within 1.5 px of the centres themselves
 };
 
 // Work storage of step 8 (one entry per vertex pixel, plus one per cluster centre).
@@ -143,9 +146,39 @@ enum class keep_mode : uint8_t {
   largest,  // the component with the most pixels (ties: the one met first in raster order)
 };
 
+// Step 10: which dead ends (vertices of degree 1 and the chains leading to them) stay.
+enum class leaf_rule : uint8_t {
+  robot,  // judged by the robot's size (docs/graph.md, "Dead ends"): a dead end whose tip lies
+          // less than 2D beyond its junction's clearance disk is dropped, repeatedly
+  paper,  // every dead end the paper's steps 5-9 leave stays (the paper's exact output)
+};
+
+// Upper bounds of the tunable thresholds below (they size arrays and windows on the stack).
+constexpr uint32_t graph_max_touched = 8;
+constexpr uint32_t graph_max_cluster_l1 = 8;
+
 struct graph_params {
   keep_mode keep = keep_mode::nearest;
-  bool merge_degree2 = false;  // step 10: replace chains through degree-2 vertices by one edge
+  // Step 10: replace chains through degree-2 vertices by one edge. Off by default in the library,
+  // so that default parameters keep the graphs firmware and C API users had; the command line
+  // merges by default (docs/graph.md, "Merging").
+  bool merge_degree2 = false;
+  leaf_rule leaves = leaf_rule::robot;
+  // D, the robot radius, in half pixels (as skeleton_params::robot_radius_half_px): the robot
+  // leaf rule needs it. 0 = unknown: the robot rule then drops nothing (as leaf_rule::paper).
+  uint32_t robot_radius_half_px = 0;
+  // Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its
+  // chain has at least this many pixels (default 12: four clustering radii, about the smallest
+  // ring a robot of D >= 2 px can drive around a pillar); shorter ones are pruned as spurs.
+  uint32_t loop_min_chain = 12;
+  // Step 9: clusters one segment may touch before it counts as touching too many (2..8); the
+  // segment then gives edges to the first max_touched only.
+  uint32_t max_touched = graph_max_touched;
+  // Step 8: vertex pixels join one cluster at L1 distance <= cluster_l1, or <= cluster_l1_off_axis
+  // when not on the same row or column (the paper's 3 and 4; each at most graph_max_cluster_l1,
+  // and cluster_l1_off_axis >= cluster_l1).
+  uint32_t cluster_l1 = 3;
+  uint32_t cluster_l1_off_axis = 4;
 };
 
 // What build_graph found, and how much of each pool it used (to size pools for a map).
@@ -166,6 +199,8 @@ struct graph_result {
                                      // kept as a triangle with two new degree-2 vertices, and
                                      // closed rings with no vertex (three new vertices)
   uint32_t pruned_multi = 0;         // step 9: segments touching three or more clusters
+  uint32_t pruned_leaves = 0;        // step 10: dead ends dropped by leaf_rule::robot (a dead end
+                                     // is the chain from a degree-1 vertex to its junction)
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
   uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
   uint32_t queue_used = 0;           // peak use of pools.queue
@@ -177,8 +212,8 @@ struct graph_result {
 // (flag::graph_mark must be clear on entry: step 3 and every build_graph leave it so); the
 // core's bits and the vectors are left as they were. Afterwards flag::graph_keep marks the
 // kept skeleton pixels, flag::graph_vertex the vertex pixels (and cluster centres) and
-// flag::graph_zone the zones. Returns ok, truncated, bad_argument (null or empty pools) or
-// not_ready. Instantiated for T = int16_t and int8_t.
+// flag::graph_zone the zones. Returns ok, truncated, bad_argument (null or empty pools, a
+// threshold of graph_params out of its range) or not_ready. Instantiated for T = int16_t and int8_t.
 template <typename T>
 status build_graph(workspace<T>& ws, const graph_params& params, const graph_pools& pools,
                    graph_result& result);

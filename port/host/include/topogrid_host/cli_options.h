@@ -29,6 +29,8 @@ struct cli_options {
   int median = 0;  // 0 = off, otherwise 3 or 5
   int smooth = 0;
   topogrid::keep_mode keep = topogrid::keep_mode::nearest;
+  topogrid::leaf_rule leaves = topogrid::leaf_rule::robot;  // --leaves robot|paper
+  bool merge = true;  // --merge / --no-merge: a degree-2 vertex is no place a robot picks
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
