@@ -14,6 +14,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include <cstdlib>
 #include <cstring>
 #include <vector>
 
@@ -61,10 +62,19 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
     ++degree[e.b];
     FUZZ_CHECK(e.pixel_count > 0);
     FUZZ_CHECK(uint64_t(e.first_pixel) + e.pixel_count <= r.pixel_count);
+    // A pixel off the skeleton belongs to a straight join from a vertex's centre pixel (graph.h):
+    // the k-th pixel of a join lies at Chebyshev distance k + 1 from that centre pixel.
+    auto on_join = [&](const graph_pixel& q, uint32_t v, uint32_t k) {
+      const int32_t cx = (pools.vertices[v].x_q4 + 8) / 16, cy = (pools.vertices[v].y_q4 + 8) / 16;
+      const int32_t dx = std::abs(int32_t(q.x) - cx), dy = std::abs(int32_t(q.y) - cy);
+      return uint32_t(dx > dy ? dx : dy) == k + 1u;
+    };
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
       const graph_pixel& q = pools.pixels[e.first_pixel + k];
       FUZZ_CHECK(q.x < ws.width && q.y < ws.height);
-      if (!r.merged_vertices) FUZZ_CHECK(ws.flags_at(q.x, q.y) & flag::edge);
+      if (!r.merged_vertices)
+        FUZZ_CHECK((ws.flags_at(q.x, q.y) & flag::edge) || on_join(q, e.a, k) ||
+                   on_join(q, e.b, e.pixel_count - 1u - k));
       if (k == 0) continue;
       const graph_pixel& prev = pools.pixels[e.first_pixel + k - 1];
       const int32_t dx = int32_t(q.x) - prev.x, dy = int32_t(q.y) - prev.y;

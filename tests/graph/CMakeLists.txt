@@ -2,7 +2,8 @@ add_executable(graph_tests
   main.cpp
   test_graph_synthetic.cpp
   test_graph_pools.cpp
-  test_graph_maps.cpp)
+  test_graph_maps.cpp
+  test_graph_leaves.cpp)
 target_include_directories(graph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(graph_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 target_link_libraries(graph_tests PRIVATE topogrid_graph topogrid_core topogrid_host PkgConfig::CPPUTEST)

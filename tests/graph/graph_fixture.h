@@ -84,8 +84,9 @@ std::string picture_of(const topogrid::workspace<T>& ws) {
 }
 
 struct pipeline_options {
-  uint32_t robot_radius_half_px = 4;  // D = 2 px, in half pixels
-  int32_t range = 0;                  // 0: the whole grid
+  uint32_t robot_radius_half_px = 4;   // D = 2 px, in half pixels
+  int32_t range = 0;                   // 0: the whole grid
+  uint32_t egvg_distance_half_px = 0;  // 0: plain GVG
   topogrid::graph_params graph;
   uint32_t max_vertices = 4096, max_edges = 8192, max_pixels = 1u << 20, max_vertex_pixels = 1u << 18,
            max_queue = 1u << 18;
@@ -99,6 +100,7 @@ built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy,
   const int32_t range = o.range ? o.range : (g.width > g.height ? g.width : g.height) * 2;
   topogrid::skeleton_params p =
       params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_radius_half_px);
+  if (o.egvg_distance_half_px) p.egvg_distance_half_px = o.egvg_distance_half_px;
   out.skeleton_status = topogrid::extract_skeleton(g.view(), p, w.ws);
   owned_pools pools(o.max_vertices, o.max_edges, o.max_pixels, o.max_vertex_pixels, o.max_queue);
   out.status = topogrid::build_graph(w.ws, o.graph, pools.view(), out.result);
@@ -110,7 +112,8 @@ built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy,
 }
 
 // Empty when the graph is structurally sound: ids in range, no self-loops, chains inside the
-// pixel pool and 8-connected, degrees equal to the edges' ends, cycles = E - V + C.
+// pixel pool, 8-connected (merged ones too) and starting and ending within 1.5 px (Chebyshev) of
+// their vertices' centres, degrees equal to the edges' ends, cycles = E - V + C.
 inline std::string graph_defects(const built_graph& g) {
   char buf[160];
   const uint32_t nv = static_cast<uint32_t>(g.vertices.size());
@@ -132,12 +135,19 @@ inline std::string graph_defects(const built_graph& g) {
       const auto& p = g.pixels[e.first_pixel + k - 1];
       const auto& q = g.pixels[e.first_pixel + k];
       const int dx = p.x - q.x, dy = p.y - q.y;
-      // Merged chains pass through the removed vertex's centre pixel: allow a gap of a few px.
-      const int lim = g.result.merged_vertices ? 6 : 1;
-      if (dx * dx + dy * dy == 0 || dx > lim || dx < -lim || dy > lim || dy < -lim) {
+      if (dx * dx + dy * dy == 0 || dx > 1 || dx < -1 || dy > 1 || dy < -1) {
         snprintf(buf, sizeof buf, "edge %zu chain breaks at %u", i, k);
         return buf;
       }
+    }
+    // In 1/16 px: 1.5 px = 24.
+    auto far = [&](const topogrid::graph_pixel& p, uint32_t v) {
+      const int32_t dx = int32_t(p.x) * 16 - g.vertices[v].x_q4, dy = int32_t(p.y) * 16 - g.vertices[v].y_q4;
+      return dx > 24 || dx < -24 || dy > 24 || dy < -24;
+    };
+    if (far(g.pixels[e.first_pixel], e.a) || far(g.pixels[e.first_pixel + e.pixel_count - 1], e.b)) {
+      snprintf(buf, sizeof buf, "edge %zu chain ends more than 1.5 px from its vertices", i);
+      return buf;
     }
     if (e.length_q4 < 16u * (e.pixel_count - 1u)) {
       snprintf(buf, sizeof buf, "edge %zu length %u shorter than its chain of %u", i, e.length_q4,

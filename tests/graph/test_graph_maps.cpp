@@ -151,9 +151,11 @@ long percent_change(uint32_t clean, uint32_t noisy) {
 // The paper's robustness experiment (Figure 6 (d)): step 3' (every occupied pixel a seed),
 // D = 5 px, each pixel replaced by the pixel at a random offset of up to 2D = 10 px in x and y
 // (clamped to the grid), no step 1, the whole image kept (keep all). Measured, seeds 1-5:
-// - thick-walled halls (8 and 14 px walls): cycles unchanged in all 10 runs, vertices within
-//   40 %. Asserted: cycles within 1, vertices within 60 %. With the M' test removed from step 5
-//   the vertex count grows by 340-490 % and this fails.
+// - thick-walled halls (8 and 14 px walls): cycles unchanged in all 10 runs in both leaf modes.
+//   Vertices changed: paper mode up to 40 % (asserted: 60 %, cycles within 1; with the M' test
+//   removed from step 5 the vertex count grows by 340-490 % and this fails); robot mode with
+//   merging 0 % in all 10 runs (asserted: 20 %, cycles exactly): the corner spurs and the lone
+//   vertices the noise makes and unmakes are what changed.
 // - the bundled maps have 1-px walls, which the offsets turn into 21-px-wide clouds of single
 //   seeds; corridors narrower than about 2D + 20 px fill with them and close. Cycles fall by
 //   9-25 % (nav2_depot) up to 80-100 % (aws_small_house, tb3_world), vertices grow by 56-275 %
@@ -172,38 +174,47 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
   const size_t real_maps = cases.size();
   cases.push_back({"hall, 8 px walls", thick_walled_hall(8)});
   cases.push_back({"hall, 14 px walls", thick_walled_hall(14)});
-  run_options o;
-  o.robot_radius_half_px = 10;  // D = 5 px
-  o.all_occupied = true;
-  o.graph.keep = topogrid::keep_mode::all;
-  long worst_v = 0, worst_c = 0;
+  run_options paper;
+  paper.robot_radius_half_px = 10;  // D = 5 px
+  paper.all_occupied = true;
+  paper.graph.keep = topogrid::keep_mode::all;
+  paper.graph.leaves = topogrid::leaf_rule::paper;
+  run_options robot = paper;
+  robot.graph.leaves = topogrid::leaf_rule::robot;
+  robot.graph.robot_radius_half_px = robot.robot_radius_half_px;
+  robot.graph.merge_degree2 = true;
+  long worst_v[2] = {0, 0}, worst_c[2] = {0, 0};
   for (size_t i = 0; i < cases.size(); ++i) {
     const case_t& c = cases[i];
     const bool thick = i >= real_maps;
     int32_t ox = 0, oy = 0;
     CHECK(central_free_pixel(c.map, ox, oy));
-    const timed_graph clean = run_timed(c.map, ox, oy, o);
-    CHECK(clean.g.status == topogrid::status::ok);
-    for (uint32_t seed = 1; seed <= 5; ++seed) {
-      const timed_graph n = run_timed(jittered(c.map, 10, seed), ox, oy, o);
-      CHECK(n.g.status == topogrid::status::ok);
-      CHECK(graph_defects(n.g).empty());
-      const long pv = percent_change(clean.g.result.vertex_count, n.g.result.vertex_count);
-      const long pc = percent_change(clean.g.result.cycles, n.g.result.cycles);
-      const long dc =
-          std::labs(static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles));
-      if (thick) {
-        worst_v = std::max(worst_v, pv);
-        worst_c = std::max(worst_c, pc);
-        CHECK_TEXT(pv <= 60, c.name);
-        CHECK_TEXT(dc <= 1, c.name);
-      } else {
-        CHECK_TEXT(n.g.result.vertex_count <= 5 * clean.g.result.vertex_count, c.name);
+    for (int mode = 0; mode < 2; ++mode) {
+      const run_options& o = mode == 0 ? paper : robot;
+      const timed_graph clean = run_timed(c.map, ox, oy, o);
+      CHECK(clean.g.status == topogrid::status::ok);
+      for (uint32_t seed = 1; seed <= 5; ++seed) {
+        const timed_graph n = run_timed(jittered(c.map, 10, seed), ox, oy, o);
+        CHECK(n.g.status == topogrid::status::ok);
+        CHECK(graph_defects(n.g).empty());
+        const long pv = percent_change(clean.g.result.vertex_count, n.g.result.vertex_count);
+        const long pc = percent_change(clean.g.result.cycles, n.g.result.cycles);
+        const long dc =
+            std::labs(static_cast<long>(n.g.result.cycles) - static_cast<long>(clean.g.result.cycles));
+        if (thick) {
+          worst_v[mode] = std::max(worst_v[mode], pv);
+          worst_c[mode] = std::max(worst_c[mode], pc);
+          CHECK_TEXT(pv <= (mode == 0 ? 60 : 20), c.name);
+          CHECK_TEXT(dc <= (mode == 0 ? 1 : 0), c.name);
+        } else {
+          CHECK_TEXT(n.g.result.vertex_count <= 5 * clean.g.result.vertex_count, c.name);
+        }
+        printf("\n  %-18s %s seed %u: V %4u -> %4u (%3ld%%), cycles %3u -> %3u (%3ld%%)", c.name,
+               mode == 0 ? "paper" : "robot", seed, clean.g.result.vertex_count, n.g.result.vertex_count, pv,
+               clean.g.result.cycles, n.g.result.cycles, pc);
       }
-      printf("\n  %-18s seed %u: V %4u -> %4u (%3ld%%), cycles %3u -> %3u (%3ld%%)", c.name, seed,
-             clean.g.result.vertex_count, n.g.result.vertex_count, pv, clean.g.result.cycles,
-             n.g.result.cycles, pc);
     }
   }
-  printf("\n  thick walls, worst: vertices %ld%%, cycles %ld%%", worst_v, worst_c);
+  printf("\n  thick walls, worst: paper vertices %ld%%, cycles %ld%%; robot vertices %ld%%, cycles %ld%%",
+         worst_v[0], worst_c[0], worst_v[1], worst_c[1]);
 }

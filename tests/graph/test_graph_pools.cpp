@@ -151,22 +151,24 @@ TEST(graph_drawn, a_short_spur_back_to_its_own_vertex_is_pruned) {
   LONGS_EQUAL_TEXT(1, g.result.pruned_self_loops, g.picture.c_str());
 }
 
-TEST(graph_drawn, clustering_worst_case_runs_in_linear_time) {
-  // The paper's worst case: r/2 vertical edges one pixel apart, joined at the bottom.
+TEST(graph_drawn, clustering_worst_case_is_one_cluster_holding_every_vertex_pixel) {
+  // The paper's worst case: r/2 vertical edges one pixel apart, joined at the bottom. Every pixel
+  // but a few at the tops is a vertex pixel (r^2/2 - 9 of them), all in one cluster, and the
+  // vertex-pixel pool holds exactly them and the centre. (Its time is measured by the benchmarks,
+  // not here: bench/host.)
   for (int32_t r = 128; r <= 512; r *= 2) {
     drawn_skeleton s(r, r);
     for (int32_t x = 0; x < r; x += 2) s.edge_rect(x, 0, x, r - 2);
     s.edge_rect(0, r - 1, r - 1, r - 1);
     owned_pools pools(1024, 1024, 1u << 16, static_cast<uint32_t>(r * r), 1u << 16);
-    const auto t0 = std::chrono::steady_clock::now();
     const built_graph g = s.build(pools);
-    const auto t1 = std::chrono::steady_clock::now();
     CHECK(g.status == topogrid::status::ok);
     check_sound(g);
-    CHECK(g.vertices.size() >= 1);
-    printf("\n  worst case r=%d: %u vertex pixels -> %zu vertices, %.2f ms", static_cast<int>(r),
-           g.result.vertex_pixels, g.vertices.size(),
-           std::chrono::duration<double, std::milli>(t1 - t0).count());
+    LONGS_EQUAL(1, g.vertices.size());
+    LONGS_EQUAL(0, g.edges.size());
+    LONGS_EQUAL(static_cast<uint32_t>(r * r / 2 - 9), g.result.vertex_pixels);
+    LONGS_EQUAL(g.result.vertex_pixels, g.vertices[0].pixel_count);
+    LONGS_EQUAL(g.result.vertex_pixels + 1u, g.result.vertex_pixels_used);
   }
 }
 

@@ -223,21 +223,42 @@ TEST(graph_synthetic, int8_mode_gives_the_same_graph) {
   }
 }
 
+// Degree-2 vertices come from the robot leaf rule (a junction that lost its corner spur) and from
+// kept loops (the lollipop's two loop vertices). Merging removes the first kind only.
 TEST(graph_synthetic, merging_degree2_chains_keeps_the_topology) {
-  drawn_grid g = hall(200, 70);
-  for (int32_t i = 0; i < 3; ++i) g.rect(30 + 40 * i, 30, 37 + 40 * i, 37, kWall);
-  const built_graph plain = run_pipeline(g, 10, 10);
-  pipeline_options o;
-  o.graph.merge_degree2 = true;
-  const built_graph merged = run_pipeline(g, 10, 10, o);
-  check_sound(merged);
-  LONGS_EQUAL(plain.result.cycles, merged.result.cycles);
-  LONGS_EQUAL(plain.result.components, merged.result.components);
-  LONGS_EQUAL(plain.vertices.size() - merged.result.merged_vertices, merged.vertices.size());
-  // Only degree-2 vertices between two distinct neighbours go; total length is preserved.
-  uint64_t la = 0, lb = 0;
-  for (const auto& e : plain.edges) la += e.length_q4;
-  for (const auto& e : merged.edges) lb += e.length_q4;
-  LONGS_EQUAL(la, lb);
-  for (const auto& v : merged.vertices) CHECK(v.degree != 2 || merged.result.cycles > 0);
+  drawn_grid pillars = hall(200, 70);
+  for (int32_t i = 0; i < 3; ++i) pillars.rect(30 + 40 * i, 30, 37 + 40 * i, 37, kWall);
+  const drawn_grid maps[] = {pillars, lollipop_map()};
+  const int32_t origin_x[] = {10, 20}, origin_y[] = {10, 40};
+  for (int m = 0; m < 2; ++m) {
+    pipeline_options o;
+    o.graph.leaves = topogrid::leaf_rule::robot;
+    o.graph.robot_radius_half_px = o.robot_radius_half_px;
+    const built_graph plain = run_pipeline(maps[m], origin_x[m], origin_y[m], o);
+    o.graph.merge_degree2 = true;
+    const built_graph merged = run_pipeline(maps[m], origin_x[m], origin_y[m], o);
+    check_sound(merged);
+    LONGS_EQUAL(plain.result.cycles, merged.result.cycles);
+    LONGS_EQUAL(plain.result.components, merged.result.components);
+    LONGS_EQUAL(plain.vertices.size() - merged.result.merged_vertices, merged.vertices.size());
+    CHECK_TEXT(merged.result.merged_vertices > 0, plain.picture.c_str());
+    // Only degree-2 vertices between two distinct neighbours go; total length is preserved.
+    uint64_t la = 0, lb = 0;
+    for (const auto& e : plain.edges) la += e.length_q4;
+    for (const auto& e : merged.edges) lb += e.length_q4;
+    LONGS_EQUAL(la, lb);
+    // A degree-2 vertex stays only where merging would make a self-loop: both its edges lead to
+    // the same neighbour (the two vertices a kept loop needs).
+    uint32_t kept_degree2 = 0;
+    for (uint32_t v = 0; v < merged.vertices.size(); ++v) {
+      if (merged.vertices[v].degree != 2) continue;
+      ++kept_degree2;
+      std::vector<uint32_t> neighbours;
+      for (const auto& e : merged.edges)
+        if (e.a == v || e.b == v) neighbours.push_back(e.a == v ? e.b : e.a);
+      LONGS_EQUAL(2, neighbours.size());
+      LONGS_EQUAL_TEXT(neighbours[0], neighbours[1], merged.picture.c_str());
+    }
+    if (m == 1) LONGS_EQUAL(1, kept_degree2);  // lollipop: a - v1 - v2 - a became a = v2 twice
+  }
 }

@@ -7,13 +7,24 @@
 //
 // - The robot leaf rule (graph_params::leaves, docs/graph.md "Dead ends"): a dead end is the
 //   chain from a degree-1 vertex t (its tip) through degree-2 vertices to its junction j. It is
-//   dropped when length + clearance(t) < clearance(j) + 2D, i.e. when the tip's clearance disk
-//   reaches less than 2D out of the junction's: the robot at j already covers that place. All
+//   dropped when the tip's clearance disk sticks out of the junction's by less than 2D or by
+//   less than half the junction's clearance: reach = |t - j| + clearance(t) - clearance(j) (the
+//   straight distance between the centres, not the chain's length: the junction's disk is free
+//   space, so a tip disk inside it is in the robot's sight; a noisy chain wiggles), dropped
+//   when reach < 2D or 2 reach < clearance(j). The robot at j already covers that place: a corner
+//   branch of a room sticks out by 0.41 (clearance(j) - clearance(t)) at a right corner. All
 //   the dead ends of the graph are judged against the same graph, then dropped together (so a
 //   hall end's two corner spurs go in the same pass and the junction becomes the dead end), and
 //   that repeats until no dead end goes. Only dead ends go, so cycles never change; a junction
 //   all of whose edges go stays as a lone vertex; a path with two tips is judged from the tip
 //   with less clearance, the other end standing for the junction, so one vertex always stays.
+// - Fragments (leaf_rule::robot): a graph component whose edges add up to less than 2D (a lone
+//   vertex, a piece of a pruned branch) is dropped when the robot can drive from one of its
+//   vertices to a pixel of a longer component: a flood through 8-connected pixels of clearance
+//   >= D from the vertex's centre pixel, within a window of radius clearance + 8D around it. A
+//   room behind a gap narrower than 2D keeps its own component: the gap's pixels have clearance
+//   < D. The window's two bitmaps (visited, targets) live in the vertex-pixel pool and the flood
+//   in the queue, both free in step 10; when they are too small the fragment stays.
 // Choices where the paper leaves room are explained at the top of each step's file (docs/graph.md
 // explains them for users).
 #include "internal.h"
@@ -85,6 +96,10 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
   const uint32_t j = walk_dead_end(tip, length_q4, false);
   const graph_vertex& t = pools_.vertices[tip];
   const graph_vertex& jv = pools_.vertices[j];
+  // How far the tip lies from the junction: straight, not along the chain, because the question is
+  // whether the tip's disk lies inside the junction's (and a noisy chain wiggles).
+  const int64_t dx = int64_t(t.x_q4) - jv.x_q4, dy = int64_t(t.y_q4) - jv.y_q4;
+  const uint64_t distance_q4 = isqrt64(static_cast<uint64_t>(dx * dx + dy * dy));
   // A path with two tips: judged once, from the end with less clearance (ties: the later id).
   if (jv.degree == 1 && (jv.clearance2 < t.clearance2 || (jv.clearance2 == t.clearance2 && j > tip)))
     return false;
@@ -93,7 +108,9 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
   };
   // 2D in 1/16 px: D is robot_radius_half_px / 2 px.
   const uint64_t two_d_q4 = uint64_t(params_.robot_radius_half_px) * graph_q4_one;
-  return uint64_t(length_q4) + clearance_q4(t.clearance2) < clearance_q4(jv.clearance2) + two_d_q4;
+  const uint64_t out = distance_q4 + clearance_q4(t.clearance2), junction = clearance_q4(jv.clearance2);
+  if (out < junction + two_d_q4) return true;  // sticks out by less than 2D
+  return 2u * (out - junction) < junction;     // ... or by less than half the junction's clearance
 }
 
 template <typename T>
@@ -117,6 +134,130 @@ void builder<T>::prune_leaves() {
     res_.pruned_leaves += dropped;
     drop_removed();
   }
+}
+
+// Union-find root of v over the edges (sum_x holds the parent: free in step 10).
+template <typename T>
+uint32_t builder<T>::component_root(uint32_t v) {
+  graph_cluster_work* w = pools_.clusters;
+  while (static_cast<uint32_t>(w[v].sum_x) != v) {
+    w[v].sum_x = w[static_cast<uint32_t>(w[v].sum_x)].sum_x;
+    v = static_cast<uint32_t>(w[v].sum_x);
+  }
+  return v;
+}
+
+template <typename T>
+void builder<T>::drop_fragments() {
+  if (params_.leaves != leaf_rule::robot || params_.robot_radius_half_px == 0) return;
+  graph_cluster_work* w = pools_.clusters;
+  const uint64_t two_d_q4 = uint64_t(params_.robot_radius_half_px) * graph_q4_one;
+  // sum_x: parent, then root; sum_y: the root's total edge length (q4); spare: drop the root.
+  for (uint32_t v = 0; v < res_.vertex_count; ++v)
+    w[v] = graph_cluster_work{v, 0, none_id, none_id, w[v].link, 0};
+  for (uint32_t i = 0; i < res_.edge_count; ++i) {
+    const uint32_t ra = component_root(pools_.edges[i].a), rb = component_root(pools_.edges[i].b);
+    if (ra != rb) w[ra < rb ? rb : ra].sum_x = ra < rb ? ra : rb;
+  }
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].sum_x = component_root(v);
+  for (uint32_t i = 0; i < res_.edge_count; ++i)
+    w[w[pools_.edges[i].a].sum_x].sum_y += pools_.edges[i].length_q4;
+  auto fragment = [&](uint32_t v) { return uint64_t(w[w[v].sum_x].sum_y) < two_d_q4; };
+  bool any = false;
+  for (uint32_t p = 0; p < res_.vertex_count; ++p) {
+    const uint32_t root = static_cast<uint32_t>(w[p].sum_x);
+    if (!fragment(p) || w[root].spare != 0) continue;
+    if (reaches_longer_component(p)) {
+      w[root].spare = 1;
+      ++res_.dropped_fragments;
+      any = true;
+    }
+  }
+  if (!any) return;
+  for (uint32_t v = 0; v < res_.vertex_count; ++v)
+    if (w[static_cast<uint32_t>(w[v].sum_x)].spare != 0) w[v].link = none_id;
+  for (uint32_t i = 0; i < res_.edge_count; ++i) {
+    graph_edge& e = pools_.edges[i];
+    if (w[e.a].link == none_id) {
+      e.a = e.b = none_id;
+      e.pixel_count = 0;
+    }
+  }
+  drop_removed();
+}
+
+// The flood of drop_fragments from vertex p (sum_x: roots, sum_y: their lengths, as set there).
+template <typename T>
+bool builder<T>::reaches_longer_component(uint32_t p) {
+  const graph_cluster_work* w = pools_.clusters;
+  const uint64_t two_d_q4 = uint64_t(params_.robot_radius_half_px) * graph_q4_one;
+  auto longer = [&](uint32_t v) { return uint64_t(w[w[v].sum_x].sum_y) >= two_d_q4; };
+  const graph_pixel c = centre_pixel(p);
+  // D^2 <= clearance2, in half pixels: half_px^2 <= 4 clearance2.
+  const uint64_t half2 = uint64_t(params_.robot_radius_half_px) * params_.robot_radius_half_px;
+  auto occupiable = [&](int32_t x, int32_t y) {
+    return ws_.box.contains(x, y) && (flags(x, y) & flag::reached) &&
+           half2 <= 4u * uint64_t(clearance2(x, y));
+  };
+  if (!occupiable(c.x, c.y)) return false;
+  const int32_t radius =
+      static_cast<int32_t>(isqrt64(pools_.vertices[p].clearance2) + 4u * params_.robot_radius_half_px + 1u);
+  const int32_t side = 2 * radius + 1;
+  const uint32_t bits = static_cast<uint32_t>(side) * static_cast<uint32_t>(side);
+  const uint32_t words = (bits + 31u) / 32u;
+  if (2u * words > 2u * uint64_t(pools_.max_vertex_pixels)) return false;
+  // Word k of the two bitmaps: visited = words [0, words), targets = [words, 2 words).
+  uint32_t* base = &pools_.vertex_pixels[0].key;  // graph_vertex_pixel is two uint32_t
+  auto word = [base](uint32_t k) -> uint32_t& { return base[k]; };
+  for (uint32_t k = 0; k < 2u * words; ++k) word(k) = 0;
+  const int32_t x0 = int32_t(c.x) - radius, y0 = int32_t(c.y) - radius;
+  auto index = [&](int32_t x, int32_t y, uint32_t& i) {
+    if (x < x0 || y < y0 || x >= x0 + side || y >= y0 + side) return false;
+    i = static_cast<uint32_t>(y - y0) * static_cast<uint32_t>(side) + static_cast<uint32_t>(x - x0);
+    return true;
+  };
+  bool any_target = false;
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+    uint32_t i = 0;
+    const graph_pixel q = centre_pixel(v);
+    if (longer(v) && index(q.x, q.y, i)) {
+      word(words + i / 32u) |= 1u << (i % 32u);
+      any_target = true;
+    }
+  }
+  for (uint32_t e = 0; e < res_.edge_count; ++e) {
+    const graph_edge& ed = pools_.edges[e];
+    if (!longer(ed.a)) continue;
+    for (uint32_t k = 0; k < ed.pixel_count; ++k) {
+      uint32_t i = 0;
+      const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
+      if (!index(q.x, q.y, i)) continue;
+      word(words + i / 32u) |= 1u << (i % 32u);
+      any_target = true;
+    }
+  }
+  if (!any_target) return false;
+  graph_queue_item* q = pools_.queue;
+  uint32_t tail = 0;
+  uint32_t i0 = 0;
+  index(c.x, c.y, i0);
+  word(i0 / 32u) |= 1u << (i0 % 32u);
+  q[tail++] = graph_queue_item{c.x, c.y, 0};
+  for (uint32_t head = 0; head < tail; ++head) {
+    const graph_queue_item it = q[head];
+    uint32_t i = 0;
+    index(it.x, it.y, i);
+    if (word(words + i / 32u) & (1u << (i % 32u))) return true;
+    for (int k = 0; k < 8; ++k) {
+      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+      uint32_t j = 0;
+      if (!index(nx, ny, j) || (word(j / 32u) & (1u << (j % 32u))) || !occupiable(nx, ny)) continue;
+      if (tail == pools_.max_queue) return false;
+      word(j / 32u) |= 1u << (j % 32u);
+      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+    }
+  }
+  return false;
 }
 
 // Renumbers the vertices left (those whose link is not none_id) and drops the removed edges
@@ -249,7 +390,9 @@ void builder<T>::finish_graph() {
     merge_degree2();
     count_degrees();
   }
-  if (res_.pruned_leaves != 0 || res_.merged_vertices != 0) compact_pixels();
+  drop_fragments();
+  count_degrees();
+  if (res_.pruned_leaves != 0 || res_.merged_vertices != 0 || res_.dropped_fragments != 0) compact_pixels();
   count_components();
 }
 

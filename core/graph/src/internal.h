@@ -192,6 +192,9 @@ class builder {
   uint32_t walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove);
   bool judge_dead_end(uint32_t tip);
   void prune_leaves();
+  uint32_t component_root(uint32_t v);
+  void drop_fragments();
+  bool reaches_longer_component(uint32_t p);
   void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);

@@ -201,6 +201,9 @@ struct graph_result {
   uint32_t pruned_multi = 0;         // step 9: segments touching three or more clusters
   uint32_t pruned_leaves = 0;        // step 10: dead ends dropped by leaf_rule::robot (a dead end
                                      // is the chain from a degree-1 vertex to its junction)
+  uint32_t dropped_fragments = 0;    // step 10, leaf_rule::robot: graph components shorter than 2D
+                                     // (a lone vertex, a short piece) dropped because the robot
+                                     // drives from them straight to a longer component
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
   uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
   uint32_t queue_used = 0;           // peak use of pools.queue
