@@ -205,18 +205,29 @@ TEST(graph_pools, pools_as_large_as_reported_are_enough) {
   drawn_grid g(200, 70, kFree);
   g.box(0, 0, 199, 69);
   for (int32_t i = 0; i < 4; ++i) g.rect(30 + 40 * i, 30, 37 + 40 * i, 37, kWall);
-  const built_graph big = run_pipeline(g, 10, 10);
-  CHECK(big.status == topogrid::status::ok);
-  pipeline_options o;
-  o.max_vertices = big.result.vertex_count;
-  o.max_edges = big.result.edge_count;
-  o.max_pixels = big.result.pixel_count;
-  o.max_vertex_pixels = big.result.vertex_pixels_used;
-  o.max_queue = big.result.queue_used;
-  const built_graph exact = run_pipeline(g, 10, 10, o);
-  CHECK(exact.status == topogrid::status::ok);
-  LONGS_EQUAL(big.result.cycles, exact.result.cycles);
-  LONGS_EQUAL(4, exact.result.cycles);
+  // Paper leaves, and robot leaves with merging and every component kept (dead ends, merging and
+  // the fragments' flood use the pools beyond what the final graph holds).
+  pipeline_options robot;
+  robot.graph.leaves = topogrid::leaf_rule::robot;
+  robot.graph.robot_radius_half_px = robot.robot_radius_half_px;
+  robot.graph.merge_degree2 = true;
+  robot.graph.keep = topogrid::keep_mode::all;
+  for (const pipeline_options& mode : {pipeline_options(), robot}) {
+    const built_graph big = run_pipeline(g, 10, 10, mode);
+    CHECK(big.status == topogrid::status::ok);
+    pipeline_options o = mode;
+    o.max_vertices = big.result.vertices_used;
+    o.max_edges = big.result.edges_used;
+    o.max_pixels = big.result.pixels_used;
+    o.max_vertex_pixels = big.result.vertex_pixels_used;
+    o.max_queue = big.result.queue_used;
+    const built_graph exact = run_pipeline(g, 10, 10, o);
+    CHECK(exact.status == topogrid::status::ok);
+    LONGS_EQUAL(big.result.cycles, exact.result.cycles);
+    LONGS_EQUAL(big.vertices.size(), exact.vertices.size());
+    LONGS_EQUAL(big.edges.size(), exact.edges.size());
+    LONGS_EQUAL(4, exact.result.cycles);
+  }
 }
 
 TEST(graph_pools, static_pools_report_their_bytes) {

@@ -205,9 +205,10 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   const int32_t side = 2 * radius + 1;
   const uint32_t bits = static_cast<uint32_t>(side) * static_cast<uint32_t>(side);
   const uint32_t words = (bits + 31u) / 32u;
-  if (2u * words > 2u * uint64_t(pools_.max_vertex_pixels)) return false;
+  if (words > pools_.max_vertex_pixels) return false;  // two uint32_t words per entry: room for both
   // Word k of the two bitmaps: visited = words [0, words), targets = [words, 2 words).
-  uint32_t* base = &pools_.vertex_pixels[0].key;  // graph_vertex_pixel is two uint32_t
+  if (words > res_.vertex_pixels_used) res_.vertex_pixels_used = words;  // pools sized as reported suffice
+  uint32_t* base = &pools_.vertex_pixels[0].key;                         // graph_vertex_pixel is two uint32_t
   auto word = [base](uint32_t k) -> uint32_t& { return base[k]; };
   for (uint32_t k = 0; k < 2u * words; ++k) word(k) = 0;
   const int32_t x0 = int32_t(c.x) - radius, y0 = int32_t(c.y) - radius;
@@ -255,6 +256,7 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
       if (tail == pools_.max_queue) return false;
       word(j / 32u) |= 1u << (j % 32u);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+      note_queue(tail);
     }
   }
   return false;
@@ -312,6 +314,7 @@ bool builder<T>::merge_at(uint32_t v) {
   append_chain(e1, u);
   pools_.pixels[res_.pixel_count++] = centre_pixel(v);
   append_chain(e2, v);
+  if (res_.pixel_count > res_.pixels_used) res_.pixels_used = res_.pixel_count;
   e1.a = u;
   e1.b = w;
   e1.first_pixel = first;
@@ -384,6 +387,9 @@ void builder<T>::count_components() {
 
 template <typename T>
 void builder<T>::finish_graph() {
+  res_.vertices_used = res_.vertex_count;
+  res_.edges_used = res_.edge_count;
+  res_.pixels_used = res_.pixel_count;
   prune_leaves();
   count_degrees();
   if (params_.merge_degree2) {

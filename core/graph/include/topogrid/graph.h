@@ -205,6 +205,9 @@ struct graph_result {
                                      // (a lone vertex, a short piece) dropped because the robot
                                      // drives from them straight to a longer component
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
+  uint32_t vertices_used = 0;        // peak use of pools.vertices, pools.edges and pools.pixels:
+  uint32_t edges_used = 0;           // the counts above are what is left after step 10's
+  uint32_t pixels_used = 0;          // dead ends, fragments and merging
   uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
   uint32_t queue_used = 0;           // peak use of pools.queue
   bool truncated = false;            // a pool was full: the graph is valid but incomplete
