@@ -229,6 +229,11 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   for (uint32_t e = 0; e < res_.edge_count; ++e) {
     const graph_edge& ed = pools_.edges[e];
     if (!longer(ed.a)) continue;
+    // Its pixels lie within its length of a's centre: skip an edge that cannot reach the window.
+    const int64_t ax = pools_.vertices[ed.a].x_q4 - int64_t(c.x) * graph_q4_one;
+    const int64_t ay = pools_.vertices[ed.a].y_q4 - int64_t(c.y) * graph_q4_one;
+    const int64_t span = int64_t(ed.length_q4) + 2 * int64_t(radius + 2) * int64_t(graph_q4_one);
+    if (ax * ax + ay * ay > span * span) continue;
     for (uint32_t k = 0; k < ed.pixel_count; ++k) {
       uint32_t i = 0;
       const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
