@@ -20,8 +20,9 @@ struct owned_pools {
   std::vector<topogrid::graph_pixel> pixels;
   std::vector<topogrid::graph_vertex_pixel> vertex_pixels;
   std::vector<topogrid::graph_queue_item> queue;
-  owned_pools(uint32_t v, uint32_t e, uint32_t px, uint32_t vp, uint32_t q)
-      : vertices(v), clusters(v), edges(e), pixels(px), vertex_pixels(vp), queue(q) {}
+  std::vector<topogrid::graph_pixel> edge_list;  // optional: empty = none
+  owned_pools(uint32_t v, uint32_t e, uint32_t px, uint32_t vp, uint32_t q, uint32_t el = 0)
+      : vertices(v), clusters(v), edges(e), pixels(px), vertex_pixels(vp), queue(q), edge_list(el) {}
   topogrid::graph_pools view() {
     topogrid::graph_pools p;
     p.vertices = vertices.data();
@@ -35,6 +36,8 @@ struct owned_pools {
     p.max_vertex_pixels = static_cast<uint32_t>(vertex_pixels.size());
     p.queue = queue.data();
     p.max_queue = static_cast<uint32_t>(queue.size());
+    p.edge_list = edge_list.empty() ? nullptr : edge_list.data();
+    p.max_edge_list = static_cast<uint32_t>(edge_list.size());
     return p;
   }
 };
@@ -90,6 +93,7 @@ struct pipeline_options {
   topogrid::graph_params graph;
   uint32_t max_vertices = 4096, max_edges = 8192, max_pixels = 1u << 20, max_vertex_pixels = 1u << 18,
            max_queue = 1u << 18;
+  uint32_t max_edge_list = 0;  // 0: no edge list (steps 7-9 scan the skeleton's box)
 };
 
 template <typename T = int16_t>
@@ -102,7 +106,8 @@ built_graph run_pipeline(const drawn_grid& g, int32_t ox, int32_t oy,
       params_at(ox, oy, range > topogrid::max_side ? topogrid::max_side : range, o.robot_radius_half_px);
   if (o.egvg_distance_half_px) p.egvg_distance_half_px = o.egvg_distance_half_px;
   out.skeleton_status = topogrid::extract_skeleton(g.view(), p, w.ws);
-  owned_pools pools(o.max_vertices, o.max_edges, o.max_pixels, o.max_vertex_pixels, o.max_queue);
+  owned_pools pools(o.max_vertices, o.max_edges, o.max_pixels, o.max_vertex_pixels, o.max_queue,
+                    o.max_edge_list);
   out.status = topogrid::build_graph(w.ws, o.graph, pools.view(), out.result);
   out.vertices.assign(pools.vertices.begin(), pools.vertices.begin() + out.result.vertex_count);
   out.edges.assign(pools.edges.begin(), pools.edges.begin() + out.result.edge_count);

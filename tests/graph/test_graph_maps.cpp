@@ -3,6 +3,7 @@
 #include <CppUTest/TestHarness.h>
 
 #include <chrono>
+#include <cstring>
 #include <cstdlib>
 #include <random>
 #include <vector>
@@ -217,4 +218,48 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
   }
   printf("\n  thick walls, worst: paper vertices %ld%%, cycles %ld%%; robot vertices %ld%%, cycles %ld%%",
          worst_v[0], worst_c[0], worst_v[1], worst_c[1]);
+}
+
+// Step 6's list of edge pixels (graph_pools::edge_list) only saves the scans of steps 7-9: with
+// it, with one too small (the steps fall back to scanning) and without it, the graph, the pools'
+// use and every flag are the same, in both leaf modes, on three bundled maps.
+TEST(graph_maps, the_edge_list_changes_nothing) {
+  for (const char* name : {"aws_small_house", "nav2_depot", "willow_garage"}) {
+    drawn_grid map(1, 1);
+    CHECK(load_bundled_map(name, map));
+    int32_t ox = 0, oy = 0;
+    CHECK(central_free_pixel(map, ox, oy));
+    for (int mode = 0; mode < 2; ++mode) {
+      pipeline_options o;
+      o.robot_radius_half_px = kRobotHalfPx;
+      o.graph.keep = topogrid::keep_mode::all;
+      if (mode == 1) {
+        o.graph.leaves = topogrid::leaf_rule::robot;
+        o.graph.robot_radius_half_px = kRobotHalfPx;
+        o.graph.merge_degree2 = true;
+      } else {
+        o.graph.leaves = topogrid::leaf_rule::paper;
+      }
+      const built_graph scanned = run_pipeline(map, ox, oy, o);
+      o.max_edge_list = 1u << 20;
+      const built_graph listed = run_pipeline(map, ox, oy, o);
+      o.max_edge_list = 16;
+      const built_graph too_small = run_pipeline(map, ox, oy, o);
+      for (const built_graph* g : {&listed, &too_small}) {
+        CHECK(g->status == scanned.status);
+        LONGS_EQUAL(scanned.vertices.size(), g->vertices.size());
+        LONGS_EQUAL(scanned.edges.size(), g->edges.size());
+        LONGS_EQUAL(scanned.pixels.size(), g->pixels.size());
+        LONGS_EQUAL(scanned.result.vertex_pixels_used, g->result.vertex_pixels_used);
+        LONGS_EQUAL(scanned.result.queue_used, g->result.queue_used);
+        CHECK(memcmp(scanned.vertices.data(), g->vertices.data(),
+                     scanned.vertices.size() * sizeof(topogrid::graph_vertex)) == 0);
+        CHECK(memcmp(scanned.edges.data(), g->edges.data(),
+                     scanned.edges.size() * sizeof(topogrid::graph_edge)) == 0);
+        CHECK(memcmp(scanned.pixels.data(), g->pixels.data(),
+                     scanned.pixels.size() * sizeof(topogrid::graph_pixel)) == 0);
+        CHECK_TEXT(scanned.picture == g->picture, name);  // the flags left in the workspace
+      }
+    }
+  }
 }

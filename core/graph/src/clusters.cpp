@@ -77,7 +77,7 @@ void builder<T>::cluster_vertices() {
   graph_vertex_pixel* e = pools_.vertex_pixels;
   uint32_t n = 0;
   // Collect in raster order, so the entries are sorted by key.
-  scan(skeleton_box_, 0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
+  scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
     ++res_.vertex_pixels;
     if (n == pools_.max_vertex_pixels) {
       // not clustered: it stays a plain skeleton pixel

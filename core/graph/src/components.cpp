@@ -55,7 +55,13 @@ void builder<T>::keep_components() {
   // Clears the previous run's vertices, zones and keep bits on the way.
   constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
   skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
+  edge_list_count_ = 0;
+  edge_list_complete_ = pools_.edge_list != nullptr;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
+    if (edge_list_count_ < pools_.max_edge_list)
+      pools_.edge_list[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
+    else
+      edge_list_complete_ = false;
     if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
     if (x > skeleton_box_.x1) skeleton_box_.x1 = x;
     if (y < skeleton_box_.y0) skeleton_box_.y0 = y;

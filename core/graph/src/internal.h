@@ -47,8 +47,9 @@ class builder {
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
   // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
-  // pass over the zone box (step 6) and four over the skeleton's bounding box (steps 7, 8, 9
-  // and the final clear of graph_mark). In graph.cpp.
+  // pass over the zone box (step 6) and four over the skeleton (steps 7, 8, 9 and the final clear
+  // of graph_mark): over step 6's list of edge pixels when pools.edge_list holds them all, else
+  // over the skeleton's bounding box. In graph.cpp.
   void run();
 
  private:
@@ -63,6 +64,8 @@ class builder {
   // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
   // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
   zone_box skeleton_box_ = {0, 0, -1, -1};
+  uint32_t edge_list_count_ = 0;     // entries of pools.edge_list step 6 wrote
+  bool edge_list_complete_ = false;  // every edge pixel is in it
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -127,8 +130,26 @@ class builder {
     }
   }
 
+  // The same over the skeleton: the edge pixels of step 6's list when it holds them all (in
+  // raster order, so f sees the cells in the order and state a scan of the box would), else a scan
+  // of skeleton_box_. Only for bits and selections that only edge pixels carry.
+  template <typename F>
+  void scan_skeleton(uint8_t clear, uint8_t mask, uint8_t want, F f) {
+    if (!edge_list_complete_) {
+      scan(skeleton_box_, clear, mask, want, f);
+      return;
+    }
+    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      const graph_pixel p = pools_.edge_list[i];
+      cell<T>& c = ws_.at(p.x, p.y);
+      c.flags = static_cast<flags_t>(c.flags & keep);
+      if ((c.flags & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
+    }
+  }
+
   void clear_bits(uint8_t bits) {
-    scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+    scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
   }
 
   void note_queue(uint32_t n) {

@@ -51,7 +51,7 @@ template <typename T>
 void builder<T>::detect_vertices() {
   constexpr flags_t both = flag::edge | flag::graph_keep;
   // Clears step 6's marks on the way.
-  scan(skeleton_box_, flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
+  scan_skeleton(flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
     uint32_t ring = 0, n8 = 0;
     read_around(x, y, c, ring, n8);
     // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.

@@ -126,6 +126,7 @@ void run_graph(pipeline_output& out) {
   std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2u * n);
   std::vector<topogrid::graph_cluster_work> clusters(n);
   std::vector<topogrid::graph_queue_item> queue(n);
+  std::vector<topogrid::graph_pixel> edge_list(out.ws.edges);
   topogrid::graph_pools pools;
   pools.vertices = out.vertices.data();
   pools.max_vertices = n;
@@ -138,6 +139,8 @@ void run_graph(pipeline_output& out) {
   pools.max_vertex_pixels = 2u * n;
   pools.queue = queue.data();
   pools.max_queue = n;
+  pools.edge_list = edge_list.data();
+  pools.max_edge_list = static_cast<uint32_t>(edge_list.size());
   const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
   if (s == topogrid::status::truncated) {
     out.truncated = true;

@@ -96,6 +96,11 @@ struct graph_pools {
   graph_cluster_work* clusters = nullptr;  // max_vertices entries
   graph_queue_item* queue = nullptr;
   uint32_t max_queue = 0;
+  // Optional (may stay null): step 6's list of the edge pixels, in raster order, so that steps
+  // 7-9 visit those pixels instead of scanning the skeleton's bounding box. It needs one entry per
+  // edge pixel (workspace::edges); missing or too small, the steps scan the box: same output.
+  graph_pixel* edge_list = nullptr;
+  uint32_t max_edge_list = 0;
 };
 
 // Bytes of pool storage a configuration needs (to size a static buffer or a linker section).
