@@ -20,6 +20,22 @@ constexpr uint32_t none_id = 0xFFFFFFFFu;
 constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 
+inline uint32_t isqrt64(uint64_t v) {
+  uint64_t r = 0;
+  uint64_t bit = uint64_t(1) << 62;
+  while (bit > v) bit >>= 2;
+  while (bit != 0) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+    bit >>= 2;
+  }
+  return static_cast<uint32_t>(r);
+}
+
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 
@@ -31,8 +47,9 @@ class builder {
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
   // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
-  // pass over the zone box (step 6) and four over the skeleton's bounding box (steps 7, 8, 9
-  // and the final clear of graph_mark). In graph.cpp.
+  // pass over the zone box (step 6) and four over the skeleton (steps 7, 8, 9 and the final clear
+  // of graph_mark): over step 6's list of edge pixels when pools.edge_list holds them all, else
+  // over the skeleton's bounding box. In graph.cpp.
   void run();
 
  private:
@@ -47,6 +64,8 @@ class builder {
   // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
   // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
   zone_box skeleton_box_ = {0, 0, -1, -1};
+  uint32_t edge_list_count_ = 0;     // entries of pools.edge_list step 6 wrote
+  bool edge_list_complete_ = false;  // every edge pixel is in it
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -111,8 +130,26 @@ class builder {
     }
   }
 
+  // The same over the skeleton: the edge pixels of step 6's list when it holds them all (in
+  // raster order, so f sees the cells in the order and state a scan of the box would), else a scan
+  // of skeleton_box_. Only for bits and selections that only edge pixels carry.
+  template <typename F>
+  void scan_skeleton(uint8_t clear, uint8_t mask, uint8_t want, F f) {
+    if (!edge_list_complete_) {
+      scan(skeleton_box_, clear, mask, want, f);
+      return;
+    }
+    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      const graph_pixel p = pools_.edge_list[i];
+      cell<T>& c = ws_.at(p.x, p.y);
+      c.flags = static_cast<flags_t>(c.flags & keep);
+      if ((c.flags & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
+    }
+  }
+
   void clear_bits(uint8_t bits) {
-    scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+    scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
   }
 
   void note_queue(uint32_t n) {
@@ -153,13 +190,33 @@ class builder {
   bool keep_loop(uint32_t a, uint32_t size);
   bool keep_ring(uint32_t size);
   uint32_t add_chain_vertex(const graph_pixel& p);
+  // The pixel holding the centre of vertex v (centres are never negative).
+  graph_pixel centre_pixel(uint32_t v) const {
+    const int32_t half = int32_t(graph_q4_one / 2), one = int32_t(graph_q4_one);
+    return graph_pixel{static_cast<uint16_t>((pools_.vertices[v].x_q4 + half) / one),
+                       static_cast<uint16_t>((pools_.vertices[v].y_q4 + half) / one)};
+  }
+  static uint32_t join_count(const graph_pixel& c, const graph_pixel& p);
+  void store_join(const graph_pixel& c, const graph_pixel& p, uint32_t count, bool from_centre);
   uint32_t centre_gap_q4(uint32_t v, const graph_pixel& p) const;
   uint32_t store_chain(uint32_t end, uint32_t count);
-  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count);
+  void add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_t count, uint32_t segment,
+                       uint32_t segment_count);
   void add_edge(uint32_t a, uint32_t b, uint32_t end);
 
   // ---- step 10 (graph.cpp) ----
   void count_degrees();
+  uint32_t other_end(uint32_t edge, uint32_t v) const {
+    const graph_edge& e = pools_.edges[edge];
+    return e.a == v ? e.b : e.a;
+  }
+  uint32_t walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove);
+  bool judge_dead_end(uint32_t tip);
+  void prune_leaves();
+  uint32_t component_root(uint32_t v);
+  void drop_fragments();
+  bool reaches_longer_component(uint32_t p);
+  void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);
   void merge_degree2();

@@ -52,7 +52,8 @@ double parse_length(const std::string& option, const std::string& text) {
 
 // The option values as the user typed them; converted and checked after the parse.
 struct raw_options {
-  std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep;
+  std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep, leaves;
+  bool merge = false, no_merge = false;
 };
 
 const char* const usage_footer =
@@ -96,7 +97,10 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
   app->add_option("--smooth", raw.smooth, "step 1 binomial smoothing, K = 3 or 5")->type_name("K");
   app->add_option("--keep", raw.keep, "skeleton components kept (default nearest)")
       ->type_name("nearest|largest|all");
-  // dev-graph: --leaves robot|paper and --merge / --no-merge are declared here at merge.
+  app->add_option("--leaves", raw.leaves, "dead ends judged by robot size (default) or the paper's exact output")
+      ->type_name("robot|paper");
+  app->add_flag("--merge", raw.merge, "merge chains of degree-2 vertices (default with --leaves robot)");
+  app->add_flag("--no-merge", raw.no_merge, "keep them (default with --leaves paper)");
   app->add_option("-o,--json", o.json_path, "the graph JSON ('-' for stdout)")->type_name("FILE");
   app->add_option("--svg", o.svg_path, "picture: map, skeleton, graph, legend, scale bar")->type_name("FILE");
   app->add_option("--png", o.png_path, "the same picture as PNG")->type_name("FILE");
@@ -134,6 +138,14 @@ void convert(const raw_options& raw, cli_options& o) {
     o.keep = topogrid::keep_mode::all;
   else if (!raw.keep.empty())
     throw usage_error{"--keep: expected nearest, largest or all, got '" + raw.keep + "'"};
+  if (raw.leaves == "robot")
+    o.leaves = topogrid::leaf_rule::robot;
+  else if (raw.leaves == "paper")
+    o.leaves = topogrid::leaf_rule::paper;
+  else if (!raw.leaves.empty())
+    throw usage_error{"--leaves: expected robot or paper, got '" + raw.leaves + "'"};
+  if (raw.merge && raw.no_merge) throw usage_error{"--merge and --no-merge exclude each other"};
+  if (raw.merge || raw.no_merge) o.merge = raw.merge;
 }
 
 }  // namespace

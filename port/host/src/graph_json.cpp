@@ -162,7 +162,9 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   j.boolean(!run.params.all_occupied);
   j.text("unknown", run.unknown == topogrid::unknown_policy::free ? "free" : "occupied");
   j.text("keep", keep_name(o.keep));
-  // dev-graph: "leaves" and "merge" are written here at merge.
+  j.text("leaves", o.leaves == topogrid::leaf_rule::robot ? "robot" : "paper");
+  j.key("merge");
+  j.boolean(o.merging());
   j.key("median");
   if (o.median)
     put_int(out, o.median);

@@ -166,6 +166,10 @@ void run_graph(pipeline_output& out) {
       topogrid::carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, pools);
   if (carved != topogrid::status::ok)
     throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved)};
+  // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
+  std::vector<topogrid::graph_pixel> edge_list(out.ws.edges);
+  pools.edge_list = edge_list.data();
+  pools.max_edge_list = static_cast<uint32_t>(edge_list.size());
   const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
   if (s == topogrid::status::truncated) {
     out.truncated = true;
@@ -289,7 +293,10 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.params.binarize = topogrid::occupancy_grid_binarization(out.unknown);
     out.params.all_occupied = o.all_occupied;
     out.graph_params.keep = o.keep;
+    out.graph_params.leaves = o.leaves;
+    out.graph_params.merge_degree2 = o.merging();
     resolve_lengths(out, map, o);
+    out.graph_params.robot_radius_half_px = out.params.robot_radius_half_px;
 
     const auto t1 = clock_type::now();
     const int8_t* cells = apply_filters(out, map, o, in.cells ? in.cells : map.cells.data());

@@ -30,8 +30,11 @@ struct cli_options {
   int median = 0;                                   // 0 = off, otherwise 3 or 5
   int smooth = 0;
   topogrid::keep_mode keep = topogrid::keep_mode::nearest;
-  // dev-graph's step 10 options go here at merge: --leaves robot|paper and --merge/--no-merge
-  // (fields `leaves` and `merge`, declared with the graph module's types).
+  topogrid::leaf_rule leaves = topogrid::leaf_rule::robot;  // --leaves robot|paper
+  // --merge / --no-merge; none: merge with the robot rule (a degree-2 vertex is no place a robot
+  // picks), not with the paper's, so that --leaves paper alone gives the paper's graph.
+  std::optional<bool> merge;
+  bool merging() const { return merge ? *merge : leaves == topogrid::leaf_rule::robot; }
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
