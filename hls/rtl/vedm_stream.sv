@@ -3,18 +3,23 @@
 //
 // Stream in : one 2-bit class per pixel of a cfg_w x cfg_h frame, rows top to bottom, each
 //             left to right (bit 0 reached, bit 1 seed: the core's flag values).
-// Stream out: (dx, dy) per pixel, rows BOTTOM TO TOP, each left to right; NONE where the pixel
-//             has no vector. out_last marks the frame's last pixel. Both are valid/ready.
+// Stream out: (dx, dy) per pixel, in the same order; NONE where the pixel has no vector.
+//             out_last marks the frame's last pixel. Both are valid/ready.
 // cfg_w, cfg_h must hold the frame's size from its first input to its last output.
 //
 // Per row, four sub-passes, one pixel per clock each (the order of core/skeleton/src/vedm.cpp):
-//   A  forward, left to right: W (carried), NW, N, NE  - consumes the input stream
+//   A  forward, left to right: W (carried), NW, N, NE  - the input stream (first pair) or
+//                                                        the frame store gives the word
 //   B  forward, right to left: E (carried)             - writes the frame store
 //   C  backward, right to left: E (carried), SW, S, SE - reads the frame store
-//   D  backward, left to right: W (carried)            - produces the output stream
-// A frame takes 4*w*h steps plus one turnaround step between the passes (the frame store has
-// a single port), and the pipeline is two stages deep: P issues the RAM reads of a step, E
-// executes it one clock later.
+//   D  backward, left to right: W (carried)            - writes the frame store back and
+//                                                        counts reached pixels without a vector
+// The pair of passes is repeated while it leaves a reached pixel without a vector and gave one
+// its first vector (the core's rule); then R reads the frame store out, one pixel per clock.
+// The frame store has a single port: a turnaround step (T) separates a step that writes it
+// from one that reads it (B to C, D to C, D to A or R, and B to A from the second pair on).
+// The pipeline is two stages deep: P issues the RAM reads of a step, E executes it one clock
+// later.
 //
 // One line buffer of W words serves all four sub-passes in place (a sub-pass holds the other
 // row's words x-1..x+1 in a window of two registers plus the RAM output, and overwrites word
@@ -58,8 +63,9 @@ module vedm_stream #(
     PH_B,
     PH_C,
     PH_D,
-    PH_TURN,  // bubble between the passes (bit 2: no work)
-    PH_IDLE   // bubble after reset
+    PH_TURN,  // bubble between a frame store write and a read (bit 2: no vector work)
+    PH_IDLE,  // bubble after reset
+    PH_R      // read-out of the frame store
   } phase_t;
 
   initial begin
@@ -93,41 +99,64 @@ module vedm_stream #(
   phase_t e_ph;
   logic [XB-1:0] e_x;
   logic [YB-1:0] e_y;
+  phase_t t_ph;        // where a turnaround step goes on
+  logic again;         // second or later pair: A reads the frame store, not the input
+  localparam int CB = XB + YB + 1;  // a pixel count, 0 .. W*H
+  logic [CB-1:0] missing, missing_before;  // reached pixels without a vector: this pair, last
+  logic pair_done, repeat_pair;  // E executes the pair's last step; the pair is run again
   // ---- stage P: the next step, whose RAM reads are issued while E executes. It is a function
   // of E and the configuration, so a new frame size applies from the frame's first pixel.
   phase_t p_ph;
   logic [XB-1:0] p_x;
   logic [YB-1:0] p_y;
+  // Next phase and where a turnaround goes on (n_t): P's position is already the target's.
+  phase_t n_t;
   always_comb begin
     p_ph = e_ph;
     p_x = e_x;
     p_y = e_y;
+    n_t = t_ph;
     case (e_ph)
       PH_A:
       if (e_x == last_x) p_ph = PH_B;
       else p_x = e_x + 1'b1;
       PH_B:
       if (e_x != '0) p_x = e_x - 1'b1;
-      else if (e_y == last_y) p_ph = PH_TURN;
-      else begin
-        p_ph = PH_A;
+      else if (e_y == last_y) begin
+        p_ph = PH_TURN;
+        n_t = PH_C;
+        p_x = last_x;
+      end else begin
+        p_ph = again ? PH_TURN : PH_A;
+        n_t = PH_A;
         p_y = e_y + 1'b1;
       end
-      PH_TURN: begin
-        p_ph = PH_C;
-        p_x = last_x;
-      end
+      PH_TURN: p_ph = t_ph;
       PH_C:
       if (e_x == '0) p_ph = PH_D;
       else p_x = e_x - 1'b1;
       PH_D:
       if (e_x != last_x) p_x = e_x + 1'b1;
-      else if (e_y == '0) begin
+      else begin
+        p_ph = PH_TURN;
+        if (e_y != '0) begin
+          n_t = PH_C;
+          p_x = last_x;
+          p_y = e_y - 1'b1;
+        end else begin
+          n_t = repeat_pair ? PH_A : PH_R;
+          p_x = '0;
+        end
+      end
+      PH_R:
+      if (e_x != last_x) p_x = e_x + 1'b1;
+      else if (e_y != last_y) begin
+        p_x = '0;
+        p_y = e_y + 1'b1;
+      end else begin
         p_ph = PH_A;
         p_x = '0;
-      end else begin
-        p_ph = PH_C;
-        p_y = e_y - 1'b1;
+        p_y = '0;
       end
       default: begin  // PH_IDLE
         p_ph = PH_A;
@@ -138,8 +167,10 @@ module vedm_stream #(
   end
 
   wire e_a = e_ph == PH_A, e_b = e_ph == PH_B, e_c = e_ph == PH_C, e_d = e_ph == PH_D;
-  assign in_ready = e_a;
-  wire en = (e_a ? in_valid : 1'b1) && !(e_d && out_valid && !out_ready);
+  wire e_r = e_ph == PH_R;
+  wire takes_input = e_a && !again;
+  assign in_ready = takes_input;
+  wire en = (takes_input ? in_valid : 1'b1) && !(e_r && out_valid && !out_ready);
 
   // ---- line buffer: simple dual port, registered read
   logic [XB-1:0] lb_raddr;
@@ -154,13 +185,17 @@ module vedm_stream #(
   logic [DW-1:0] res;
   vedm_line_ram #(.AW(XB), .DW(DW)) line_ram (
       .clk(clk), .re(en), .raddr(lb_raddr), .rdata(lb_rdata),
-      .we(en && e_ph != PH_TURN), .waddr(e_x), .wdata(res));
+      .we(en && !e_ph[2]), .waddr(e_x), .wdata(res));
 
-  // ---- frame store: single port, registered read; B writes it, C reads it
+  // ---- frame store: single port, registered read; B and D write it, A (from the second
+  // pair on), C and R read it. The read of a step is issued by P, so P must not be a reading
+  // phase while E writes: the turnaround steps see to that.
   logic [DW-1:0] fs_rdata;
+  wire fs_we = e_b || e_d;
+  wire fs_read = p_ph == PH_C || p_ph == PH_R || (p_ph == PH_A && again);
   vedm_frame_ram #(.AW(XB + YB), .DW(DW)) frame_ram (
-      .clk(clk), .ce(en && (e_b || p_ph == PH_C)), .we(e_b),
-      .addr(e_b ? {e_y, e_x} : {p_y, p_x}), .wdata(res), .rdata(fs_rdata));
+      .clk(clk), .ce(en && (fs_we || fs_read)), .we(fs_we),
+      .addr(fs_we ? {e_y, e_x} : {p_y, p_x}), .wdata(res), .rdata(fs_rdata));
 
   // ---- stage E datapath
   logic [DW-1:0] carry, wn0, wn1;  // carried result; window: the other row at x, x-+1
@@ -169,7 +204,7 @@ module vedm_stream #(
   logic [DW-1:0] cur;
   always_comb begin
     case (e_ph)
-      PH_A: cur = in_class[1] ? {ZERO, ZERO} : (in_class[0] ? OPEN : CLOSED);
+      PH_A: cur = again ? fs_rdata : (in_class[1] ? {ZERO, ZERO} : (in_class[0] ? OPEN : CLOSED));
       PH_B: cur = e_x == last_x ? carry : lb_rdata;
       PH_C: cur = fs_rdata;
       default: cur = e_x == '0 ? carry : lb_rdata;
@@ -243,7 +278,33 @@ module vedm_stream #(
     end
   end
 
+  // ---- the repeat rule: D counts the reached pixels it leaves without a vector; the first
+  // pair's A counts the reached pixels (none has a vector yet).
+  wire [CB-1:0] missing_total = missing + CB'(e_d && res == OPEN);
+  assign pair_done = e_d && e_x == last_x && e_y == '0;
+  assign repeat_pair = missing_total != '0 && missing_total != missing_before;
+
   // ---- state
+  always_ff @(posedge clk) begin
+    if (rst) begin
+      again <= 1'b0;
+      t_ph <= PH_C;
+      missing <= '0;
+      missing_before <= '0;
+    end else if (en) begin
+      t_ph <= n_t;
+      if (takes_input && cur == OPEN) missing_before <= missing_before + 1'b1;
+      if (e_r) missing_before <= '0;
+      if (pair_done) begin
+        again <= repeat_pair;
+        missing <= '0;
+        missing_before <= missing_total;
+      end else if (e_d) begin
+        missing <= missing_total;
+      end
+    end
+  end
+
   always_ff @(posedge clk) begin
     if (rst) begin
       e_ph <= PH_IDLE;
@@ -273,12 +334,12 @@ module vedm_stream #(
     if (rst) out_valid <= 1'b0;
     else begin
       if (out_valid && out_ready) out_valid <= 1'b0;
-      if (en && e_d) out_valid <= 1'b1;
+      if (en && e_r) out_valid <= 1'b1;
     end
-    if (en && e_d) begin
-      out_dx <= res[DW-1:CW];
-      out_dy <= has_vector(res) ? res[CW-1:0] : NONE;
-      out_last <= e_y == '0 && e_x == last_x;
+    if (en && e_r) begin
+      out_dx <= fs_rdata[DW-1:CW];
+      out_dy <= has_vector(fs_rdata) ? fs_rdata[CW-1:0] : NONE;
+      out_last <= e_y == last_y && e_x == last_x;
     end
   end
 endmodule

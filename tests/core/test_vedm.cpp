@@ -13,6 +13,7 @@
 
 #include "drawn_grid.h"
 #include "pgm_fixture.h"
+#include "vedm_pairs_model.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
@@ -220,4 +221,52 @@ TEST(Vedm, MatchesExactEdtOnRealMaps) {
     CHECK_TRUE(static_cast<double>(acc.exact) / static_cast<double>(acc.pixels) > 0.999);
     LONGS_EQUAL(0, acc.above_bound_with_path);
   }
+}
+
+// The paper's use case, a local grid around the robot with a sensor range: 128 x 128 crops of
+// the bundled maps, random free origins, r = 20, 40 and 60. Where the zone is concave at the range
+// circle one pair of passes leaves pixels without a vector (tests/fuzz/README.md, finding 1);
+// step 4 must give every reached pixel one, pointing to a seed. (The exact EDT is not the
+// reference here: vectors follow the zone, so a seed behind the range circle is not theirs.)
+TEST(Vedm, EveryReachedPixelGetsAVectorOnLocalGrids) {
+  lcg rng = {15};
+  long runs = 0, runs_needing_repeat = 0, pixels_repeat_gave = 0;
+  for (const char* name : kBundledMaps) {
+    drawn_grid map(1, 1);
+    CHECK_TRUE(load_bundled_map(name, map));
+    for (int trial = 0; trial < 400; ++trial) {
+      const int32_t side = 128;
+      const int32_t x0 = static_cast<int32_t>(rng.next() >> 8) % std::max(1, map.width - side);
+      const int32_t y0 = static_cast<int32_t>(rng.next() >> 8) % std::max(1, map.height - side);
+      drawn_grid g(side, side, kUnknown);
+      for (int32_t y = 0; y < side && y0 + y < map.height; ++y)
+        for (int32_t x = 0; x < side && x0 + x < map.width; ++x) g.at(x, y) = map.at(x0 + x, y0 + y);
+      const int32_t ox = static_cast<int32_t>(rng.next() >> 8) % side;
+      const int32_t oy = static_cast<int32_t>(rng.next() >> 8) % side;
+      if (g.at(ox, oy) != kFree) continue;
+      owned_workspace<int16_t> w(side, side);
+      LONGS_EQUAL(0,
+                  static_cast<int>(wavefront(g.view(), params_at(ox, oy, 20 + 20 * (trial % 3), 4), w.ws)));
+      std::vector<uint8_t> classes;
+      for (int32_t y = 0; y < side; ++y)
+        for (int32_t x = 0; x < side; ++x) classes.push_back(w.ws.flags_at(x, y));
+      const long left = pairs_needed(classes, side, side).left_by_one_pair;
+      LONGS_EQUAL(0, static_cast<int>(vector_distance_map(w.ws)));
+      ++runs;
+      if (w.ws.seeds == 0) continue;
+      runs_needing_repeat += left > 0;
+      pixels_repeat_gave += left;
+      for (int32_t y = 0; y < side; ++y)
+        for (int32_t x = 0; x < side; ++x) {
+          if (!(w.ws.flags_at(x, y) & flag::reached)) continue;
+          CHECK_TRUE(w.ws.has_vector(x, y));
+          const cell<int16_t>& c = w.ws.at(x, y);
+          CHECK_TRUE(w.ws.flags_at(x + c.dx, y + c.dy) & flag::seed);
+        }
+    }
+  }
+  printf("\n  %ld local runs, %ld needed a repeated pair (%ld pixels given a vector by it)\n", runs,
+         runs_needing_repeat, pixels_repeat_gave);
+  CHECK_TRUE(runs > 1000);
+  CHECK_TRUE(runs_needing_repeat > 0);  // the repeat is exercised
 }

@@ -8,7 +8,8 @@
 //     to them (every occupied pixel of the disk for step 3');
 //   - every edge pixel is reached; the counts match the flags;
 //   - every vector of a reached pixel points to a seed; none when there is no seed; every
-//     reached pixel next to a seed has one;
+//     reached pixel has one when there is a seed (step 3's zone, and each free part of step
+//     3' disk, touches a seed then);
 //   - int8 and int16 workspaces agree wherever int8 accepts the zone, and int8 refuses only
 //     zones wider than 128; int8 and int16 input cells of equal value give equal results.
 //
@@ -134,12 +135,9 @@ void check_run(const fuzz_case& c, const run_result<T>& r, const std::vector<uin
       if (cl.flags & flag::seed) FUZZ_CHECK(cl.dx == 0 && cl.dy == 0);
       if (!(cl.flags & flag::reached)) continue;
       if (!has_vector_value(cl)) {
-        // Never next to a seed: the two passes look at all 8 neighbours. Farther from the seeds
-        // a reached pixel can be left without a vector although seeds exist, because vectors
-        // propagate only through reached pixels and two raster passes cannot follow a path
-        // that goes up and then down (fuzz finding 1, see tests/fuzz/README.md).
-        for (int32_t j = y - 1; j <= y + 1; ++j)
-          for (int32_t i = x - 1; i <= x + 1; ++i) FUZZ_CHECK(!(ws.flags_at(i, j) & flag::seed));
+        // Step 4 repeats its passes until no reached pixel is left without a vector (fuzz
+        // finding 1, tests/fuzz/README.md), which only a zone without seeds can stop short of.
+        FUZZ_CHECK(seeds == 0);
         continue;
       }
       FUZZ_CHECK(seeds != 0);

@@ -2,7 +2,7 @@
 # verilator is installed) the RTL streamed through a Verilator testbench.
 add_library(hls_frame_cases STATIC frame_cases.cpp)
 target_link_libraries(hls_frame_cases PUBLIC topogrid_core topogrid_host)
-target_include_directories(hls_frame_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR})
+target_include_directories(hls_frame_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 add_executable(test_vedm_hls test_vedm_hls.cpp)
 target_link_libraries(test_vedm_hls PRIVATE topogrid_hls hls_frame_cases PkgConfig::CPPUTEST)

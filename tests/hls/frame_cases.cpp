@@ -6,6 +6,7 @@
 
 #include "topogrid/steps.h"
 #include "topogrid_host/map.h"
+#include "vedm_pairs_model.h"
 
 namespace hls_check {
 namespace {
@@ -32,6 +33,7 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
     for (int x = ws.box.x0; x <= ws.box.x1; ++x)
       c.classes.push_back(
           static_cast<uint8_t>(ws.at(x, y).flags & (topogrid::flag::reached | topogrid::flag::seed)));
+  c.pairs = topogrid_test::pairs_needed(c.classes, c.w, c.h).pairs;
   if (topogrid::vector_distance_map(ws) != topogrid::status::ok) {
     c.w = 0;
     return c;
@@ -86,6 +88,29 @@ frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent
   return run_core(name, grid, gw, gh, p);
 }
 
+frame_case single_seed_case(uint32_t seed, int max_w, int max_h) {
+  std::mt19937 rng(seed);
+  const int max_r = ((max_w < max_h ? max_w : max_h) - 5) / 2;
+  const int range = std::uniform_int_distribution<int>(3, max_r)(rng);
+  const int gw = 2 * range + 5, gh = 2 * range + 5, ox = gw / 2, oy = gh / 2;
+  std::vector<int8_t> grid(static_cast<size_t>(gw) * static_cast<size_t>(gh), -50);
+  // One wall pixel just outside the range circle, below the origin, whose only reached
+  // neighbours lie in the row above: the forward pass never sees it, so a pair of passes
+  // cannot carry its vector to the rows below it (tests/fuzz/README.md, finding 1).
+  const int r2 = range * range;
+  for (int b = range - 1; b >= 1; --b) {
+    int a = 0;
+    while (a * a + b * b <= r2) ++a;
+    if (a * a + (b - 1) * (b - 1) > r2) continue;
+    const int wx = ox + (seed % 2 ? a + 1 : -a - 1), wy = oy + b;
+    grid[static_cast<size_t>(wy) * static_cast<size_t>(gw) + static_cast<size_t>(wx)] = 50;
+    break;
+  }
+  char name[96];
+  snprintf(name, sizeof name, "single seed %u %dx%d r %d", seed, gw, gh, range);
+  return run_core(name, grid, gw, gh, base_params(ox, oy, range));
+}
+
 bool map_crop_case(const std::string& pgm_path, int x0, int y0, int w, int h, frame_case& out) {
   int mw = 0, mh = 0;
   std::vector<int8_t> cells;
@@ -125,6 +150,7 @@ std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, c
     cases.push_back(
         random_case(1000u + static_cast<uint32_t>(i), max_w, max_h, occupancy[i % 6], i % 3 == 0));
   }
+  for (uint32_t i = 0; i < 24; ++i) cases.push_back(single_seed_case(3000u + i, max_w, max_h));
   static const char* maps[] = {"aces3_austin", "aws_small_house", "intel_lab", "mit_csail",
                                "nav2_depot",   "nav2_warehouse",  "tb3_world", "willow_garage"};
   for (const char* m : maps) {

@@ -15,12 +15,9 @@ struct frame_case {
   int w = 0;
   int h = 0;
   std::vector<uint8_t> classes;  // flags & 3 per pixel, rows top to bottom
-  std::vector<int16_t> dx, dy;   // the core's vectors, same order; -32768 = no vector
-  // Index of the pixel the kernel emits as its i-th output (rows bottom to top).
-  size_t output_pixel(size_t i) const {
-    const size_t row = static_cast<size_t>(h) - 1 - i / static_cast<size_t>(w);
-    return row * static_cast<size_t>(w) + i % static_cast<size_t>(w);
-  }
+  std::vector<int16_t> dx, dy;   // the core's vectors, same order (the kernel's output order);
+                                 // -32768 = no vector
+  int pairs = 0;                 // pairs of passes step 4 needs (one-bit model, frame_cases.cpp)
 };
 
 // A random log-odds grid of at most max_w x max_h cells with the given occupied share (percent),
@@ -29,13 +26,17 @@ struct frame_case {
 frame_case random_case(uint32_t seed, int max_w, int max_h, int occupied_percent, bool all_occupied,
                        bool exact_size = false);
 
+// A free grid with one wall pixel just outside the range circle, below the origin: one pair
+// of passes leaves most of such a zone without a vector, so step 4 repeats it.
+frame_case single_seed_case(uint32_t seed, int max_w, int max_h);
+
 // A w x h crop of a P5 PGM map (0 occupied, 205 unknown, 254 free; unknown is free), the
 // wavefront started at the free pixel nearest the crop's centre (step 3' if there is none).
 // Returns false when the file cannot be read or the crop does not fit.
 bool map_crop_case(const std::string& pgm_path, int x0, int y0, int w, int h, frame_case& out);
 
 // The standard set: random grids of every shape up to max_w x max_h, plus crops of every map
-// in maps_dir. `random_count` random cases.
+// in maps_dir, plus 24 single-seed cases. `random_count` random cases.
 std::vector<frame_case> standard_cases(int max_w, int max_h, int random_count, const std::string& maps_dir);
 
 }  // namespace hls_check

@@ -63,7 +63,7 @@ class bench {
         ++sent;
       }
       if (!out_fire) continue;
-      const size_t p = c.output_pixel(got);
+      const size_t p = got;
       const int want_dx = c.dx[p] == -32768 ? none_rtl : c.dx[p];
       const int want_dy = c.dy[p] == -32768 ? none_rtl : c.dy[p];
       if (dx != want_dx || dy != want_dy) {
@@ -97,6 +97,12 @@ int main(int argc, char** argv) {
   auto cases = hls_check::standard_cases(VEDM_W, VEDM_H, 40, maps);
   for (uint32_t s = 0; s < 6; ++s)
     cases.push_back(hls_check::random_case(900 + s, 1 + static_cast<int>(s % 3), VEDM_H, 20, false));
+  int repeated = 0;
+  for (const auto& c : cases) repeated += c.pairs > 1;
+  if (repeated < 8) {
+    printf("FAIL only %d frames need a repeated pair of passes\n", repeated);
+    return 1;
+  }
   bench b(7);
   int failures = 0;
   size_t pixels = 0;
@@ -113,19 +119,22 @@ int main(int argc, char** argv) {
       fprintf(stderr, "%zu %s %llu %s\n", i, cases[i].name.c_str(), static_cast<unsigned long long>(cycles),
               diff.c_str());
   }
-  // Throughput: a full frame, no bubbles. The design's claim is 4 clocks per pixel (two
-  // sub-passes per pass, one pixel per clock each) plus a fill of a few clocks.
+  // Throughput: a full frame, no bubbles, that one pair of passes completes. The design's
+  // claim is 5 clocks per pixel (two sub-passes per pass, one pixel per clock each, and the
+  // read-out) plus one turnaround per row and a fill of a few clocks.
   const hls_check::frame_case full = hls_check::random_case(4242, VEDM_W, VEDM_H, 10, false, true);
   uint64_t cycles = 0;
   const std::string diff = b.run(full, 100, 100, cycles);
-  const uint64_t steps = 4ull * VEDM_W * VEDM_H;
-  if (!diff.empty() || cycles > steps + 4) {
+  const uint64_t steps = 5ull * VEDM_W * VEDM_H + VEDM_H;
+  if (!diff.empty() || full.pairs != 1 || cycles > steps + 4) {
     printf("FAIL full frame: %s cycles %llu\n", diff.c_str(), static_cast<unsigned long long>(cycles));
     ++failures;
   }
-  printf("vedm_stream W=%d H=%d CW=%d: %zu frames, %zu pixels with bubbles, %d failures\n", VEDM_W, VEDM_H,
-         VEDM_CW, cases.size(), pixels, failures);
-  printf("full %dx%d frame without bubbles: %llu cycles = 4*w*h + %llu (first input to last output)\n",
+  printf(
+      "vedm_stream W=%d H=%d CW=%d: %zu frames (%d with a repeated pair), %zu pixels with bubbles, %d "
+      "failures\n",
+      VEDM_W, VEDM_H, VEDM_CW, cases.size(), repeated, pixels, failures);
+  printf("full %dx%d frame without bubbles: %llu cycles = 5*w*h + h + %llu (first input to last output)\n",
          VEDM_W, VEDM_H, static_cast<unsigned long long>(cycles),
          static_cast<unsigned long long>(cycles - steps));
   printf("%s\n", failures ? "FAIL" : "PASS");

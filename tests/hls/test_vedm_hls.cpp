@@ -36,7 +36,7 @@ std::string run_and_compare(const hls_check::frame_case& c, entry how) {
     return c.name + ": the kernel did not read and write exactly one word per pixel";
   for (size_t i = 0; i < n; ++i) {
     const topogrid_hls::vec16 v = io->out.read();
-    const size_t p = c.output_pixel(i);
+    const size_t p = i;
     if (v.dx != c.dx[p] || v.dy != c.dy[p]) {
       return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
              std::to_string(p / static_cast<size_t>(c.w)) + ") kernel (" + std::to_string(v.dx) + "," +
@@ -60,13 +60,16 @@ TEST_GROUP(vedm_hls){};
 TEST(vedm_hls, matches_core_on_random_grids_and_map_crops) {
   const auto cases = hls_check::standard_cases(top_max_w, top_max_h, 60, TOPOGRID_MAPS_DIR);
   size_t vectors = 0;
+  int repeated = 0;
   for (const auto& c : cases) {
     const std::string diff = run_and_compare(c, entry::frame_template);
     if (!diff.empty()) FAIL(diff.c_str());
     vectors += vectors_in(c);
+    repeated += c.pairs > 1;
   }
-  CHECK(cases.size() >= 60 + 8 * 3);
+  CHECK(cases.size() >= 60 + 24 + 8 * 3);
   CHECK(vectors > 100000);  // the comparison is not vacuous
+  CHECK(repeated >= 8);     // nor is the repeat of the passes
 }
 
 TEST(vedm_hls, top_level_matches_core) {

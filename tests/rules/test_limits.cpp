@@ -221,16 +221,48 @@ TEST(Stride, LargestStrideThatFitsAccepted) {
   CHECK_FALSE(v.stride_fits());
 }
 
-TEST_GROUP(KnownFinding){};
+TEST_GROUP(FuzzFinding){};
 
-// tests/fuzz/README.md, finding 1: the vEDM's two raster passes leave (2, 2) without a vector
-// although the seed (0, 2) is 2 px away through reached pixels. Ignored until step 4 handles
-// it (turn IGNORE_TEST into TEST then); kept so the case and the expectation are on record.
-IGNORE_TEST(KnownFinding, EveryReachedPixelGetsAVectorWhenThereAreSeeds) {
+namespace {
+
+template <typename T>
+int reached_without_vector(const owned_workspace<T>& w) {
+  int k = 0;
+  for (int32_t y = 0; y < w.ws.height; ++y)
+    for (int32_t x = 0; x < w.ws.width; ++x)
+      k += (w.ws.flags_at(x, y) & flag::reached) && !w.ws.has_vector(x, y);
+  return k;
+}
+
+template <typename T>
+void check_smallest_finding() {
   drawn_grid g(5, 3);
   g.at(0, 2) = kWall;
-  owned_workspace<int16_t> w(5, 3);
+  owned_workspace<T> w(5, 3);
   CHECK(run_steps(g, params_at(2, 0, 2, 2), w) == status::ok);
   LONGS_EQUAL(1, w.ws.seeds);
-  CHECK(w.ws.at(2, 2).dx != coord_traits<int16_t>::none);
+  LONGS_EQUAL(9, w.ws.reached);
+  LONGS_EQUAL(0, reached_without_vector(w));
+  // Through (1, 1), whose vector (-1, 1) the backward pass gives after (2, 2) was done.
+  LONGS_EQUAL(-2, w.ws.at(2, 2).dx);
+  LONGS_EQUAL(0, w.ws.at(2, 2).dy);
+}
+
+}  // namespace
+
+// tests/fuzz/README.md, finding 1: one forward and one backward pass leave (2, 2) without a
+// vector although the seed (0, 2) is 2 px away through reached pixels; step 4 repeats the pair.
+TEST(FuzzFinding, EveryReachedPixelGetsAVectorWhenThereAreSeeds) {
+  check_smallest_finding<int16_t>();
+  check_smallest_finding<int8_t>();
+}
+
+// Without a seed in the zone there is nothing to propagate: every reached pixel stays without
+// a vector, and step 4 stops after one pair of passes instead of looping.
+TEST(FuzzFinding, ZoneWithoutSeedsKeepsNoVectors) {
+  drawn_grid g(9, 7);
+  owned_workspace<int16_t> w(9, 7);
+  CHECK(run_steps(g, params_at(4, 3, 3, 2), w) == status::ok);
+  LONGS_EQUAL(0, w.ws.seeds);
+  LONGS_EQUAL(static_cast<long>(w.ws.reached), reached_without_vector(w));
 }

@@ -1,27 +1,32 @@
 #ifndef TOPOGRID_HLS_VEDM_HLS_H
 #define TOPOGRID_HLS_VEDM_HLS_H
-// Step 4 (Danielsson's vector distance map) as an HLS kernel: the same two raster passes as
+// Step 4 (Danielsson's vector distance map) as an HLS kernel: the same raster passes as
 // core/skeleton/src/vedm.cpp, in the same candidate order, with the same per-pixel update
-// (topogrid::relax), so the vectors are equal bit for bit. hls/rtl/vedm_stream.sv is the
-// same architecture written by hand.
+// (topogrid::relax), repeated under the same rule, so the vectors are equal bit for bit.
+// hls/rtl/vedm_stream.sv is the same architecture written by hand.
 //
 // Interface (one frame = the zone box, w x h pixels, w <= MAX_W, h <= MAX_H):
 //   in   w*h pixel classes, rows top to bottom, each left to right. A class is the core's
 //        flags & 3: bit 0 flag::reached (the pixel gets a vector), bit 1 flag::seed (0, 0).
-//   out  w*h vectors (dx, dy), rows BOTTOM TO TOP, each left to right: the order in which the
-//        last sub-pass finishes them, so no third pass over the frame store is needed.
-//        A pixel without a vector gives (none, none).
+//   out  w*h vectors (dx, dy), in the same order, read out of the frame store once the last
+//        pair of passes is done. A pixel without a vector gives (none, none).
 //
 // Architecture, per row, each sub-pass one pixel per clock (II=1):
-//   forward  A: left to right, candidates W (carried in a register), NW, N, NE (line buffer)
+//   forward  A: left to right, candidates W (carried in a register), NW, N, NE (line buffer);
+//               the current word from the input stream (first pair) or the frame store
 //            B: right to left, candidate E (carried); the row is read back from the line
-//               buffer, which is what makes the reversal explicit: A writes it, B reads it
+//               buffer, which is what makes the reversal explicit: A writes it, B reads it;
+//               B's results go to the frame store
 //   backward C: right to left, current value from the frame store, candidates E, SW, S, SE
-//            D: left to right, candidate W; D's results leave on the output stream
+//            D: left to right, candidate W; D's results go back to the frame store, and D
+//               counts the reached pixels still without a vector
+// The pair of passes is repeated while it leaves a reached pixel without a vector and gave at
+// least one pixel its first vector (the core's rule: with a seed in the zone, every reached
+// pixel ends with a vector). Then one read-out pass streams the frame store out.
 // One line buffer of MAX_W words serves all four sub-passes in place: at column x a sub-pass
 // has already moved the previous row's words x-1 .. x+1 into a three-register window, so it
 // overwrites word x with its own result. The frame store (MAX_W * MAX_H words, caller-owned,
-// an m_axi buffer or on-chip RAM) holds the forward result for the backward pass.
+// an m_axi buffer or on-chip RAM) holds each pass's result for the next one.
 //
 // Stored word: a vector, or dx == none. For a pixel without a vector, dy tells whether it may
 // still get one: dy == open (reached, no candidate yet) or dy == none (not reached: never
@@ -101,10 +106,19 @@ CANDIDATES:
   return make_vec(static_cast<int16_t>(b.x), static_cast<int16_t>(b.y));  // |b| < box side
 }
 
+// Whether the word is a reached pixel that has no vector (yet).
+inline bool missing(vec16 v) {
+#pragma HLS INLINE
+  return !has_vector(v) && updatable(v);
+}
+
 // Sub-passes A + B of one row. `line` holds the forward result of row y-1 (ignored for the
-// first row) and leaves with that of row y, which also goes to `frame_row`.
+// first row) and leaves with that of row y, which also goes to `frame_row`. In the first pair
+// the current words come from the input stream (and `open_words` counts the reached ones),
+// afterwards from `frame_row`.
 template <int MAX_W, typename InStream>
-void forward_row(InStream& in, vec16 (&line)[MAX_W], vec16* frame_row, int w, bool first_row) {
+void forward_row(InStream& in, vec16 (&line)[MAX_W], vec16* frame_row, int w, bool first_row, bool first_pair,
+                 uint32_t& open_words) {
 #pragma HLS INLINE off
   vec16 west = no_vector();
   vec16 nw = no_vector();
@@ -115,8 +129,10 @@ FWD_LTR:
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
 #pragma HLS DEPENDENCE variable = line inter false
     const vec16 ne = (first_row || x + 1 >= w) ? no_vector() : line[x + 1];
+    const vec16 cur = first_pair ? initial(in.read()) : frame_row[x];
+    open_words += first_pair && missing(cur);
     const neighbour cand[4] = {{west, -1, 0}, {nw, -1, -1}, {n, 0, -1}, {ne, 1, -1}};
-    const vec16 r = update(initial(in.read()), cand);
+    const vec16 r = update(cur, cand);
     line[x] = r;  // row y-1's word x already sits in the window (n)
     west = r;
     nw = n;
@@ -137,9 +153,10 @@ FWD_RTL:
 }
 
 // Sub-passes C + D of one row. `line` holds the final result of row y+1 (ignored for the
-// last row) and leaves with that of row y, which also goes to the output stream.
-template <int MAX_W, typename OutStream>
-void backward_row(OutStream& out, vec16 (&line)[MAX_W], const vec16* frame_row, int w, bool last_row) {
+// last row) and leaves with that of row y, which also goes back to `frame_row`. Adds the
+// reached pixels it leaves without a vector to `missing_words`.
+template <int MAX_W>
+void backward_row(vec16 (&line)[MAX_W], vec16* frame_row, int w, bool last_row, uint32_t& missing_words) {
 #pragma HLS INLINE off
   vec16 east = no_vector();
   vec16 se = no_vector();
@@ -166,8 +183,9 @@ BWD_LTR:
     const neighbour cand[1] = {{west, -1, 0}};
     const vec16 r = update(line[x], cand);
     line[x] = r;
+    frame_row[x] = r;
     west = r;
-    out.write(has_vector(r) ? r : no_vector());
+    missing_words += missing(r);
   }
 }
 
@@ -180,15 +198,34 @@ void vedm_frame(InStream& in, OutStream& out, vec16 (&frame)[MAX_W * MAX_H], int
 #endif
   vec16 line[MAX_W];
 #pragma HLS BIND_STORAGE variable = line type = RAM_S2P impl = BRAM
-FORWARD_ROWS:
+  uint32_t missing_before = 0;  // the reached pixels, counted by the first forward pass
+PAIRS:
+  for (bool first_pair = true;; first_pair = false) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = 2
+  FORWARD_ROWS:
+    for (int y = 0; y < h; ++y) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
+      forward_row<MAX_W>(in, line, &frame[y * MAX_W], w, y == 0, first_pair, missing_before);
+    }
+    uint32_t missing_words = 0;
+  BACKWARD_ROWS:
+    for (int y = h - 1; y >= 0; --y) {
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
+      backward_row<MAX_W>(line, &frame[y * MAX_W], w, y == h - 1, missing_words);
+    }
+    if (missing_words == 0 || missing_words == missing_before) break;
+    missing_before = missing_words;
+  }
+READ_OUT_ROWS:
   for (int y = 0; y < h; ++y) {
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
-    forward_row<MAX_W>(in, line, &frame[y * MAX_W], w, y == 0);
-  }
-BACKWARD_ROWS:
-  for (int y = h - 1; y >= 0; --y) {
-#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
-    backward_row<MAX_W>(out, line, &frame[y * MAX_W], w, y == h - 1);
+  READ_OUT:
+    for (int x = 0; x < w; ++x) {
+#pragma HLS PIPELINE II = 1
+#pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_W
+      const vec16 v = frame[y * MAX_W + x];
+      out.write(has_vector(v) ? v : no_vector());
+    }
   }
 }
 

@@ -5,7 +5,7 @@
 //   step 1  median_filter, binomial_smooth    optional, on the raw grid, out of place
 //   step 2  binarization                      on the fly inside step 3 (grid.h)
 //   step 3  wavefront (or step 3' when params.all_occupied)
-//   step 4  vector_distance_map               Danielsson's 8-neighbour vEDM, two raster passes
+//   step 4  vector_distance_map               Danielsson's 8-neighbour vEDM, raster passes
 //   step 5  edge_test                         M >= 2D, M' >= D, and the Extended GVG rule
 //
 // extract_skeleton runs steps 3-5. Every function is instantiated for T = int16_t / int8_t
@@ -36,7 +36,8 @@ template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& params, workspace<T>& ws);
 
 // Step 4, over the zone box: seeds get (0, 0); reached pixels the vector to their nearest
-// seed; pixels not reached keep coord_traits<T>::none.
+// seed (every one of them, when the zone holds a seed); pixels not reached keep
+// coord_traits<T>::none.
 template <typename T>
 status vector_distance_map(workspace<T>& ws);
 
