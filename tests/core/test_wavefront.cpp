@@ -99,12 +99,17 @@ TEST(Wavefront, WorksFromCornerAndBorderOrigins) {
 }
 
 TEST(Wavefront, ReachedZoneIsTheFourConnectedComponentInsideTheDisk) {
-  // Against a plain flood fill written independently, on random obstacle fields.
+  // Against a plain flood fill written independently, on random obstacle fields, from the
+  // centre and (every other trial) from a random pixel, borders included; the seeds must be
+  // exactly the occupied 8-neighbours of the reached pixels.
   lcg rng = {12345};
-  for (int trial = 0; trial < 50; ++trial) {
+  for (int trial = 0; trial < 200; ++trial) {
     drawn_grid g(48, 40);
-    g.scatter(rng, 90);
-    const int32_t ox = 24, oy = 20, r = 15 + trial % 10;
+    g.scatter(rng, 40 + 20 * (trial % 5));
+    const bool centre = trial % 2 == 0;
+    const int32_t ox = centre ? 24 : static_cast<int32_t>(rng.next() >> 8) % 48;
+    const int32_t oy = centre ? 20 : static_cast<int32_t>(rng.next() >> 8) % 40;
+    const int32_t r = 3 + trial % 40;
     g.at(ox, oy) = kFree;
     owned_workspace<int16_t> w(g.width, g.height);
     LONGS_EQUAL(0, static_cast<int>(run_wavefront(g, params_at(ox, oy, r, 4), w)));
@@ -125,9 +130,20 @@ TEST(Wavefront, ReachedZoneIsTheFourConnectedComponentInsideTheDisk) {
         stack.push_back(j);
       }
     }
+    long seeds = 0;
     for (int32_t y = 0; y < g.height; ++y)
-      for (int32_t x = 0; x < g.width; ++x)
+      for (int32_t x = 0; x < g.width; ++x) {
         CHECK_EQUAL(mark[static_cast<size_t>(y * g.width + x)] != 0, reached(w.ws, x, y));
+        bool next_to_zone = false;
+        for (int32_t j = y - 1; j <= y + 1; ++j)
+          for (int32_t i = x - 1; i <= x + 1; ++i)
+            next_to_zone |= i >= 0 && j >= 0 && i < g.width && j < g.height &&
+                            mark[static_cast<size_t>(j * g.width + i)] != 0;
+        const bool seed = next_to_zone && g.cells[static_cast<size_t>(y * g.width + x)] != kFree;
+        CHECK_EQUAL(seed, seeded(w.ws, x, y));
+        seeds += seed;
+      }
+    LONGS_EQUAL(seeds, static_cast<long>(w.ws.seeds));
   }
 }
 

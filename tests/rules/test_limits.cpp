@@ -99,7 +99,7 @@ TEST(ZoneBox, Int8RefusesA129Box) {
   CHECK(check_params<int16_t>(129, 1, params_at(0, 0, 128, 2)) == status::ok);
 }
 
-// At 128 the int8 vectors reach +-127 and the FIFO links 0 .. 127: the run matches int16.
+// At 128 the int8 vectors reach +-127 and the span stack links 0 .. 127: the run matches int16.
 TEST(ZoneBox, Int8At128MatchesInt16) {
   drawn_grid g(128, 2);
   g.at(0, 0) = kWall;

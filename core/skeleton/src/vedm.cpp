@@ -81,7 +81,7 @@ uint32_t sweep(cell<T>* row, int32_t last, int32_t dir, const cell<T>* other, in
 }
 
 // Step 3 left seeds at (0, 0) and every other pixel of the box at none, except the reached
-// pixels, whose dx, dy hold the FIFO's links (or, on a second call, last run's vectors).
+// pixels, whose dx, dy may hold the span stack's links (or, on a second call, last run's vectors).
 template <typename T>
 void init(workspace<T>& ws) {
   const T none = coord_traits<T>::none;

@@ -32,72 +32,129 @@ inline void mark_seed(cell<T>& c, workspace<T>& ws) {
   ++ws.seeds;
 }
 
-// Appends the free pixel (nx, ny) to the FIFO when it is new and inside the range disk.
-// Occupied pixels are left for mark_seeds: they never enter the FIFO.
-template <typename T, typename V>
-inline void visit(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws, int32_t nx,
-                  int32_t ny, int32_t& tx, int32_t& ty) {
-  cell<T>& n = ws.at(nx, ny);
-  if (n.flags & flag::reached) return;
-  const int32_t ddx = nx - p.origin_x, ddy = ny - p.origin_y;
-  if (ddx * ddx + ddy * ddy > p.range_px * p.range_px) return;
-  if (is_occupied(grid.at(nx, ny), p.binarize)) return;
-  n.flags = flag::reached;
-  n.dx = coord_traits<T>::none;
-  cell<T>& tail = ws.at(tx, ty);
-  tail.dx = static_cast<T>(nx - ws.box.x0);  // the link, relative to the box: fits in T
-  tail.dy = static_cast<T>(ny - ws.box.y0);
-  tx = nx;
-  ty = ny;
-  ++ws.reached;
-}
-
-// Breadth-first through 4-neighbours: in open space its passes are the growing L1 rings.
-template <typename T, typename V>
-void breadth_first(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
-  const zone_box& box = ws.box;
-  int32_t hx = p.origin_x, hy = p.origin_y;  // FIFO head
-  int32_t tx = hx, ty = hy;                  // FIFO tail
-  ws.at(hx, hy).flags = flag::reached;
-  ws.reached = 1;
-  for (;;) {
-    // The box holds the grid's part of the range disk plus one pixel, so these tests are the
-    // grid border's.
-    if (hx < box.x1) visit(grid, p, ws, hx + 1, hy, tx, ty);
-    if (hx > box.x0) visit(grid, p, ws, hx - 1, hy, tx, ty);
-    if (hy < box.y1) visit(grid, p, ws, hx, hy + 1, tx, ty);
-    if (hy > box.y0) visit(grid, p, ws, hx, hy - 1, tx, ty);
-    // Pop only now: while the head is also the tail, its link is written above.
-    const cell<T>& head = ws.at(hx, hy);
-    if (head.dx == coord_traits<T>::none) break;
-    const int32_t next_x = box.x0 + head.dx, next_y = box.y0 + head.dy;
-    hx = next_x;
-    hy = next_y;
-  }
-}
-
-// The seeds: occupied pixels with a reached 8-neighbour, found by one raster pass over the box
-// (cheaper than testing the 8 neighbours of every pixel the FIFO pops).
-template <typename T, typename V>
-void mark_seeds(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
-  const zone_box& box = ws.box;
-  for (int32_t y = box.y0; y <= box.y1; ++y) {
-    const int32_t ya = y > box.y0 ? y - 1 : y, yb = y < box.y1 ? y + 1 : y;
-    for (int32_t x = box.x0; x <= box.x1; ++x) {
-      cell<T>& c = ws.at(x, y);
-      if (c.flags & flag::reached) continue;
-      const int32_t xa = x > box.x0 ? x - 1 : x, xb = x < box.x1 ? x + 1 : x;
-      bool next_to_zone = false;
-      for (int32_t j = ya; j <= yb && !next_to_zone; ++j)
-        for (int32_t i = xa; i <= xb; ++i)
-          if (ws.at(i, j).flags & flag::reached) {
-            next_to_zone = true;
-            break;
-          }
-      if (next_to_zone && is_occupied(grid.at(x, y), p.binarize)) mark_seed(c, ws);
+// floor(sqrt(v)) for v >= 0, bit by bit (no float in the core).
+inline int32_t isqrt(int32_t v) {
+  uint32_t x = static_cast<uint32_t>(v), root = 0;
+  for (uint32_t bit = 1u << 30; bit != 0; bit >>= 2) {
+    if (x >= root + bit) {
+      x -= root + bit;
+      root = (root >> 1) + bit;
+    } else {
+      root >>= 1;
     }
   }
+  return static_cast<int32_t>(root);
 }
+
+// Step 3 as a span flood fill. The reached set is the 4-connected free component of the origin
+// inside the range disk, which does not depend on the order of the visits; filling whole
+// spans reads and writes the rows in raster order, where a breadth-first FIFO in L1 rings hops
+// between rows at every pixel.
+//
+// A span is a maximal run of free, in-range pixels of one row. Spans are filled whole, so a
+// row's reached pixels are always whole spans: a free, in-range pixel that is not reached
+// starts a span nobody has filled. Filled spans wait on a stack linked through the dx, dy words
+// of their leftmost pixel (relative to the box, so the link fits in T), one link per span: no
+// queue beyond the three integers per pixel. Popping a span scans the rows above and below it
+// (one column wider on each side, for the diagonal neighbours) once: it fills the spans it
+// finds there and marks the occupied pixels as seeds, which are thereby exactly the occupied
+// 8-neighbours of reached pixels.
+template <typename T, typename V>
+class span_fill {
+ public:
+  span_fill(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws)
+      : grid_(grid),
+        p_(p),
+        ws_(ws),
+        r2_(p.range_px * p.range_px),
+        stride_(grid.stride ? grid.stride : grid.width) {}
+
+  void run() {
+    int32_t lo = 0, hi = 0;
+    disk_columns(p_.origin_y, lo, hi);
+    fill_span(p_.origin_x, p_.origin_y, lo, hi);
+    while (has_top_) {
+      const int32_t y = top_y_, a = top_x_;
+      cell<T>* row = &ws_.at(0, y);
+      has_top_ = row[a].dx != coord_traits<T>::none;
+      top_x_ = ws_.box.x0 + row[a].dx;
+      top_y_ = ws_.box.y0 + row[a].dy;
+      int32_t b = a;
+      while (b < ws_.box.x1 && (row[b + 1].flags & flag::reached)) ++b;
+      const V* cells = grid_row(y);
+      if (a > ws_.box.x0) seed_if_occupied(row[a - 1], cells[a - 1]);
+      if (b < ws_.box.x1) seed_if_occupied(row[b + 1], cells[b + 1]);
+      if (y > ws_.box.y0) scan_neighbour_row(y - 1, a, b);
+      if (y < ws_.box.y1) scan_neighbour_row(y + 1, a, b);
+    }
+  }
+
+ private:
+  const V* grid_row(int32_t y) const { return grid_.cells + y * stride_; }
+  bool free_cell(V v) const { return !is_occupied(v, p_.binarize); }
+
+  // The columns of row y inside the range disk, clipped to the box; lo > hi when none.
+  void disk_columns(int32_t y, int32_t& lo, int32_t& hi) const {
+    const int32_t ddy = y - p_.origin_y, rest = r2_ - ddy * ddy;
+    if (rest < 0) {
+      lo = 1;
+      hi = 0;
+      return;
+    }
+    const int32_t half = isqrt(rest);
+    lo = p_.origin_x - half > ws_.box.x0 ? p_.origin_x - half : ws_.box.x0;
+    hi = p_.origin_x + half < ws_.box.x1 ? p_.origin_x + half : ws_.box.x1;
+  }
+
+  void seed_if_occupied(cell<T>& c, V v) {
+    if (!(c.flags & (flag::reached | flag::seed)) && !free_cell(v)) mark_seed(c, ws_);
+  }
+
+  // Fills the span of row y through the free, unreached pixel x (lo <= x <= hi) and pushes it.
+  // Returns its last column.
+  int32_t fill_span(int32_t x, int32_t y, int32_t lo, int32_t hi) {
+    const V* cells = grid_row(y);
+    cell<T>* row = &ws_.at(0, y);
+    int32_t l = x, r = x;
+    while (l > lo && free_cell(cells[l - 1])) --l;
+    while (r < hi && free_cell(cells[r + 1])) ++r;
+    for (int32_t i = l; i <= r; ++i) row[i].flags = flag::reached;
+    ws_.reached += static_cast<uint32_t>(r - l + 1);
+    // The link to the span below it on the stack (none: the bottom), relative to the box.
+    row[l].dx = has_top_ ? static_cast<T>(top_x_ - ws_.box.x0) : coord_traits<T>::none;
+    row[l].dy = has_top_ ? static_cast<T>(top_y_ - ws_.box.y0) : coord_traits<T>::none;
+    has_top_ = true;
+    top_x_ = l;
+    top_y_ = y;
+    return r;
+  }
+
+  // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
+  // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds.
+  void scan_neighbour_row(int32_t ny, int32_t a, int32_t b) {
+    int32_t lo = 0, hi = 0;
+    disk_columns(ny, lo, hi);
+    const V* cells = grid_row(ny);
+    cell<T>* row = &ws_.at(0, ny);
+    const int32_t x0 = a > ws_.box.x0 ? a - 1 : a, x1 = b < ws_.box.x1 ? b + 1 : b;
+    for (int32_t x = x0; x <= x1; ++x) {
+      if (row[x].flags & (flag::reached | flag::seed)) continue;
+      if (!free_cell(cells[x])) {
+        mark_seed(row[x], ws_);
+      } else if (x >= a && x <= b && x >= lo && x <= hi) {
+        x = fill_span(x, ny, lo, hi);
+      }
+    }
+  }
+
+  const grid_view<V>& grid_;
+  const skeleton_params& p_;
+  workspace<T>& ws_;
+  const int32_t r2_;
+  const int32_t stride_;
+  bool has_top_ = false;
+  int32_t top_x_ = 0, top_y_ = 0;
+};
 
 template <typename T, typename V>
 void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
@@ -155,8 +212,7 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
     mark_all_occupied(grid, p, ws);
   } else {
     if (is_occupied(grid.at(p.origin_x, p.origin_y), p.binarize)) return status::origin_occupied;
-    breadth_first(grid, p, ws);
-    mark_seeds(grid, p, ws);
+    span_fill<T, V>(grid, p, ws).run();
   }
   ws.stage = 3;
   return status::ok;

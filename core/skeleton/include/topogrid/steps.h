@@ -28,10 +28,11 @@ template <typename V>
 status binomial_smooth(const grid_view<V>& src, V* dst, int32_t k, const binarize_params& b);
 
 // Step 3 / 3'. Validates every parameter and sets the zone box, then marks the reached free
-// pixels and the seeds. The wavefront is a breadth-first search through 4-neighbours (its
-// passes are the growing L1 rings of the paper in open space; it never slips diagonally
-// between two occupied pixels that touch at a corner), limited to dx^2 + dy^2 <= r^2; the
-// occupied 8-neighbours of reached pixels become seeds. Its FIFO lives in the dx, dy words.
+// pixels and the seeds. The wavefront reaches what a breadth-first search through
+// 4-neighbours would (the growing L1 rings of the paper in open space; it never slips
+// diagonally between two occupied pixels that touch at a corner), limited to
+// dx^2 + dy^2 <= r^2, as a span flood fill in raster order; the occupied 8-neighbours of
+// reached pixels become seeds. Its stack of spans lives in the dx, dy words.
 template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& params, workspace<T>& ws);
 

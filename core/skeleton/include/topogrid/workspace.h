@@ -3,7 +3,7 @@
 // Per-pixel state of steps 3-5: exactly three integers per pixel (design.md).
 //
 //   dx, dy  the vector from the pixel to its nearest seed (step 4); during step 3 the same two
-//           integers hold the link of the wavefront's FIFO, so the wavefront needs no queue.
+//           integers hold the links of the wavefront's span stack, so it needs no queue.
 //   flags   what the pixel is (reached, seed, edge, ...), plus bits the graph module uses.
 //
 // The integer type T is int16_t (default: any grid up to 32767 px a side) or int8_t (three
@@ -21,7 +21,7 @@ struct coord_traits;
 template <>
 struct coord_traits<int16_t> {
   using flags_type = uint16_t;
-  static constexpr int16_t none = -32768;    // "no vector yet" / end of the FIFO
+  static constexpr int16_t none = -32768;    // "no vector yet" / end of the span stack
   static constexpr int32_t max_box = 32767;  // widest zone box: vectors stay within +-32766
 };
 
@@ -98,7 +98,7 @@ struct workspace {
   uint8_t flags_at(int32_t x, int32_t y) const {
     return box.contains(x, y) ? static_cast<uint8_t>(at(x, y).flags) : 0;
   }
-  // Whether the pixel holds a vector (from step 4 on: before it, dx and dy hold the FIFO's links).
+  // Whether the pixel holds a vector (from step 4 on: before it, dx and dy may hold the span stack's links).
   // Seeds hold (0, 0); a reached pixel may hold none (see the README: a zone without seeds).
   bool has_vector(int32_t x, int32_t y) const {
     return stage >= 4 && box.contains(x, y) && at(x, y).dx != coord_traits<T>::none;
