@@ -26,73 +26,123 @@
 namespace topogrid {
 namespace {
 
+// A pixel's value before the serial chain of its sweep: its vector (the first minimum of the
+// pixel's own vector and, in sweeps with another row, that row's three candidates) and the key
+// the chain's candidate must beat. The chain comes between the pixel's own vector and the
+// other row's candidates in the candidate order, so with strict-less replacement it wins
+// against the own vector only when shorter and against the other row's best also when equal:
+// key = 2 n2, plus 1 when the other row's candidate won. n2 <= 2 * 32766^2 < 2^31, so the key
+// fits in uint32. Fixed pixels (seeds and pixels not reached) have key 0, which nothing beats.
+struct pending {
+  int32_t x, y;  // the vector, or (none, none)
+  uint32_t n2;   // UINT32_MAX without a vector
+  uint32_t key;  // UINT32_MAX for a reached pixel without a vector
+};
+
 template <typename T>
-inline best_vector load(const cell<T>& c) {
+TOPOGRID_ALWAYS_INLINE best_vector load(const cell<T>& c) {
   best_vector b;
-  if (c.dx == coord_traits<T>::none) {
-    b.x = b.y = 0;
-    b.n2 = UINT32_MAX;
-  } else {
-    b.x = c.dx;
-    b.y = c.dy;
-    b.n2 = norm2(c.dx, c.dy);
-  }
+  const bool has = c.dx != coord_traits<T>::none;
+  b.x = c.dx;
+  b.y = c.dy;
+  b.n2 = has ? norm2(c.dx, c.dy) : UINT32_MAX;
   return b;
 }
 
 template <typename T>
-inline void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
+TOPOGRID_ALWAYS_INLINE void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
   if (n.dx != coord_traits<T>::none) relax(b, n.dx, n.dy, ox, oy);
 }
 
-// One sweep along a row, in direction dir (+1 left to right, -1 right to left). Candidates, in
-// order: the previous pixel of the sweep (offset -dir, 0), then, when `other` is a row above
-// or below (offset oy), its pixels at offsets -1, 0, +1. With `count`, returns the reached
-// pixels it left without a vector (the last sweep of a pair; the others skip the count).
-template <bool count, typename T>
-uint32_t sweep(cell<T>* row, int32_t last, int32_t dir, const cell<T>* other, int32_t oy) {
-  uint32_t missing = 0;
-  best_vector chain;  // the previous pixel's final vector
-  chain.x = chain.y = 0;
-  chain.n2 = UINT32_MAX;
-  const int32_t ox = -dir;
-  const int32_t end = dir > 0 ? last + 1 : -1;
-  for (int32_t i = dir > 0 ? 0 : last; i != end; i += dir) {
-    cell<T>& c = row[i];
-    if (!(c.flags & flag::reached)) {  // a seed or an unreached pixel: fixed, passes on its own
-      chain = load(c);
-      continue;
+// The row-parallel part of a sweep for n pixels from c in direction dir: nothing here depends
+// on the serial chain, so it runs ahead of it, in a loop the compiler can unroll, schedule and
+// (on hosts) vectorise. `other` points at the cell of the row above or below (offset oy) in
+// c's column, or is unused without has_other. i is c's column, for the row's two ends.
+// `fresh`: the first sweep of the first pair, where a reached pixel's dx, dy still hold step
+// 3's links (or an earlier run's vectors) and count as no vector.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int32_t i, int32_t last,
+                                    int32_t n, pending* out) {
+  const T none = coord_traits<T>::none;
+  for (pending* const end = out + n; out != end; ++out, c += dir, other += dir, i += dir) {
+    const bool reached = (c->flags & flag::reached) != 0;
+    best_vector own;
+    if (fresh && reached) {
+      own.x = own.y = none;
+      own.n2 = UINT32_MAX;
+    } else {
+      own = load(*c);
     }
-    best_vector b = load(c);
-    if (chain.n2 != UINT32_MAX) relax_along_row(b, chain, ox);
-    if (other) {
-      if (i > 0) take(b, other[i - 1], -1, oy);
-      take(b, other[i], 0, oy);
-      if (i < last) take(b, other[i + 1], 1, oy);
+    bool from_other = false;
+    if (has_other && reached) {
+      best_vector u;
+      u.x = u.y = none;
+      u.n2 = UINT32_MAX;
+      if (i > 0) take(u, other[-1], -1, oy);
+      take(u, other[0], 0, oy);
+      if (i < last) take(u, other[1], 1, oy);
+      from_other = u.n2 < own.n2;
+      if (from_other) own = u;
     }
-    if (b.n2 != UINT32_MAX) {
-      c.dx = static_cast<T>(b.x);  // |b.x| < box width <= coord_traits<T>::max_box
-      c.dy = static_cast<T>(b.y);
-    }
-    if (count) missing += b.n2 == UINT32_MAX;
-    chain = b;
+    out->x = own.x;
+    out->y = own.y;
+    out->n2 = own.n2;
+    const uint32_t key = own.n2 == UINT32_MAX ? UINT32_MAX : 2u * own.n2 + (from_other ? 1u : 0u);
+    out->key = reached ? key : 0u;
   }
+}
+
+// The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
+// one pixel along the row, against each prepared value. Writes the results; with `count`,
+// returns the reached pixels left without a vector.
+template <bool count, int32_t dir, typename T>
+TOPOGRID_ALWAYS_INLINE uint32_t chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
+  constexpr int32_t ox = -dir;
+  uint32_t missing = 0;
+  int32_t x = chain.x, y = chain.y;
+  uint32_t n2 = chain.n2;
+  for (const pending* const end = in + n; in != end; ++in, c += dir) {
+    // |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1, exact modulo 2^32; meaningless without a vector.
+    const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
+    const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
+    const bool wins = ck < in->key;
+    x = wins ? x + ox : in->x;
+    y = wins ? y : in->y;
+    n2 = wins ? cn : in->n2;
+    c->dx = static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
+    c->dy = static_cast<T>(y);
+    if (count) missing += in->key == UINT32_MAX && n2 == UINT32_MAX;
+  }
+  chain.x = x;
+  chain.y = y;
+  chain.n2 = n2;
   return missing;
 }
 
-// Step 3 left seeds at (0, 0) and every other pixel of the box at none, except the reached
-// pixels, whose dx, dy may hold the span stack's links (or, on a second call, last run's vectors).
-template <typename T>
-void init(workspace<T>& ws) {
-  const T none = coord_traits<T>::none;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    cell<T>* row = &ws.at(ws.box.x0, y);
-    for (int32_t i = 0, n = ws.box.width(); i < n; ++i) {
-      if (!(row[i].flags & flag::reached)) continue;
-      row[i].dx = none;
-      row[i].dy = none;
-    }
+// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
+// for the stack of the smallest targets (16 bytes each).
+constexpr int32_t run_length = 16;
+
+// One sweep along a row of last + 1 pixels, in direction dir (+1 left to right, -1 right to
+// left). Candidates, in order: the pixel's own vector, the previous pixel of the sweep (offset
+// -dir, 0), then, with has_other, the pixels of the row `other` (offset oy: the row above or
+// below) at offsets -1, 0, +1. With `count`, returns the reached pixels it left without a
+// vector (the last sweep of a pair).
+template <bool count, bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+uint32_t sweep(cell<T>* row, int32_t last, const cell<T>* other) {
+  pending run[run_length];
+  best_vector chain;  // the previous pixel's final vector
+  chain.x = chain.y = coord_traits<T>::none;
+  chain.n2 = UINT32_MAX;
+  uint32_t missing = 0;
+  for (int32_t done = 0; done <= last;) {
+    const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
+    const int32_t i0 = dir > 0 ? done : last - done;
+    prepare<fresh, has_other, dir, oy>(row + i0, other + i0, i0, last, n, run);
+    missing += chain_run<count, dir>(row + i0, n, run, chain);
+    done += n;
   }
+  return missing;
 }
 
 }  // namespace
@@ -101,21 +151,34 @@ template <typename T>
 status vector_distance_map(workspace<T>& ws) {
   if (ws.cells == nullptr) return status::bad_argument;
   if (ws.stage < 3) return status::not_ready;
-  init(ws);
   const zone_box& box = ws.box;
   const int32_t last = box.width() - 1;
   // Bounded: every repeat gives at least one of the ws.reached pixels its first vector.
-  for (uint32_t missing_before = ws.reached;;) {
+  for (uint32_t missing_before = ws.reached, pair = 0;; ++pair) {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws.at(box.x0, y);
-      sweep<false>(row, last, +1, y > box.y0 ? row - ws.width : nullptr, -1);
-      sweep<false, T>(row, last, -1, nullptr, 0);
+      if (pair == 0) {
+        if (y > box.y0) {
+          sweep<false, true, true, +1, -1>(row, last, row - ws.width);
+        } else {
+          sweep<false, true, false, +1, -1>(row, last, row);
+        }
+      } else if (y > box.y0) {
+        sweep<false, false, true, +1, -1>(row, last, row - ws.width);
+      } else {
+        sweep<false, false, false, +1, -1>(row, last, row);
+      }
+      sweep<false, false, false, -1, 0>(row, last, row);
     }
     uint32_t missing = 0;
     for (int32_t y = box.y1; y >= box.y0; --y) {
       cell<T>* row = &ws.at(box.x0, y);
-      sweep<false>(row, last, -1, y < box.y1 ? row + ws.width : nullptr, 1);
-      missing += sweep<true, T>(row, last, +1, nullptr, 0);
+      if (y < box.y1) {
+        sweep<false, false, true, -1, 1>(row, last, row + ws.width);
+      } else {
+        sweep<false, false, false, -1, 1>(row, last, row);
+      }
+      missing += sweep<true, false, false, +1, 0>(row, last, row);
     }
     if (missing == 0 || missing == missing_before) break;
     missing_before = missing;

@@ -8,10 +8,18 @@
 // smaller: ties keep the earlier candidate, which fixes the result by the scan order alone.
 #include <stdint.h>
 
+// The update is a handful of instructions called for every candidate of every pixel; -Os on the
+// Cortex-M keeps it out of line otherwise, and the call and spills then cost more than it.
+#if defined(__GNUC__)
+#define TOPOGRID_ALWAYS_INLINE inline __attribute__((always_inline))
+#else
+#define TOPOGRID_ALWAYS_INLINE inline
+#endif
+
 namespace topogrid {
 
 // Squared norm. |x|, |y| <= 32768 in every use, so the sum fits in uint32.
-inline uint32_t norm2(int32_t x, int32_t y) {
+TOPOGRID_ALWAYS_INLINE uint32_t norm2(int32_t x, int32_t y) {
   return static_cast<uint32_t>(x * x) + static_cast<uint32_t>(y * y);
 }
 
@@ -22,7 +30,7 @@ struct best_vector {
   uint32_t n2;  // its squared norm; UINT32_MAX while there is none
 };
 
-inline void relax(best_vector& best, int32_t nx, int32_t ny, int32_t ox, int32_t oy) {
+TOPOGRID_ALWAYS_INLINE void relax(best_vector& best, int32_t nx, int32_t ny, int32_t ox, int32_t oy) {
   const int32_t cx = nx + ox;
   const int32_t cy = ny + oy;
   const uint32_t cn = norm2(cx, cy);
@@ -36,7 +44,7 @@ inline void relax(best_vector& best, int32_t nx, int32_t ny, int32_t ox, int32_t
 // The same update for the neighbour along the row being swept (offset (ox, 0), ox = +-1),
 // whose vector and squared norm are at hand: |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1.
 // Equal to relax(best, prev.x, prev.y, ox, 0), with no multiplication on the serial chain.
-inline void relax_along_row(best_vector& best, const best_vector& prev, int32_t ox) {
+TOPOGRID_ALWAYS_INLINE void relax_along_row(best_vector& best, const best_vector& prev, int32_t ox) {
   const uint32_t cn = prev.n2 + 1u + static_cast<uint32_t>(2 * ox * prev.x);  // exact modulo 2^32
   const bool better = cn < best.n2;
   best.x = better ? prev.x + ox : best.x;
