@@ -23,6 +23,22 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
+// The Cortex-M4/M7 DSP path for the other row's candidates in int16 mode: a cell's (dx, dy) is
+// one 32-bit word, a candidate is one SADD16 and its squared norm one SMUAD. Same candidates,
+// same order, same strict compare, so the same vectors as the plain path, which stays for every
+// other target and mode (-DTOPOGRID_USE_ARM_SIMD32=0 selects it here too).
+#if !defined(TOPOGRID_USE_ARM_SIMD32)
+#if defined(__ARM_FEATURE_SIMD32) && defined(__ARM_FEATURE_UNALIGNED) && !defined(__ARM_BIG_ENDIAN)
+#define TOPOGRID_USE_ARM_SIMD32 1
+#else
+#define TOPOGRID_USE_ARM_SIMD32 0
+#endif
+#endif
+#if TOPOGRID_USE_ARM_SIMD32
+#include <arm_acle.h>
+#include <string.h>
+#endif
+
 namespace topogrid {
 namespace {
 
@@ -54,6 +70,35 @@ TOPOGRID_ALWAYS_INLINE void take(best_vector& b, const cell<T>& n, int32_t ox, i
   if (n.dx != coord_traits<T>::none) relax(b, n.dx, n.dy, ox, oy);
 }
 
+#if TOPOGRID_USE_ARM_SIMD32
+template <int32_t ox, int32_t oy>
+TOPOGRID_ALWAYS_INLINE void take_packed(uint32_t& best, uint32_t& best_n2, const cell<int16_t>& n) {
+  uint32_t w;
+  __builtin_memcpy(&w, &n, sizeof w);  // dx in the low half, dy in the high half (a builtin: -ffreestanding)
+  constexpr uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+  const uint32_t v = static_cast<uint32_t>(__sadd16(static_cast<int16x2_t>(w), static_cast<int16x2_t>(offset)));
+  const uint32_t n2 = static_cast<uint32_t>(__smuad(static_cast<int16x2_t>(v), static_cast<int16x2_t>(v)));
+  const bool better = (w & 0xFFFFu) != 0x8000u && n2 < best_n2;  // no vector: dx == none
+  best = better ? v : best;
+  best_n2 = better ? n2 : best_n2;
+}
+
+// The first minimum of the three candidates of the other row (offset oy) at o[-1], o[0], o[1];
+// `left`, `right`: whether o[-1], o[1] exist.
+template <int32_t oy>
+TOPOGRID_ALWAYS_INLINE best_vector other_row_best(const cell<int16_t>* o, bool left, bool right) {
+  uint32_t best = 0x80008000u, best_n2 = UINT32_MAX;
+  if (left) take_packed<-1, oy>(best, best_n2, o[-1]);
+  take_packed<0, oy>(best, best_n2, o[0]);
+  if (right) take_packed<1, oy>(best, best_n2, o[1]);
+  best_vector u;
+  u.x = static_cast<int16_t>(best & 0xFFFFu);
+  u.y = static_cast<int16_t>(best >> 16);
+  u.n2 = best_n2;
+  return u;
+}
+#endif
+
 // The row-parallel part of a sweep for n pixels from c in direction dir: nothing here depends
 // on the serial chain, so it runs ahead of it, in a loop the compiler can unroll, schedule and
 // (on hosts) vectorise. `other` points at the cell of the row above or below (offset oy) in
@@ -64,85 +109,116 @@ template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
 TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int32_t i, int32_t last,
                                     int32_t n, pending* out) {
   const T none = coord_traits<T>::none;
-  for (pending* const end = out + n; out != end; ++out, c += dir, other += dir, i += dir) {
-    const bool reached = (c->flags & flag::reached) != 0;
+  for (int32_t k = 0; k < n; ++k, i += dir) {
+    const cell<T>& cur = c[k * dir];
+    const cell<T>* o = other + k * dir;
+    const bool reached = (cur.flags & flag::reached) != 0;
     best_vector own;
     if (fresh && reached) {
       own.x = own.y = none;
       own.n2 = UINT32_MAX;
     } else {
-      own = load(*c);
+      own = load(cur);
     }
     bool from_other = false;
     if (has_other && reached) {
       best_vector u;
-      u.x = u.y = none;
-      u.n2 = UINT32_MAX;
-      if (i > 0) take(u, other[-1], -1, oy);
-      take(u, other[0], 0, oy);
-      if (i < last) take(u, other[1], 1, oy);
+#if TOPOGRID_USE_ARM_SIMD32
+      if constexpr (sizeof(T) == 2) {
+        u = other_row_best<oy>(o, i > 0, i < last);
+      } else
+#endif
+      {
+        u.x = u.y = none;
+        u.n2 = UINT32_MAX;
+        if (i > 0) take(u, o[-1], -1, oy);
+        take(u, o[0], 0, oy);
+        if (i < last) take(u, o[1], 1, oy);
+      }
       from_other = u.n2 < own.n2;
       if (from_other) own = u;
     }
-    out->x = own.x;
-    out->y = own.y;
-    out->n2 = own.n2;
+    pending& p = out[k];
+    p.x = own.x;
+    p.y = own.y;
+    p.n2 = own.n2;
     const uint32_t key = own.n2 == UINT32_MAX ? UINT32_MAX : 2u * own.n2 + (from_other ? 1u : 0u);
-    out->key = reached ? key : 0u;
+    p.key = reached ? key : 0u;
   }
 }
 
 // The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
-// one pixel along the row, against each prepared value. Writes the results; with `count`,
-// returns the reached pixels left without a vector.
-template <bool count, int32_t dir, typename T>
-TOPOGRID_ALWAYS_INLINE uint32_t chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
+// one pixel along the row, against each prepared value. Writes the results.
+template <int32_t dir, typename T>
+TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
   constexpr int32_t ox = -dir;
-  uint32_t missing = 0;
   int32_t x = chain.x, y = chain.y;
   uint32_t n2 = chain.n2;
-  for (const pending* const end = in + n; in != end; ++in, c += dir) {
+  for (int32_t k = 0; k < n; ++k) {
+    const pending& p = in[k];
     // |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1, exact modulo 2^32; meaningless without a vector.
     const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
     const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
-    const bool wins = ck < in->key;
-    x = wins ? x + ox : in->x;
-    y = wins ? y : in->y;
-    n2 = wins ? cn : in->n2;
-    c->dx = static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
-    c->dy = static_cast<T>(y);
-    if (count) missing += in->key == UINT32_MAX && n2 == UINT32_MAX;
+    const bool wins = ck < p.key;
+    x = wins ? x + ox : p.x;
+    y = wins ? y : p.y;
+    n2 = wins ? cn : p.n2;
+    c[k * dir].dx = static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
+    c[k * dir].dy = static_cast<T>(y);
   }
   chain.x = x;
   chain.y = y;
   chain.n2 = n2;
-  return missing;
 }
 
 // Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
 // for the stack of the smallest targets (16 bytes each).
 constexpr int32_t run_length = 16;
 
+// A sweep with the chain as the only candidate (the second sweep of each row): the pixel's own
+// vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
+template <bool count, int32_t dir, typename T>
+uint32_t chain_sweep(cell<T>* row, int32_t last) {
+  constexpr int32_t ox = -dir;
+  const T none = coord_traits<T>::none;
+  int32_t x = none, y = none;
+  uint32_t n2 = UINT32_MAX, missing = 0;
+  for (int32_t i = dir > 0 ? 0 : last, k = 0; k <= last; ++k, i += dir) {
+    cell<T>* const c = row + i;
+    const int32_t own_x = c->dx, own_y = c->dy;
+    const bool reached = (c->flags & flag::reached) != 0, has = own_x != none;
+    const uint32_t own_n2 = has ? norm2(own_x, own_y) : UINT32_MAX;
+    const uint32_t key = reached ? (has ? 2u * own_n2 : UINT32_MAX) : 0u;
+    const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
+    const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
+    const bool wins = ck < key;
+    x = wins ? x + ox : own_x;
+    y = wins ? y : own_y;
+    n2 = wins ? cn : own_n2;
+    c->dx = static_cast<T>(x);
+    c->dy = static_cast<T>(y);
+    if (count) missing += key == UINT32_MAX && n2 == UINT32_MAX;
+  }
+  return missing;
+}
+
 // One sweep along a row of last + 1 pixels, in direction dir (+1 left to right, -1 right to
-// left). Candidates, in order: the pixel's own vector, the previous pixel of the sweep (offset
-// -dir, 0), then, with has_other, the pixels of the row `other` (offset oy: the row above or
-// below) at offsets -1, 0, +1. With `count`, returns the reached pixels it left without a
-// vector (the last sweep of a pair).
-template <bool count, bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
-uint32_t sweep(cell<T>* row, int32_t last, const cell<T>* other) {
+// left), with another row: candidates, in order, the pixel's own vector, the previous pixel of
+// the sweep (offset -dir, 0), then, with has_other, the pixels of the row `other` (offset oy:
+// the row above or below) at offsets -1, 0, +1.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
   pending run[run_length];
   best_vector chain;  // the previous pixel's final vector
   chain.x = chain.y = coord_traits<T>::none;
   chain.n2 = UINT32_MAX;
-  uint32_t missing = 0;
   for (int32_t done = 0; done <= last;) {
     const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
     const int32_t i0 = dir > 0 ? done : last - done;
     prepare<fresh, has_other, dir, oy>(row + i0, other + i0, i0, last, n, run);
-    missing += chain_run<count, dir>(row + i0, n, run, chain);
+    chain_run<dir>(row + i0, n, run, chain);
     done += n;
   }
-  return missing;
 }
 
 }  // namespace
@@ -159,26 +235,26 @@ status vector_distance_map(workspace<T>& ws) {
       cell<T>* row = &ws.at(box.x0, y);
       if (pair == 0) {
         if (y > box.y0) {
-          sweep<false, true, true, +1, -1>(row, last, row - ws.width);
+          sweep<true, true, +1, -1>(row, last, row - ws.width);
         } else {
-          sweep<false, true, false, +1, -1>(row, last, row);
+          sweep<true, false, +1, -1>(row, last, row);
         }
       } else if (y > box.y0) {
-        sweep<false, false, true, +1, -1>(row, last, row - ws.width);
+        sweep<false, true, +1, -1>(row, last, row - ws.width);
       } else {
-        sweep<false, false, false, +1, -1>(row, last, row);
+        sweep<false, false, +1, -1>(row, last, row);
       }
-      sweep<false, false, false, -1, 0>(row, last, row);
+      chain_sweep<false, -1>(row, last);
     }
     uint32_t missing = 0;
     for (int32_t y = box.y1; y >= box.y0; --y) {
       cell<T>* row = &ws.at(box.x0, y);
       if (y < box.y1) {
-        sweep<false, false, true, -1, 1>(row, last, row + ws.width);
+        sweep<false, true, -1, 1>(row, last, row + ws.width);
       } else {
-        sweep<false, false, false, -1, 1>(row, last, row);
+        sweep<false, false, -1, 1>(row, last, row);
       }
-      missing += sweep<true, false, false, +1, 0>(row, last, row);
+      missing += chain_sweep<true, +1>(row, last);
     }
     if (missing == 0 || missing == missing_before) break;
     missing_before = missing;
