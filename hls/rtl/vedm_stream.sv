@@ -103,7 +103,8 @@ module vedm_stream #(
   logic again;         // second or later pair: A reads the frame store, not the input
   localparam int CB = XB + YB + 1;  // a pixel count, 0 .. W*H
   logic [CB-1:0] missing, missing_before;  // reached pixels without a vector: this pair, last
-  logic pair_done, repeat_pair;  // E executes the pair's last step; the pair is run again
+  logic d_open;       // the last D step left its pixel without a vector (counted a clock late)
+  logic repeat_pair;  // at the turnaround after a pair: the pair is run again
   // ---- stage P: the next step, whose RAM reads are issued while E executes. It is a function
   // of E and the configuration, so a new frame size applies from the frame's first pixel.
   phase_t p_ph;
@@ -131,7 +132,7 @@ module vedm_stream #(
         n_t = PH_A;
         p_y = e_y + 1'b1;
       end
-      PH_TURN: p_ph = t_ph;
+      PH_TURN: p_ph = t_ph == PH_R && repeat_pair ? PH_A : t_ph;
       PH_C:
       if (e_x == '0) p_ph = PH_D;
       else p_x = e_x - 1'b1;
@@ -144,7 +145,7 @@ module vedm_stream #(
           p_x = last_x;
           p_y = e_y - 1'b1;
         end else begin
-          n_t = repeat_pair ? PH_A : PH_R;
+          n_t = PH_R;  // the turnaround decides: R, or A when the pair is repeated
           p_x = '0;
         end
       end
@@ -192,7 +193,7 @@ module vedm_stream #(
   // phase while E writes: the turnaround steps see to that.
   logic [DW-1:0] fs_rdata;
   wire fs_we = e_b || e_d;
-  wire fs_read = p_ph == PH_C || p_ph == PH_R || (p_ph == PH_A && again);
+  wire fs_read = p_ph == PH_C || p_ph == PH_R || (p_ph == PH_A && (again || e_ph == PH_TURN));
   vedm_frame_ram #(.AW(XB + YB), .DW(DW)) frame_ram (
       .clk(clk), .ce(en && (fs_we || fs_read)), .we(fs_we),
       .addr(fs_we ? {e_y, e_x} : {p_y, p_x}), .wdata(res), .rdata(fs_rdata));
@@ -278,10 +279,11 @@ module vedm_stream #(
     end
   end
 
-  // ---- the repeat rule: D counts the reached pixels it leaves without a vector; the first
-  // pair's A counts the reached pixels (none has a vector yet).
-  wire [CB-1:0] missing_total = missing + CB'(e_d && res == OPEN);
-  assign pair_done = e_d && e_x == last_x && e_y == '0;
+  // ---- the repeat rule: D counts the reached pixels it leaves without a vector, a clock late
+  // (d_open), so the count stays off the step's long path; the first pair's A counts the
+  // reached pixels (none has a vector yet). The turnaround after the pair decides.
+  wire [CB-1:0] missing_total = missing + CB'(d_open);
+  wire pair_turn = e_ph == PH_TURN && t_ph == PH_R;
   assign repeat_pair = missing_total != '0 && missing_total != missing_before;
 
   // ---- state
@@ -291,15 +293,17 @@ module vedm_stream #(
       t_ph <= PH_C;
       missing <= '0;
       missing_before <= '0;
+      d_open <= 1'b0;
     end else if (en) begin
       t_ph <= n_t;
+      d_open <= e_d && res == OPEN;
       if (takes_input && cur == OPEN) missing_before <= missing_before + 1'b1;
       if (e_r) missing_before <= '0;
-      if (pair_done) begin
+      if (pair_turn) begin
         again <= repeat_pair;
         missing <= '0;
         missing_before <= missing_total;
-      end else if (e_d) begin
+      end else begin
         missing <= missing_total;
       end
     end
