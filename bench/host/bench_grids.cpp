@@ -26,6 +26,17 @@ drawn_grid crop(const drawn_grid& map, int32_t size, int32_t cx, int32_t cy) {
   return out;
 }
 
+// The whole map resampled (nearest cell) to size x size: a real map's structure at any size.
+drawn_grid scaled(const drawn_grid& map, int32_t size) {
+  drawn_grid out(size, size, kUnknown);
+  for (int32_t y = 0; y < size; ++y)
+    for (int32_t x = 0; x < size; ++x) {
+      const int64_t sx = static_cast<int64_t>(x) * map.width / size, sy = static_cast<int64_t>(y) * map.height / size;
+      out.at(x, y) = map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
+    }
+  return out;
+}
+
 // Rooms of 40 x 40 px with two doors each and a pillar, tiled over any size: every free pixel is
 // reachable from the centre, so steps 3 and 3' process the same pixels and the scaling runs
 // measure the steps, not the share of the grid the wavefront happens to reach.
@@ -78,7 +89,13 @@ bool make_grid(const std::string& spec, drawn_grid& out) {
     out = crop(map, size, cx, cy);
     return true;
   }
-  fprintf(stderr, "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME or crop:NAME:SIZE)\n", spec.c_str());
+  if (kind == "scaled" && second != std::string::npos && parse_size(rest.substr(second + 1), size)) {
+    drawn_grid map(1, 1);
+    if (!load_map(rest.substr(0, second), map)) return false;
+    out = scaled(map, size);
+    return true;
+  }
+  fprintf(stderr, "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME, crop:NAME:SIZE or scaled:NAME:SIZE)\n", spec.c_str());
   return false;
 }
 

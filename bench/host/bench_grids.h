@@ -5,6 +5,7 @@
 //   synthetic:SIZE      rooms, doors and pillars tiled over a SIZE x SIZE square
 //   map:NAME            a bundled real map, whole
 //   crop:NAME:SIZE      a SIZE x SIZE crop around the map's central free pixel (unknown outside)
+//   scaled:NAME:SIZE    the whole map resampled (nearest cell) to SIZE x SIZE
 // Cells are OccupancyGrid values (0 free, 100 occupied, -1 unknown).
 #include <stdint.h>
 

@@ -13,7 +13,7 @@ so every peer sees the pixels topogrid sees:
   skimage_skel     skimage.morphology.skeletonize(free)             a skeleton, no distances
 median_cpu_ns is the process's CPU time (all threads); median_ns and min_ns are wall time.
 
-  peers.py RAWFILE WIDTH HEIGHT GRIDNAME [--budget-s S] [--header] [--versions]
+  peers.py RAWFILE WIDTH HEIGHT GRIDNAME [--budget-s S] [--header] [--versions] [--only PEER,...]
 """
 import argparse
 import statistics
@@ -76,6 +76,7 @@ def main():
     ap.add_argument("--budget-s", type=float, default=1.0)
     ap.add_argument("--header", action="store_true")
     ap.add_argument("--versions", action="store_true")
+    ap.add_argument("--only", help="comma-separated peer names (default: all)")
     a = ap.parse_args()
     if a.versions:
         print(versions())
@@ -86,7 +87,10 @@ def main():
     free = np.ascontiguousarray(cells.reshape(a.height, a.width) <= 50)
     if a.header:
         print("grid,width,height,pixels,peer,threads,repeats,median_cpu_ns,median_ns,min_ns")
+    only = set(a.only.split(",")) if a.only else None
     for name, threads, fn in peers(free):
+        if only is not None and name not in only:
+            continue
         repeats, cpu, wall, best = timed(fn, a.budget_s)
         print("%s,%d,%d,%d,%s,%d,%d,%.0f,%.0f,%.0f" % (a.grid, a.width, a.height, a.width * a.height, name,
                                                        threads, repeats, cpu, wall, best), flush=True)

@@ -5,9 +5,15 @@
 #      synthetic squares from 100x100 to 4000x4000 (and 10000x10000 when memory allows), with the
 #      wavefront (step 3) and with step 3'; then the peers (peers.py) on the very same cells;
 #   3. measures memory bandwidth; writes the CSVs to bench/results/ and, with report.py, the
-#      tables of docs/benchmarks.md and the plot docs/img/host-steps.png.
+#      tables of docs/benchmarks.md and the plot docs/img/host-steps.png;
+#   4. side by side (side_by_side.py): for 300x300, 1000x1000 and 4000x4000, a real map resampled
+#      and the synthetic rooms, the whole `topogrid` process, steps 3-10 in process and OpenCV's
+#      distanceTransform (one thread, default threads), as ratios: bench/results/host-side-by-side.csv
+#      and its block of docs/benchmarks.md.
 # Needs python3-numpy, -scipy, -opencv, -skimage, -matplotlib (Debian packages).
 #   bench/host/run-host-bench.sh [--quick]      --quick: sizes up to 1000, short budgets
+#   bench/host/run-host-bench.sh --side-by-side only part 4 (a few minutes): rerun it after any
+#                                                change to the host program or the core
 set -euo pipefail
 
 root=$(cd "$(dirname "$0")/../.." && pwd)
@@ -15,10 +21,12 @@ build=${TOPOGRID_BENCH_BUILD:-$root/build/bench}
 out=${TOPOGRID_BENCH_OUT:-$root/bench/results}
 docs=${TOPOGRID_BENCH_DOCS:-$root/docs}
 quick=0
+side_only=0
 # The Debian interpreter: the peers and matplotlib are Debian packages (a python3 earlier on PATH,
 # such as a pyenv shim, would not see them).
 python=${TOPOGRID_BENCH_PYTHON:-/usr/bin/python3}
 [[ ${1:-} == --quick ]] && quick=1
+[[ ${1:-} == --side-by-side ]] && side_only=1
 
 sizes=(100 200 300 500 700 1000 1400 2000 2800 4000)
 budget_ms=1000
@@ -33,10 +41,23 @@ maps=(aws_small_house tb3_world nav2_depot nav2_warehouse intel_lab aces3_austin
 
 "$root/toolchains/install-deps.sh" base bench
 cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Release -DTOPOGRID_BUILD_TESTS=OFF >/dev/null
-cmake --build "$build" -j2 --target bench_steps bench_memory >/dev/null
+cmake --build "$build" -j2 --target bench_steps bench_memory topogrid >/dev/null
 steps_bin=$build/bin/bench_steps
-
 mkdir -p "$out"
+
+side_by_side() {
+  local sizes=300,1000,4000
+  ((quick)) && sizes=300,1000
+  "$python" "$root/bench/host/side_by_side.py" --bench-steps "$steps_bin" --topogrid "$build/bin/topogrid" \
+    --peers "$root/bench/host/peers.py" --csv "$out/host-side-by-side.csv" --docs "$docs" --sizes "$sizes" \
+    --commit "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+}
+if ((side_only)); then
+  side_by_side
+  echo "bench: wrote $out/host-side-by-side.csv and its block of $docs/benchmarks.md" >&2
+  exit 0
+fi
+
 tmp=$(mktemp -d)
 trap 'rm -rf "$tmp"' EXIT
 
@@ -81,4 +102,5 @@ echo "load average at end: $(cut -d' ' -f1-3 /proc/loadavg)" >>"$tmp/machine.txt
 for f in steps peers memory; do mv "$tmp/$f.csv" "$out/host-$f.csv"; done
 mv "$tmp/machine.txt" "$out/host-machine.txt"
 "$python" "$root/bench/host/report.py" "$out" "$docs"
+side_by_side
 echo "bench: wrote $out/host-{steps,peers,memory}.csv, $docs/benchmarks.md, $docs/img/host-steps.png" >&2

@@ -76,7 +76,8 @@ TOPOGRID_ALWAYS_INLINE void take_packed(uint32_t& best, uint32_t& best_n2, const
   uint32_t w;
   __builtin_memcpy(&w, &n, sizeof w);  // dx in the low half, dy in the high half (a builtin: -ffreestanding)
   constexpr uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
-  const uint32_t v = static_cast<uint32_t>(__sadd16(static_cast<int16x2_t>(w), static_cast<int16x2_t>(offset)));
+  const uint32_t v =
+      static_cast<uint32_t>(__sadd16(static_cast<int16x2_t>(w), static_cast<int16x2_t>(offset)));
   const uint32_t n2 = static_cast<uint32_t>(__smuad(static_cast<int16x2_t>(v), static_cast<int16x2_t>(v)));
   const bool better = (w & 0xFFFFu) != 0x8000u && n2 < best_n2;  // no vector: dx == none
   best = better ? v : best;
@@ -105,7 +106,9 @@ TOPOGRID_ALWAYS_INLINE best_vector other_row_best(const cell<int16_t>* o, bool l
 // c's column, or is unused without has_other. i is c's column, for the row's two ends.
 // `fresh`: the first sweep of the first pair, where a reached pixel's dx, dy still hold step
 // 3's links (or an earlier run's vectors) and count as no vector.
-template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+// `edges`: the run holds the row's first or last pixel, whose other-row neighbour at -1 or +1
+// does not exist; the other runs skip those tests.
+template <bool fresh, bool has_other, bool edges, int32_t dir, int32_t oy, typename T>
 TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int32_t i, int32_t last,
                                     int32_t n, pending* out) {
   const T none = coord_traits<T>::none;
@@ -125,15 +128,15 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
       best_vector u;
 #if TOPOGRID_USE_ARM_SIMD32
       if constexpr (sizeof(T) == 2) {
-        u = other_row_best<oy>(o, i > 0, i < last);
+        u = other_row_best<oy>(o, !edges || i > 0, !edges || i < last);
       } else
 #endif
       {
         u.x = u.y = none;
         u.n2 = UINT32_MAX;
-        if (i > 0) take(u, o[-1], -1, oy);
+        if (!edges || i > 0) take(u, o[-1], -1, oy);
         take(u, o[0], 0, oy);
-        if (i < last) take(u, o[1], 1, oy);
+        if (!edges || i < last) take(u, o[1], 1, oy);
       }
       from_other = u.n2 < own.n2;
       if (from_other) own = u;
@@ -215,7 +218,11 @@ void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
   for (int32_t done = 0; done <= last;) {
     const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
     const int32_t i0 = dir > 0 ? done : last - done;
-    prepare<fresh, has_other, dir, oy>(row + i0, other + i0, i0, last, n, run);
+    if (done == 0 || done + n > last) {
+      prepare<fresh, has_other, true, dir, oy>(row + i0, other + i0, i0, last, n, run);
+    } else {
+      prepare<fresh, has_other, false, dir, oy>(row + i0, other + i0, i0, last, n, run);
+    }
     chain_run<dir>(row + i0, n, run, chain);
     done += n;
   }
