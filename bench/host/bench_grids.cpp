@@ -31,8 +31,10 @@ drawn_grid scaled(const drawn_grid& map, int32_t size) {
   drawn_grid out(size, size, kUnknown);
   for (int32_t y = 0; y < size; ++y)
     for (int32_t x = 0; x < size; ++x) {
-      const int64_t sx = static_cast<int64_t>(x) * map.width / size, sy = static_cast<int64_t>(y) * map.height / size;
-      out.at(x, y) = map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
+      const int64_t sx = static_cast<int64_t>(x) * map.width / size,
+                    sy = static_cast<int64_t>(y) * map.height / size;
+      out.at(x, y) =
+          map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
     }
   return out;
 }
@@ -95,7 +97,9 @@ bool make_grid(const std::string& spec, drawn_grid& out) {
     out = scaled(map, size);
     return true;
   }
-  fprintf(stderr, "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME, crop:NAME:SIZE or scaled:NAME:SIZE)\n", spec.c_str());
+  fprintf(stderr,
+          "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME, crop:NAME:SIZE or scaled:NAME:SIZE)\n",
+          spec.c_str());
   return false;
 }
 
