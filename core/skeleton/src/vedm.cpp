@@ -1,11 +1,21 @@
-// Step 4: Danielsson's 8-neighbour vector Euclidean distance map (8SSEDT), two raster passes
-// over the zone box. Only reached pixels are updated; seeds are fixed at (0, 0); candidates
-// come only from pixels that already hold a vector, so nothing propagates through pixels the
+// Step 4: Danielsson's 8-neighbour vector Euclidean distance map (8SSEDT), raster passes over
+// the zone box. Only reached pixels are updated; seeds are fixed at (0, 0); candidates come
+// only from pixels that already hold a vector, so nothing propagates through pixels the
 // wavefront did not reach.
 //
 // Order (the HLS kernel follows it exactly; with strict-less replacement it fixes the result):
 //   forward,  rows top to bottom:  left to right from W, NW, N, NE; then right to left from E
 //   backward, rows bottom to top:  right to left from E, SW, S, SE; then left to right from W
+//
+// One forward and one backward pass follow every path that goes down and then up; a zone that
+// is concave where its boundary holds no seed (the range circle, the grid border) can need a
+// path that goes up and then down again. So the pair of passes is repeated while it leaves a
+// reached pixel without a vector and gave at least one pixel its first vector: with a seed in
+// the zone every reached pixel then has a vector (a pair gives a vector to every pixel
+// next to one that has one, so each repeat makes progress; a zone without seeds stops after
+// the first pair). On the bundled
+// maps one pair almost always suffices, and counting the pixels it left costs one add per
+// reached pixel in the last sweep.
 //
 // Each row is swept twice. The neighbour along the sweep is the pixel just finished, so its
 // vector and squared norm stay in registers and the candidate's norm is updated, not
@@ -13,71 +23,208 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
+// The Cortex-M4/M7 DSP path for the other row's candidates in int16 mode: a cell's (dx, dy) is
+// one 32-bit word, a candidate is one SADD16 and its squared norm one SMUAD. Same candidates,
+// same order, same strict compare, so the same vectors as the plain path, which stays for every
+// other target and mode (-DTOPOGRID_USE_ARM_SIMD32=0 selects it here too).
+#if !defined(TOPOGRID_USE_ARM_SIMD32)
+#if defined(__ARM_FEATURE_SIMD32) && defined(__ARM_FEATURE_UNALIGNED) && !defined(__ARM_BIG_ENDIAN)
+#define TOPOGRID_USE_ARM_SIMD32 1
+#else
+#define TOPOGRID_USE_ARM_SIMD32 0
+#endif
+#endif
+#if TOPOGRID_USE_ARM_SIMD32
+#include <arm_acle.h>
+#include <string.h>
+#endif
+
 namespace topogrid {
 namespace {
 
+// A pixel's value before the serial chain of its sweep: its vector (the first minimum of the
+// pixel's own vector and, in sweeps with another row, that row's three candidates) and the key
+// the chain's candidate must beat. The chain comes between the pixel's own vector and the
+// other row's candidates in the candidate order, so with strict-less replacement it wins
+// against the own vector only when shorter and against the other row's best also when equal:
+// key = 2 n2, plus 1 when the other row's candidate won. n2 <= 2 * 32766^2 < 2^31, so the key
+// fits in uint32. Fixed pixels (seeds and pixels not reached) have key 0, which nothing beats.
+struct pending {
+  int32_t x, y;  // the vector, or (none, none)
+  uint32_t n2;   // UINT32_MAX without a vector
+  uint32_t key;  // UINT32_MAX for a reached pixel without a vector
+};
+
 template <typename T>
-inline best_vector load(const cell<T>& c) {
+TOPOGRID_ALWAYS_INLINE best_vector load(const cell<T>& c) {
   best_vector b;
-  if (c.dx == coord_traits<T>::none) {
-    b.x = b.y = 0;
-    b.n2 = UINT32_MAX;
-  } else {
-    b.x = c.dx;
-    b.y = c.dy;
-    b.n2 = norm2(c.dx, c.dy);
-  }
+  const bool has = c.dx != coord_traits<T>::none;
+  b.x = c.dx;
+  b.y = c.dy;
+  b.n2 = has ? norm2(c.dx, c.dy) : UINT32_MAX;
   return b;
 }
 
 template <typename T>
-inline void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
+TOPOGRID_ALWAYS_INLINE void take(best_vector& b, const cell<T>& n, int32_t ox, int32_t oy) {
   if (n.dx != coord_traits<T>::none) relax(b, n.dx, n.dy, ox, oy);
 }
 
-// One sweep along a row, in direction dir (+1 left to right, -1 right to left). Candidates, in
-// order: the previous pixel of the sweep (offset -dir, 0), then, when `other` is a row above
-// or below (offset oy), its pixels at offsets -1, 0, +1.
-template <typename T>
-void sweep(cell<T>* row, int32_t last, int32_t dir, const cell<T>* other, int32_t oy) {
-  best_vector chain;  // the previous pixel's final vector
-  chain.x = chain.y = 0;
-  chain.n2 = UINT32_MAX;
-  const int32_t ox = -dir;
-  const int32_t end = dir > 0 ? last + 1 : -1;
-  for (int32_t i = dir > 0 ? 0 : last; i != end; i += dir) {
-    cell<T>& c = row[i];
-    if (!(c.flags & flag::reached)) {  // a seed or an unreached pixel: fixed, passes on its own
-      chain = load(c);
-      continue;
+#if TOPOGRID_USE_ARM_SIMD32
+template <int32_t ox, int32_t oy>
+TOPOGRID_ALWAYS_INLINE void take_packed(uint32_t& best, uint32_t& best_n2, const cell<int16_t>& n) {
+  uint32_t w;
+  __builtin_memcpy(&w, &n, sizeof w);  // dx in the low half, dy in the high half (a builtin: -ffreestanding)
+  constexpr uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+  const uint32_t v =
+      static_cast<uint32_t>(__sadd16(static_cast<int16x2_t>(w), static_cast<int16x2_t>(offset)));
+  const uint32_t n2 = static_cast<uint32_t>(__smuad(static_cast<int16x2_t>(v), static_cast<int16x2_t>(v)));
+  const bool better = (w & 0xFFFFu) != 0x8000u && n2 < best_n2;  // no vector: dx == none
+  best = better ? v : best;
+  best_n2 = better ? n2 : best_n2;
+}
+
+// The first minimum of the three candidates of the other row (offset oy) at o[-1], o[0], o[1];
+// `left`, `right`: whether o[-1], o[1] exist.
+template <int32_t oy>
+TOPOGRID_ALWAYS_INLINE best_vector other_row_best(const cell<int16_t>* o, bool left, bool right) {
+  uint32_t best = 0x80008000u, best_n2 = UINT32_MAX;
+  if (left) take_packed<-1, oy>(best, best_n2, o[-1]);
+  take_packed<0, oy>(best, best_n2, o[0]);
+  if (right) take_packed<1, oy>(best, best_n2, o[1]);
+  best_vector u;
+  u.x = static_cast<int16_t>(best & 0xFFFFu);
+  u.y = static_cast<int16_t>(best >> 16);
+  u.n2 = best_n2;
+  return u;
+}
+#endif
+
+// The row-parallel part of a sweep for n pixels from c in direction dir: nothing here depends
+// on the serial chain, so it runs ahead of it, in a loop the compiler can unroll, schedule and
+// (on hosts) vectorise. `other` points at the cell of the row above or below (offset oy) in
+// c's column, or is unused without has_other. i is c's column, for the row's two ends.
+// `fresh`: the first sweep of the first pair, where a reached pixel's dx, dy still hold step
+// 3's links (or an earlier run's vectors) and count as no vector.
+// `edges`: the run holds the row's first or last pixel, whose other-row neighbour at -1 or +1
+// does not exist; the other runs skip those tests.
+template <bool fresh, bool has_other, bool edges, int32_t dir, int32_t oy, typename T>
+TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int32_t i, int32_t last,
+                                    int32_t n, pending* out) {
+  const T none = coord_traits<T>::none;
+  for (int32_t k = 0; k < n; ++k, i += dir) {
+    const cell<T>& cur = c[k * dir];
+    const cell<T>* o = other + k * dir;
+    const bool reached = (cur.flags & flag::reached) != 0;
+    best_vector own;
+    if (fresh && reached) {
+      own.x = own.y = none;
+      own.n2 = UINT32_MAX;
+    } else {
+      own = load(cur);
     }
-    best_vector b = load(c);
-    if (chain.n2 != UINT32_MAX) relax_along_row(b, chain, ox);
-    if (other) {
-      if (i > 0) take(b, other[i - 1], -1, oy);
-      take(b, other[i], 0, oy);
-      if (i < last) take(b, other[i + 1], 1, oy);
+    bool from_other = false;
+    if (has_other && reached) {
+      best_vector u;
+#if TOPOGRID_USE_ARM_SIMD32
+      if constexpr (sizeof(T) == 2) {
+        u = other_row_best<oy>(o, !edges || i > 0, !edges || i < last);
+      } else
+#endif
+      {
+        u.x = u.y = none;
+        u.n2 = UINT32_MAX;
+        if (!edges || i > 0) take(u, o[-1], -1, oy);
+        take(u, o[0], 0, oy);
+        if (!edges || i < last) take(u, o[1], 1, oy);
+      }
+      from_other = u.n2 < own.n2;
+      if (from_other) own = u;
     }
-    if (b.n2 != UINT32_MAX) {
-      c.dx = static_cast<T>(b.x);  // |b.x| < box width <= coord_traits<T>::max_box
-      c.dy = static_cast<T>(b.y);
-    }
-    chain = b;
+    pending& p = out[k];
+    p.x = own.x;
+    p.y = own.y;
+    p.n2 = own.n2;
+    const uint32_t key = own.n2 == UINT32_MAX ? UINT32_MAX : 2u * own.n2 + (from_other ? 1u : 0u);
+    p.key = reached ? key : 0u;
   }
 }
 
-// Step 3 left seeds at (0, 0) and every other pixel of the box at none, except the reached
-// pixels, whose dx, dy hold the FIFO's links (or, on a second call, last run's vectors).
-template <typename T>
-void init(workspace<T>& ws) {
+// The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
+// one pixel along the row, against each prepared value. Writes the results.
+template <int32_t dir, typename T>
+TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
+  constexpr int32_t ox = -dir;
+  int32_t x = chain.x, y = chain.y;
+  uint32_t n2 = chain.n2;
+  for (int32_t k = 0; k < n; ++k) {
+    const pending& p = in[k];
+    // |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1, exact modulo 2^32; meaningless without a vector.
+    const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
+    const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
+    const bool wins = ck < p.key;
+    x = wins ? x + ox : p.x;
+    y = wins ? y : p.y;
+    n2 = wins ? cn : p.n2;
+    c[k * dir].dx = static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
+    c[k * dir].dy = static_cast<T>(y);
+  }
+  chain.x = x;
+  chain.y = y;
+  chain.n2 = n2;
+}
+
+// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
+// for the stack of the smallest targets (16 bytes each).
+constexpr int32_t run_length = 16;
+
+// A sweep with the chain as the only candidate (the second sweep of each row): the pixel's own
+// vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
+template <bool count, int32_t dir, typename T>
+uint32_t chain_sweep(cell<T>* row, int32_t last) {
+  constexpr int32_t ox = -dir;
   const T none = coord_traits<T>::none;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    cell<T>* row = &ws.at(ws.box.x0, y);
-    for (int32_t i = 0, n = ws.box.width(); i < n; ++i) {
-      if (!(row[i].flags & flag::reached)) continue;
-      row[i].dx = none;
-      row[i].dy = none;
+  int32_t x = none, y = none;
+  uint32_t n2 = UINT32_MAX, missing = 0;
+  for (int32_t i = dir > 0 ? 0 : last, k = 0; k <= last; ++k, i += dir) {
+    cell<T>* const c = row + i;
+    const int32_t own_x = c->dx, own_y = c->dy;
+    const bool reached = (c->flags & flag::reached) != 0, has = own_x != none;
+    const uint32_t own_n2 = has ? norm2(own_x, own_y) : UINT32_MAX;
+    const uint32_t key = reached ? (has ? 2u * own_n2 : UINT32_MAX) : 0u;
+    const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
+    const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
+    const bool wins = ck < key;
+    x = wins ? x + ox : own_x;
+    y = wins ? y : own_y;
+    n2 = wins ? cn : own_n2;
+    c->dx = static_cast<T>(x);
+    c->dy = static_cast<T>(y);
+    if (count) missing += key == UINT32_MAX && n2 == UINT32_MAX;
+  }
+  return missing;
+}
+
+// One sweep along a row of last + 1 pixels, in direction dir (+1 left to right, -1 right to
+// left), with another row: candidates, in order, the pixel's own vector, the previous pixel of
+// the sweep (offset -dir, 0), then, with has_other, the pixels of the row `other` (offset oy:
+// the row above or below) at offsets -1, 0, +1.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
+  pending run[run_length];
+  best_vector chain;  // the previous pixel's final vector
+  chain.x = chain.y = coord_traits<T>::none;
+  chain.n2 = UINT32_MAX;
+  for (int32_t done = 0; done <= last;) {
+    const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
+    const int32_t i0 = dir > 0 ? done : last - done;
+    if (done == 0 || done + n > last) {
+      prepare<fresh, has_other, true, dir, oy>(row + i0, other + i0, i0, last, n, run);
+    } else {
+      prepare<fresh, has_other, false, dir, oy>(row + i0, other + i0, i0, last, n, run);
     }
+    chain_run<dir>(row + i0, n, run, chain);
+    done += n;
   }
 }
 
@@ -88,18 +235,37 @@ status vector_distance_map(workspace<T>& ws) {
   const status bound = ws.check();
   if (bound != status::ok) return bound;
   if (ws.stage < 3) return status::not_ready;
-  init(ws);
   const zone_box& box = ws.box;
   const int32_t last = box.width() - 1;
-  for (int32_t y = box.y0; y <= box.y1; ++y) {
-    cell<T>* row = &ws.at(box.x0, y);
-    sweep(row, last, +1, y > box.y0 ? row - ws.width : nullptr, -1);
-    sweep<T>(row, last, -1, nullptr, 0);
-  }
-  for (int32_t y = box.y1; y >= box.y0; --y) {
-    cell<T>* row = &ws.at(box.x0, y);
-    sweep(row, last, -1, y < box.y1 ? row + ws.width : nullptr, 1);
-    sweep<T>(row, last, +1, nullptr, 0);
+  // Bounded: every repeat gives at least one of the ws.reached pixels its first vector.
+  for (uint32_t missing_before = ws.reached, pair = 0;; ++pair) {
+    for (int32_t y = box.y0; y <= box.y1; ++y) {
+      cell<T>* row = &ws.at(box.x0, y);
+      if (pair == 0) {
+        if (y > box.y0) {
+          sweep<true, true, +1, -1>(row, last, row - ws.width);
+        } else {
+          sweep<true, false, +1, -1>(row, last, row);
+        }
+      } else if (y > box.y0) {
+        sweep<false, true, +1, -1>(row, last, row - ws.width);
+      } else {
+        sweep<false, false, +1, -1>(row, last, row);
+      }
+      chain_sweep<false, -1>(row, last);
+    }
+    uint32_t missing = 0;
+    for (int32_t y = box.y1; y >= box.y0; --y) {
+      cell<T>* row = &ws.at(box.x0, y);
+      if (y < box.y1) {
+        sweep<false, true, -1, 1>(row, last, row + ws.width);
+      } else {
+        sweep<false, false, -1, 1>(row, last, row);
+      }
+      missing += chain_sweep<true, +1>(row, last);
+    }
+    if (missing == 0 || missing == missing_before) break;
+    missing_before = missing;
   }
   ws.stage = 4;
   return status::ok;

@@ -5,7 +5,7 @@
 //   step 1  median_filter, binomial_smooth    optional, on the raw grid, out of place
 //   step 2  binarization                      on the fly inside step 3 (grid.h)
 //   step 3  wavefront (or step 3' when params.all_occupied)
-//   step 4  vector_distance_map               Danielsson's 8-neighbour vEDM, two raster passes
+//   step 4  vector_distance_map               Danielsson's 8-neighbour vEDM, raster passes
 //   step 5  edge_test                         M >= 2D, M' >= D, and the Extended GVG rule
 //
 // extract_skeleton runs steps 3-5. Every function is instantiated for T = int16_t / int8_t
@@ -28,15 +28,17 @@ template <typename V>
 status binomial_smooth(const grid_view<V>& src, V* dst, int32_t k, const binarize_params& b);
 
 // Step 3 / 3'. Validates every parameter and sets the zone box, then marks the reached free
-// pixels and the seeds. The wavefront is a breadth-first search through 4-neighbours (its
-// passes are the growing L1 rings of the paper in open space; it never slips diagonally
-// between two occupied pixels that touch at a corner), limited to dx^2 + dy^2 <= r^2; the
-// occupied 8-neighbours of reached pixels become seeds. Its FIFO lives in the dx, dy words.
+// pixels and the seeds. The wavefront reaches what a breadth-first search through
+// 4-neighbours would (the growing L1 rings of the paper in open space; it never slips
+// diagonally between two occupied pixels that touch at a corner), limited to
+// dx^2 + dy^2 <= r^2, as a span flood fill in raster order; the occupied 8-neighbours of
+// reached pixels become seeds. Its stack of spans lives in the dx, dy words.
 template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& params, workspace<T>& ws);
 
 // Step 4, over the zone box: seeds get (0, 0); reached pixels the vector to their nearest
-// seed; pixels not reached keep coord_traits<T>::none.
+// seed (every one of them, when the zone holds a seed); pixels not reached keep
+// coord_traits<T>::none.
 template <typename T>
 status vector_distance_map(workspace<T>& ws);
 
