@@ -29,10 +29,10 @@ TEST(Coordinates, PixelCentresFollowMapServer) {
   DOUBLES_EQUAL(2.95, w.x, 1e-12);
   DOUBLES_EQUAL(-1.95, w.y, 1e-12);
   int64_t col = 0, row = 0;
-  m.world_to_pixel(2.95, -1.95, col, row);
+  CHECK(m.world_to_pixel(2.95, -1.95, col, row));
   LONGS_EQUAL(39, col);
   LONGS_EQUAL(29, row);
-  m.world_to_pixel(-1.01, 0.0, col, row);  // left of the origin: column -1, not 0
+  CHECK(m.world_to_pixel(-1.01, 0.0, col, row));  // left of the origin: column -1, not 0
   LONGS_EQUAL(-1, col);
 }
 

@@ -2,8 +2,15 @@
 #include <math.h>
 #include <yaml-cpp/yaml.h>
 
+#include <stdio.h>
+
+#include <memory>
+#include <set>
+
 #include "file_bytes.h"
+#include "image_decode.h"
 #include "topogrid_host/map.h"
+#include "topogrid_host/numbers.h"
 
 namespace topogrid_host {
 namespace {
@@ -23,10 +30,23 @@ std::string folder_of(const std::string& path) {
   return slash == std::string::npos ? std::string(".") : path.substr(0, slash == 0 ? 1 : slash);
 }
 
+std::string n2s(double v) {
+  char text[32];
+  snprintf(text, sizeof text, "%g", v);
+  return text;
+}
+
 // A YAML problem that becomes "FILE: problem".
 struct yaml_problem {
   std::string what;
 };
+
+// A plain decimal number (numbers.h): "0x10", ".inf" or "1_000" are refused, not guessed.
+double number_of(const YAML::Node& n, const std::string& what) {
+  double v = 0;
+  if (!n.IsScalar() || !parse_decimal(n.Scalar(), v)) throw yaml_problem{what + " is not a number"};
+  return v;
+}
 
 double number_field(const YAML::Node& doc, const char* key, bool required, double fallback) {
   const YAML::Node n = doc[key];
@@ -34,22 +54,16 @@ double number_field(const YAML::Node& doc, const char* key, bool required, doubl
     if (required) throw yaml_problem{std::string("missing '") + key + "'"};
     return fallback;
   }
-  double v = 0;
-  try {
-    v = n.as<double>();
-  } catch (const YAML::Exception&) {
-    throw yaml_problem{std::string("'") + key + "' is not a number"};
-  }
-  if (!std::isfinite(v)) throw yaml_problem{std::string("'") + key + "' is not a finite number"};
-  return v;
+  return number_of(n, std::string("'") + key + "'");
 }
 
 bool negate_field(const YAML::Node& doc) {
   const YAML::Node n = doc["negate"];
   if (!n.IsDefined() || n.IsNull()) return false;
-  try {
-    return n.as<int>() != 0;  // Nav2: an int, or failing that a bool
-  } catch (const YAML::Exception&) {
+  double v = 0;  // Nav2: an int, or failing that a bool
+  if (n.IsScalar() && parse_decimal(n.Scalar(), v)) {
+    if (v != 0 && v != 1) throw yaml_problem{"'negate' is neither 0/1 nor a bool"};
+    return v != 0;
   }
   try {
     return n.as<bool>();
@@ -73,22 +87,64 @@ map_mode mode_field(const YAML::Node& doc) {
   throw yaml_problem{"unknown mode '" + s + "' (trinary, scale or raw)"};
 }
 
-map_result map_from_image(const std::string& image_path, const map_interpretation& how) {
-  result<image> img = read_image(image_path);
-  if (!img.ok()) return map_result::failure(img.error);
+// Decodes the image row by row straight into cells (no decoded image is kept).
+class occupancy_sink : public image_sink {
+ public:
+  occupancy_sink(occupancy_map& m, const header_check& check) : map_(m), check_(check) {}
+  std::string header(const image_header& h) override {
+    if (check_) {
+      const std::string problem = check_(h);
+      if (!problem.empty()) return problem;
+    }
+    map_.width = h.width;
+    map_.height = h.height;
+    table_.reset(new occupancy_table(h.channels, h.maxval, map_.interpretation));
+    map_.cells.resize(static_cast<size_t>(h.width) * static_cast<size_t>(h.height));
+    return "";
+  }
+  void row(int32_t y, const uint16_t* samples) override {
+    table_->convert_row(samples, map_.width,
+                        &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
+  }
+
+ private:
+  occupancy_map& map_;
+  const header_check& check_;
+  std::unique_ptr<occupancy_table> table_;
+};
+
+map_result map_from_image(const std::string& image_path, const map_interpretation& how,
+                          const header_check& check) {
+  input_file file;
+  std::string err = file.open(image_path);
+  if (!err.empty()) return map_result::failure(err);
   occupancy_map m;
-  m.width = img.value.width;
-  m.height = img.value.height;
-  m.cells = image_to_occupancy(img.value, how);
   m.interpretation = how;
   m.image_path = image_path;
+  m.sources.push_back(file.identity());
+  occupancy_sink sink(m, check);
+  err = decode_image(file, sink);
+  if (!err.empty()) return map_result::failure(err);
   return map_result::success(std::move(m));
+}
+
+// Keys of the top-level map, each once: yaml-cpp keeps one of two equal keys silently.
+void refuse_duplicate_keys(const YAML::Node& doc) {
+  std::set<std::string> seen;
+  for (const auto& kv : doc) {
+    if (!kv.first.IsScalar()) throw yaml_problem{"a key that is not a plain name"};
+    if (!seen.insert(kv.first.Scalar()).second)
+      throw yaml_problem{"duplicate key '" + kv.first.Scalar() + "'"};
+  }
 }
 
 }  // namespace
 
-map_result read_yaml_map(const std::string& yaml_path) {
-  result<std::string> text = read_file_bytes(yaml_path);
+map_result read_yaml_map(const std::string& yaml_path, const header_check& check) {
+  input_file yaml;
+  const std::string open_error = yaml.open(yaml_path);
+  if (!open_error.empty()) return map_result::failure(open_error);
+  result<std::string> text = yaml.read_rest(max_yaml_bytes, "a map_server YAML");
   if (!text.ok()) return map_result::failure(text.error);
   map_interpretation how;
   std::string image_path;
@@ -96,6 +152,7 @@ map_result read_yaml_map(const std::string& yaml_path) {
   try {
     const YAML::Node doc = YAML::Load(text.value);
     if (!doc.IsMap()) throw yaml_problem{"not a map_server YAML (no key: value map)"};
+    refuse_duplicate_keys(doc);
     const YAML::Node image_node = doc["image"];
     if (!image_node.IsDefined() || image_node.IsNull()) throw yaml_problem{"missing 'image'"};
     try {
@@ -109,18 +166,21 @@ map_result read_yaml_map(const std::string& yaml_path) {
 
     resolution = number_field(doc, "resolution", true, 0);
     if (!(resolution > 0)) throw yaml_problem{"'resolution' must be positive"};
+    if (!within(resolution, min_resolution_m, max_resolution_m))
+      throw yaml_problem{"'resolution' " + n2s(resolution) + " is outside " + n2s(min_resolution_m) + " .. " +
+                         n2s(max_resolution_m) + " metres per pixel"};
 
     const YAML::Node origin = doc["origin"];
     if (!origin.IsDefined() || origin.IsNull()) throw yaml_problem{"missing 'origin'"};
     if (!origin.IsSequence() || origin.size() != 3) throw yaml_problem{"'origin' must be [x, y, yaw]"};
     double o[3];
+    static const char* const names[3] = {"x", "y", "yaw"};
     for (size_t i = 0; i < 3; ++i) {
-      try {
-        o[i] = origin[i].as<double>();
-      } catch (const YAML::Exception&) {
-        throw yaml_problem{"'origin' holds something that is not a number"};
-      }
-      if (!std::isfinite(o[i])) throw yaml_problem{"'origin' is not finite"};
+      const std::string what = std::string("'origin' ") + names[i];
+      o[i] = number_of(origin[i], what);
+      if (!within(o[i], -max_origin_m, max_origin_m))
+        throw yaml_problem{what + " " + n2s(o[i]) + " is outside -" + n2s(max_origin_m) + " .. " +
+                           n2s(max_origin_m)};
     }
     ox = o[0];
     oy = o[1];
@@ -142,8 +202,9 @@ map_result read_yaml_map(const std::string& yaml_path) {
         file_error(yaml_path, "malformed YAML (line " + std::to_string(e.mark.line + 1) + ")"));
   }
 
-  map_result m = map_from_image(image_path, how);
+  map_result m = map_from_image(image_path, how, check);
   if (!m.ok()) return map_result::failure(file_error(yaml_path, "its image " + m.error));
+  m.value.sources.insert(m.value.sources.begin(), yaml.identity());
   m.value.resolution = resolution;
   m.value.origin_x = ox;
   m.value.origin_y = oy;
@@ -151,13 +212,13 @@ map_result read_yaml_map(const std::string& yaml_path) {
   return m;
 }
 
-map_result read_plain_image_map(const std::string& image_path) {
-  return map_from_image(image_path, map_interpretation{});
+map_result read_plain_image_map(const std::string& image_path, const header_check& check) {
+  return map_from_image(image_path, map_interpretation{}, check);
 }
 
-map_result read_map(const std::string& path) {
-  if (has_extension(path, "yaml") || has_extension(path, "yml")) return read_yaml_map(path);
-  return read_plain_image_map(path);
+map_result read_map(const std::string& path, const header_check& check) {
+  if (has_extension(path, "yaml") || has_extension(path, "yml")) return read_yaml_map(path, check);
+  return read_plain_image_map(path, check);
 }
 
 namespace {
@@ -166,14 +227,16 @@ namespace {
 result<std::string> raw_cells(const std::string& path, int32_t width, int32_t height, size_t cell_bytes) {
   const std::string size_problem = check_image_size(width, height);
   if (!size_problem.empty()) return result<std::string>::failure(file_error(path, size_problem));
-  result<std::string> bytes = read_file_bytes(path);
-  if (!bytes.ok()) return bytes;
+  input_file file;
+  const std::string err = file.open(path);
+  if (!err.empty()) return result<std::string>::failure(err);
   const size_t need = static_cast<size_t>(width) * static_cast<size_t>(height) * cell_bytes;
-  if (bytes.value.size() != need)
+  // Judged on the file's size before a byte is read.
+  if (file.size() != need)
     return result<std::string>::failure(file_error(
-        path, "holds " + std::to_string(bytes.value.size()) + " bytes, a " + std::to_string(width) + "x" +
+        path, "holds " + std::to_string(file.size()) + " bytes, a " + std::to_string(width) + "x" +
                   std::to_string(height) + " grid needs " + std::to_string(need)));
-  return bytes;
+  return file.read_rest(need, "the grid");
 }
 
 size_t source_row(int32_t row, int32_t height, row_order order) {

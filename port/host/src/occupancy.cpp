@@ -29,25 +29,13 @@ struct shade_sum {
   uint64_t den;
 };
 
-shade_sum shade_of(const uint16_t* px, const image& img, bool fold_alpha) {
-  const bool colour = img.channels >= 3;
-  uint64_t sum =
-      colour ? uint64_t(px[0]) + px[1] + px[2] : uint64_t(px[0]) * 3u;  // grey = three equal channels
-  uint64_t count = 3;
-  if (fold_alpha && img.has_alpha()) {
-    sum += px[img.channels - 1];  // alpha, opaque = maxval
-    count = 4;
-  }
-  return {sum, count * img.maxval};
-}
-
-int8_t interpret(const shade_sum& s, bool opaque, const map_interpretation& how) {
+// Scale mode's "not fully opaque -> unknown" is decided per pixel (occupancy_table::convert_row).
+int8_t interpret(const shade_sum& s, const map_interpretation& how) {
   if (how.mode == map_mode::raw) {
     // round(shade * 255), half up (all values are positive).
     const uint64_t v = (s.sum * 255u * 2u + s.den) / (2u * s.den);
     return v <= 100 ? static_cast<int8_t>(v) : unknown;
   }
-  if (how.mode == map_mode::scale && !opaque) return unknown;
   const uint64_t occ_num = how.negate ? s.sum : s.den - s.sum;
   const double scaled = static_cast<double>(occ_num);
   const double den = static_cast<double>(s.den);
@@ -61,17 +49,46 @@ int8_t interpret(const shade_sum& s, bool opaque, const map_interpretation& how)
 
 }  // namespace
 
+occupancy_table::occupancy_table(int32_t channels, uint32_t maxval, const map_interpretation& how)
+    : channels_(channels),
+      maxval_(maxval),
+      fold_alpha_(how.mode == map_mode::trinary),
+      scale_needs_opaque_(how.mode == map_mode::scale) {
+  // Grey counts as three equal channels; in trinary mode alpha (opaque = maxval) is a fourth.
+  const bool alpha = channels == 2 || channels == 4;
+  const uint64_t count = (alpha && fold_alpha_) ? 4u : 3u;
+  by_sum_.resize(static_cast<size_t>(count * maxval + 1));
+  for (size_t sum = 0; sum < by_sum_.size(); ++sum)
+    by_sum_[sum] = interpret(shade_sum{sum, count * maxval}, how);
+}
+
+void occupancy_table::convert_row(const uint16_t* px, int32_t width, int8_t* cells) const {
+  const int8_t* table = by_sum_.data();
+  switch (channels_) {
+    case 1:  // the common case: grey, a sum of three equal channels
+      for (int32_t x = 0; x < width; ++x) cells[x] = table[3u * px[x]];
+      return;
+    case 2:
+      for (int32_t x = 0; x < width; ++x, px += 2) {
+        const uint32_t sum = 3u * px[0] + (fold_alpha_ ? px[1] : 0u);
+        cells[x] = scale_needs_opaque_ && px[1] != maxval_ ? unknown : table[sum];
+      }
+      return;
+    default:
+      for (int32_t x = 0; x < width; ++x, px += channels_) {
+        const bool alpha = channels_ == 4;
+        const uint32_t sum = uint32_t(px[0]) + px[1] + px[2] + (alpha && fold_alpha_ ? px[3] : 0u);
+        cells[x] = scale_needs_opaque_ && alpha && px[3] != maxval_ ? unknown : table[sum];
+      }
+      return;
+  }
+}
+
 std::vector<int8_t> image_to_occupancy(const image& img, const map_interpretation& how) {
   std::vector<int8_t> cells(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
-  const bool fold_alpha = how.mode == map_mode::trinary;
-  for (int32_t y = 0; y < img.height; ++y) {
-    for (int32_t x = 0; x < img.width; ++x) {
-      const uint16_t* px = img.pixel(x, y);
-      const bool opaque = !img.has_alpha() || px[img.channels - 1] == img.maxval;
-      cells[static_cast<size_t>(y) * static_cast<size_t>(img.width) + static_cast<size_t>(x)] =
-          interpret(shade_of(px, img, fold_alpha), opaque, how);
-    }
-  }
+  const occupancy_table table(img.channels, img.maxval, how);
+  for (int32_t y = 0; y < img.height; ++y)
+    table.convert_row(img.pixel(0, y), img.width, &cells[static_cast<size_t>(y) * static_cast<size_t>(img.width)]);
   return cells;
 }
 
@@ -80,10 +97,15 @@ world_point occupancy_map::pixel_to_world(double col, double row) const {
   return {origin_x + (col + 0.5) * res, origin_y + (static_cast<double>(height) - row - 0.5) * res};
 }
 
-void occupancy_map::world_to_pixel(double wx, double wy, int64_t& col, int64_t& row) const {
+bool occupancy_map::world_to_pixel(double wx, double wy, int64_t& col, int64_t& row) const {
   const double res = resolution.value_or(1.0);
-  col = static_cast<int64_t>(floor((wx - origin_x) / res));
-  row = static_cast<int64_t>(height) - 1 - static_cast<int64_t>(floor((wy - origin_y) / res));
+  const double c = floor((wx - origin_x) / res), r = floor((wy - origin_y) / res);
+  // Checked before the conversion: a double far outside int64 (or NaN) has no pixel.
+  constexpr double far = 1e15;
+  if (!(c > -far && c < far && r > -far && r < far)) return false;
+  col = static_cast<int64_t>(c);
+  row = static_cast<int64_t>(height) - 1 - static_cast<int64_t>(r);
+  return true;
 }
 
 }  // namespace topogrid_host

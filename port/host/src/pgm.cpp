@@ -1,106 +1,170 @@
 // PGM reader: a small parser rather than libnetpbm. libnetpbm reports errors through
 // pm_error, which exits the process unless a process-global jmp_buf is set, and a longjmp
 // out of it leaks the library's row buffers and open FILE; and every PGM variant maps use
-// (P5 8/16-bit, P2) is a few lines to read exactly. Every length is checked against the
-// bytes actually present, and the size limits are checked on the header before allocating.
+// (P5 8/16-bit, P2) is a few lines to read exactly. The header is judged (size limits, the
+// bytes the file holds, the caller's check) before the raster is allocated or read, and the
+// raster is read row by row, never past what the header announces.
 #include <ctype.h>
 
-#include "file_bytes.h"
-#include "topogrid_host/image.h"
+#include <vector>
+
+#include "image_decode.h"
 
 namespace topogrid_host {
 namespace {
 
-struct pgm_cursor {
-  const std::string& bytes;
-  size_t pos = 0;
+// A PGM header with comments longer than this is not a map.
+constexpr uint64_t max_pgm_header_bytes = 65536;
 
-  bool at_end() const { return pos >= bytes.size(); }
-  // Whitespace and '#' comments (to the end of the line) between header tokens.
-  void skip_separators() {
-    while (!at_end()) {
-      const unsigned char c = static_cast<unsigned char>(bytes[pos]);
-      if (c == '#') {
-        while (!at_end() && bytes[pos] != '\n' && bytes[pos] != '\r') ++pos;
-      } else if (isspace(c)) {
-        ++pos;
-      } else {
-        break;
-      }
-    }
+// Buffered sequential reading of an input file.
+class byte_stream {
+ public:
+  explicit byte_stream(input_file& f) : file_(f), buffer_(1 << 16) {}
+  // The next byte, or -1 at the end of the file (or on a read error: failed() tells).
+  int peek() {
+    if (pos_ == end_ && !fill()) return -1;
+    return buffer_[pos_];
   }
-  // A decimal number of at most 10 digits; false when there is none or it is too long.
-  bool number(int64_t& out) {
-    skip_separators();
-    size_t digits = 0;
-    out = 0;
-    while (!at_end() && isdigit(static_cast<unsigned char>(bytes[pos]))) {
-      if (++digits > 10) return false;
-      out = out * 10 + (bytes[pos] - '0');
-      ++pos;
+  int get() {
+    const int c = peek();
+    if (c >= 0) {
+      ++pos_;
+      ++consumed_;
     }
-    if (digits == 0) return false;
-    // A number must end at a separator or at the end of the file (P2 last sample).
-    return at_end() || isspace(static_cast<unsigned char>(bytes[pos])) || bytes[pos] == '#';
+    return c;
   }
+  bool read_exact(uint8_t* out, size_t n) {
+    while (n > 0) {
+      if (pos_ == end_ && !fill()) return false;
+      const size_t take = end_ - pos_ < n ? end_ - pos_ : n;
+      std::copy(buffer_.begin() + static_cast<std::ptrdiff_t>(pos_),
+                buffer_.begin() + static_cast<std::ptrdiff_t>(pos_ + take), out);
+      pos_ += take;
+      consumed_ += take;
+      out += take;
+      n -= take;
+    }
+    return true;
+  }
+  bool failed() const { return failed_; }
+  uint64_t consumed() const { return consumed_; }
+
+ private:
+  bool fill() {
+    size_t got = 0;
+    if (!file_.read(buffer_.data(), buffer_.size(), got)) failed_ = true;
+    pos_ = 0;
+    end_ = got;
+    return got > 0;
+  }
+  input_file& file_;
+  std::vector<uint8_t> buffer_;
+  size_t pos_ = 0, end_ = 0;
+  uint64_t consumed_ = 0;
+  bool failed_ = false;
 };
+
+bool is_separator(int c) {
+  return c == ' ' || c == '\t' || c == '\n' || c == '\r' || c == '\v' || c == '\f';
+}
+
+// Whitespace and '#' comments (to the end of the line) between tokens.
+void skip_separators(byte_stream& in) {
+  for (;;) {
+    const int c = in.peek();
+    if (c == '#') {
+      while (in.peek() >= 0 && in.peek() != '\n' && in.peek() != '\r') in.get();
+    } else if (is_separator(c)) {
+      in.get();
+    } else {
+      return;
+    }
+  }
+}
+
+// A decimal number of at most 10 digits that ends at a separator, a comment or the end of the
+// file (a P2 file's last sample).
+bool read_number(byte_stream& in, int64_t& out) {
+  skip_separators(in);
+  size_t digits = 0;
+  out = 0;
+  while (in.peek() >= 0 && isdigit(in.peek())) {
+    if (++digits > 10) return false;
+    out = out * 10 + (in.get() - '0');
+  }
+  if (digits == 0) return false;
+  const int next = in.peek();
+  return next < 0 || is_separator(next) || next == '#';
+}
 
 }  // namespace
 
-result<image> read_pgm(const std::string& path) {
-  using R = result<image>;
-  result<std::string> file = read_file_bytes(path);
-  if (!file.ok()) return R::failure(file.error);
-  const std::string& bytes = file.value;
-  if (bytes.size() < 2 || bytes[0] != 'P' || (bytes[1] != '5' && bytes[1] != '2'))
-    return R::failure(file_error(path, "not a PGM file (expected P5 or P2)"));
-  const bool binary = bytes[1] == '5';
-  pgm_cursor in{bytes, 2};
+std::string decode_pgm(input_file& file, image_sink& sink) {
+  const std::string& path = file.path();
+  byte_stream in(file);
+  const int p = in.get(), kind = in.get();
+  if (p != 'P' || (kind != '5' && kind != '2')) return file_error(path, "not a PGM file (expected P5 or P2)");
+  // The magic is a token of its own: "P540 40 255" is not a 40 x 255 image.
+  if (!is_separator(in.peek()) && in.peek() != '#') return file_error(path, "malformed PGM header");
+  const bool binary = kind == '5';
   int64_t w = 0, h = 0, maxval = 0;
-  if (!in.number(w) || !in.number(h) || !in.number(maxval))
-    return R::failure(file_error(path, "malformed PGM header"));
+  const bool header_ok = read_number(in, w) && read_number(in, h) && read_number(in, maxval);
+  if (in.failed()) return file_error(path, "read error");
+  if (in.consumed() > max_pgm_header_bytes) return file_error(path, "PGM header longer than 64 KiB");
+  if (!header_ok) return file_error(path, "malformed PGM header");
   const std::string size_problem = check_image_size(w, h);
-  if (!size_problem.empty()) return R::failure(file_error(path, size_problem));
-  if (maxval < 1 || maxval > 65535) return R::failure(file_error(path, "PGM maxval out of 1..65535"));
+  if (!size_problem.empty()) return file_error(path, size_problem);
+  if (maxval < 1 || maxval > 65535) return file_error(path, "PGM maxval out of 1..65535");
 
-  image img;
-  img.width = static_cast<int32_t>(w);
-  img.height = static_cast<int32_t>(h);
-  img.channels = 1;
-  img.maxval = static_cast<uint32_t>(maxval);
-  const size_t count = static_cast<size_t>(w) * static_cast<size_t>(h);
+  const size_t width = static_cast<size_t>(w);
+  const uint64_t count = static_cast<uint64_t>(w) * static_cast<uint64_t>(h);
+  const size_t sample_bytes = maxval > 255 ? 2 : 1;
+  // The raster must fit in the file before anything is allocated: P5 exactly, P2 at least a
+  // digit and a separator per sample (the last one may end the file).
+  const uint64_t left = file.size() > in.consumed() ? file.size() - in.consumed() : 0;
+  if (binary ? left < 1 + count * sample_bytes : (left + 1) / 2 < count)
+    return file_error(path, binary && left == 0 ? "truncated PGM (no pixel data)" : "truncated PGM pixel data");
 
+  image_header header;
+  header.width = static_cast<int32_t>(w);
+  header.height = static_cast<int32_t>(h);
+  header.channels = 1;
+  header.maxval = static_cast<uint32_t>(maxval);
+  header.decode_bytes = width * (sample_bytes + sizeof(uint16_t)) + (1 << 16);
+  const std::string refused = sink.header(header);
+  if (!refused.empty()) return file_error(path, refused);
+
+  std::vector<uint16_t> row(width);
   if (binary) {
-    // Exactly one whitespace byte separates maxval from the raster.
-    if (in.at_end()) return R::failure(file_error(path, "truncated PGM (no pixel data)"));
-    ++in.pos;
-    const size_t sample_bytes = maxval > 255 ? 2 : 1;
-    const size_t need = count * sample_bytes;
-    if (bytes.size() - in.pos < need) return R::failure(file_error(path, "truncated PGM pixel data"));
-    img.samples.resize(count);
-    const unsigned char* p = reinterpret_cast<const unsigned char*>(bytes.data()) + in.pos;
-    for (size_t i = 0; i < count; ++i) {
-      // 16-bit samples are big-endian (netpbm).
-      const uint32_t v = sample_bytes == 2 ? (uint32_t(p[2 * i]) << 8) | p[2 * i + 1] : p[i];
-      if (v > img.maxval) return R::failure(file_error(path, "PGM sample above maxval"));
-      img.samples[i] = static_cast<uint16_t>(v);
+    in.get();  // exactly one whitespace byte separates maxval from the raster
+    std::vector<uint8_t> raw(width * sample_bytes);
+    for (int32_t y = 0; y < header.height; ++y) {
+      if (!in.read_exact(raw.data(), raw.size()))
+        return file_error(path, in.failed() ? "read error" : "truncated PGM pixel data");
+      uint32_t highest = 0;
+      for (size_t x = 0; x < width; ++x) {
+        // 16-bit samples are big-endian (netpbm).
+        const uint32_t v = sample_bytes == 2 ? (uint32_t(raw[2 * x]) << 8) | raw[2 * x + 1] : raw[x];
+        highest = v > highest ? v : highest;
+        row[x] = static_cast<uint16_t>(v);
+      }
+      if (highest > header.maxval) return file_error(path, "PGM sample above maxval");
+      sink.row(y, row.data());
     }
   } else {
-    // Every plain sample takes a digit and a separator (the last one may end the file): a header
-    // that claims more than the file can hold is refused before anything is allocated.
-    if ((bytes.size() - in.pos + 1) / 2 < count)
-      return R::failure(file_error(path, "truncated PGM pixel data"));
-    img.samples.resize(count);
-    for (size_t i = 0; i < count; ++i) {
-      int64_t v = 0;
-      in.skip_separators();
-      if (in.at_end()) return R::failure(file_error(path, "truncated PGM pixel data"));
-      if (!in.number(v)) return R::failure(file_error(path, "malformed PGM sample"));
-      if (v > maxval) return R::failure(file_error(path, "PGM sample above maxval"));
-      img.samples[i] = static_cast<uint16_t>(v);
+    for (int32_t y = 0; y < header.height; ++y) {
+      for (size_t x = 0; x < width; ++x) {
+        int64_t v = 0;
+        skip_separators(in);
+        if (in.peek() < 0) return file_error(path, in.failed() ? "read error" : "truncated PGM pixel data");
+        if (!read_number(in, v)) return file_error(path, "malformed PGM sample");
+        if (v > maxval) return file_error(path, "PGM sample above maxval");
+        row[x] = static_cast<uint16_t>(v);
+      }
+      sink.row(y, row.data());
     }
   }
-  return R::success(std::move(img));
+  return "";
 }
 
 std::string check_image_size(int64_t width, int64_t height) {
@@ -115,24 +179,61 @@ std::string check_image_size(int64_t width, int64_t height) {
   return "";
 }
 
-static bool ends_with_ci(const std::string& s, const char* suffix) {
-  const std::string suf(suffix);
-  if (s.size() < suf.size()) return false;
-  for (size_t i = 0; i < suf.size(); ++i)
-    if (tolower(static_cast<unsigned char>(s[s.size() - suf.size() + i])) != suf[i]) return false;
-  return true;
+namespace {
+
+// Collects the rows into an image (read_pgm, read_png, read_image).
+class image_collector : public image_sink {
+ public:
+  image_collector(image& img, const header_check& check) : img_(img), check_(check) {}
+  std::string header(const image_header& h) override {
+    if (check_) {
+      const std::string problem = check_(h);
+      if (!problem.empty()) return problem;
+    }
+    img_.width = h.width;
+    img_.height = h.height;
+    img_.channels = h.channels;
+    img_.maxval = h.maxval;
+    row_samples_ = static_cast<size_t>(h.width) * static_cast<size_t>(h.channels);
+    img_.samples.resize(row_samples_ * static_cast<size_t>(h.height));
+    return "";
+  }
+  void row(int32_t y, const uint16_t* samples) override {
+    std::copy(samples, samples + row_samples_, img_.samples.begin() + static_cast<std::ptrdiff_t>(
+                                                                          row_samples_ * static_cast<size_t>(y)));
+  }
+
+ private:
+  image& img_;
+  const header_check& check_;
+  size_t row_samples_ = 0;
+};
+
+using decoder = std::string (*)(input_file&, image_sink&);
+
+result<image> read_with(const std::string& path, const header_check& check, decoder decode) {
+  input_file file;
+  std::string err = file.open(path);
+  if (!err.empty()) return result<image>::failure(err);
+  image img;
+  image_collector sink(img, check);
+  err = decode(file, sink);
+  if (!err.empty()) return result<image>::failure(err);
+  return result<image>::success(std::move(img));
 }
 
-result<image> read_image(const std::string& path) {
-  if (ends_with_ci(path, ".png")) return read_png(path);
-  if (ends_with_ci(path, ".pgm")) return read_pgm(path);
-  // Unknown extension: look at the magic bytes (read_file_bytes gives missing-file errors).
-  const result<std::string> bytes = read_file_bytes(path);
-  if (!bytes.ok()) return result<image>::failure(bytes.error);
-  const std::string& b = bytes.value;
-  if (b.size() >= 2 && static_cast<unsigned char>(b[0]) == 0x89 && b[1] == 'P') return read_png(path);
-  if (b.size() >= 2 && b[0] == 'P') return read_pgm(path);
-  return result<image>::failure(file_error(path, "unknown image format (expected PGM or PNG)"));
+}  // namespace
+
+result<image> read_pgm(const std::string& path, const header_check& check) {
+  return read_with(path, check, decode_pgm);
+}
+
+result<image> read_png(const std::string& path, const header_check& check) {
+  return read_with(path, check, decode_png);
+}
+
+result<image> read_image(const std::string& path, const header_check& check) {
+  return read_with(path, check, decode_image);
 }
 
 }  // namespace topogrid_host

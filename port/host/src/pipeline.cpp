@@ -1,11 +1,13 @@
 #include "topogrid_host/pipeline.h"
 
 #include <math.h>
+#include <stdio.h>
 
 #include <chrono>
 
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
+#include "topogrid_host/numbers.h"
 
 namespace topogrid_host {
 namespace {
@@ -20,6 +22,16 @@ int64_t micros_since(clock_type::time_point start) {
 double to_px(double length, const occupancy_map& map, const cli_options& o) {
   if (map.has_world() && !o.lengths_in_px) return length / *map.resolution;
   return length;
+}
+
+// A coordinate as the user wrote it: integers plainly ("500", not "500.000000"), others by %g.
+std::string number_text(double v) {
+  char text[32];
+  if (within(v, -1e15, 1e15) && v == floor(v))
+    snprintf(text, sizeof text, "%lld", static_cast<long long>(v));
+  else
+    snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 struct pipeline_problem {
@@ -74,8 +86,15 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
   if (o.origin_world) {
     if (!map.has_world())
       throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
-    map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
+    if (!map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y))
+      throw pipeline_problem{"--origin-world (" + number_text(o.origin_world->x) + ", " +
+                             number_text(o.origin_world->y) + ") is outside the map"};
   } else if (o.origin_px) {
+    // Checked as doubles before the conversion: 1e300 has no int64 value.
+    if (!within(o.origin_px->x, 0, map.width - 1) || !within(o.origin_px->y, 0, map.height - 1))
+      throw pipeline_problem{"origin (" + number_text(o.origin_px->x) + ", " + number_text(o.origin_px->y) +
+                             ") is outside the " + std::to_string(map.width) + "x" +
+                             std::to_string(map.height) + " grid"};
     x = static_cast<int64_t>(o.origin_px->x);
     y = static_cast<int64_t>(o.origin_px->y);
   } else {

@@ -3,6 +3,7 @@
 // Decoded raster images (PGM, PNG) and the PNG writer the pictures use.
 #include <stdint.h>
 
+#include <functional>
 #include <string>
 #include <vector>
 
@@ -32,12 +33,26 @@ struct image {
   }
 };
 
-// Binary (P5, 8 or 16 bit) and plain (P2) greymaps.
-result<image> read_pgm(const std::string& path);
+// What a reader knows once it has read an image's header, before it allocates its raster.
+struct image_header {
+  int32_t width = 0;
+  int32_t height = 0;
+  int32_t channels = 1;       // after expansion (palette -> RGB, tRNS -> alpha)
+  uint32_t maxval = 255;
+  uint64_t decode_bytes = 0;  // what the reader itself will hold while decoding (a whole
+                              // raster for an interlaced PNG, a few rows otherwise)
+};
+// Called by a reader with the header, before the raster is read: "" to go on, or the problem
+// (the read then fails with "FILE: problem"). The command checks its memory budget here.
+using header_check = std::function<std::string(const image_header&)>;
+
+// Binary (P5, 8 or 16 bit) and plain (P2) greymaps. Only the bytes the header announces are
+// read; bytes after the raster are ignored (netpbm allows several images in one file).
+result<image> read_pgm(const std::string& path, const header_check& check = {});
 // Any PNG libpng reads: palette and low bit depths are expanded, tRNS becomes alpha.
-result<image> read_png(const std::string& path);
-// By extension (.pgm / .png, any case); otherwise by the file's first bytes.
-result<image> read_image(const std::string& path);
+result<image> read_png(const std::string& path, const header_check& check = {});
+// By the file's first bytes (PNG signature or "P5"/"P2"); the file is opened once.
+result<image> read_image(const std::string& path, const header_check& check = {});
 
 // 8-bit RGB, row-major, 3 bytes per pixel, encoded in memory (the SVG embeds it).
 result<std::string> encode_png_rgb(int32_t width, int32_t height, const std::vector<uint8_t>& rgb);

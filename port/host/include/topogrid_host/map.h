@@ -39,6 +39,14 @@ struct map_interpretation {
 
 const char* map_mode_name(map_mode m);
 
+// A file a map was read from, as the file system knows it: outputs are compared with inputs by
+// device and inode, not by name (a symlink, a hard link or "./" would fool a name).
+struct source_file {
+  std::string path;
+  uint64_t device = 0;
+  uint64_t inode = 0;
+};
+
 struct world_point {
   double x, y;
 };
@@ -51,6 +59,7 @@ struct occupancy_map {
   double origin_x = 0, origin_y = 0, origin_yaw = 0;  // map_server origin (yaw is carried, not applied)
   map_interpretation interpretation;
   std::string image_path;  // the file the cells came from
+  std::vector<source_file> sources;  // every file read: the YAML, its image
 
   int8_t at(int32_t col, int32_t row) const {
     return cells[static_cast<size_t>(row) * static_cast<size_t>(width) + static_cast<size_t>(col)];
@@ -60,20 +69,44 @@ struct occupancy_map {
   // pixel centres: x = origin_x + (col + 0.5) * res, y = origin_y + (height - row - 0.5) * res.
   world_point pixel_to_world(double col, double row) const;
   // The pixel that contains a world point (floor, so points left of the origin give -1, ...).
-  void world_to_pixel(double wx, double wy, int64_t& col, int64_t& row) const;
+  // False when the point is so far away (or not a number) that no integer holds its pixel.
+  bool world_to_pixel(double wx, double wy, int64_t& col, int64_t& row) const;
 };
 
 // Turns decoded image pixels into OccupancyGrid values.
 std::vector<int8_t> image_to_occupancy(const image& img, const map_interpretation& how);
 
+// Image pixels -> OccupancyGrid values through a table over the channel sum (every mode's
+// value depends only on that sum and, in scale mode, on whether the pixel is opaque): the
+// same values as image_to_occupancy, at a table look-up per pixel.
+class occupancy_table {
+ public:
+  occupancy_table(int32_t channels, uint32_t maxval, const map_interpretation& how);
+  // `width` pixels of `channels` samples each -> `width` cells.
+  void convert_row(const uint16_t* samples, int32_t width, int8_t* cells) const;
+
+ private:
+  int32_t channels_;
+  uint32_t maxval_;
+  bool fold_alpha_, scale_needs_opaque_;
+  std::vector<int8_t> by_sum_;
+};
+
+// Limits of the YAML reader: a map_server YAML is a few lines; numbers a map can mean.
+constexpr size_t max_yaml_bytes = size_t(1) << 20;
+constexpr double min_resolution_m = 1e-6;  // metres per pixel
+constexpr double max_resolution_m = 1e4;
+constexpr double max_origin_m = 1e9;  // |origin x|, |origin y|: world coordinates stay exact enough
+
 // A map_server YAML: image (absolute or relative to the YAML's folder), resolution, origin
 // [x, y, yaw] (required), negate (0/1 or a bool), occupied_thresh, free_thresh (default
-// 0.65 / 0.196 when absent), mode (trinary by default).
-result<occupancy_map> read_yaml_map(const std::string& yaml_path);
+// 0.65 / 0.196 when absent), mode (trinary by default). Numbers are plain decimals (no hex, no
+// .inf), a key appears once, the file is at most max_yaml_bytes.
+result<occupancy_map> read_yaml_map(const std::string& yaml_path, const header_check& check = {});
 // A PGM or PNG with no YAML: trinary, negate 0, thresholds 0.65 / 0.196, no resolution.
-result<occupancy_map> read_plain_image_map(const std::string& image_path);
+result<occupancy_map> read_plain_image_map(const std::string& image_path, const header_check& check = {});
 // Dispatches on the extension: .yaml/.yml, otherwise a plain image.
-result<occupancy_map> read_map(const std::string& path);
+result<occupancy_map> read_map(const std::string& path, const header_check& check = {});
 
 // Raw grids: exactly width*height cells, no header.
 enum class row_order { bottom_up, top_down };

@@ -1,0 +1,32 @@
+#ifndef TOPOGRID_HOST_IMAGE_DECODE_H
+#define TOPOGRID_HOST_IMAGE_DECODE_H
+// The image decoders behind read_pgm / read_png / read_image and the map readers: they judge
+// the header from the first bytes, then hand the raster over row by row, so a map reader can
+// turn each row into cells without holding the whole decoded image.
+#include <stdint.h>
+
+#include <string>
+
+#include "file_bytes.h"
+#include "topogrid_host/image.h"
+
+namespace topogrid_host {
+
+class image_sink {
+ public:
+  virtual ~image_sink() = default;
+  // The header, before the raster is read: "" to go on, or the problem.
+  virtual std::string header(const image_header& h) = 0;
+  // Row y (top first): width * channels samples, each within maxval.
+  virtual void row(int32_t y, const uint16_t* samples) = 0;
+};
+
+// Each returns "" or the error line "PATH: problem".
+std::string decode_pgm(input_file& file, image_sink& sink);
+std::string decode_png(input_file& file, image_sink& sink);
+// By the first bytes.
+std::string decode_image(input_file& file, image_sink& sink);
+
+}  // namespace topogrid_host
+
+#endif
