@@ -100,7 +100,7 @@ TEST(Cli, UnwritableOutputLeavesNothing) {
   const run_result r =
       run_topogrid(tb3_yaml() + " --robot-radius 0.2 --json " + dir.file("no/such/folder/g.json"));
   CHECK(r.exit_code != 0);
-  CHECK_TRUE_TEXT(r.err.find("g.json: cannot create") != std::string::npos, r.err.c_str());
+  CHECK_TRUE_TEXT(r.err.find("g.json: no such folder") != std::string::npos, r.err.c_str());
   CHECK(dir.files().empty());
 }
 

@@ -4,6 +4,10 @@
 #include <math.h>
 #include <stdlib.h>
 
+#include <set>
+
+#include "topogrid_host/numbers.h"
+
 namespace topogrid_host {
 namespace {
 
@@ -14,11 +18,8 @@ struct usage_error {
 // The whole text must be a finite decimal number.
 double parse_number(const std::string& option, const std::string& text) {
   if (text.empty()) throw usage_error{option + ": missing number"};
-  errno = 0;
-  char* end = nullptr;
-  const double v = strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw usage_error{option + ": '" + text + "' is not a number"};
+  double v = 0;
+  if (!parse_decimal(text, v)) throw usage_error{option + ": '" + text + "' is not a number"};
   return v;
 }
 
@@ -60,17 +61,24 @@ const char* cli_usage() {
          "  --nodelink FILE       the graph as networkx node-link JSON\n"
          "  --graphml FILE        the graph as GraphML\n"
          "  --dump-vedm FILE      the vector field\n"
-         "  --time                per-step timings (microseconds) on stderr\n";
+         "  --time                per-step timings (microseconds) on stderr\n"
+         "  --max-memory SIZE     refuse a run that needs more (bytes, or 800M, 2G; default half the RAM)\n";
 }
 
 result<cli_options> parse_cli(const std::vector<std::string>& args) {
   cli_options o;
+  std::set<std::string> seen;
   try {
     for (size_t i = 0; i < args.size(); ++i) {
       const std::string& a = args[i];
+      if (a.compare(0, 2, "--") == 0 && !seen.insert(a).second) throw usage_error{a + ": given twice"};
       auto value = [&]() -> const std::string& {
         if (i + 1 >= args.size()) throw usage_error{a + ": missing value"};
         return args[++i];
+      };
+      auto file_value = [&]() -> const std::string& {
+        if (value().empty()) throw usage_error{a + ": empty file name"};
+        return args[i];
       };
       if (a == "-h" || a == "--help") {
         o.help = true;
@@ -114,19 +122,22 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
         else
           throw usage_error{a + ": expected nearest, largest or all, got '" + v + "'"};
       } else if (a == "--json") {
-        o.json_path = value();
+        o.json_path = file_value();
       } else if (a == "--svg") {
-        o.svg_path = value();
+        o.svg_path = file_value();
       } else if (a == "--png") {
-        o.png_path = value();
+        o.png_path = file_value();
       } else if (a == "--nodelink") {
-        o.nodelink_path = value();
+        o.nodelink_path = file_value();
       } else if (a == "--graphml") {
-        o.graphml_path = value();
+        o.graphml_path = file_value();
       } else if (a == "--dump-vedm") {
-        o.vedm_path = value();
+        o.vedm_path = file_value();
       } else if (a == "--time") {
         o.time = true;
+      } else if (a == "--max-memory") {
+        if (!parse_memory_size(value(), o.max_memory_bytes) || o.max_memory_bytes == 0)
+          throw usage_error{a + ": expected a size such as 800M or 2G, got '" + args[i] + "'"};
       } else if (a.size() > 1 && a[0] == '-') {
         throw usage_error{"unknown option " + a};
       } else if (o.map_path.empty()) {

@@ -233,9 +233,9 @@ result<std::string> raw_cells(const std::string& path, int32_t width, int32_t he
   const size_t need = static_cast<size_t>(width) * static_cast<size_t>(height) * cell_bytes;
   // Judged on the file's size before a byte is read.
   if (file.size() != need)
-    return result<std::string>::failure(file_error(
-        path, "holds " + std::to_string(file.size()) + " bytes, a " + std::to_string(width) + "x" +
-                  std::to_string(height) + " grid needs " + std::to_string(need)));
+    return result<std::string>::failure(
+        file_error(path, "holds " + std::to_string(file.size()) + " bytes, a " + std::to_string(width) + "x" +
+                             std::to_string(height) + " grid needs " + std::to_string(need)));
   return file.read_rest(need, "the grid");
 }
 

@@ -37,4 +37,42 @@ bool parse_decimal(const std::string& text, double& value) {
   return true;
 }
 
+bool parse_memory_size(const std::string& text, uint64_t& bytes) {
+  size_t digits = 0;
+  uint64_t v = 0;
+  while (digits < text.size() && text[digits] >= '0' && text[digits] <= '9') {
+    const uint64_t d = static_cast<uint64_t>(text[digits] - '0');
+    if (v > (UINT64_MAX - d) / 10) return false;
+    v = v * 10 + d;
+    ++digits;
+  }
+  if (digits == 0 || text.size() > digits + 1) return false;
+  int shift = 0;
+  if (text.size() == digits + 1) {
+    switch (text[digits]) {
+      case 'K':
+      case 'k':
+        shift = 10;
+        break;
+      case 'M':
+      case 'm':
+        shift = 20;
+        break;
+      case 'G':
+      case 'g':
+        shift = 30;
+        break;
+      case 'T':
+      case 't':
+        shift = 40;
+        break;
+      default:
+        return false;
+    }
+  }
+  if (shift && v > (UINT64_MAX >> shift)) return false;
+  bytes = v << shift;
+  return true;
+}
+
 }  // namespace topogrid_host

@@ -88,7 +88,8 @@ std::vector<int8_t> image_to_occupancy(const image& img, const map_interpretatio
   std::vector<int8_t> cells(static_cast<size_t>(img.width) * static_cast<size_t>(img.height));
   const occupancy_table table(img.channels, img.maxval, how);
   for (int32_t y = 0; y < img.height; ++y)
-    table.convert_row(img.pixel(0, y), img.width, &cells[static_cast<size_t>(y) * static_cast<size_t>(img.width)]);
+    table.convert_row(img.pixel(0, y), img.width,
+                      &cells[static_cast<size_t>(y) * static_cast<size_t>(img.width)]);
   return cells;
 }
 

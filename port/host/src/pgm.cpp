@@ -123,7 +123,8 @@ std::string decode_pgm(input_file& file, image_sink& sink) {
   // digit and a separator per sample (the last one may end the file).
   const uint64_t left = file.size() > in.consumed() ? file.size() - in.consumed() : 0;
   if (binary ? left < 1 + count * sample_bytes : (left + 1) / 2 < count)
-    return file_error(path, binary && left == 0 ? "truncated PGM (no pixel data)" : "truncated PGM pixel data");
+    return file_error(path,
+                      binary && left == 0 ? "truncated PGM (no pixel data)" : "truncated PGM pixel data");
 
   image_header header;
   header.width = static_cast<int32_t>(w);
@@ -199,8 +200,8 @@ class image_collector : public image_sink {
     return "";
   }
   void row(int32_t y, const uint16_t* samples) override {
-    std::copy(samples, samples + row_samples_, img_.samples.begin() + static_cast<std::ptrdiff_t>(
-                                                                          row_samples_ * static_cast<size_t>(y)));
+    std::copy(samples, samples + row_samples_,
+              img_.samples.begin() + static_cast<std::ptrdiff_t>(row_samples_ * static_cast<size_t>(y)));
   }
 
  private:

@@ -3,7 +3,10 @@
 #include <math.h>
 #include <stdio.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <memory>
 
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
@@ -134,40 +137,151 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
   out.params.range_px = range_px > topogrid::max_side ? topogrid::max_side : static_cast<int32_t>(range_px);
 }
 
-void run_graph(pipeline_output& out) {
-  // Pools sized from the skeleton: no list can hold more entries than there are edge pixels
-  // (plus slack for the vertex-cluster centres), so truncation means a bug, not a full pool.
-  const uint32_t n = out.ws.edges + 16u;
-  out.vertices.resize(n);
-  out.edges.resize(2u * n);
-  out.pixels.resize(n);
-  std::vector<topogrid::graph_vertex_pixel> vertex_pixels(2u * n);
-  std::vector<topogrid::graph_cluster_work> clusters(n);
-  std::vector<topogrid::graph_queue_item> queue(n);
-  topogrid::graph_pools pools;
-  pools.vertices = out.vertices.data();
-  pools.max_vertices = n;
-  pools.clusters = clusters.data();
-  pools.edges = out.edges.data();
-  pools.max_edges = 2u * n;
-  pools.pixels = out.pixels.data();
-  pools.max_pixels = n;
-  pools.vertex_pixels = vertex_pixels.data();
-  pools.max_vertex_pixels = 2u * n;
-  pools.queue = queue.data();
-  pools.max_queue = n;
-  const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
+// Graph pool capacities (counts of elements).
+struct pool_sizes {
+  uint32_t vertices, edges, pixels, vertex_pixels, queue;
+  uint64_t bytes() const { return topogrid::graph_pool_bytes(vertices, edges, pixels, vertex_pixels, queue); }
+};
+
+// No list can hold more entries than there are edge pixels, n (plus slack for the cluster
+// centres): the largest the pools ever need to be. 128 bytes per edge pixel, most of it unused
+// on real maps, so the pools start smaller and grow (grow_pools) when build_graph finds one full.
+pool_sizes largest_pools(uint32_t edge_pixels) {
+  const uint32_t n = edge_pixels + 16u;
+  return {n, 2u * n, n, 2u * n, n};
+}
+
+pool_sizes first_pools(uint32_t edge_pixels) {
+  const pool_sizes most = largest_pools(edge_pixels);
+  const uint32_t n = edge_pixels / 8u + 1024u;
+  auto at_most = [](uint32_t v, uint32_t cap) { return v < cap ? v : cap; };
+  // The pixel pool holds the kept edges' pixels, nearly all of the skeleton, at 4 bytes each.
+  return {at_most(n, most.vertices), at_most(2u * n, most.edges), most.pixels,
+          at_most(2u * n, most.vertex_pixels), at_most(n, most.queue)};
+}
+
+// After a truncated build: doubles the pools that were at least half used (all of them when
+// none was), each up to its largest size. False when none can grow.
+bool grow_pools(pool_sizes& s, const topogrid::graph_result& used, uint32_t edge_pixels) {
+  const pool_sizes most = largest_pools(edge_pixels);
+  uint32_t* const caps[] = {&s.vertices, &s.edges, &s.pixels, &s.vertex_pixels, &s.queue};
+  const uint32_t uses[] = {used.vertex_count, used.edge_count, used.pixel_count, used.vertex_pixels_used,
+                           used.queue_used};
+  const uint32_t limits[] = {most.vertices, most.edges, most.pixels, most.vertex_pixels, most.queue};
+  bool any_busy = false;
+  for (int i = 0; i < 5; ++i) any_busy = any_busy || (uses[i] >= *caps[i] / 2 && *caps[i] < limits[i]);
+  bool grew = false;
+  for (int i = 0; i < 5; ++i) {
+    if (*caps[i] >= limits[i] || (any_busy && uses[i] < *caps[i] / 2)) continue;
+    const uint64_t doubled = uint64_t(*caps[i]) * 2u;
+    *caps[i] = doubled < limits[i] ? static_cast<uint32_t>(doubled) : limits[i];
+    grew = true;
+  }
+  return grew;
+}
+
+// Pools the size of `s`, allocated uninitialised (build_graph writes before it reads).
+struct graph_pool_storage {
+  std::unique_ptr<topogrid::graph_vertex[]> vertices;
+  std::unique_ptr<topogrid::graph_cluster_work[]> clusters;
+  std::unique_ptr<topogrid::graph_edge[]> edges;
+  std::unique_ptr<topogrid::graph_pixel[]> pixels;
+  std::unique_ptr<topogrid::graph_vertex_pixel[]> vertex_pixels;
+  std::unique_ptr<topogrid::graph_queue_item[]> queue;
+
+  topogrid::graph_pools allocate(const pool_sizes& s) {
+    *this = graph_pool_storage();  // the old pools go before the new ones come
+    vertices.reset(new topogrid::graph_vertex[s.vertices]);
+    clusters.reset(new topogrid::graph_cluster_work[s.vertices]);
+    edges.reset(new topogrid::graph_edge[s.edges]);
+    pixels.reset(new topogrid::graph_pixel[s.pixels]);
+    vertex_pixels.reset(new topogrid::graph_vertex_pixel[s.vertex_pixels]);
+    queue.reset(new topogrid::graph_queue_item[s.queue]);
+    topogrid::graph_pools p;
+    p.vertices = vertices.get();
+    p.max_vertices = s.vertices;
+    p.clusters = clusters.get();
+    p.edges = edges.get();
+    p.max_edges = s.edges;
+    p.pixels = pixels.get();
+    p.max_pixels = s.pixels;
+    p.vertex_pixels = vertex_pixels.get();
+    p.max_vertex_pixels = s.vertex_pixels;
+    p.queue = queue.get();
+    p.max_queue = s.queue;
+    return p;
+  }
+};
+
+// Steps 6-10 with pools that grow within `budget` bytes. Returns the time of build_graph alone.
+int64_t run_graph(pipeline_output& out, uint64_t budget) {
+  pool_sizes sizes = first_pools(out.ws.edges);
+  // Less room than the first guess: pools that fit (build_graph then says truncated).
+  while (sizes.bytes() > budget && sizes.vertices > 1) {
+    sizes = {sizes.vertices / 2u, sizes.edges / 2u, sizes.pixels / 2u, sizes.vertex_pixels / 2u,
+             sizes.queue / 2u};
+    uint32_t* const all[] = {&sizes.vertices, &sizes.edges, &sizes.pixels, &sizes.vertex_pixels,
+                             &sizes.queue};
+    for (uint32_t* v : all) *v = *v ? *v : 1u;
+    out.memory_full = true;
+  }
+  graph_pool_storage storage;
+  int64_t build_us = 0;
+  topogrid::status s;
+  for (;;) {
+    const topogrid::graph_pools pools = storage.allocate(sizes);
+    out.pool_bytes = sizes.bytes();
+    const auto t = clock_type::now();
+    s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
+    build_us += micros_since(t);
+    if (s != topogrid::status::truncated) break;
+    pool_sizes bigger = sizes;
+    if (!grow_pools(bigger, out.graph, out.ws.edges)) break;
+    if (bigger.bytes() > budget) {
+      out.memory_full = true;
+      break;
+    }
+    sizes = bigger;
+  }
   if (s == topogrid::status::truncated) {
     out.truncated = true;
   } else if (s != topogrid::status::ok) {
     throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s)};
+  } else {
+    out.memory_full = false;
   }
-  out.vertices.resize(out.graph.vertex_count);
-  out.edges.resize(out.graph.edge_count);
-  out.pixels.resize(out.graph.pixel_count);
+  out.vertices.assign(storage.vertices.get(), storage.vertices.get() + out.graph.vertex_count);
+  out.edges.assign(storage.edges.get(), storage.edges.get() + out.graph.edge_count);
+  out.pixels.assign(storage.pixels.get(), storage.pixels.get() + out.graph.pixel_count);
+  return build_us;
 }
 
 }  // namespace
+
+uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o) {
+  const uint64_t px = uint64_t(width > 0 ? width : 0) * uint64_t(height > 0 ? height : 0);
+  uint64_t bytes = px * (sizeof(int8_t) + sizeof(topogrid::cell<int16_t>));  // cells, workspace
+  if (o.median || o.smooth) bytes += 2 * px;                                 // filtered grid, scratch
+  if (!o.vedm_path.empty()) bytes += 4 * px;                                 // the dump, 2 x int16 per pixel
+  // Pictures: RGB at up to 4 picture pixels per map pixel on small maps (pictures.cpp), then
+  // the PNG (at worst a little over the raw bytes) and, for the SVG, its base64.
+  const int32_t side = width > height ? width : height;
+  const uint64_t scale = side > 0 && 1200 / side >= 4 ? 4 : side > 0 && 1200 / side > 1 ? 1200 / side : 1;
+  const uint64_t rgb = 3 * px * scale * scale;
+  if (!o.png_path.empty()) bytes += 2 * rgb + (rgb >> 6);
+  if (!o.svg_path.empty()) bytes += 2 * rgb + (rgb >> 6) + (rgb * 4) / 3;
+  return bytes;
+}
+
+uint64_t default_max_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  if (pages <= 0 || page <= 0) return uint64_t(4) << 30;  // no answer: 4 GiB
+  return uint64_t(pages) * uint64_t(page) / 2;
+}
+
+uint64_t max_memory_bytes(const cli_options& o) {
+  return o.max_memory_bytes ? o.max_memory_bytes : default_max_memory_bytes();
+}
 
 uint32_t length_to_half_px(double px) {
   // The small tolerance keeps 0.25 m / 0.05 m = 5.000000000000001 px at 10 half pixels.
@@ -237,7 +351,9 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     apply_filters(out, map, o);
     if (o.median || o.smooth) out.times.filter = micros_since(t1);
 
+    const auto t_origin = clock_type::now();
     choose_origin(out, map, o);
+    out.times.origin = micros_since(t_origin);
 
     out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
     topogrid::status s =
@@ -261,9 +377,9 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.times.edges = micros_since(t);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
 
-    t = clock_type::now();
-    run_graph(out);
-    out.times.graph = micros_since(t);
+    const uint64_t fixed = run_memory_bytes(map.width, map.height, o);
+    const uint64_t budget = max_memory_bytes(o);
+    out.times.graph = run_graph(out, budget > fixed ? budget - fixed : 0);
   } catch (const pipeline_problem& p) {
     return R::failure(o.map_path + ": " + p.what);
   }

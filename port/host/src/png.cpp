@@ -19,7 +19,7 @@ namespace {
 
 struct png_context {
   std::string message;
-  input_file* input = nullptr;    // reading
+  input_file* input = nullptr;  // reading
   bool read_failed = false;
   std::string* output = nullptr;  // writing: the encoded bytes
 };

@@ -1,37 +1,69 @@
 #ifndef TOPOGRID_HOST_ATOMIC_FILE_H
 #define TOPOGRID_HOST_ATOMIC_FILE_H
-// A file that appears under its name only when it is complete: the bytes go to a temporary
-// name in the same folder (so the rename cannot cross file systems), and commit() renames it.
-// Destroying the object without commit() removes the temporary file.
-#include <stdio.h>
+// Output files that never harm what is there (the rules cp, install and rsync follow):
+//   - "-" is standard output;
+//   - a device, a FIFO or a socket is written straight into, never replaced by a file (the
+//     root user's --json /dev/null must leave /dev/null a device);
+//   - an ordinary file, existing or new, appears under its name only when it is complete: the
+//     bytes go to a hidden temporary file in the same folder (so the rename cannot cross file
+//     systems), are flushed to the disk (fsync), and the file is renamed over the target. The
+//     old file's permissions (and, for root, its owner) are kept; a new file gets 0666 minus the
+//     umask. A symlink is followed: its target is replaced, the link stays. A file with more
+//     than one hard link is rewritten in place (as cp does), so every name sees the new bytes;
+//   - a dangling symlink is refused (as cp refuses to write through one).
+// prepare() does all the checking and creates the temporary file before the run, so a missing
+// or read-only folder is reported before any work; SIGINT, SIGTERM and SIGHUP remove the
+// temporary files (install_output_cleanup), and so does the destructor without commit().
+#include <stdint.h>
 
 #include <string>
 
+#include "topogrid_host/map.h"
+
 namespace topogrid_host {
 
-class atomic_file {
+class output_file {
  public:
-  atomic_file() = default;
-  ~atomic_file();
-  atomic_file(const atomic_file&) = delete;
-  atomic_file& operator=(const atomic_file&) = delete;
+  output_file() = default;
+  ~output_file();
+  output_file(const output_file&) = delete;
+  output_file& operator=(const output_file&) = delete;
 
-  // Creates the temporary file. Returns "" or the error line ("PATH: problem").
-  std::string open(const std::string& path);
-  FILE* stream() const { return file_; }
-  // Flushes, closes and renames. Returns "" or the error line; on error nothing is left.
+  // "" or the error line "PATH: problem".
+  std::string prepare(const std::string& path);
+  // Appends bytes (to the temporary file, or straight into the stream). "" or the error line.
+  std::string write(const std::string& bytes);
+  // Flushes, fsyncs and renames into place. "" or the error line; on error nothing is left.
   std::string commit();
   // Removes the temporary file (also done by the destructor).
   void discard();
+
+  const std::string& path() const { return path_; }
+  // The file this output lands in, for "same file" checks: two outputs with one identity
+  // would overwrite each other, an output with an input's identity would destroy the input.
+  bool same_as(const output_file& other) const;
+  bool same_as(const source_file& input) const;
   const std::string& temp_path() const { return temp_; }
 
  private:
-  std::string path_;
+  enum class kind { none, standard_output, stream, replace, in_place };
+  std::string fail(const std::string& problem);
+
+  kind kind_ = kind::none;
+  std::string path_;    // as given
+  std::string target_;  // the file written or replaced (symlinks followed)
   std::string temp_;
-  FILE* file_ = nullptr;
+  std::string identity_;  // "dev:inode" of an existing target, else "new:" + its canonical path
+  int fd_ = -1;
+  int slot_ = -1;  // in the signal cleanup list
+  bool write_failed_ = false;
 };
 
-// Writes `bytes` to `path` atomically. Returns "" or the error line.
+// Installs the SIGINT / SIGTERM / SIGHUP handler that removes every temporary file still
+// registered, then lets the signal end the process as it would have.
+void install_output_cleanup();
+
+// Writes `bytes` to `path` by the rules above. Returns "" or the error line.
 std::string write_file_atomically(const std::string& path, const std::string& bytes);
 
 }  // namespace topogrid_host

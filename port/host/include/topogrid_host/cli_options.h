@@ -2,6 +2,8 @@
 #define TOPOGRID_HOST_CLI_OPTIONS_H
 // The command line of design.md ("The command line"), parsed into values, not yet into pixels:
 // which unit a length is in depends on the map (metres for a YAML map unless --px).
+#include <stdint.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -32,6 +34,7 @@ struct cli_options {
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
+  uint64_t max_memory_bytes = 0;  // --max-memory; 0 = the default (default_max_memory_bytes)
   bool help = false;
 };
 

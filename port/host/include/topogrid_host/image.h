@@ -37,7 +37,7 @@ struct image {
 struct image_header {
   int32_t width = 0;
   int32_t height = 0;
-  int32_t channels = 1;       // after expansion (palette -> RGB, tRNS -> alpha)
+  int32_t channels = 1;  // after expansion (palette -> RGB, tRNS -> alpha)
   uint32_t maxval = 255;
   uint64_t decode_bytes = 0;  // what the reader itself will hold while decoding (a whole
                               // raster for an interlaced PNG, a few rows otherwise)

@@ -58,7 +58,7 @@ struct occupancy_map {
   std::optional<double> resolution;                   // metres per pixel; none for a plain image or raw grid
   double origin_x = 0, origin_y = 0, origin_yaw = 0;  // map_server origin (yaw is carried, not applied)
   map_interpretation interpretation;
-  std::string image_path;  // the file the cells came from
+  std::string image_path;            // the file the cells came from
   std::vector<source_file> sources;  // every file read: the YAML, its image
 
   int8_t at(int32_t col, int32_t row) const {

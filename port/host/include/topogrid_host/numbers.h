@@ -12,6 +12,10 @@ namespace topogrid_host {
 // True and the value when `text` is such a number.
 bool parse_decimal(const std::string& text, double& value);
 
+// A memory size: decimal digits with an optional K, M, G or T suffix (powers of 1024), e.g.
+// 800M (--max-memory). False when it is malformed or does not fit in 64 bits.
+bool parse_memory_size(const std::string& text, uint64_t& bytes);
+
 // A double that is finite and lies within [lo, hi], so that converting it cannot overflow.
 inline bool within(double v, double lo, double hi) {
   return v >= lo && v <= hi;  // false for NaN

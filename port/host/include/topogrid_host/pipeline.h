@@ -21,11 +21,12 @@ namespace topogrid_host {
 uint32_t length_to_half_px(double px);
 
 struct step_times_us {
+  int64_t origin = 0;     // choosing the wavefront origin
   int64_t filter = 0;     // step 1 (0 when off)
   int64_t wavefront = 0;  // step 3 / 3' (binarization, step 2, is inside it)
   int64_t vedm = 0;       // step 4
   int64_t edges = 0;      // step 5
-  int64_t graph = 0;      // steps 6-10
+  int64_t graph = 0;      // steps 6-10, build_graph alone (without allocating its pools)
 };
 
 struct pipeline_output {
@@ -46,8 +47,18 @@ struct pipeline_output {
   std::vector<topogrid::graph_pixel> pixels;
   topogrid::graph_result graph;
   bool truncated = false;
+  bool memory_full = false;  // truncated because the pools could not grow within --max-memory
+  uint64_t pool_bytes = 0;   // the graph pools of the last build_graph
   step_times_us times;
 };
+
+// Memory a run on a width x height map holds at its peak, graph pools aside (they grow within
+// what is left, pipeline.cpp): the map's cells, the workspace, the filters' grids, and the
+// outputs asked for (the vEDM dump, the pictures' rasters and their encodings).
+uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o);
+// --max-memory's default: half the machine's RAM.
+uint64_t default_max_memory_bytes();
+uint64_t max_memory_bytes(const cli_options& o);
 
 // Errors are one line "MAP: problem".
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options);
