@@ -6,7 +6,8 @@ add_executable(host_tests
   test_bad_inputs.cpp
   test_coordinates.cpp
   test_cli.cpp
-  test_end_to_end.cpp)
+  test_end_to_end.cpp
+  test_outputs.cpp)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(host_tests PRIVATE topogrid_cli ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::CPPUTEST)

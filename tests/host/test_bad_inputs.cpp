@@ -1,4 +1,5 @@
 // Every bad input gives one error line that starts with the file's name; none crashes.
+#include <sys/stat.h>
 #include <zlib.h>
 
 #include "host_fixture.h"
@@ -190,4 +191,64 @@ TEST(BadInputs, RawGridValueOutOfRange) {
 
 TEST(BadInputs, DirectoryInsteadOfAFile) {
   check_error(read_map(dir.path()).error, dir.path(), "is a directory");
+}
+
+// Inputs that are not ordinary files are refused before a byte is read: a device never ends, a
+// FIFO without a writer never starts.
+TEST(BadInputs, DeviceAsMapOrImage) {
+  check_error(read_map("/dev/zero").error, "/dev/zero", "is a character device, not an ordinary file");
+  const std::string y = dir.write("m.yaml", host_test::yaml_text("/dev/urandom"));
+  check_error(read_map(y).error, y, "/dev/urandom: is a character device");
+  check_error(read_raw_occupancy_grid("/dev/zero", 2, 2).error, "/dev/zero", "is a character device");
+}
+
+TEST(BadInputs, FifoAsMapOrYaml) {
+  const std::string fifo = dir.file("f.pgm");
+  CHECK(mkfifo(fifo.c_str(), 0600) == 0);
+  check_error(read_map(fifo).error, fifo, "is a FIFO (pipe), not an ordinary file");
+  const std::string yaml_fifo = dir.file("f.yaml");
+  CHECK(mkfifo(yaml_fifo.c_str(), 0600) == 0);
+  check_error(read_map(yaml_fifo).error, yaml_fifo, "is a FIFO");
+}
+
+TEST(BadInputs, YamlOverTheSizeCap) {
+  std::string text = host_test::yaml_text("m.pgm");
+  text += "# " + std::string(max_yaml_bytes, 'x') + "\n";
+  const std::string y = dir.write("big.yaml", text);
+  check_error(read_map(y).error, y, "more than a map_server YAML needs");
+}
+
+TEST(BadInputs, PgmMagicRunningIntoItsWidth) {
+  const std::string p = dir.write("p.pgm", "P540 40 255\n" + std::string(40 * 255, '\xfe'));
+  check_error(read_map(p).error, p, "malformed PGM header");
+}
+
+TEST(BadInputs, PgmHeaderOfEndlessComments) {
+  std::string bytes = "P5\n";
+  for (int i = 0; i < 2000; ++i) bytes += "# a comment line that goes on and on\n";
+  const std::string p = dir.write("c.pgm", bytes + "2 2\n255\n\xfe\xfe\xfe\xfe");
+  check_error(read_map(p).error, p, "PGM header longer than 64 KiB");
+}
+
+// A big file whose header announces a small image: only the announced bytes are decoded, the
+// rest (netpbm allows more images after the first) is ignored.
+TEST(BadInputs, PgmWithTrailingBytesReadsOnlyItsRaster) {
+  const std::string p =
+      dir.write("t.pgm", host_test::pgm_bytes(2, 1, {254, 0}) + std::string(size_t(1) << 20, '\x01'));
+  const result<occupancy_map> m = read_map(p);
+  CHECK_TRUE_TEXT(m.ok(), m.error.c_str());
+  CHECK((m.value.cells == std::vector<int8_t>{0, 100}));
+}
+
+TEST(BadInputs, InputsAreRecordedForSameFileChecks) {
+  const std::string img = dir.write("m.pgm", host_test::pgm_bytes(2, 1, {254, 0}));
+  const std::string y = dir.write("m.yaml", host_test::yaml_text("m.pgm"));
+  const result<occupancy_map> m = read_map(y);
+  CHECK_TRUE_TEXT(m.ok(), m.error.c_str());
+  LONGS_EQUAL(2, m.value.sources.size());
+  struct stat st;
+  CHECK(stat(img.c_str(), &st) == 0);
+  CHECK(m.value.sources[1].inode == static_cast<uint64_t>(st.st_ino));
+  CHECK(stat(y.c_str(), &st) == 0);
+  CHECK(m.value.sources[0].inode == static_cast<uint64_t>(st.st_ino));
 }
