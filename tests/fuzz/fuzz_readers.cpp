@@ -6,13 +6,20 @@
 //   2 map_server YAML (read_yaml_map), beside a valid 3 x 2 image.pgm it may name
 //   3 raw OccupancyGrid (two size bytes, then the cells)  4 raw log-odds (two size bytes, a
 //     type byte, then the cells)
-// Checks: no crash, no sanitizer report, no exception out of a reader; a success is
-// consistent (sizes within the documented limits, as many cells as width x height,
-// OccupancyGrid values -1 or 0..100, samples within maxval); a failure says why.
+//   5 paths and file kinds: a kind byte (an ordinary file, a symlink or a hard link to it, a
+//     FIFO, a folder, a missing file, a symlink to /dev/zero, a dangling symlink), an extension
+//     byte (.pgm .png .yaml none), a byte for "named by a YAML", a name length and the name's
+//     bytes (any but '/' and NUL: not UTF-8, newlines, spaces), then the file's bytes
+// Checks: no crash, no sanitizer report, no exception out of a reader, no wait (a FIFO or a
+// device is refused before it is read); a success is consistent (sizes within the documented
+// limits, as many cells as width x height, OccupancyGrid values -1 or 0..100, samples within
+// maxval); a failure says why; a link reads as the file it names.
 #include <stddef.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <unistd.h>
+
+#include <sys/stat.h>
 
 #include <cstdio>
 #include <string>
@@ -82,11 +89,92 @@ void read_picture(const char* name, const uint8_t* data, size_t size, bool png) 
   FUZZ_CHECK(as_map.ok() == direct.ok());
 }
 
+bool mentions(const result<occupancy_map>& r, const char* problem) {
+  return !r.ok() && r.error.find(problem) != std::string::npos;
+}
+
+void paths_and_kinds(const uint8_t* data, size_t size) {
+  topogrid_fuzz::byte_reader in(data, size);
+  const uint8_t kind = in.u8() % 8, ext = in.u8() % 4;
+  const bool via_yaml = in.u8() & 1;
+  const size_t name_length = in.u8() % 64;
+  std::string name = "n";  // never empty, never "." or ".."
+  for (size_t i = 0; i < name_length && in.rest_size() > 0; ++i) {
+    char c = static_cast<char>(in.u8());
+    // A YAML names its image by text: keep that name to bytes a plain YAML scalar holds as is.
+    if (c == '/' || c == '\0' || (via_yaml && (c < 0x21 || c > 0x7e || c == '"' || c == '\\' || c == '#')))
+      c = '_';
+    name += c;
+  }
+  static const char* const extensions[] = {".pgm", ".png", ".yaml", ""};
+  name += extensions[ext];
+  const std::string file = work_dir() + "/kind-" + name, real = work_dir() + "/real" + extensions[ext];
+  const std::string bytes(reinterpret_cast<const char*>(in.rest()), in.rest_size());
+  write_input(("real" + std::string(extensions[ext])).c_str(), in.rest(), in.rest_size());
+  unlink(file.c_str());
+  rmdir(file.c_str());
+  bool readable = true;
+  const char* problem = nullptr;
+  switch (kind) {
+    case 0:
+      write_input(("kind-" + name).c_str(), in.rest(), in.rest_size());
+      break;
+    case 1:
+      FUZZ_CHECK(symlink(real.c_str(), file.c_str()) == 0);
+      break;
+    case 2:
+      FUZZ_CHECK(link(real.c_str(), file.c_str()) == 0);
+      break;
+    case 3:
+      FUZZ_CHECK(mkfifo(file.c_str(), 0600) == 0);
+      readable = false;
+      problem = "is a FIFO";
+      break;
+    case 4:
+      FUZZ_CHECK(mkdir(file.c_str(), 0700) == 0);
+      readable = false;
+      problem = "is a directory";
+      break;
+    case 5:
+      readable = false;
+      problem = "no such file";
+      break;
+    case 6:
+      FUZZ_CHECK(symlink("/dev/zero", file.c_str()) == 0);
+      readable = false;
+      problem = "is a character device";
+      break;
+    default:
+      FUZZ_CHECK(symlink((work_dir() + "/missing").c_str(), file.c_str()) == 0);
+      readable = false;
+      problem = "no such file";
+      break;
+  }
+  // Named by a YAML: as the image (the YAML's own name is ordinary).
+  std::string path = file;
+  if (via_yaml) {
+    const std::string yaml = "image: \"" + file + "\"\nresolution: 0.05\norigin: [0, 0, 0]\n";
+    path = write_input("paths.yaml", reinterpret_cast<const uint8_t*>(yaml.data()), yaml.size());
+  }
+  const result<occupancy_map> m = read_map(path);
+  check_map(m);
+  if (!m.ok()) FUZZ_CHECK(m.error.compare(0, path.size() + 2, path + ": ") == 0);
+  if (problem) FUZZ_CHECK(mentions(m, problem));
+  if (readable && !via_yaml) {
+    // A link reads exactly as the file it names.
+    const result<occupancy_map> direct = read_map(real);
+    FUZZ_CHECK(direct.ok() == m.ok());
+    if (m.ok()) FUZZ_CHECK(direct.value.cells == m.value.cells);
+  }
+  unlink(file.c_str());
+  rmdir(file.c_str());
+}
+
 }  // namespace
 
 extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
   if (size == 0) return 0;
-  const uint8_t kind = data[0] % 5;
+  const uint8_t kind = data[0] % 6;
   ++data;
   --size;
   switch (kind) {
@@ -131,6 +219,9 @@ extern "C" int LLVMFuzzerTestOneInput(const uint8_t* data, size_t size) {
       }
       break;
     }
+    case 5:
+      paths_and_kinds(data, size);
+      break;
   }
   return 0;
 }

@@ -6,7 +6,8 @@
 core, graph: small crops of each map in the targets' input layout (fuzz_core.cpp,
 fuzz_graph.cpp): option bytes, then one bit per pixel (occupied = the map's dark pixels).
 readers: the first byte picks the reader (fuzz_readers.cpp), the rest is a small file:
-PGM crops (binary and plain), the same crops as PNG, map_server YAML texts, raw grids.
+PGM crops (binary and plain), the same crops as PNG, map_server YAML texts, raw grids, and
+the PGM crops under every file kind and an odd name (reader 5).
 """
 import os
 import struct
@@ -100,6 +101,12 @@ def main():
             "raw-occ": b"\x03" + bytes([cw, ch, 1]) + bytes(0 if v > 250 else 100 if v < 100 else 255 for v in body),
             "raw-lo16": b"\x04" + bytes([cw, ch, 1]) + body + body,
         }
+        # Paths and file kinds (fuzz_readers.cpp, reader 5): each kind of file, a name that is
+        # not UTF-8, directly and through a YAML.
+        for k in range(8):
+            for via_yaml in (0, 1):
+                name = b"map \xff\xfe\n" if not via_yaml else b"map-1"
+                files[f"kind{k}-{via_yaml}"] = bytes([5, k, 0, via_yaml, len(name)]) + name + files["pgm"][1:]
         for kind, data in files.items():
             open(os.path.join(out, "readers", f"seed-{stem}-{kind}"), "wb").write(data)
     print(f"seeds: {n} crops from {MAPS} into {out}")
