@@ -8,6 +8,7 @@ find_package(nlohmann_json 3 REQUIRED)
 add_library(topogrid_host STATIC
   src/file_bytes.cpp
   src/numbers.cpp
+  src/big_buffer.cpp
   src/atomic_file.cpp
   src/pgm.cpp
   src/png.cpp

@@ -7,7 +7,8 @@ add_executable(host_tests
   test_coordinates.cpp
   test_cli.cpp
   test_end_to_end.cpp
-  test_outputs.cpp)
+  test_outputs.cpp
+  test_default_origin.cpp)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_link_libraries(host_tests PRIVATE topogrid_cli ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::CPPUTEST)

@@ -1,6 +1,7 @@
 #include "topogrid_host/pipeline.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 
 #include <unistd.h>
@@ -84,7 +85,8 @@ void apply_filters(pipeline_output& out, const occupancy_map& map, const cli_opt
   }
 }
 
-void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o) {
+void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o,
+                   const std::vector<int8_t>& cells) {
   int64_t x = 0, y = 0;
   if (o.origin_world) {
     if (!map.has_world())
@@ -104,7 +106,7 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
     int32_t dx = 0, dy = 0;
     // The robot's square: side 2 * ceil(D) + 1 pixels around the origin, all known free.
     const int32_t k = static_cast<int32_t>((out.params.robot_radius_half_px + 1) / 2);
-    if (!default_origin(out.cells, map.width, map.height, out.params.binarize, k, dx, dy))
+    if (!default_origin(cells, map.width, map.height, out.params.binarize, k, dx, dy))
       throw pipeline_problem{"no free pixel for the wavefront origin"};
     out.params.origin_x = dx;
     out.params.origin_y = dy;
@@ -289,38 +291,83 @@ uint32_t length_to_half_px(double px) {
   return half <= 0 ? 0u : static_cast<uint32_t>(half);
 }
 
-bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
-                    const topogrid::binarize_params& b, int32_t half_side, int32_t& ox, int32_t& oy) {
-  // blocked(x, y): not a known-free pixel. A summed-area table of it tells in O(1) whether
-  // the (2k+1) x (2k+1) square around a pixel is all known-free.
-  const size_t w1 = static_cast<size_t>(width) + 1;
-  std::vector<uint32_t> sat(w1 * (static_cast<size_t>(height) + 1), 0);
-  for (int32_t y = 0; y < height; ++y) {
-    uint32_t row = 0;
-    for (int32_t x = 0; x < width; ++x) {
-      const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-      row += (topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value)) ? 1u : 0u;
-      sat[(static_cast<size_t>(y) + 1) * w1 + static_cast<size_t>(x) + 1] =
-          sat[static_cast<size_t>(y) * w1 + static_cast<size_t>(x) + 1] + row;
+namespace {
+
+// The free pixel nearest the centre among those that pass a test, searched in growing boxes
+// around the centre instead of over the whole grid: a box's best pixel is the grid's best when
+// every pixel outside the box is strictly farther (then no tie outside can come first in raster
+// order either). Distances are in doubled coordinates, so the centre of an even side is exact.
+// `passes(x, y, box)` answers for pixels of the box it was prepared for.
+struct origin_search {
+  const std::vector<int8_t>& cells;
+  int32_t width, height;
+  const topogrid::binarize_params& b;
+
+  bool blocked(int32_t x, int32_t y) const {
+    const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value);
+  }
+
+  // k < 0: any pixel the policy counts free; k >= 0: the (2k+1) x (2k+1) square is all known-free.
+  bool find(int32_t k, int32_t& ox, int32_t& oy) const {
+    for (int64_t reach = 2 * int64_t(k > 0 ? k : 0) + 16;; reach *= 2) {
+      const int32_t x0 = clamp((width - 1) / 2 - reach, width), x1 = clamp(width / 2 + reach, width);
+      const int32_t y0 = clamp((height - 1) / 2 - reach, height), y1 = clamp(height / 2 + reach, height);
+      int64_t best = 0;
+      const bool found = best_in_box(k, x0, y0, x1, y1, best, ox, oy);
+      // The nearest pixel outside the box, side by side (a side at the grid's border has none).
+      int64_t outside = INT64_MAX;
+      auto side = [&](bool present, int64_t doubled) {
+        if (present && doubled * doubled < outside) outside = doubled * doubled;
+      };
+      side(x0 > 0, (width - 1) - 2 * int64_t(x0 - 1));
+      side(x1 < width - 1, 2 * int64_t(x1 + 1) - (width - 1));
+      side(y0 > 0, (height - 1) - 2 * int64_t(y0 - 1));
+      side(y1 < height - 1, 2 * int64_t(y1 + 1) - (height - 1));
+      if (outside == INT64_MAX) return found;  // the box is the whole grid
+      if (found && best < outside) return true;
     }
   }
-  auto square_is_free = [&](int32_t x, int32_t y, int32_t k) {
-    if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
-    const size_t x0 = static_cast<size_t>(x - k), y0 = static_cast<size_t>(y - k);
-    const size_t x1 = static_cast<size_t>(x + k + 1), y1 = static_cast<size_t>(y + k + 1);
-    return sat[y1 * w1 + x1] - sat[y0 * w1 + x1] - sat[y1 * w1 + x0] + sat[y0 * w1 + x0] == 0;
-  };
-  // Distances from the centre in doubled coordinates, so the centre of an even side is exact.
-  // Try the robot's square first, then a single known-free pixel, then any pixel counted free.
-  for (int pass = 0; pass < 3; ++pass) {
+
+  static int32_t clamp(int64_t v, int32_t side) {
+    return static_cast<int32_t>(v < 0 ? 0 : v > side - 1 ? side - 1 : v);
+  }
+
+  bool best_in_box(int32_t k, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int64_t& best, int32_t& ox,
+                   int32_t& oy) const {
+    // A summed-area table of blocked() over the box and the k pixels around it tells in O(1)
+    // whether a square is all known-free.
+    const int32_t r = k > 0 ? k : 0;
+    const int32_t wx0 = clamp(int64_t(x0) - r, width), wx1 = clamp(int64_t(x1) + r, width);
+    const int32_t wy0 = clamp(int64_t(y0) - r, height), wy1 = clamp(int64_t(y1) + r, height);
+    const size_t w1 = static_cast<size_t>(wx1 - wx0) + 2;
+    std::vector<uint32_t> sat;
+    if (k >= 0) {
+      sat.assign(w1 * (static_cast<size_t>(wy1 - wy0) + 2), 0);
+      for (int32_t y = wy0; y <= wy1; ++y) {
+        uint32_t row = 0;
+        const size_t j = static_cast<size_t>(y - wy0);
+        for (int32_t x = wx0; x <= wx1; ++x) {
+          const size_t i = static_cast<size_t>(x - wx0);
+          row += blocked(x, y) ? 1u : 0u;
+          sat[(j + 1) * w1 + i + 1] = sat[j * w1 + i + 1] + row;
+        }
+      }
+    }
+    auto square_is_free = [&](int32_t x, int32_t y) {
+      if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
+      const size_t a0 = static_cast<size_t>(x - k - wx0), b0 = static_cast<size_t>(y - k - wy0);
+      const size_t a1 = static_cast<size_t>(x + k + 1 - wx0), b1 = static_cast<size_t>(y + k + 1 - wy0);
+      return sat[b1 * w1 + a1] - sat[b0 * w1 + a1] - sat[b1 * w1 + a0] + sat[b0 * w1 + a0] == 0;
+    };
     bool found = false;
-    int64_t best = 0;
-    for (int32_t y = 0; y < height; ++y) {
-      for (int32_t x = 0; x < width; ++x) {
-        const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-        const bool ok = pass == 0   ? square_is_free(x, y, half_side)
-                        : pass == 1 ? square_is_free(x, y, 0)
-                                    : !topogrid::is_occupied(v, b);
+    for (int32_t y = y0; y <= y1; ++y) {
+      for (int32_t x = x0; x <= x1; ++x) {
+        const bool ok =
+            k >= 0
+                ? square_is_free(x, y)
+                : !topogrid::is_occupied(
+                      cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)], b);
         if (!ok) continue;
         const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
         const int64_t d = dx * dx + dy * dy;
@@ -332,9 +379,17 @@ bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t hei
         }
       }
     }
-    if (found) return true;
+    return found;
   }
-  return false;
+};
+
+}  // namespace
+
+bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
+                    const topogrid::binarize_params& b, int32_t half_side, int32_t& ox, int32_t& oy) {
+  // The robot's square first, then a single known-free pixel, then any pixel counted free.
+  const origin_search search{cells, width, height, b};
+  return search.find(half_side, ox, oy) || search.find(0, ox, oy) || search.find(-1, ox, oy);
 }
 
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
@@ -344,7 +399,9 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.params.binarize = topogrid::occupancy_grid_binarization(o.unknown);
     out.params.all_occupied = o.all_occupied;
     out.graph_params.keep = o.keep;
-    out.cells = map.cells;
+    const bool filtered = o.median || o.smooth;
+    if (filtered) out.cells = map.cells;  // step 1 writes a grid of its own; otherwise no copy
+    const std::vector<int8_t>& cells = filtered ? out.cells : map.cells;
     resolve_lengths(out, map, o);
 
     const auto t1 = clock_type::now();
@@ -352,15 +409,16 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     if (o.median || o.smooth) out.times.filter = micros_since(t1);
 
     const auto t_origin = clock_type::now();
-    choose_origin(out, map, o);
+    choose_origin(out, map, o, cells);
     out.times.origin = micros_since(t_origin);
 
-    out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+    out.storage =
+        big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map)};
     topogrid::grid_view<int8_t> grid;
-    grid.cells = out.cells.data();
+    grid.cells = cells.data();
     grid.width = map.width;
     grid.height = map.height;
 

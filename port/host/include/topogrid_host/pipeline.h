@@ -10,6 +10,7 @@
 #include "topogrid/graph.h"
 #include "topogrid/params.h"
 #include "topogrid/workspace.h"
+#include "topogrid_host/big_buffer.h"
 #include "topogrid_host/cli_options.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/result.h"
@@ -39,8 +40,9 @@ struct pipeline_output {
   topogrid::skeleton_params params;
   bool origin_was_default = false;
   topogrid::graph_params graph_params;
-  std::vector<int8_t> cells;  // the grid the steps saw (after step 1)
-  std::vector<topogrid::cell<int16_t>> storage;
+  std::vector<int8_t> cells;  // the grid the steps saw after step 1 (empty when step 1 is off:
+                              // the steps then read the map's own cells, not a copy)
+  big_buffer<topogrid::cell<int16_t>> storage;
   topogrid::workspace<int16_t> ws;  // points into storage (a move keeps the buffer)
   std::vector<topogrid::graph_vertex> vertices;
   std::vector<topogrid::graph_edge> edges;

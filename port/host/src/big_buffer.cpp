@@ -1,0 +1,24 @@
+#include "topogrid_host/big_buffer.h"
+
+#include <sys/mman.h>
+
+namespace topogrid_host {
+
+void* allocate_big(size_t bytes) {
+  constexpr size_t huge_page = size_t(2) << 20;
+  if (bytes == 0) bytes = 1;
+  if (bytes < huge_page) {
+    void* p = malloc(bytes);
+    if (!p) throw std::bad_alloc();
+    return p;
+  }
+  const size_t rounded = (bytes + huge_page - 1) / huge_page * huge_page;
+  void* p = aligned_alloc(huge_page, rounded);
+  if (!p) throw std::bad_alloc();
+#ifdef MADV_HUGEPAGE
+  madvise(p, rounded, MADV_HUGEPAGE);  // advice only: a refusal changes nothing but speed
+#endif
+  return p;
+}
+
+}  // namespace topogrid_host
