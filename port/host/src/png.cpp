@@ -197,6 +197,10 @@ std::string encode_png(int32_t width, int32_t height, int color_type, int channe
   png_set_write_fn(png, &ctx, write_to_memory, flush_nothing);
   png_set_IHDR(png, info, static_cast<png_uint_32>(width), static_cast<png_uint_32>(height), 8, color_type,
                PNG_INTERLACE_NONE, PNG_COMPRESSION_TYPE_DEFAULT, PNG_FILTER_TYPE_DEFAULT);
+  // One filter for every row: libpng's adaptive choice tries all five per row and costs more
+  // than deflate itself; "up" suits pictures of maps (long runs repeated from row to row) and
+  // gives files of about the same size. The decoded pixels do not depend on the filter.
+  png_set_filter(png, PNG_FILTER_TYPE_BASE, PNG_FILTER_UP);
   png_write_info(png, info);
   png_write_rows(png, const_cast<png_bytepp>(rows.data()), static_cast<png_uint_32>(height));
   png_write_end(png, nullptr);
