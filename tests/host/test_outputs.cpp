@@ -42,12 +42,12 @@ bool is_json_graph(const std::string& text) {
 
 // A 300 x 300 room full of 2 x 2 pillars 6 px apart: a dense skeleton, a graph of thousands of
 // vertices, so that small graph pools are not enough.
-std::string pillar_room_pgm() {
+std::string pillar_room_pgm(int pitch = 6) {
   const int side = 300;
   std::vector<unsigned char> px(side * side, 254);
   for (int y = 0; y < side; ++y)
     for (int x = 0; x < side; ++x)
-      if (x == 0 || y == 0 || x == side - 1 || y == side - 1 || (x % 6 < 2 && y % 6 < 2))
+      if (x == 0 || y == 0 || x == side - 1 || y == side - 1 || (x % pitch < 2 && y % pitch < 2))
         px[static_cast<size_t>(y * side + x)] = 0;
   return host_test::pgm_bytes(side, side, px);
 }
@@ -292,6 +292,22 @@ TEST(MemoryBudget, JustUnderAndOverTheLimit) {
   STRCMP_EQUAL("ok", whole["status"].get<std::string>().c_str());
   CHECK(whole["vertices"].size() > truncated["vertices"].size());
   CHECK(whole["vertices"].size() > 1000);
+}
+
+// Pillars 6 px apart: a cluster of vertex pixels at every crossing, more than the first pools
+// hold (2 x (edge pixels / 8 + 1024)), so the pools must grow for the graph to be whole.
+TEST(MemoryBudget, PoolsGrowToTheGraph) {
+  using namespace topogrid_host;
+  const result<occupancy_map> m = read_map(dir.write("pillars.pgm", pillar_room_pgm()));
+  result<cli_options> o = parse_cli({"pillars.pgm", "--robot-radius", "1"});
+  CHECK(m.ok() && o.ok());
+  const result<pipeline_output> r = run_pipeline(m.value, o.value);
+  CHECK_TRUE_TEXT(r.ok(), r.error.c_str());
+  CHECK_FALSE(r.value.truncated);
+  const uint32_t first_capacity = 2 * (r.value.ws.edges / 8 + 1024);
+  CHECK_TRUE_TEXT(
+      r.value.graph.vertex_pixels_used > first_capacity,
+      (std::to_string(r.value.graph.vertex_pixels_used) + " vs " + std::to_string(first_capacity)).c_str());
 }
 
 TEST(MemoryBudget, MalformedSizeIsRefused) {

@@ -1,5 +1,6 @@
 #include "topogrid_host/big_buffer.h"
 
+#include <stdint.h>
 #include <sys/mman.h>
 
 namespace topogrid_host {
@@ -19,6 +20,18 @@ void* allocate_big(size_t bytes) {
   madvise(p, rounded, MADV_HUGEPAGE);  // advice only: a refusal changes nothing but speed
 #endif
   return p;
+}
+
+void advise_huge_pages(void* p, size_t bytes) {
+#ifdef MADV_HUGEPAGE
+  constexpr uintptr_t huge_page = uintptr_t(2) << 20;
+  const uintptr_t begin = (reinterpret_cast<uintptr_t>(p) + huge_page - 1) & ~(huge_page - 1);
+  const uintptr_t end = (reinterpret_cast<uintptr_t>(p) + bytes) & ~(huge_page - 1);
+  if (end > begin) madvise(reinterpret_cast<void*>(begin), end - begin, MADV_HUGEPAGE);
+#else
+  (void)p;
+  (void)bytes;
+#endif
 }
 
 }  // namespace topogrid_host

@@ -9,6 +9,7 @@
 
 #include "file_bytes.h"
 #include "image_decode.h"
+#include "topogrid_host/big_buffer.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/numbers.h"
 
@@ -99,7 +100,10 @@ class occupancy_sink : public image_sink {
     map_.width = h.width;
     map_.height = h.height;
     table_.reset(new occupancy_table(h.channels, h.maxval, map_.interpretation));
-    map_.cells.resize(static_cast<size_t>(h.width) * static_cast<size_t>(h.height));
+    const size_t count = static_cast<size_t>(h.width) * static_cast<size_t>(h.height);
+    map_.cells.reserve(count);
+    advise_huge_pages(map_.cells.data(), count);  // before resize() touches the pages
+    map_.cells.resize(count);
     return "";
   }
   void row(int32_t y, const uint16_t* samples) override {

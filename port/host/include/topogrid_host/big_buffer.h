@@ -15,6 +15,10 @@ namespace topogrid_host {
 
 void* allocate_big(size_t bytes);  // throws std::bad_alloc
 
+// The same advice for memory allocated elsewhere and not yet touched (a vector's reserve()):
+// the whole 2 MiB pages inside [p, p + bytes) are offered for huge pages.
+void advise_huge_pages(void* p, size_t bytes);
+
 template <typename T>
 class big_buffer {
  public:
