@@ -14,11 +14,26 @@ namespace topogrid_host {
 
 class image_sink {
  public:
+  explicit image_sink(const header_check& check) : check_(check) {}
   virtual ~image_sink() = default;
-  // The header, before the raster is read: "" to go on, or the problem.
-  virtual std::string header(const image_header& h) = 0;
+  // Called by the decoders with the header, before the raster is read: the caller's check,
+  // then start(). "" to go on, or the problem.
+  std::string header(const image_header& h) {
+    if (check_) {
+      const std::string problem = check_(h);
+      if (!problem.empty()) return problem;
+    }
+    start(h);
+    return "";
+  }
   // Row y (top first): width * channels samples, each within maxval.
   virtual void row(int32_t y, const uint16_t* samples) = 0;
+
+ protected:
+  virtual void start(const image_header& h) = 0;
+
+ private:
+  const header_check& check_;
 };
 
 // Each returns "" or the error line "PATH: problem".

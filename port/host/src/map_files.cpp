@@ -91,12 +91,8 @@ map_mode mode_field(const YAML::Node& doc) {
 // Decodes the image row by row straight into cells (no decoded image is kept).
 class occupancy_sink : public image_sink {
  public:
-  occupancy_sink(occupancy_map& m, const header_check& check) : map_(m), check_(check) {}
-  std::string header(const image_header& h) override {
-    if (check_) {
-      const std::string problem = check_(h);
-      if (!problem.empty()) return problem;
-    }
+  occupancy_sink(occupancy_map& m, const header_check& check) : image_sink(check), map_(m) {}
+  void start(const image_header& h) override {
     map_.width = h.width;
     map_.height = h.height;
     table_.reset(new occupancy_table(h.channels, h.maxval, map_.interpretation));
@@ -104,7 +100,6 @@ class occupancy_sink : public image_sink {
     map_.cells.reserve(count);
     advise_huge_pages(map_.cells.data(), count);  // before resize() touches the pages
     map_.cells.resize(count);
-    return "";
   }
   void row(int32_t y, const uint16_t* samples) override {
     table_->convert_row(samples, map_.width,
@@ -113,7 +108,6 @@ class occupancy_sink : public image_sink {
 
  private:
   occupancy_map& map_;
-  const header_check& check_;
   std::unique_ptr<occupancy_table> table_;
 };
 

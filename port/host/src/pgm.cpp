@@ -185,19 +185,14 @@ namespace {
 // Collects the rows into an image (read_pgm, read_png, read_image).
 class image_collector : public image_sink {
  public:
-  image_collector(image& img, const header_check& check) : img_(img), check_(check) {}
-  std::string header(const image_header& h) override {
-    if (check_) {
-      const std::string problem = check_(h);
-      if (!problem.empty()) return problem;
-    }
+  image_collector(image& img, const header_check& check) : image_sink(check), img_(img) {}
+  void start(const image_header& h) override {
     img_.width = h.width;
     img_.height = h.height;
     img_.channels = h.channels;
     img_.maxval = h.maxval;
     row_samples_ = static_cast<size_t>(h.width) * static_cast<size_t>(h.channels);
     img_.samples.resize(row_samples_ * static_cast<size_t>(h.height));
-    return "";
   }
   void row(int32_t y, const uint16_t* samples) override {
     std::copy(samples, samples + row_samples_,
@@ -206,7 +201,6 @@ class image_collector : public image_sink {
 
  private:
   image& img_;
-  const header_check& check_;
   size_t row_samples_ = 0;
 };
 
