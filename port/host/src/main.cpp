@@ -145,7 +145,7 @@ int run(int argc, char** argv) {
 
   // The budget is checked on the image's header, before its raster is read.
   const uint64_t budget = max_memory_bytes(o);
-  const header_check check_memory = [&](const image_header& h) -> std::string {
+  const auto check_memory = [&](const image_header& h) -> std::string {
     const uint64_t need = h.decode_bytes + run_memory_bytes(h.width, h.height, o);
     if (need <= budget) return "";
     return "a " + std::to_string(h.width) + "x" + std::to_string(h.height) + " map needs about " +

@@ -3,8 +3,8 @@
 // Decoded raster images (PGM, PNG) and the PNG writer the pictures use.
 #include <stdint.h>
 
-#include <functional>
 #include <string>
+#include <type_traits>
 #include <vector>
 
 #include "topogrid_host/result.h"
@@ -44,7 +44,24 @@ struct image_header {
 };
 // Called by a reader with the header, before the raster is read: "" to go on, or the problem
 // (the read then fails with "FILE: problem"). The command checks its memory budget here.
-using header_check = std::function<std::string(const image_header&)>;
+// A non-owning view of any callable std::string(const image_header&) (not std::function, whose
+// header the tests' leak-checking macros break): the callable must outlive the read call.
+class header_check {
+ public:
+  header_check() = default;
+  template <typename F, typename = typename std::enable_if<
+                            !std::is_same<typename std::decay<F>::type, header_check>::value>::type>
+  header_check(const F& f)  // NOLINT(google-explicit-constructor): passed as a lambda
+      : callable_(&f), call_([](const void* c, const image_header& h) -> std::string {
+          return (*static_cast<const F*>(c))(h);
+        }) {}
+  explicit operator bool() const { return call_ != nullptr; }
+  std::string operator()(const image_header& h) const { return call_(callable_, h); }
+
+ private:
+  const void* callable_ = nullptr;
+  std::string (*call_)(const void*, const image_header&) = nullptr;
+};
 
 // Binary (P5, 8 or 16 bit) and plain (P2) greymaps. Only the bytes the header announces are
 // read; bytes after the raster are ignored (netpbm allows several images in one file).
