@@ -108,6 +108,13 @@ TEST(Outputs, HardLinkAndSymlinkToTheMapAreRefused) {
   CHECK(host_test::read_all(map) == map_bytes);
 }
 
+// "--json -" with standard output appended to the map (the shell opened it, nothing lost yet).
+TEST(Outputs, StandardOutputThatIsTheMapIsRefused) {
+  const cli_result r = run_cli({map, "--robot-radius", "3", "--json", "-"}, 60, "exec >>'" + map + "'");
+  check_refused(r, "is the input file");
+  CHECK(host_test::read_all(map) == map_bytes);
+}
+
 TEST(Outputs, TwoOutputsOnOneFileAreRefused) {
   check_refused(run_cli(args({"--json", dir.file("g.json"), "--nodelink", dir.file("g.json")})),
                 "name the same file");

@@ -110,7 +110,10 @@ std::string output_file::prepare(const std::string& path) {
   if (path.empty()) return "'': an output file name is empty";
   if (path == "-") {
     kind_ = kind::standard_output;
-    identity_ = "stdout";
+    // Standard output redirected into a file ("> map.pgm" after the shell opened it) is that file.
+    struct stat out_st;
+    identity_ =
+        fstat(STDOUT_FILENO, &out_st) == 0 && S_ISREG(out_st.st_mode) ? identity_of(out_st) : "stdout";
     return "";
   }
   struct stat link_st, st;
