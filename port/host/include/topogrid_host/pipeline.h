@@ -58,7 +58,7 @@ struct pipeline_output {
 // what is left, pipeline.cpp): the map's cells, the workspace, the filters' grids, and the
 // outputs asked for (the vEDM dump, the pictures' rasters and their encodings).
 uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o);
-// --max-memory's default: half the machine's RAM.
+// --max-memory's default: half the machine's RAM (or of the container's cgroup limit, when lower).
 uint64_t default_max_memory_bytes();
 uint64_t max_memory_bytes(const cli_options& o);
 
