@@ -8,6 +8,8 @@ pkg_check_modules(CAIRO REQUIRED IMPORTED_TARGET cairo fontconfig)  # libcairo2-
 
 add_library(topogrid_host STATIC
   src/file_bytes.cpp
+  src/numbers.cpp
+  src/big_buffer.cpp
   src/atomic_file.cpp
   src/pgm.cpp
   src/png.cpp

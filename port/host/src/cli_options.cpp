@@ -10,6 +10,8 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
+#include "topogrid_host/numbers.h"
+
 #ifndef TOPOGRID_VERSION
 #define TOPOGRID_VERSION "unknown"
 #endif
@@ -24,11 +26,8 @@ struct usage_error {
 // The whole text must be a finite decimal number.
 double parse_number(const std::string& option, const std::string& text) {
   if (text.empty()) throw usage_error{option + ": missing number"};
-  errno = 0;
-  char* end = nullptr;
-  const double v = strtod(text.c_str(), &end);
-  if (end == text.c_str() || *end != '\0' || errno == ERANGE || !std::isfinite(v))
-    throw usage_error{option + ": '" + text + "' is not a number"};
+  double v = 0;
+  if (!parse_decimal(text, v)) throw usage_error{option + ": '" + text + "' is not a number"};
   return v;
 }
 
@@ -52,7 +51,8 @@ double parse_length(const std::string& option, const std::string& text) {
 
 // The option values as the user typed them; converted and checked after the parse.
 struct raw_options {
-  std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep, leaves;
+  std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep, leaves,
+      max_memory;
   bool merge = false, no_merge = false;
 };
 
@@ -97,7 +97,8 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
   app->add_option("--smooth", raw.smooth, "step 1 binomial smoothing, K = 3 or 5")->type_name("K");
   app->add_option("--keep", raw.keep, "skeleton components kept (default nearest)")
       ->type_name("nearest|largest|all");
-  app->add_option("--leaves", raw.leaves, "dead ends judged by robot size (default) or the paper's exact output")
+  app->add_option("--leaves", raw.leaves,
+                  "dead ends judged by robot size (default) or the paper's exact output")
       ->type_name("robot|paper");
   app->add_flag("--merge", raw.merge, "merge chains of degree-2 vertices (default with --leaves robot)");
   app->add_flag("--no-merge", raw.no_merge, "keep them (default with --leaves paper)");
@@ -108,6 +109,9 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
   app->add_option("--graphml", o.graphml_path, "the graph as GraphML")->type_name("FILE");
   app->add_option("--dump-vedm", o.vedm_path, "the vector field (docs/design.md format)")->type_name("FILE");
   app->add_flag("--time", o.time, "per-step timings (microseconds) on stderr");
+  app->add_option("--max-memory", raw.max_memory,
+                  "refuse a run that needs more (bytes, or 800M, 2G; default half the RAM)")
+      ->type_name("SIZE");
   return app;
 }
 
@@ -144,6 +148,9 @@ void convert(const raw_options& raw, cli_options& o) {
     o.leaves = topogrid::leaf_rule::paper;
   else if (!raw.leaves.empty())
     throw usage_error{"--leaves: expected robot or paper, got '" + raw.leaves + "'"};
+  if (!raw.max_memory.empty() &&
+      (!parse_memory_size(raw.max_memory, o.max_memory_bytes) || o.max_memory_bytes == 0))
+    throw usage_error{"--max-memory: expected a size such as 800M or 2G, got '" + raw.max_memory + "'"};
   if (raw.merge && raw.no_merge) throw usage_error{"--merge and --no-merge exclude each other"};
   if (raw.merge || raw.no_merge) o.merge = raw.merge;
 }
@@ -176,6 +183,13 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
     }
     for (const CLI::Option* opt : app->get_options())
       if (opt->count() > 1) throw usage_error{opt->get_name() + " given more than once"};
+    if (app->get_option("--max-memory")->count() > 0 && raw.max_memory.empty())
+      throw usage_error{"--max-memory: expected a size such as 800M or 2G, got ''"};
+    for (const char* file_option : {"--json", "--svg", "--png", "--nodelink", "--graphml", "--dump-vedm"}) {
+      const CLI::Option* opt = app->get_option(file_option);
+      if (opt->count() > 0 && opt->as<std::string>().empty())
+        throw usage_error{std::string(file_option) + ": empty file name"};
+    }
     const std::vector<std::string> extras = app->remaining();
     if (!extras.empty()) {
       const std::string& a = extras.front();

@@ -1,12 +1,17 @@
 #include "topogrid_host/pipeline.h"
 
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 
+#include <unistd.h>
+
 #include <chrono>
+#include <memory>
 
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
+#include "topogrid_host/numbers.h"
 
 namespace topogrid_host {
 namespace {
@@ -21,6 +26,16 @@ int64_t micros_since(clock_type::time_point start) {
 double to_px(double length, const occupancy_map& map, const cli_options& o) {
   if (map.has_world() && !o.lengths_in_px) return length / *map.resolution;
   return length;
+}
+
+// A coordinate as the user wrote it: integers plainly ("500", not "500.000000"), others by %g.
+std::string number_text(double v) {
+  char text[32];
+  if (within(v, -1e15, 1e15) && v == floor(v))
+    snprintf(text, sizeof text, "%lld", static_cast<long long>(v));
+  else
+    snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 struct pipeline_problem {
@@ -80,9 +95,10 @@ const int8_t* apply_filters(pipeline_output& out, const occupancy_map& map, cons
   return view.cells;
 }
 
+// Millimetres for a length a map can have; %g for the absurd ones (1e300 has 300 digits).
 std::string metres(double v) {
   char buf[32];
-  snprintf(buf, sizeof buf, "%.3f", v);
+  snprintf(buf, sizeof buf, within(v, -1e9, 1e9) ? "%.3f" : "%g", v);
   return buf;
 }
 
@@ -109,9 +125,14 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
   if (o.origin_world) {
     if (!map.has_world())
       throw pipeline_problem{"--origin-world needs a YAML map (a plain image has no world frame)"};
-    map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
-    check_world_origin(out, map, cells, *o.origin_world, x, y);
+    const bool inside = map.world_to_pixel(o.origin_world->x, o.origin_world->y, x, y);
+    check_world_origin(out, map, cells, *o.origin_world, inside ? x : -1, y);
   } else if (o.origin_px) {
+    // Checked as doubles before the conversion: 1e300 has no int64 value.
+    if (!within(o.origin_px->x, 0, map.width - 1) || !within(o.origin_px->y, 0, map.height - 1))
+      throw pipeline_problem{"origin (" + number_text(o.origin_px->x) + ", " + number_text(o.origin_px->y) +
+                             ") is outside the " + std::to_string(map.width) + "x" +
+                             std::to_string(map.height) + " grid"};
     x = static_cast<int64_t>(o.origin_px->x);
     y = static_cast<int64_t>(o.origin_px->y);
   } else {
@@ -157,30 +178,6 @@ void resolve_lengths(pipeline_output& out, const occupancy_map& map, const cli_o
   out.params.range_px = range_px > topogrid::max_side ? topogrid::max_side : static_cast<int32_t>(range_px);
 }
 
-void run_graph(pipeline_output& out) {
-  // Pools no skeleton of this size can fill, so truncation means a bug, not a full pool.
-  const topogrid::graph_pool_sizes sizes = topogrid::graph_pool_sizes_for_skeleton(out.ws.edges);
-  std::vector<uint64_t> buffer((topogrid::graph_pool_bytes(sizes) + 7u) / 8u);
-  topogrid::graph_pools pools;
-  const topogrid::status carved =
-      topogrid::carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, pools);
-  if (carved != topogrid::status::ok)
-    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved)};
-  // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
-  std::vector<topogrid::graph_pixel> edge_list(out.ws.edges);
-  pools.edge_list = edge_list.data();
-  pools.max_edge_list = static_cast<uint32_t>(edge_list.size());
-  const topogrid::status s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
-  if (s == topogrid::status::truncated) {
-    out.truncated = true;
-  } else if (s != topogrid::status::ok) {
-    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s), s};
-  }
-  out.vertices.assign(pools.vertices, pools.vertices + out.graph.vertex_count);
-  out.edges.assign(pools.edges, pools.edges + out.graph.edge_count);
-  out.pixels.assign(pools.pixels, pools.pixels + out.graph.pixel_count);
-}
-
 // Steps 3, 4 and 5, timed; the first status that is not ok.
 template <typename T>
 topogrid::status run_steps(const topogrid::grid_view<int8_t>& grid, pipeline_output& out,
@@ -221,7 +218,124 @@ void widen(const topogrid::workspace<int8_t>& narrow, topogrid::workspace<int16_
   }
 }
 
+// The host sizes the graph pools from the skeleton, not for the worst case: they start small
+// and grow (doubling the busy ones) when build_graph reports a full pool, within the memory
+// budget. graph_pool_sizes_for_skeleton is the most any skeleton of that size can need.
+topogrid::graph_pool_sizes first_pools(uint32_t edge_pixels) {
+  const topogrid::graph_pool_sizes most = topogrid::graph_pool_sizes_for_skeleton(edge_pixels);
+  const uint32_t n = edge_pixels / 8u + 1024u;
+  auto at_most = [](uint32_t v, uint32_t cap) { return v < cap ? v : cap; };
+  // The pixel pool holds the kept edges' pixels and their joins, nearly all of the skeleton.
+  return {at_most(n, most.vertices), at_most(2u * n, most.edges), most.pixels,
+          at_most(2u * n, most.vertex_pixels), at_most(n, most.queue)};
+}
+
+// After a truncated build: doubles the pools that were at least half used (all of them when
+// none was), each up to its largest size. False when none can grow.
+bool grow_pools(topogrid::graph_pool_sizes& s, const topogrid::graph_result& used, uint32_t edge_pixels) {
+  const topogrid::graph_pool_sizes most = topogrid::graph_pool_sizes_for_skeleton(edge_pixels);
+  uint32_t* const caps[] = {&s.vertices, &s.edges, &s.pixels, &s.vertex_pixels, &s.queue};
+  const uint32_t uses[] = {used.vertex_count, used.edge_count, used.pixel_count, used.vertex_pixels_used,
+                           used.queue_used};
+  const uint32_t limits[] = {most.vertices, most.edges, most.pixels, most.vertex_pixels, most.queue};
+  bool any_busy = false;
+  for (int i = 0; i < 5; ++i) any_busy = any_busy || (uses[i] >= *caps[i] / 2 && *caps[i] < limits[i]);
+  bool grew = false;
+  for (int i = 0; i < 5; ++i) {
+    if (*caps[i] >= limits[i] || (any_busy && uses[i] < *caps[i] / 2)) continue;
+    const uint64_t doubled = uint64_t(*caps[i]) * 2u;
+    *caps[i] = doubled < limits[i] ? static_cast<uint32_t>(doubled) : limits[i];
+    grew = true;
+  }
+  return grew;
+}
+
+// Steps 6-10 with pools that grow within `budget` bytes, carved from one uninitialised buffer
+// (build_graph writes before it reads). Returns the time of build_graph alone.
+int64_t run_graph(pipeline_output& out, uint64_t budget) {
+  topogrid::graph_pool_sizes sizes = first_pools(out.ws.edges);
+  // Less room than the first guess: pools that fit (build_graph then says truncated).
+  while (topogrid::graph_pool_bytes(sizes) > budget && sizes.vertices > 1) {
+    uint32_t* const all[] = {&sizes.vertices, &sizes.edges, &sizes.pixels, &sizes.vertex_pixels,
+                             &sizes.queue};
+    for (uint32_t* v : all) *v = *v / 2u ? *v / 2u : 1u;
+    out.memory_full = true;
+  }
+  // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
+  std::unique_ptr<topogrid::graph_pixel[]> edge_list(new topogrid::graph_pixel[out.ws.edges + 1u]);
+  std::unique_ptr<uint64_t[]> buffer;
+  topogrid::graph_pools pools;
+  int64_t build_us = 0;
+  topogrid::status s;
+  for (;;) {
+    const size_t bytes = topogrid::graph_pool_bytes(sizes);
+    buffer.reset();  // the old pools go before the new ones come
+    buffer.reset(new uint64_t[(bytes + 7u) / 8u]);
+    const topogrid::status carved =
+        topogrid::carve_graph_pools(buffer.get(), (bytes + 7u) / 8u * 8u, sizes, pools);
+    if (carved != topogrid::status::ok)
+      throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved), carved};
+    pools.edge_list = edge_list.get();
+    pools.max_edge_list = out.ws.edges;
+    out.pool_bytes = bytes;
+    const auto t = clock_type::now();
+    s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
+    build_us += micros_since(t);
+    if (s != topogrid::status::truncated) break;
+    topogrid::graph_pool_sizes bigger = sizes;
+    if (!grow_pools(bigger, out.graph, out.ws.edges)) break;
+    if (topogrid::graph_pool_bytes(bigger) > budget) {
+      out.memory_full = true;
+      break;
+    }
+    sizes = bigger;
+  }
+  if (s == topogrid::status::truncated) {
+    out.truncated = true;
+  } else if (s != topogrid::status::ok) {
+    throw pipeline_problem{std::string("graph: ") + topogrid::status_name(s), s};
+  } else {
+    out.memory_full = false;
+  }
+  out.vertices.assign(pools.vertices, pools.vertices + out.graph.vertex_count);
+  out.edges.assign(pools.edges, pools.edges + out.graph.edge_count);
+  out.pixels.assign(pools.pixels, pools.pixels + out.graph.pixel_count);
+  return build_us;
+}
+
 }  // namespace
+
+uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o) {
+  const uint64_t px = uint64_t(width > 0 ? width : 0) * uint64_t(height > 0 ? height : 0);
+  uint64_t bytes = px * (sizeof(int8_t) + sizeof(topogrid::cell<int16_t>));  // cells, workspace
+  if (o.median || o.smooth) bytes += 2 * px;                                 // filtered grid, scratch
+  if (!o.vedm_path.empty()) bytes += 4 * px;                                 // the dump, 2 x int16 per pixel
+  // Pictures: RGB at up to 4 picture pixels per map pixel on small maps (pictures.cpp), then
+  // the PNG (at worst a little over the raw bytes) and, for the SVG, its base64.
+  const int32_t side = width > height ? width : height;
+  const uint64_t scale = side > 0 && 1200 / side >= 4 ? 4 : side > 0 && 1200 / side > 1 ? 1200 / side : 1;
+  const uint64_t rgb = 3 * px * scale * scale;
+  if (!o.png_path.empty()) bytes += 2 * rgb + (rgb >> 6);
+  if (!o.svg_path.empty()) bytes += 2 * rgb + (rgb >> 6) + (rgb * 4) / 3;
+  return bytes;
+}
+
+uint64_t default_max_memory_bytes() {
+  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
+  uint64_t ram =
+      pages > 0 && page > 0 ? uint64_t(pages) * uint64_t(page) : uint64_t(8) << 30;  // no answer: 8 GiB
+  // In a container the cgroup's limit (v2) is the machine's RAM as far as this process goes.
+  if (FILE* f = fopen("/sys/fs/cgroup/memory.max", "r")) {
+    unsigned long long limit = 0;
+    if (fscanf(f, "%llu", &limit) == 1 && limit > 0 && limit < ram) ram = limit;
+    fclose(f);
+  }
+  return ram / 2;
+}
+
+uint64_t max_memory_bytes(const cli_options& o) {
+  return o.max_memory_bytes ? o.max_memory_bytes : default_max_memory_bytes();
+}
 
 uint32_t length_to_half_px(double px) {
   // The small tolerance keeps 0.25 m / 0.05 m = 5.000000000000001 px at 10 half pixels.
@@ -229,38 +343,83 @@ uint32_t length_to_half_px(double px) {
   return half <= 0 ? 0u : static_cast<uint32_t>(half);
 }
 
-bool default_origin(const int8_t* cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
-                    int32_t half_side, int32_t& ox, int32_t& oy) {
-  // blocked(x, y): not a known-free pixel. A summed-area table of it tells in O(1) whether
-  // the (2k+1) x (2k+1) square around a pixel is all known-free.
-  const size_t w1 = static_cast<size_t>(width) + 1;
-  std::vector<uint32_t> sat(w1 * (static_cast<size_t>(height) + 1), 0);
-  for (int32_t y = 0; y < height; ++y) {
-    uint32_t row = 0;
-    for (int32_t x = 0; x < width; ++x) {
-      const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-      row += (topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value)) ? 1u : 0u;
-      sat[(static_cast<size_t>(y) + 1) * w1 + static_cast<size_t>(x) + 1] =
-          sat[static_cast<size_t>(y) * w1 + static_cast<size_t>(x) + 1] + row;
+namespace {
+
+// The free pixel nearest the centre among those that pass a test, searched in growing boxes
+// around the centre instead of over the whole grid: a box's best pixel is the grid's best when
+// every pixel outside the box is strictly farther (then no tie outside can come first in raster
+// order either). Distances are in doubled coordinates, so the centre of an even side is exact.
+// `passes(x, y, box)` answers for pixels of the box it was prepared for.
+struct origin_search {
+  const int8_t* cells;
+  int32_t width, height;
+  const topogrid::binarize_params& b;
+
+  bool blocked(int32_t x, int32_t y) const {
+    const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return topogrid::is_occupied(v, b) || (b.has_unknown && v == b.unknown_value);
+  }
+
+  // k < 0: any pixel the policy counts free; k >= 0: the (2k+1) x (2k+1) square is all known-free.
+  bool find(int32_t k, int32_t& ox, int32_t& oy) const {
+    for (int64_t reach = 2 * int64_t(k > 0 ? k : 0) + 16;; reach *= 2) {
+      const int32_t x0 = clamp((width - 1) / 2 - reach, width), x1 = clamp(width / 2 + reach, width);
+      const int32_t y0 = clamp((height - 1) / 2 - reach, height), y1 = clamp(height / 2 + reach, height);
+      int64_t best = 0;
+      const bool found = best_in_box(k, x0, y0, x1, y1, best, ox, oy);
+      // The nearest pixel outside the box, side by side (a side at the grid's border has none).
+      int64_t outside = INT64_MAX;
+      auto side = [&](bool present, int64_t doubled) {
+        if (present && doubled * doubled < outside) outside = doubled * doubled;
+      };
+      side(x0 > 0, (width - 1) - 2 * int64_t(x0 - 1));
+      side(x1 < width - 1, 2 * int64_t(x1 + 1) - (width - 1));
+      side(y0 > 0, (height - 1) - 2 * int64_t(y0 - 1));
+      side(y1 < height - 1, 2 * int64_t(y1 + 1) - (height - 1));
+      if (outside == INT64_MAX) return found;  // the box is the whole grid
+      if (found && best < outside) return true;
     }
   }
-  auto square_is_free = [&](int32_t x, int32_t y, int32_t k) {
-    if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
-    const size_t x0 = static_cast<size_t>(x - k), y0 = static_cast<size_t>(y - k);
-    const size_t x1 = static_cast<size_t>(x + k + 1), y1 = static_cast<size_t>(y + k + 1);
-    return sat[y1 * w1 + x1] - sat[y0 * w1 + x1] - sat[y1 * w1 + x0] + sat[y0 * w1 + x0] == 0;
-  };
-  // Distances from the centre in doubled coordinates, so the centre of an even side is exact.
-  // Try the robot's square first, then a single known-free pixel, then any pixel counted free.
-  for (int pass = 0; pass < 3; ++pass) {
+
+  static int32_t clamp(int64_t v, int32_t side) {
+    return static_cast<int32_t>(v < 0 ? 0 : v > side - 1 ? side - 1 : v);
+  }
+
+  bool best_in_box(int32_t k, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int64_t& best, int32_t& ox,
+                   int32_t& oy) const {
+    // A summed-area table of blocked() over the box and the k pixels around it tells in O(1)
+    // whether a square is all known-free.
+    const int32_t r = k > 0 ? k : 0;
+    const int32_t wx0 = clamp(int64_t(x0) - r, width), wx1 = clamp(int64_t(x1) + r, width);
+    const int32_t wy0 = clamp(int64_t(y0) - r, height), wy1 = clamp(int64_t(y1) + r, height);
+    const size_t w1 = static_cast<size_t>(wx1 - wx0) + 2;
+    std::vector<uint32_t> sat;
+    if (k >= 0) {
+      sat.assign(w1 * (static_cast<size_t>(wy1 - wy0) + 2), 0);
+      for (int32_t y = wy0; y <= wy1; ++y) {
+        uint32_t row = 0;
+        const size_t j = static_cast<size_t>(y - wy0);
+        for (int32_t x = wx0; x <= wx1; ++x) {
+          const size_t i = static_cast<size_t>(x - wx0);
+          row += blocked(x, y) ? 1u : 0u;
+          sat[(j + 1) * w1 + i + 1] = sat[j * w1 + i + 1] + row;
+        }
+      }
+    }
+    auto square_is_free = [&](int32_t x, int32_t y) {
+      if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
+      const size_t a0 = static_cast<size_t>(x - k - wx0), b0 = static_cast<size_t>(y - k - wy0);
+      const size_t a1 = static_cast<size_t>(x + k + 1 - wx0), b1 = static_cast<size_t>(y + k + 1 - wy0);
+      return sat[b1 * w1 + a1] - sat[b0 * w1 + a1] - sat[b1 * w1 + a0] + sat[b0 * w1 + a0] == 0;
+    };
     bool found = false;
-    int64_t best = 0;
-    for (int32_t y = 0; y < height; ++y) {
-      for (int32_t x = 0; x < width; ++x) {
-        const int8_t v = cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
-        const bool ok = pass == 0   ? square_is_free(x, y, half_side)
-                        : pass == 1 ? square_is_free(x, y, 0)
-                                    : !topogrid::is_occupied(v, b);
+    for (int32_t y = y0; y <= y1; ++y) {
+      for (int32_t x = x0; x <= x1; ++x) {
+        const bool ok =
+            k >= 0
+                ? square_is_free(x, y)
+                : !topogrid::is_occupied(
+                      cells[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)], b);
         if (!ok) continue;
         const int64_t dx = 2 * int64_t(x) - (width - 1), dy = 2 * int64_t(y) - (height - 1);
         const int64_t d = dx * dx + dy * dy;
@@ -272,9 +431,17 @@ bool default_origin(const int8_t* cells, int32_t width, int32_t height, const to
         }
       }
     }
-    if (found) return true;
+    return found;
   }
-  return false;
+};
+
+}  // namespace
+
+bool default_origin(const int8_t* cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
+                    int32_t half_side, int32_t& ox, int32_t& oy) {
+  // The robot's square first, then a single known-free pixel, then any pixel counted free.
+  const origin_search search{cells, width, height, b};
+  return search.find(half_side, ox, oy) || search.find(0, ox, oy) || search.find(-1, ox, oy);
 }
 
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
@@ -302,9 +469,12 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     const int8_t* cells = apply_filters(out, map, o, in.cells ? in.cells : map.cells.data());
     if (o.median || o.smooth) out.times.filter = micros_since(t1);
 
+    const auto t_origin = clock_type::now();
     choose_origin(out, map, o, cells);
+    out.times.origin = micros_since(t_origin);
 
-    out.storage.resize(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+    out.storage =
+        big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};
@@ -324,9 +494,9 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     }
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};
 
-    const auto t = clock_type::now();
-    run_graph(out);
-    out.times.graph = micros_since(t);
+    const uint64_t fixed = run_memory_bytes(map.width, map.height, o);
+    const uint64_t budget = max_memory_bytes(o);
+    out.times.graph = run_graph(out, budget > fixed ? budget - fixed : 0);
   } catch (const pipeline_problem& p) {
     if (why) *why = p.code;
     return R::failure(o.map_path + ": " + p.what);

@@ -1,8 +1,10 @@
 #ifndef TOPOGRID_HOST_CLI_OPTIONS_H
 #define TOPOGRID_HOST_CLI_OPTIONS_H
-// The command line (`topogrid --help`; docs/design.md, "The command line and files"), parsed into values, not yet into pixels:
-// which unit a length is in depends on the map (metres for a YAML map unless --px), and so do
-// the defaults left empty here (pipeline.h resolves them by input kind).
+// The command line (`topogrid --help`; docs/design.md, "The command line and files"), parsed into values, not
+// yet into pixels: which unit a length is in depends on the map (metres for a YAML map unless --px), and so
+// do the defaults left empty here (pipeline.h resolves them by input kind).
+#include <stdint.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -38,6 +40,7 @@ struct cli_options {
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
+  uint64_t max_memory_bytes = 0;  // --max-memory; 0 = the default (default_max_memory_bytes)
   bool help = false;
   bool version = false;
 

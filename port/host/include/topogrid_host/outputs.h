@@ -1,7 +1,7 @@
 #ifndef TOPOGRID_HOST_OUTPUTS_H
 #define TOPOGRID_HOST_OUTPUTS_H
-// What `topogrid` writes: the graph JSON and the vEDM dump (docs/design.md, "The command line and files"), and the
-// pictures (SVG with an embedded PNG raster, and PNG).
+// What `topogrid` writes: the graph JSON and the vEDM dump (docs/design.md, "The command line and files"),
+// and the pictures (SVG with an embedded PNG raster, and PNG).
 #include <string>
 #include <vector>
 

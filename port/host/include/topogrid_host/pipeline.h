@@ -12,6 +12,7 @@
 #include "topogrid/params.h"
 #include "topogrid/status.h"
 #include "topogrid/workspace.h"
+#include "topogrid_host/big_buffer.h"
 #include "topogrid_host/cli_options.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/result.h"
@@ -23,11 +24,12 @@ namespace topogrid_host {
 uint32_t length_to_half_px(double px);
 
 struct step_times_us {
+  int64_t origin = 0;     // choosing the wavefront origin
   int64_t filter = 0;     // step 1 (0 when off)
   int64_t wavefront = 0;  // step 3 / 3' (binarization, step 2, is inside it)
   int64_t vedm = 0;       // step 4
   int64_t edges = 0;      // step 5
-  int64_t graph = 0;      // steps 6-10
+  int64_t graph = 0;      // steps 6-10, build_graph alone (without allocating its pools)
 };
 
 struct pipeline_output {
@@ -47,7 +49,7 @@ struct pipeline_output {
   bool origin_was_default = false;
   topogrid::graph_params graph_params;
   std::vector<int8_t> cells;  // the grid step 1 made; empty without step 1 (the input is read in place)
-  std::vector<topogrid::cell<int16_t>> storage;
+  big_buffer<topogrid::cell<int16_t>> storage;
   topogrid::workspace<int16_t>
       ws;  // points into storage (a move keeps the buffer); int8 runs are widened into it
   std::vector<topogrid::graph_vertex> vertices;
@@ -55,8 +57,18 @@ struct pipeline_output {
   std::vector<topogrid::graph_pixel> pixels;
   topogrid::graph_result graph;
   bool truncated = false;
+  bool memory_full = false;  // truncated because the pools could not grow within --max-memory
+  uint64_t pool_bytes = 0;   // the graph pools of the last build_graph
   step_times_us times;
 };
+
+// Memory a run on a width x height map holds at its peak, graph pools aside (they grow within
+// what is left, pipeline.cpp): the map's cells, the workspace, the filters' grids, and the
+// outputs asked for (the vEDM dump, the pictures' rasters and their encodings).
+uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o);
+// --max-memory's default: half the machine's RAM (or of the container's cgroup limit, when lower).
+uint64_t default_max_memory_bytes();
+uint64_t max_memory_bytes(const cli_options& o);
 
 // The integer width of the core's workspace for steps 3-5 (design.md: int16, or int8 as on a
 // small MCU, whose zone box must fit in 128 x 128). An int8 run is widened into the int16
