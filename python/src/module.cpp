@@ -57,22 +57,13 @@ int64_t steady_ns() {
       .count();
 }
 
-// extract()'s leaves= and merge= onto the command line's options. This branch's cli_options
-// has neither field and the graph module has no leaf rule: the behaviour it has (no merging)
-// is accepted, anything else is refused. With the graph module's leaf_rule and the options'
-// `leaves` and `merge` fields, the body is:
-//   if (leaves) o.leaves = *leaves == "paper" ? topogrid::leaf_rule::paper : topogrid::leaf_rule::robot;
-//   if (merge) o.merge = *merge;
+// extract()'s leaves= and merge= onto the command line's options (--leaves, --merge /
+// --no-merge); None keeps the command line's default (cli_options::merging()). The Python layer
+// has checked the values.
 void apply_graph_options(cli_options& o, const std::optional<std::string>& leaves,
                          std::optional<bool> merge) {
-  (void)o;
-  const char* refused = leaves ? "leaves=: this build's graph module has no leaf rule (only leaves=None)"
-                        : merge && *merge ? "merge=True: this build's command line has no --merge"
-                                          : nullptr;
-  if (refused) {
-    PyErr_SetString(PyExc_NotImplementedError, refused);
-    throw py::error_already_set();
-  }
+  if (leaves) o.leaves = *leaves == "paper" ? topogrid::leaf_rule::paper : topogrid::leaf_rule::robot;
+  if (merge) o.merge = *merge;
 }
 
 py::tuple load(const std::string& path) {
@@ -249,16 +240,33 @@ py::array_t<uint8_t> flags(const run_state& s) {
 }
 
 py::dict counts(const run_state& s) {
+  const topogrid::graph_result& g = s.out.graph;
   py::dict d;
   d["reached"] = s.out.ws.reached;
   d["seeds"] = s.out.ws.seeds;
   d["edge_pixels"] = s.out.ws.edges;
-  d["skeleton_components"] = s.out.graph.skeleton_components;
-  d["kept_pixels"] = s.out.graph.kept_pixels;
-  d["components"] = s.out.graph.components;
-  d["cycles"] = s.out.graph.cycles;
-  d["vertices"] = s.out.graph.vertex_count;
-  d["edges"] = s.out.graph.edge_count;
+  d["skeleton_components"] = g.skeleton_components;
+  d["kept_pixels"] = g.kept_pixels;
+  d["vertex_pixels"] = g.vertex_pixels;
+  d["segments"] = g.segments;
+  d["pruned_dangling"] = g.pruned_dangling;
+  d["pruned_self_loops"] = g.pruned_self_loops;
+  d["loops_kept"] = g.loops_kept;
+  d["pruned_multi"] = g.pruned_multi;
+  d["pruned_leaves"] = g.pruned_leaves;
+  d["dropped_fragments"] = g.dropped_fragments;
+  d["merged_vertices"] = g.merged_vertices;
+  d["components"] = g.components;
+  d["cycles"] = g.cycles;
+  d["vertices"] = g.vertex_count;
+  d["edges"] = g.edge_count;
+  d["pixels"] = g.pixel_count;
+  // Peak pool use (what a firmware's static pools must hold; docs/graph.md).
+  d["vertices_used"] = g.vertices_used;
+  d["edges_used"] = g.edges_used;
+  d["pixels_used"] = g.pixels_used;
+  d["vertex_pixels_used"] = g.vertex_pixels_used;
+  d["queue_used"] = g.queue_used;
   return d;
 }
 
@@ -270,6 +278,8 @@ py::dict params(const run_state& s) {
   d["egvg_px"] = p.egvg_distance_half_px ? py::cast(p.egvg_distance_half_px / 2.0) : py::none();
   d["wavefront"] = !p.all_occupied;
   d["unknown"] = p.binarize.unknown == topogrid::unknown_policy::occupied ? "occupied" : "free";
+  d["leaves"] = s.out.graph_params.leaves == topogrid::leaf_rule::paper ? "paper" : "robot";
+  d["merge"] = s.out.graph_params.merge_degree2;
   d["workspace"] = s.int8_mode ? "int8" : "int16";
   return d;
 }
@@ -327,6 +337,10 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly(
           "origin_px",
           [](const run_state& s) { return std::make_tuple(s.out.params.origin_x, s.out.params.origin_y); })
+      .def_property_readonly("map_origin",
+                             [](const run_state& s) {
+                               return std::make_tuple(s.map->origin_x, s.map->origin_y, s.map->origin_yaw);
+                             })
       .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
       .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
       .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; })

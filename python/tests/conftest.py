@@ -5,10 +5,12 @@ build); without it, build/python/bin/topogrid, then build/host/bin/topogrid are 
 """
 
 import json
+import math
 import os
 import pathlib
 import subprocess
 
+import numpy as np
 import pytest
 
 ROOT = pathlib.Path(__file__).resolve().parents[2]
@@ -58,3 +60,49 @@ def graph_lists(text: str) -> dict:
     """The "vertices" and "edges" lists of a graph JSON, re-serialised for exact comparison."""
     doc = json.loads(text)
     return {key: json.dumps(doc[key]) for key in ("vertices", "edges")}
+
+
+# The rounding of the graph outputs (README, "Outputs"; the JSON, node-link and GraphML print the
+# same digits): pixel positions and lengths are multiples of 1/16 px and print exactly (4
+# decimals), clearances (square roots) to 0.01 px, metres to the decimals that resolve 1/16 px.
+# The package's arrays keep full precision; rounding them this way gives the files' numbers.
+Q4_DECIMALS = 4
+ROOT_DECIMALS = 2
+
+
+def metre_decimals(resolution: float) -> int:
+    """Decimals that resolve 1/16 px in metres: 3 at 0.05 m/px, 2 at 1 m/px."""
+    return min(12, max(0, math.ceil(-math.log10(resolution / 16.0) - 1e-9)))
+
+
+def output_decimals(name: str, resolution) -> "int | None":
+    """The decimals an output prints attribute `name` with; None: printed exactly (integers, the
+    map's own numbers, pixel polylines)."""
+    metres = name.endswith("_m") or name in ("wx", "wy", "wavefront_origin_wx", "wavefront_origin_wy")
+    if name == "weight":
+        metres = resolution is not None
+    if metres:
+        return metre_decimals(resolution)
+    if name in ("clearance_px", "min_clearance_px"):
+        return ROOT_DECIMALS
+    if name in ("x", "y", "length_px", "weight"):
+        return Q4_DECIMALS
+    if name == "robot_radius_px":
+        return 1
+    return None
+
+
+def assert_rounds_to(ours, theirs, decimals, what=""):
+    """`ours` (a number, an array or nested lists, full precision) printed with `decimals` reads
+    back as the output's `theirs`; exactly equal when decimals is None."""
+    if isinstance(ours, np.ndarray):
+        ours = ours.tolist()
+    if isinstance(ours, (list, tuple)):
+        assert isinstance(theirs, (list, tuple)) and len(ours) == len(theirs), what
+        for o, t in zip(ours, theirs):
+            assert_rounds_to(o, t, decimals, what)
+        return
+    if decimals is None or isinstance(ours, (bool, int)) or isinstance(ours, str) or ours is None:
+        assert ours == theirs, f"{what}: {ours!r} != {theirs!r}"
+        return
+    assert float(f"{ours:.{decimals}f}") == theirs, f"{what}: {ours!r} to {decimals} decimals != {theirs!r}"

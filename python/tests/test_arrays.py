@@ -1,5 +1,7 @@
 """How arrays are read: int8 C-contiguous in place, the rest converted (or refused)."""
 
+import json
+
 import numpy as np
 import pytest
 
@@ -56,15 +58,38 @@ def test_a_bool_mask_is_free_space(house):
         topogrid.extract(free, 4, copy=False)
 
 
-def test_a_grey_image_follows_the_plain_pgm_thresholds():
-    # occ = 1 - v/255; occupied above 0.65, free below 0.196, unknown between (ROS's 205).
-    grey = np.array([[0, 89, 90, 205, 206, 255]], dtype=np.uint8)
-    grid = np.repeat(grey, 3, axis=0)
-    g = topogrid.extract(grid, 1, origin=(5, 1))
-    json_text = g.to_json()
-    assert '"width": 6' in json_text
-    cells = topogrid._core.grey_to_occupancy(grid)
-    assert cells[0].tolist() == [100, 100, -1, -1, 0, 0]
+def test_a_grey_image_follows_the_plain_pgm_thresholds(tmp_path, cli):
+    # A uint8 array is read as the command line reads a plain PGM: occ = 1 - v/255, occupied
+    # above 0.65, free below 0.196, unknown between (ROS's 205); and a plain image's defaults
+    # (README, "Defaults by input kind"): unknown cells free, range min(w, h).
+    row = np.array([[0, 89, 90, 205, 206, 255]], dtype=np.uint8)
+    assert topogrid._core.grey_to_occupancy(row)[0].tolist() == [100, 100, -1, -1, 0, 0]
+    grey = np.full((60, 60), 255, np.uint8)
+    grey[0, :] = grey[-1, :] = 0
+    grey[:, 0] = grey[:, -1] = 89  # still a wall
+    grey[25:35, 25:35] = 90  # an unknown pillar
+    grey[50, 10:20] = 205  # an unknown wall piece
+    grey[5:55, 45] = 206  # free
+    pgm = tmp_path / "room.pgm"
+    pgm.write_bytes(b"P5\n60 60\n255\n" + grey.tobytes())  # written here, not by topogrid
+    assert np.array_equal(topogrid.load_map(pgm).cells, topogrid._core.grey_to_occupancy(grey))
+
+    def without_file(text):
+        doc = json.loads(text)
+        del doc["map"]["file"]
+        return doc
+
+    cycles = {}
+    for unknown in (None, "occupied"):
+        flags = ["--unknown", unknown] if unknown else []
+        g = topogrid.extract(grey, 2, origin=(10, 10), unknown=unknown)
+        doc = without_file(g.to_json())
+        assert doc == without_file(cli.json_text(str(pgm), "--robot-radius", "2", "--origin", "10,10", *flags))
+        assert doc["params"]["unknown"] == (unknown or "free") and doc["params"]["range_px"] == 60
+        assert ("unknown" in doc["defaults"]) == (unknown is None) and "range" in doc["defaults"]
+        cycles[unknown] = g.counts["cycles"]
+    # Free, the unknown cells leave one room; occupied, the pillar and the wall piece are obstacles.
+    assert cycles == {None: 0, "occupied": 2}
 
 
 def test_other_integer_arrays_are_converted_when_they_hold_occupancy_values(house):

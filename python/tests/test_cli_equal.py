@@ -6,7 +6,7 @@ import numpy as np
 import pytest
 
 import topogrid
-from conftest import MAPS, ROBOT_RADIUS_M, YAML_MAPS, graph_lists
+from conftest import MAPS, ROBOT_RADIUS_M, YAML_MAPS, assert_rounds_to, graph_lists, metre_decimals, output_decimals
 
 
 @pytest.mark.parametrize("yaml", YAML_MAPS, ids=lambda p: p.stem)
@@ -19,23 +19,34 @@ def test_every_bundled_map_gives_the_command_lines_json(yaml, cli):
 
 @pytest.mark.parametrize("yaml", YAML_MAPS, ids=lambda p: p.stem)
 def test_numpy_arrays_hold_the_jsons_values(yaml, cli):
+    # The arrays keep full precision; the JSON rounds (README, "Outputs"): every JSON number is
+    # the array's value rounded to the documented decimals, pixel positions and lengths exactly.
     doc = json.loads(cli.json_text(str(yaml), "--robot-radius", str(ROBOT_RADIUS_M)))
     g = topogrid.extract(topogrid.load_map(str(yaml)), ROBOT_RADIUS_M)
-    v, e = g.vertices, g.edges
-    assert len(v) == len(doc["vertices"]) and len(e) == len(doc["edges"])
-    for name in ("x", "y", "wx", "wy", "clearance_px", "degree"):
-        if name in doc["vertices"][0]:
-            assert getattr(v, name).tolist() == [jv[name] for jv in doc["vertices"]], name
-    for name in ("a", "b", "length_px", "min_clearance_px"):
-        if name in doc["edges"][0]:
-            assert getattr(e, name).tolist() == [je[name] for je in doc["edges"]], name
+    v, e, res = g.vertices, g.edges, g.resolution
+    assert res is not None and len(v) == len(doc["vertices"]) and len(e) == len(doc["edges"])
+    vertex_keys = ("id", "x", "y", "clearance_px", "clearance_m", "degree", "wx", "wy")
+    edge_keys = ("id", "a", "b", "length_px", "length_m", "min_clearance_px", "min_clearance_m")
+    assert set(doc["vertices"][0]) == set(vertex_keys)
+    assert set(doc["edges"][0]) == set(edge_keys) | {"pixels", "wx", "wy"}
+    for name in vertex_keys:
+        assert_rounds_to(getattr(v, name), [jv[name] for jv in doc["vertices"]], output_decimals(name, res), name)
+    for name in edge_keys:
+        assert_rounds_to(getattr(e, name), [je[name] for je in doc["edges"]], output_decimals(name, res), name)
+    for arrays, key, name in ((v, "vertices", "x"), (v, "vertices", "y"), (e, "edges", "length_px")):
+        # Multiples of 1/16 px: the JSON holds them exactly.
+        assert getattr(arrays, name).tolist() == [j[name] for j in doc[key]], name
+    md = metre_decimals(res)
     for i, je in enumerate(doc["edges"]):
         assert e.pixels(i).tolist() == je["pixels"]
-        if "wx" in je:
-            assert e.world(i)[:, 0].tolist() == je["wx"] and e.world(i)[:, 1].tolist() == je["wy"]
-    res = g.resolution
+        assert_rounds_to(e.world(i)[:, 0], je["wx"], md, f"edge {i} wx")
+        assert_rounds_to(e.world(i)[:, 1], je["wy"], md, f"edge {i} wy")
+    # The metre twins are the pixel values times the resolution, unrounded.
     assert np.array_equal(e.length_m, e.length_px * res)
     assert np.array_equal(v.clearance_m, v.clearance_px * res)
+    assert np.array_equal(v.clearance_px, np.sqrt(np.rint(v.clearance_px**2)))  # roots of integers
+    wx, wy = topogrid.load_map(str(yaml)).pixel_to_world(v.x, v.y)
+    assert np.array_equal(v.wx, wx) and np.array_equal(v.wy, wy)
 
 
 OPTION_CASES = {
@@ -47,6 +58,10 @@ OPTION_CASES = {
     "largest": (dict(keep="largest"), ["--keep", "largest"]),
     "all_occupied": (dict(all_occupied=True), ["--all-occupied"]),
     "filters": (dict(median=3, smooth=5), ["--median", "3", "--smooth", "5"]),
+    "leaves_paper": (dict(leaves="paper"), ["--leaves", "paper"]),
+    "leaves_paper_merge": (dict(leaves="paper", merge=True), ["--leaves", "paper", "--merge"]),
+    "leaves_robot_merge": (dict(leaves="robot", merge=True), ["--leaves", "robot", "--merge"]),
+    "no_merge": (dict(merge=False), ["--no-merge"]),
 }
 
 

@@ -119,10 +119,3 @@ def test_a_world_frame_is_needed_for_world_coordinates():
     with pytest.raises(ValueError):
         g.edges.world(0)
 
-
-def test_leaf_rule_and_merging_are_refused_until_the_command_line_has_them(house):
-    # This build's command line has neither --leaves nor --merge (docs/python.md).
-    for kwargs in (dict(leaves="robot"), dict(leaves="paper"), dict(merge=True)):
-        with pytest.raises(NotImplementedError):
-            topogrid.extract(house, 0.2, **kwargs)
-    assert topogrid.extract(house, 0.2, merge=False).to_json() == topogrid.extract(house, 0.2).to_json()

@@ -9,7 +9,7 @@ import numpy as np
 import pytest
 
 import topogrid
-from conftest import MAPS
+from conftest import MAPS, assert_rounds_to, output_decimals
 
 
 @pytest.fixture(scope="module")
@@ -46,43 +46,55 @@ def test_shortest_paths_are_in_metres(depot):
     first = nxg.get_edge_data(path[0], path[1])
     first = next(iter(first.values())) if nxg.is_multigraph() else first
     assert len(first["pixels"]) >= 1
-    assert first["world"].shape == first["pixels"].shape
+    assert first["polyline_m"].shape == first["polyline_px"].shape == (first["pixel_count"], 2)
+    assert np.array_equal(first["polyline_m"], g.edges.world(first["id"]))
 
 
 def test_nodes_and_edges_carry_the_jsons_attributes(depot):
+    # Full precision in networkx, rounded in the JSON (README, "Outputs").
     m, g = depot
     nxg = g.to_networkx()
     doc = json.loads(g.to_json())
+    res = m.resolution
     assert nxg.number_of_nodes() == len(doc["vertices"]) and nxg.number_of_edges() == len(doc["edges"])
     for jv in doc["vertices"]:
         n = nxg.nodes[jv["id"]]
         for key, value in jv.items():
             if key != "id":
-                assert n[key] == value, key
+                assert_rounds_to(n[key], value, output_decimals(key, res), key)
         assert n["pos"] == (n["wx"], n["wy"])
         assert n["degree"] == nxg.degree(jv["id"])
     assert nxg.graph["resolution"] == m.resolution and nxg.graph["status"] == "ok"
+    assert nxg.graph["origin_px"] == tuple(doc["origin_px"])
     for je in doc["edges"]:
         d = nxg.edges[je["a"], je["b"], je["id"]] if nxg.is_multigraph() else nxg.edges[je["a"], je["b"]]
         for key, value in je.items():
-            if key in ("a", "b"):
-                continue
-            ours = d[key]
-            assert (ours.tolist() if isinstance(ours, np.ndarray) else ours) == value, key
+            if key not in ("a", "b"):
+                assert_rounds_to(d[key], value, output_decimals(key, res), key)
 
 
 def test_the_graph_equals_the_command_lines_node_link_file(depot, cli):
+    # Every attribute of the --nodelink file (graph, nodes, edges), with the file's value once
+    # rounded as the file rounds it.
     m, g = depot
     data = json.loads(cli.run(str(MAPS / "nav2_depot.yaml"), "--robot-radius", "0.25", outputs=("nodelink",))["nodelink"])
     expected = nx.node_link_graph(data, link="edges")
     ours = g.to_networkx()
+    res = m.resolution
     assert expected.is_multigraph() and ours.number_of_nodes() == expected.number_of_nodes()
+    assert ours.number_of_edges() == expected.number_of_edges()
+    assert expected.graph["weight_unit"] == "m"
+    for key, value in expected.graph.items():
+        assert_rounds_to(ours.graph[key], value, output_decimals(key, res), f"graph {key}")
     for n, attrs in expected.nodes(data=True):
         for key, value in attrs.items():
-            assert ours.nodes[n][key] == value, key
-    theirs = sorted((min(u, v), max(u, v), d["id"], d["length_px"]) for u, v, d in expected.edges(data=True))
-    mine = sorted((min(u, v), max(u, v), d["id"], d["length_px"]) for u, v, d in ours.edges(data=True))
-    assert mine == theirs
+            assert_rounds_to(ours.nodes[n][key], value, output_decimals(key, res), f"node {n} {key}")
+    by_id = {d["id"]: (u, v, d) for u, v, d in ours.edges(data=True)}
+    for u, v, d in expected.edges(data=True):
+        ou, ov, od = by_id[d["id"]]
+        assert {ou, ov} == {u, v}
+        for key, value in d.items():
+            assert_rounds_to(od[key], value, output_decimals(key, res), f"edge {d['id']} {key}")
 
 
 def test_parallel_edges_make_a_multigraph_and_pixel_graphs_weigh_pixels():

@@ -220,9 +220,13 @@ class Graph:
     """The result of extract(): the graph, the skeleton and the run's counts.
 
     ``vertices`` and ``edges`` hold numpy arrays; ``status`` is ``"ok"`` or ``"truncated"``
-    (a pool was full: the graph is valid but incomplete); ``counts`` the run's counts (reached
-    pixels, seeds, skeleton pixels, components, cycles), ``params`` the pixel parameters the
-    core ran with, ``times_us`` the per-step times. ``to_json()`` is the command line's JSON.
+    (a pool was full: the graph is valid but incomplete); ``counts`` the run's counts (the
+    core's reached pixels, seeds, skeleton pixels, and the graph module's graph_result: what
+    steps 6-10 found, pruned, dropped and merged, the final vertices/edges/pixels and the
+    peak pool use ``*_used``; docs/python.md lists them), ``params`` the pixel parameters and
+    graph rules the run used (robot_radius_px, range_px, egvg_px, wavefront, unknown, leaves,
+    merge, workspace), ``times_us`` the per-step times. ``to_json()`` is the command line's
+    JSON (rounded as the README's "Outputs" says; the arrays keep full precision).
     """
 
     #: The skeleton passes half a pixel right of and below the listed pixels (README).
@@ -260,6 +264,7 @@ class Graph:
             world_coords=e.get("world"),
         )
         self.origin_px: Tuple[int, int] = tuple(run.origin_px)
+        self._map_origin: Tuple[float, float, float] = tuple(run.map_origin)
         self.origin_default: bool = bool(run.origin_default)
         self.truncated: bool = bool(run.truncated)
         self.status: str = "truncated" if self.truncated else "ok"
@@ -322,12 +327,17 @@ class Graph:
         """The graph as networkx: a Graph, or a MultiGraph (keys = edge ids) when two edges join
         the same two vertices.
 
-        Nodes are vertex ids with x, y, clearance_px, degree, pos (and wx, wy, clearance_m
-        with a resolution); pos is (wx, wy) in metres with a resolution, else (x, y) in
-        pixels. Edges carry id, weight (length_m with a resolution, else length_px),
-        length_px, min_clearance_px (and the _m twins), pixels ((k, 2) array) and, with a
-        resolution, world ((k, 2) metres) and the JSON's wx, wy (its two columns). The graph's attributes: width, height, resolution,
-        origin_px, robot_radius_px, pixel_offset, status.
+        The attributes are those of the command line's ``--nodelink`` file (README, "Outputs"),
+        at full precision (the file rounds them; docs/python.md), plus the JSON's names.
+        Nodes (vertex ids): x, y, clearance_px, degree, pos (and wx, wy, clearance_m with a
+        resolution); pos is (wx, wy) in metres with a resolution, else (x, y) in pixels.
+        Edges: id, weight (length_m with a resolution, else length_px), length_px,
+        min_clearance_px (and the _m twins), pixel_count, polyline_px ((k, 2) int32, also
+        named pixels as in the JSON) and, with a resolution, polyline_m ((k, 2) metres) and
+        its columns wx, wy (the JSON's). The polylines are views of ``edges``' arrays.
+        The graph: width, height, resolution, map_origin_x/_y/_yaw, wavefront_origin_x_px/_y_px
+        (and _wx/_wy), origin_px (the JSON's name for the wavefront origin), robot_radius_px
+        (and _m), weight_unit ("m" or "px"), pixel_offset, status.
         """
         import networkx as nx
 
@@ -335,16 +345,22 @@ class Graph:
         pairs = [(min(a, b), max(a, b)) for a, b in zip(e.a.tolist(), e.b.tolist())]
         multi = len(set(pairs)) != len(pairs)
         g = nx.MultiGraph() if multi else nx.Graph()
-        g.graph.update(
-            width=self.width,
-            height=self.height,
-            resolution=self.resolution,
-            origin_px=self.origin_px,
-            robot_radius_px=self.params["robot_radius_px"],
-            pixel_offset=self.pixel_offset,
-            status=self.status,
-        )
         world = self.resolution is not None
+        res = self.resolution
+        ox, oy = self.origin_px
+        g.graph.update(width=self.width, height=self.height, resolution=res)
+        if world:
+            mx, my, myaw = self._map_origin
+            g.graph.update(map_origin_x=mx, map_origin_y=my, map_origin_yaw=myaw)
+        g.graph.update(wavefront_origin_x_px=ox, wavefront_origin_y_px=oy, origin_px=self.origin_px)
+        if world:
+            wox, woy = _pixel_to_world(res, self._map_origin, self.height, ox, oy)
+            g.graph.update(wavefront_origin_wx=float(wox), wavefront_origin_wy=float(woy))
+        g.graph["robot_radius_px"] = self.params["robot_radius_px"]
+        if world:
+            g.graph["robot_radius_m"] = self.params["robot_radius_px"] * res
+        g.graph.update(weight_unit="m" if world else "px", pixel_offset=self.pixel_offset, status=self.status)
+
         for i in range(len(v)):
             attrs = dict(x=float(v.x[i]), y=float(v.y[i]), clearance_px=float(v.clearance_px[i]), degree=int(v.degree[i]))
             if world:
@@ -354,20 +370,23 @@ class Graph:
                 attrs["pos"] = (attrs["x"], attrs["y"])
             g.add_node(i, **attrs)
         for i in range(len(e)):
+            line_px = e.pixels(i)
             attrs = dict(
                 id=i,
                 length_px=float(e.length_px[i]),
                 min_clearance_px=float(e.min_clearance_px[i]),
-                pixels=e.pixels(i),
+                pixel_count=len(line_px),
+                polyline_px=line_px,
+                pixels=line_px,
             )
             if world:
-                world_line = e.world(i)
+                line_m = e.world(i)
                 attrs.update(
                     length_m=float(e.length_m[i]),
                     min_clearance_m=float(e.min_clearance_m[i]),
-                    world=world_line,
-                    wx=world_line[:, 0],
-                    wy=world_line[:, 1],
+                    polyline_m=line_m,
+                    wx=line_m[:, 0],
+                    wy=line_m[:, 1],
                 )
             attrs["weight"] = attrs["length_m"] if world else attrs["length_px"]
             if multi:
@@ -480,8 +499,12 @@ def extract(
     keep: "nearest", "largest" or "all" skeleton components (step 6).
     all_occupied: step 3' (every occupied pixel is a seed) instead of the wavefront.
     median, smooth: step 1 filters, kernel 3 or 5.
-    leaves, merge: dead-end rule ("robot" or "paper") and step 10's merging of degree-2
-        chains; None keeps the command line's default.
+    leaves: step 10's dead-end rule, "robot" (default: dead ends shorter than the robot's
+        size are dropped, and so are fragments the robot drives straight past) or "paper"
+        (every dead end the paper's steps leave); the command line's --leaves.
+    merge: step 10's merging of degree-2 chains into one edge (--merge / --no-merge); None
+        (default) merges with leaves="robot" and not with leaves="paper", so leaves="paper"
+        alone gives the paper's graph.
     workspace: "int16" (default) or "int8", the core's workspace width for steps 3-5 (int8 as
         small MCUs run it: the reached zone must fit in 128 x 128 pixels).
 
