@@ -30,7 +30,7 @@ def nearest_vertex(x, y):
     return int(np.argmin(np.hypot(v.wx - x, v.wy - y)))
 
 
-start, goal = nearest_vertex(-4.0, -3.5), nearest_vertex(4.5, 3.0)
+start, goal = nearest_vertex(-4.0, -3.5), nearest_vertex(6.5, 2.5)
 path = nx.shortest_path(G, start, goal, weight="weight")
 metres = nx.shortest_path_length(G, start, goal, weight="weight")
 print(f"path {start} -> {goal}: {len(path) - 1} edges, {metres:.2f} m")
@@ -47,7 +47,7 @@ for i in range(len(g.edges)):
 for u, w_ in zip(path, path[1:]):
     data = G.get_edge_data(u, w_)
     best = min(data.values(), key=lambda d: d["weight"]) if G.is_multigraph() else data
-    ax.plot(best["world"][:, 0], best["world"][:, 1], color="tab:red", lw=3)
+    ax.plot(best["polyline_m"][:, 0], best["polyline_m"][:, 1], color="tab:red", lw=3)
 ax.scatter(v.wx, v.wy, s=14, c=v.degree, cmap="viridis", zorder=3, label="vertices (colour: degree)")
 ax.scatter(v.wx[[start, goal]], v.wy[[start, goal]], s=80, marker="*", color="tab:red", zorder=4)
 ax.set_xlim(-7.5, 9)

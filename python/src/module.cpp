@@ -342,6 +342,7 @@ PYBIND11_MODULE(_core, m) {
                                return std::make_tuple(s.map->origin_x, s.map->origin_y, s.map->origin_yaw);
                              })
       .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
+      .def_property_readonly("defaults", [](const run_state& s) { return defaulted_settings(s.out); })
       .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
       .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; })
       .def_property_readonly("cpu_ns", [](const run_state& s) { return s.cpu_ns; })

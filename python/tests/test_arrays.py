@@ -87,6 +87,7 @@ def test_a_grey_image_follows_the_plain_pgm_thresholds(tmp_path, cli):
         assert doc == without_file(cli.json_text(str(pgm), "--robot-radius", "2", "--origin", "10,10", *flags))
         assert doc["params"]["unknown"] == (unknown or "free") and doc["params"]["range_px"] == 60
         assert ("unknown" in doc["defaults"]) == (unknown is None) and "range" in doc["defaults"]
+        assert list(g.defaults) == doc["defaults"]
         cycles[unknown] = g.counts["cycles"]
     # Free, the unknown cells leave one room; occupied, the pillar and the wall piece are obstacles.
     assert cycles == {None: 0, "occupied": 2}

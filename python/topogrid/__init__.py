@@ -266,6 +266,9 @@ class Graph:
         self.origin_px: Tuple[int, int] = tuple(run.origin_px)
         self._map_origin: Tuple[float, float, float] = tuple(run.map_origin)
         self.origin_default: bool = bool(run.origin_default)
+        #: The settings chosen by input kind, not by the caller ("origin", "range", "unknown"),
+        #: as the JSON's "defaults" (README, "Defaults by input kind").
+        self.defaults: Tuple[str, ...] = tuple(run.defaults)
         self.truncated: bool = bool(run.truncated)
         self.status: str = "truncated" if self.truncated else "ok"
         self.counts: dict = run.counts()
