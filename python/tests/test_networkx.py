@@ -73,17 +73,18 @@ def test_nodes_and_edges_carry_the_jsons_attributes(depot):
                 assert_rounds_to(d[key], value, output_decimals(key, res), key)
 
 
-def test_the_graph_equals_the_command_lines_node_link_file(depot, cli):
+@pytest.mark.parametrize("name, radius", [("nav2_depot.yaml", "0.25"), ("intel_lab.pgm", "4")])
+def test_the_graph_equals_the_command_lines_node_link_file(name, radius, cli):
     # Every attribute of the --nodelink file (graph, nodes, edges), with the file's value once
-    # rounded as the file rounds it.
-    m, g = depot
-    data = json.loads(cli.run(str(MAPS / "nav2_depot.yaml"), "--robot-radius", "0.25", outputs=("nodelink",))["nodelink"])
+    # rounded as the file rounds it; in metres on a YAML map, in pixels on a plain image.
+    m = topogrid.load_map(MAPS / name)
+    ours = topogrid.extract(m, float(radius)).to_networkx()
+    data = json.loads(cli.run(str(MAPS / name), "--robot-radius", radius, outputs=("nodelink",))["nodelink"])
     expected = nx.node_link_graph(data, link="edges")
-    ours = g.to_networkx()
     res = m.resolution
     assert expected.is_multigraph() and ours.number_of_nodes() == expected.number_of_nodes()
-    assert ours.number_of_edges() == expected.number_of_edges()
-    assert expected.graph["weight_unit"] == "m"
+    assert ours.number_of_edges() == expected.number_of_edges() > 0
+    assert expected.graph["weight_unit"] == ("px" if res is None else "m")
     for key, value in expected.graph.items():
         assert_rounds_to(ours.graph[key], value, output_decimals(key, res), f"graph {key}")
     for n, attrs in expected.nodes(data=True):
