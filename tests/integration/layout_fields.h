@@ -22,6 +22,11 @@
   F(topogrid_params, unknown_policy) \
   F(topogrid_params, keep) \
   F(topogrid_params, merge_degree2) \
+  F(topogrid_params, leaves) \
+  F(topogrid_params, loop_min_chain) \
+  F(topogrid_params, max_touched) \
+  F(topogrid_params, cluster_l1) \
+  F(topogrid_params, cluster_l1_off_axis) \
   S(topogrid_params) \
   F(topogrid_workspace, width) \
   F(topogrid_workspace, height) \
@@ -65,7 +70,20 @@
   F(topogrid_graph, pixel_count) \
   F(topogrid_graph, components) \
   F(topogrid_graph, cycles) \
+  F(topogrid_graph, skeleton_components) \
+  F(topogrid_graph, kept_pixels) \
+  F(topogrid_graph, vertex_pixels) \
+  F(topogrid_graph, segments) \
+  F(topogrid_graph, pruned_dangling) \
+  F(topogrid_graph, pruned_self_loops) \
   F(topogrid_graph, loops_kept) \
+  F(topogrid_graph, pruned_multi) \
+  F(topogrid_graph, pruned_leaves) \
+  F(topogrid_graph, dropped_fragments) \
+  F(topogrid_graph, merged_vertices) \
+  F(topogrid_graph, vertices_used) \
+  F(topogrid_graph, edges_used) \
+  F(topogrid_graph, pixels_used) \
   F(topogrid_graph, vertex_pixels_used) \
   F(topogrid_graph, queue_used) \
   F(topogrid_graph, truncated) \

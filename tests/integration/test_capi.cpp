@@ -68,6 +68,44 @@ topogrid_params c_params() {
   return p;
 }
 
+// The C++ graph parameters of a C run with D = `robot_radius_half_px`: the library's defaults
+// with the robot radius given, as the command line sets them (C's defaults must be these).
+topogrid::graph_params cpp_graph_params(topogrid::keep_mode keep, bool merge, topogrid::leaf_rule leaves,
+                                        uint32_t robot_radius_half_px) {
+  topogrid::graph_params gp;
+  gp.keep = keep;
+  gp.merge_degree2 = merge;
+  gp.leaves = leaves;
+  gp.robot_radius_half_px = robot_radius_half_px;
+  return gp;
+}
+
+// Every count of graph_result against its C twin (the pointers are compared by the callers).
+void same_counts(const topogrid::graph_result& cpp, const topogrid_graph& c) {
+  LONGS_EQUAL(cpp.vertex_count, c.vertex_count);
+  LONGS_EQUAL(cpp.edge_count, c.edge_count);
+  LONGS_EQUAL(cpp.pixel_count, c.pixel_count);
+  LONGS_EQUAL(cpp.components, c.components);
+  LONGS_EQUAL(cpp.cycles, c.cycles);
+  LONGS_EQUAL(cpp.skeleton_components, c.skeleton_components);
+  LONGS_EQUAL(cpp.kept_pixels, c.kept_pixels);
+  LONGS_EQUAL(cpp.vertex_pixels, c.vertex_pixels);
+  LONGS_EQUAL(cpp.segments, c.segments);
+  LONGS_EQUAL(cpp.pruned_dangling, c.pruned_dangling);
+  LONGS_EQUAL(cpp.pruned_self_loops, c.pruned_self_loops);
+  LONGS_EQUAL(cpp.loops_kept, c.loops_kept);
+  LONGS_EQUAL(cpp.pruned_multi, c.pruned_multi);
+  LONGS_EQUAL(cpp.pruned_leaves, c.pruned_leaves);
+  LONGS_EQUAL(cpp.dropped_fragments, c.dropped_fragments);
+  LONGS_EQUAL(cpp.merged_vertices, c.merged_vertices);
+  LONGS_EQUAL(cpp.vertices_used, c.vertices_used);
+  LONGS_EQUAL(cpp.edges_used, c.edges_used);
+  LONGS_EQUAL(cpp.pixels_used, c.pixels_used);
+  LONGS_EQUAL(cpp.vertex_pixels_used, c.vertex_pixels_used);
+  LONGS_EQUAL(cpp.queue_used, c.queue_used);
+  LONGS_EQUAL(cpp.truncated ? 1 : 0, c.truncated);
+}
+
 // The same run through the C++ API, with pools as the C API would carve for `bytes`.
 struct cpp_run {
   topogrid_test::owned_workspace<int16_t> ws{80, 50};
@@ -79,7 +117,9 @@ struct cpp_run {
       : pools(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue) {
     status = topogrid::extract_skeleton(g.view(), topogrid_test::params_at(8, 8, 80, 4), ws.ws);
     if (status == topogrid::status::ok)
-      status = topogrid::build_graph(ws.ws, topogrid::graph_params(), pools.view(), result);
+      status = topogrid::build_graph(
+          ws.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4),
+          pools.view(), result);
   }
 };
 
@@ -140,38 +180,47 @@ std::vector<uint8_t> same_skeleton(const topogrid_grid& grid, const topogrid::gr
   return flags;
 }
 
-// The graph of `p` through the C API and through the C++ API with `keep`/`merge`.
+// The graph of `p` through the C API and through the C++ API with `gp`.
 struct both_graphs {
   topogrid_graph c;
   topogrid::graph_result cpp;
   std::vector<topogrid_vertex> c_vertices;
+  std::vector<topogrid_edge> c_edges;
 };
 
-both_graphs same_graph(const drawn_grid& g, const topogrid_params& p, topogrid::keep_mode keep, bool merge) {
+// Steps 3-5 with `skeleton_p`, then steps 6-10 with `p` (the one call when they are the same).
+both_graphs same_graph_after(const drawn_grid& g, const topogrid_params& skeleton_p, const topogrid_params& p,
+                             const topogrid::graph_params& gp) {
   const topogrid_grid grid = c_grid(g);
   c_storage st(TOPOGRID_WORKSPACE_BYTES_INT16(g.width, g.height),
                TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(g.width, g.height));
   topogrid_workspace ws;
   both_graphs out;
-  STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
-                                         st.pools.data(), st.pool_bytes(), &ws, &out.c));
+  if (&skeleton_p == &p) {
+    STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
+                                           st.pools.data(), st.pool_bytes(), &ws, &out.c));
+  } else {
+    STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &skeleton_p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
+                                           nullptr, 0, &ws, nullptr));
+    STATUS_EQUAL(TOPOGRID_OK,
+                 topogrid_build_graph(&ws, &p, st.pools.data(), st.pool_bytes(), nullptr, &out.c));
+  }
   out.c_vertices.assign(out.c.vertices, out.c.vertices + out.c.vertex_count);
+  out.c_edges.assign(out.c.edges, out.c.edges + out.c.edge_count);
   const topogrid_pool_sizes s = topogrid_pool_sizes_for_bytes(g.width, g.height, st.pool_bytes());
   topogrid_test::owned_workspace<int16_t> w(g.width, g.height);
   topogrid_test::owned_pools pools(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
-  STATUS_EQUAL(status::ok, topogrid::extract_skeleton(g.view(), cpp_params(p), w.ws));
-  topogrid::graph_params gp;
-  gp.keep = keep;
-  gp.merge_degree2 = merge;
+  STATUS_EQUAL(status::ok, topogrid::extract_skeleton(g.view(), cpp_params(skeleton_p), w.ws));
   STATUS_EQUAL(status::ok, topogrid::build_graph(w.ws, gp, pools.view(), out.cpp));
-  LONGS_EQUAL(out.cpp.vertex_count, out.c.vertex_count);
-  LONGS_EQUAL(out.cpp.edge_count, out.c.edge_count);
-  LONGS_EQUAL(out.cpp.pixel_count, out.c.pixel_count);
-  LONGS_EQUAL(out.cpp.components, out.c.components);
-  LONGS_EQUAL(out.cpp.cycles, out.c.cycles);
+  same_counts(out.cpp, out.c);
   MEMCMP_EQUAL(pools.vertices.data(), out.c.vertices, out.c.vertex_count * sizeof(topogrid_vertex));
   MEMCMP_EQUAL(pools.edges.data(), out.c.edges, out.c.edge_count * sizeof(topogrid_edge));
+  MEMCMP_EQUAL(pools.pixels.data(), out.c.pixels, out.c.pixel_count * sizeof(topogrid_pixel));
   return out;
+}
+
+both_graphs same_graph(const drawn_grid& g, const topogrid_params& p, const topogrid::graph_params& gp) {
+  return same_graph_after(g, p, p, gp);
 }
 
 }  // namespace
@@ -337,14 +386,7 @@ TEST(capi, one_call_gives_the_cpp_graph_bit_for_bit) {
   CHECK_EQUAL(ref.ws.ws.edges, ws.edge_pixels);
   CHECK_EQUAL(ref.ws.ws.box.x0, ws.box_x0);
   CHECK_EQUAL(ref.ws.ws.box.y1, ws.box_y1);
-  CHECK_EQUAL(ref.result.vertex_count, graph.vertex_count);
-  CHECK_EQUAL(ref.result.edge_count, graph.edge_count);
-  CHECK_EQUAL(ref.result.pixel_count, graph.pixel_count);
-  CHECK_EQUAL(ref.result.components, graph.components);
-  CHECK_EQUAL(ref.result.cycles, graph.cycles);
-  CHECK_EQUAL(ref.result.loops_kept, graph.loops_kept);
-  CHECK_EQUAL(ref.result.vertex_pixels_used, graph.vertex_pixels_used);
-  CHECK_EQUAL(ref.result.queue_used, graph.queue_used);
+  same_counts(ref.result, graph);
   LONGS_EQUAL(0, graph.truncated);
   MEMCMP_EQUAL(ref.pools.vertices.data(), graph.vertices, graph.vertex_count * sizeof(topogrid_vertex));
   MEMCMP_EQUAL(ref.pools.edges.data(), graph.edges, graph.edge_count * sizeof(topogrid_edge));
@@ -462,6 +504,29 @@ TEST(capi, default_params_are_the_occupancy_grid_ones) {
   LONGS_EQUAL(0, p.egvg_distance_half_px);
   LONGS_EQUAL(0, p.robot_radius_half_px);
   LONGS_EQUAL(0, p.range_px);
+  // Steps 6-10: the C++ library's defaults (robot leaves, no merging), pinned.
+  const topogrid::graph_params cpp;
+  LONGS_EQUAL(TOPOGRID_LEAVES_ROBOT, p.leaves);
+  LONGS_EQUAL(static_cast<int>(cpp.leaves), p.leaves);
+  LONGS_EQUAL(cpp.merge_degree2 ? 1 : 0, p.merge_degree2);
+  LONGS_EQUAL(static_cast<int>(cpp.keep), p.keep);
+  LONGS_EQUAL(12, p.loop_min_chain);
+  LONGS_EQUAL(8, p.max_touched);
+  LONGS_EQUAL(3, p.cluster_l1);
+  LONGS_EQUAL(4, p.cluster_l1_off_axis);
+  LONGS_EQUAL(cpp.loop_min_chain, p.loop_min_chain);
+  LONGS_EQUAL(cpp.max_touched, p.max_touched);
+  LONGS_EQUAL(cpp.cluster_l1, p.cluster_l1);
+  LONGS_EQUAL(cpp.cluster_l1_off_axis, p.cluster_l1_off_axis);
+  topogrid_params lo;
+  memset(&lo, 0x5A, sizeof lo);
+  topogrid_log_odds_params(&lo);  // the same graph defaults
+  LONGS_EQUAL(TOPOGRID_LEAVES_ROBOT, lo.leaves);
+  LONGS_EQUAL(0, lo.merge_degree2);
+  LONGS_EQUAL(12, lo.loop_min_chain);
+  LONGS_EQUAL(8, lo.max_touched);
+  LONGS_EQUAL(3, lo.cluster_l1);
+  LONGS_EQUAL(4, lo.cluster_l1_off_axis);
   topogrid_default_params(nullptr);  // no crash
   topogrid_log_odds_params(nullptr);
 }
@@ -517,12 +582,15 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   p.range_px = 200;
   p.all_occupied = 1;           // both rooms are in the zone
   p.robot_radius_half_px = 12;  // D = 6 px: the corner spurs go, the ring round the pillar stays
+  const topogrid::leaf_rule robot = topogrid::leaf_rule::robot;
   p.keep = TOPOGRID_KEEP_ALL;
-  const both_graphs all = same_graph(g, p, topogrid::keep_mode::all, false);
+  const both_graphs all = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::all, false, robot, 12));
   p.keep = TOPOGRID_KEEP_NEAREST;
-  const both_graphs nearest = same_graph(g, p, topogrid::keep_mode::nearest, false);
+  const both_graphs nearest =
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::nearest, false, robot, 12));
   p.keep = TOPOGRID_KEEP_LARGEST;
-  const both_graphs largest = same_graph(g, p, topogrid::keep_mode::largest, false);
+  const both_graphs largest =
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, false, robot, 12));
   // Three different answers: the small room, the large one, both.
   CHECK(all.c.components >= 2);
   LONGS_EQUAL(1, nearest.c.components);
@@ -531,7 +599,8 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   LONGS_EQUAL(0, nearest.c.cycles);
   CHECK(all.c.vertex_count > largest.c.vertex_count);
   p.merge_degree2 = 1;
-  const both_graphs merged = same_graph(g, p, topogrid::keep_mode::largest, true);
+  const both_graphs merged =
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, true, robot, 12));
   for (const topogrid_vertex& v : largest.c_vertices) LONGS_EQUAL(2, v.degree);  // the ring, split by step 9
   CHECK(merged.c.vertex_count < largest.c.vertex_count);
 }
@@ -670,4 +739,184 @@ TEST(capi, a_c_compiler_lays_out_every_record_as_the_library_does) {
   LONGS_EQUAL(20, sizeof(topogrid_vertex));
   LONGS_EQUAL(24, sizeof(topogrid_edge));
   LONGS_EQUAL(4, sizeof(topogrid_pixel));
+}
+
+TEST(capi, leaf_constants_are_the_abi) {
+  LONGS_EQUAL(0, TOPOGRID_LEAVES_ROBOT);
+  LONGS_EQUAL(1, TOPOGRID_LEAVES_PAPER);
+  LONGS_EQUAL(static_cast<int>(topogrid::leaf_rule::robot), TOPOGRID_LEAVES_ROBOT);
+  LONGS_EQUAL(static_cast<int>(topogrid::leaf_rule::paper), TOPOGRID_LEAVES_PAPER);
+  LONGS_EQUAL(8, TOPOGRID_GRAPH_MAX_TOUCHED);
+  LONGS_EQUAL(8, TOPOGRID_GRAPH_MAX_CLUSTER_L1);
+  LONGS_EQUAL(topogrid::graph_max_touched, TOPOGRID_GRAPH_MAX_TOUCHED);
+  LONGS_EQUAL(topogrid::graph_max_cluster_l1, TOPOGRID_GRAPH_MAX_CLUSTER_L1);
+}
+
+TEST(capi, leaf_rules_and_the_robot_radius_equal_the_cpp_ones) {
+  const drawn_grid g = two_rooms();
+  const topogrid::keep_mode nearest = topogrid::keep_mode::nearest;
+  topogrid_params p = c_params();  // D = 2 px
+  const both_graphs robot = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot, 4));
+  CHECK(robot.c.pruned_leaves > 0);  // the rooms' corner spurs
+  CHECK(robot.c.vertices_used > robot.c.vertex_count);
+  p.leaves = TOPOGRID_LEAVES_PAPER;
+  const both_graphs paper = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::paper, 4));
+  LONGS_EQUAL(0, paper.c.pruned_leaves);
+  CHECK(paper.c.vertex_count > robot.c.vertex_count);
+  LONGS_EQUAL(robot.c.cycles, paper.c.cycles);  // only dead ends go
+  p.robot_radius_half_px = 0;                   // the paper's rule does not need D
+  const both_graphs paper_no_d =
+      same_graph_after(g, c_params(), p, cpp_graph_params(nearest, false, topogrid::leaf_rule::paper, 0));
+  LONGS_EQUAL(paper.c.vertex_count, paper_no_d.c.vertex_count);
+  LONGS_EQUAL(paper.c.edge_count, paper_no_d.c.edge_count);
+  // The graph step takes D from the parameters it is given: the skeleton of D = 2 px judged
+  // with D = 20 px loses one more dead end, as in C++ with graph_params::robot_radius_half_px = 40.
+  p = c_params();
+  p.robot_radius_half_px = 40;
+  const both_graphs wider =
+      same_graph_after(g, c_params(), p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot, 40));
+  LONGS_EQUAL(robot.c.kept_pixels, wider.c.kept_pixels);  // the same skeleton
+  LONGS_EQUAL(robot.c.pruned_leaves + 1, wider.c.pruned_leaves);
+  LONGS_EQUAL(robot.c.vertex_count - 1, wider.c.vertex_count);
+}
+
+TEST(capi, graph_parameters_out_of_range_are_refused) {
+  const drawn_grid g = two_rooms();
+  const topogrid_params base = c_params();
+  c_skeleton c(c_grid(g), base);
+  STATUS_EQUAL(TOPOGRID_OK, c.status);
+  std::vector<uint64_t> pools(
+      static_cast<size_t>(TOPOGRID_WORDS(TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50))));
+  const size_t bytes = pools.size() * 8;
+  auto build = [&](const topogrid_params& q) {
+    topogrid_graph graph;
+    memset(&graph, 0x5A, sizeof graph);
+    const topogrid_status s = topogrid_build_graph(&c.ws, &q, pools.data(), bytes, nullptr, &graph);
+    if (s < 0) LONGS_EQUAL(0, graph.vertex_count);  // a refusal leaves an empty graph
+    return s;
+  };
+  STATUS_EQUAL(TOPOGRID_OK, build(base));
+  topogrid_params p = base;
+  p.robot_radius_half_px = 0;  // the robot rule needs D
+  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
+  p.robot_radius_half_px = 1;
+  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
+  p.robot_radius_half_px = 65536;
+  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
+  p.robot_radius_half_px = 65535;
+  STATUS_EQUAL(TOPOGRID_OK, build(p));
+  p.robot_radius_half_px = 0;
+  p.leaves = TOPOGRID_LEAVES_PAPER;
+  STATUS_EQUAL(TOPOGRID_OK, build(p));
+  p = base;
+  p.leaves = 2;
+  STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, build(p));
+  p = base;
+  p.keep = 3;
+  STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, build(p));
+  // Each threshold reaches the core's range check: just inside is accepted, just outside not.
+  const struct {
+    uint32_t loop_min_chain, max_touched, cluster_l1, cluster_l1_off_axis;
+    topogrid_status expected;
+  } cases[] = {
+      {6, 8, 3, 4, TOPOGRID_OK},
+      {5, 8, 3, 4, TOPOGRID_BAD_ARGUMENT},
+      {12, 2, 3, 4, TOPOGRID_OK},
+      {12, 1, 3, 4, TOPOGRID_BAD_ARGUMENT},
+      {12, 9, 3, 4, TOPOGRID_BAD_ARGUMENT},
+      {12, 8, 8, 8, TOPOGRID_OK},
+      {12, 8, 5, 4, TOPOGRID_BAD_ARGUMENT},
+      {12, 8, 3, 9, TOPOGRID_BAD_ARGUMENT},
+      {0, 0, 0, 0, TOPOGRID_BAD_ARGUMENT},  // a struct the caller zeroed instead of defaulting
+  };
+  for (const auto& k : cases) {
+    p = base;
+    p.loop_min_chain = k.loop_min_chain;
+    p.max_touched = k.max_touched;
+    p.cluster_l1 = k.cluster_l1;
+    p.cluster_l1_off_axis = k.cluster_l1_off_axis;
+    STATUS_EQUAL(k.expected, build(p));
+  }
+}
+
+TEST(capi, every_graph_threshold_reaches_the_core) {
+  const drawn_grid g = two_rooms();
+  const topogrid_params base = c_params();
+  const topogrid::graph_params cpp_base =
+      cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4);
+  const both_graphs plain = same_graph(g, base, cpp_base);
+  // Each variant gives the C++ graph of the same value, and a different graph from the default.
+  topogrid_params p = base;
+  topogrid::graph_params gp = cpp_base;
+  p.cluster_l1 = gp.cluster_l1 = 1;
+  p.cluster_l1_off_axis = gp.cluster_l1_off_axis = 1;
+  const both_graphs tight = same_graph(g, p, gp);
+  CHECK(tight.c.vertex_count != plain.c.vertex_count);
+  CHECK(tight.c.dropped_fragments > 0);  // the pieces the tighter clusters leave
+  p = base;
+  gp = cpp_base;
+  p.cluster_l1_off_axis = gp.cluster_l1_off_axis = 8;
+  const both_graphs wide = same_graph(g, p, gp);
+  CHECK(wide.c.vertex_count != plain.c.vertex_count);
+  CHECK(wide.c.pruned_self_loops > 0);
+  p = base;
+  gp = cpp_base;
+  p.max_touched = gp.max_touched = 2;  // no segment of this map touches three clusters: same graph
+  LONGS_EQUAL(plain.c.edge_count, same_graph(g, p, gp).c.edge_count);
+  // The ring around the pillar is a loop of one cluster when D = 6 px: a minimum chain longer
+  // than the ring drops it.
+  p = base;
+  p.robot_radius_half_px = 12;
+  gp = cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 12);
+  const both_graphs ring = same_graph(g, p, gp);
+  LONGS_EQUAL(1, ring.c.loops_kept);
+  p.loop_min_chain = gp.loop_min_chain = 200;
+  const both_graphs no_ring = same_graph(g, p, gp);
+  LONGS_EQUAL(0, no_ring.c.loops_kept);
+  LONGS_EQUAL(0, no_ring.c.cycles);
+}
+
+TEST(capi, the_edge_list_past_the_pools_changes_nothing) {
+  const drawn_grid g = two_rooms();
+  const topogrid_params p = c_params();
+  c_skeleton c(c_grid(g), p);
+  STATUS_EQUAL(TOPOGRID_OK, c.status);
+  const uint32_t n = c.ws.edge_pixels;
+  CHECK(n > 0);
+  const topogrid_pool_sizes sizes = topogrid_pool_sizes_for_grid(80, 50);
+  const size_t pool_bytes =
+      topogrid_graph_pool_bytes(sizes.vertices, sizes.edges, sizes.pixels, sizes.vertex_pixels, sizes.queue);
+  LONGS_EQUAL(4u * n, TOPOGRID_EDGE_LIST_BYTES(n));
+  // Three buffers: the pools alone, the pools and a list one entry short, the pools and the list.
+  const size_t tails[3] = {0, static_cast<size_t>(TOPOGRID_EDGE_LIST_BYTES(n - 1)),
+                           static_cast<size_t>(TOPOGRID_EDGE_LIST_BYTES(n))};
+  std::vector<uint64_t> buf[3];
+  topogrid_graph graph[3];
+  for (int i = 0; i < 3; ++i) {
+    buf[i].assign(static_cast<size_t>(TOPOGRID_WORDS(pool_bytes + tails[i])), 0xA5A5A5A5A5A5A5A5u);
+    STATUS_EQUAL(TOPOGRID_OK,
+                 topogrid_build_graph(&c.ws, &p, buf[i].data(), pool_bytes + tails[i], &sizes, &graph[i]));
+  }
+  for (int i = 1; i < 3; ++i) {
+    LONGS_EQUAL(graph[0].vertex_count, graph[i].vertex_count);
+    LONGS_EQUAL(graph[0].edge_count, graph[i].edge_count);
+    LONGS_EQUAL(graph[0].pixel_count, graph[i].pixel_count);
+    LONGS_EQUAL(graph[0].pruned_leaves, graph[i].pruned_leaves);
+    LONGS_EQUAL(graph[0].queue_used, graph[i].queue_used);
+    MEMCMP_EQUAL(graph[0].vertices, graph[i].vertices, graph[0].vertex_count * sizeof(topogrid_vertex));
+    MEMCMP_EQUAL(graph[0].edges, graph[i].edges, graph[0].edge_count * sizeof(topogrid_edge));
+    MEMCMP_EQUAL(graph[0].pixels, graph[i].pixels, graph[0].pixel_count * sizeof(topogrid_pixel));
+  }
+  // One entry short: the tail is not touched. Long enough: it lists every edge pixel in raster order.
+  const unsigned char* short_tail = reinterpret_cast<const unsigned char*>(buf[1].data()) + pool_bytes;
+  for (size_t b = 0; b < tails[1]; ++b) LONGS_EQUAL(0xA5, short_tail[b]);
+  const topogrid_pixel* list = reinterpret_cast<const topogrid_pixel*>(
+      reinterpret_cast<const unsigned char*>(buf[2].data()) + pool_bytes);
+  uint32_t previous = 0;
+  for (uint32_t i = 0; i < n; ++i) {
+    CHECK(topogrid_pixel_flags(&c.ws, list[i].x, list[i].y) & TOPOGRID_FLAG_EDGE);
+    const uint32_t key = static_cast<uint32_t>(list[i].y) * 80u + list[i].x;
+    CHECK(i == 0 || key > previous);
+    previous = key;
+  }
 }

@@ -102,6 +102,12 @@ typedef struct topogrid_grid {
 #define TOPOGRID_KEEP_ALL 0     /* step 6: every skeleton component */
 #define TOPOGRID_KEEP_NEAREST 1 /*         the component nearest the origin */
 #define TOPOGRID_KEEP_LARGEST 2 /*         the component with the most pixels */
+/* Step 10's dead ends (topogrid::leaf_rule; docs/graph.md, "Dead ends"): */
+#define TOPOGRID_LEAVES_ROBOT 0 /* judged by the robot radius D (the default, as in C++) */
+#define TOPOGRID_LEAVES_PAPER 1 /* every dead end steps 5-9 leave stays: the paper's output */
+/* Upper bounds of max_touched and of the two clustering radii (topogrid::graph_max_*). */
+#define TOPOGRID_GRAPH_MAX_TOUCHED 8
+#define TOPOGRID_GRAPH_MAX_CLUSTER_L1 8
 
 typedef struct topogrid_params {
   /* steps 3-5 */
@@ -116,14 +122,25 @@ typedef struct topogrid_params {
   uint8_t has_unknown;
   int16_t unknown_value;
   uint8_t unknown_policy; /* TOPOGRID_UNKNOWN_* */
-  /* steps 6-10 */
+  /* steps 6-10 (topogrid::graph_params; its D is robot_radius_half_px above) */
   uint8_t keep;          /* TOPOGRID_KEEP_* */
   uint8_t merge_degree2; /* 1: merge chains of degree-2 vertices into one edge */
+  uint8_t leaves;        /* TOPOGRID_LEAVES_*; ROBOT judges dead ends by the same D as step 5 */
+  /* Thresholds, with the C++ defaults from topogrid_default_params (a zeroed struct is
+   * refused with TOPOGRID_BAD_ARGUMENT): */
+  uint32_t loop_min_chain;      /* step 9: pixels a loop from a cluster back to itself needs to be
+                                 * kept as a cycle (>= 6; default 12) */
+  uint32_t max_touched;         /* step 9: clusters one segment may touch (2 .. 8; default 8) */
+  uint32_t cluster_l1;          /* step 8: vertex pixels join at L1 <= this on a row or column
+                                 * (default 3, the paper's) */
+  uint32_t cluster_l1_off_axis; /* ... and at L1 <= this otherwise (cluster_l1 .. 8; default 4) */
 } topogrid_params;
 
 /* nav_msgs/OccupancyGrid cells (-1 unknown, 0..100, occupied above 50), unknown = free,
- * keep the nearest component, no merging, plain GVG, wavefront. The origin, range_px and
- * robot_radius_half_px are set to 0: the caller must set them. */
+ * keep the nearest component, no merging, plain GVG, wavefront; dead ends judged by the robot
+ * radius (TOPOGRID_LEAVES_ROBOT) and the graph thresholds of topogrid::graph_params: the C++
+ * library's defaults, so C and C++ give the same graph for the same D. The origin, range_px
+ * and robot_radius_half_px are set to 0: the caller must set them. */
 void topogrid_default_params(topogrid_params* p);
 /* The same for log-odds cells (occupied above 0, no unknown value). */
 void topogrid_log_odds_params(topogrid_params* p);
@@ -196,12 +213,26 @@ typedef struct topogrid_graph {
   uint32_t edge_count;
   const topogrid_pixel* pixels;
   uint32_t pixel_count;
-  uint32_t components;         /* connected components of the graph */
-  uint32_t cycles;             /* independent cycles */
-  uint32_t loops_kept;         /* loops from a vertex back to itself kept as cycles (step 9) */
-  uint32_t vertex_pixels_used; /* peak use of the vertex-pixel pool */
-  uint32_t queue_used;         /* peak use of the queue (size the pools from these) */
-  uint8_t truncated;           /* 1: a pool was full */
+  /* topogrid::graph_result, field for field (meanings in topogrid/graph.h): */
+  uint32_t components;          /* connected components of the graph */
+  uint32_t cycles;              /* independent cycles: edges - vertices + components */
+  uint32_t skeleton_components; /* step 6: 8-connected components of edge pixels */
+  uint32_t kept_pixels;         /* step 6: edge pixels in the kept component(s) */
+  uint32_t vertex_pixels;       /* step 7: detected vertex pixels */
+  uint32_t segments;            /* step 9: edge segments found */
+  uint32_t pruned_dangling;     /* step 9: segments with a free end */
+  uint32_t pruned_self_loops;   /* step 9: short segments from a cluster back to itself */
+  uint32_t loops_kept;          /* step 9: loops from a vertex back to itself kept as cycles */
+  uint32_t pruned_multi;        /* step 9: segments touching three or more clusters */
+  uint32_t pruned_leaves;       /* step 10: dead ends dropped by TOPOGRID_LEAVES_ROBOT */
+  uint32_t dropped_fragments;   /* step 10, LEAVES_ROBOT: components shorter than 2D dropped */
+  uint32_t merged_vertices;     /* step 10: degree-2 vertices removed by merge_degree2 */
+  uint32_t vertices_used;       /* peak use of the vertex, edge and pixel pools (the counts */
+  uint32_t edges_used;          /* above are what step 10's dead ends, fragments and merging */
+  uint32_t pixels_used;         /* left of them) */
+  uint32_t vertex_pixels_used;  /* peak use of the vertex-pixel pool */
+  uint32_t queue_used;          /* peak use of the queue (size the pools from these) */
+  uint8_t truncated;            /* 1: a pool was full */
 } topogrid_graph;
 
 /* Pool capacities carved out of one buffer. */
@@ -214,10 +245,20 @@ topogrid_pool_sizes topogrid_pool_sizes_for_grid(int32_t width, int32_t height);
 /* The largest capacities in the proportions of topogrid_pool_sizes_for_grid that fit `bytes`. */
 topogrid_pool_sizes topogrid_pool_sizes_for_bytes(int32_t width, int32_t height, size_t bytes);
 
+/* Bytes of the optional edge list for a skeleton of `edge_pixels` pixels (ws.edge_pixels). */
+#define TOPOGRID_EDGE_LIST_BYTES(edge_pixels) ((uint64_t)(edge_pixels)*4u)
+
 /* Steps 6-10 on a workspace after step 5. `pool_storage` (bytes long, 8-byte aligned) is
- * split into the pools of `sizes` (NULL: topogrid_pool_sizes_for_bytes). Returns TOPOGRID_OK
- * or TOPOGRID_TRUNCATED (graph valid, incomplete; both >= 0) or an error (< 0, and then
- * `graph` is empty). `graph` points into the pools. */
+ * split into the pools of `sizes` (NULL: topogrid_pool_sizes_for_bytes). When the bytes past
+ * those pools hold TOPOGRID_EDGE_LIST_BYTES(ws->edge_pixels), they become the edge list
+ * (topogrid::graph_pools::edge_list): steps 7-9 then visit the edge pixels instead of scanning
+ * the skeleton's box; same graph, fewer instructions on large grids. With `sizes` NULL the pools
+ * take the whole buffer, so pass sizes to have room for it.
+ * D for the dead ends is p->robot_radius_half_px, the one step 5 ran with: with
+ * TOPOGRID_LEAVES_ROBOT a D outside 2 .. 65535 gives TOPOGRID_BAD_ROBOT_RADIUS; a `leaves`,
+ * `keep` or threshold out of its range gives TOPOGRID_BAD_ARGUMENT. Returns TOPOGRID_OK or
+ * TOPOGRID_TRUNCATED (graph valid, incomplete; both >= 0) or an error (< 0, and then `graph`
+ * is empty). `graph` points into the pools. */
 topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_params* p, void* pool_storage,
                                      size_t bytes, const topogrid_pool_sizes* sizes, topogrid_graph* graph);
 

@@ -68,11 +68,34 @@ static_assert(TOPOGRID_WORKSPACE_BYTES_INT16(3, 5) == topogrid::workspace_bytes<
               "workspace bytes");
 static_assert(TOPOGRID_WORKSPACE_BYTES_INT8(3, 5) == topogrid::workspace_bytes<int8_t>(3, 5),
               "workspace bytes");
-// Step 6's modes have the same numbers on both sides (keep_of still maps them one by one).
+// Step 6's modes and step 10's leaf rules have the same numbers on both sides (keep_of and
+// leaves_of still map them one by one, and refuse other values).
 static_assert(TOPOGRID_KEEP_ALL == static_cast<int>(topogrid::keep_mode::all) &&
                   TOPOGRID_KEEP_NEAREST == static_cast<int>(topogrid::keep_mode::nearest) &&
                   TOPOGRID_KEEP_LARGEST == static_cast<int>(topogrid::keep_mode::largest),
               "keep modes");
+static_assert(TOPOGRID_LEAVES_ROBOT == static_cast<int>(topogrid::leaf_rule::robot) &&
+                  TOPOGRID_LEAVES_PAPER == static_cast<int>(topogrid::leaf_rule::paper),
+              "leaf rules");
+static_assert(TOPOGRID_GRAPH_MAX_TOUCHED == topogrid::graph_max_touched &&
+                  TOPOGRID_GRAPH_MAX_CLUSTER_L1 == topogrid::graph_max_cluster_l1,
+              "graph threshold bounds");
+// graph_params_of copies each graph_params field from a topogrid_params field as wide.
+static_assert(sizeof(topogrid_params::robot_radius_half_px) ==
+                      sizeof(topogrid::graph_params::robot_radius_half_px) &&
+                  sizeof(topogrid_params::loop_min_chain) == sizeof(topogrid::graph_params::loop_min_chain) &&
+                  sizeof(topogrid_params::max_touched) == sizeof(topogrid::graph_params::max_touched) &&
+                  sizeof(topogrid_params::cluster_l1) == sizeof(topogrid::graph_params::cluster_l1) &&
+                  sizeof(topogrid_params::cluster_l1_off_axis) ==
+                      sizeof(topogrid::graph_params::cluster_l1_off_axis),
+              "graph params copy");
+// fill_graph copies every graph_result count: 21 uint32_t and `truncated`. A field added to
+// graph_result changes its size and stops the build here until topogrid_graph has it too.
+static_assert(sizeof(topogrid::graph_result) == 21 * sizeof(uint32_t) + sizeof(uint32_t),
+              "graph_result gained a field: add it to topogrid_graph and fill_graph");
+static_assert(sizeof(topogrid_graph::pruned_leaves) == sizeof(topogrid::graph_result::pruned_leaves) &&
+                  sizeof(topogrid_graph::vertices_used) == sizeof(topogrid::graph_result::vertices_used),
+              "graph counts copy");
 
 bool aligned8(const void* p) {
   return (reinterpret_cast<uintptr_t>(p) & 7u) == 0;
@@ -178,10 +201,36 @@ topogrid::graph_pool_sizes cpp_sizes(const topogrid_pool_sizes& s) {
   return topogrid::graph_pool_sizes{s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue};
 }
 
-topogrid::keep_mode keep_of(uint8_t keep) {
-  if (keep == TOPOGRID_KEEP_ALL) return topogrid::keep_mode::all;
-  if (keep == TOPOGRID_KEEP_LARGEST) return topogrid::keep_mode::largest;
-  return topogrid::keep_mode::nearest;
+// The graph parameters a C caller means by `p`; bad_argument for a keep mode or leaf rule
+// that names none, bad_robot_radius when the robot leaf rule has no valid D (the C++ library
+// would silently drop nothing with D = 0; in C the D of step 5 is always at hand, so a
+// missing one is an error). The thresholds are range-checked by build_graph itself.
+status graph_params_of(const topogrid_params& p, topogrid::graph_params& gp) {
+  gp = topogrid::graph_params();
+  if (p.keep == TOPOGRID_KEEP_ALL)
+    gp.keep = topogrid::keep_mode::all;
+  else if (p.keep == TOPOGRID_KEEP_NEAREST)
+    gp.keep = topogrid::keep_mode::nearest;
+  else if (p.keep == TOPOGRID_KEEP_LARGEST)
+    gp.keep = topogrid::keep_mode::largest;
+  else
+    return status::bad_argument;
+  if (p.leaves == TOPOGRID_LEAVES_ROBOT)
+    gp.leaves = topogrid::leaf_rule::robot;
+  else if (p.leaves == TOPOGRID_LEAVES_PAPER)
+    gp.leaves = topogrid::leaf_rule::paper;
+  else
+    return status::bad_argument;
+  if (gp.leaves == topogrid::leaf_rule::robot &&
+      (p.robot_radius_half_px < 2 || p.robot_radius_half_px > topogrid::max_half_px))
+    return status::bad_robot_radius;
+  gp.merge_degree2 = p.merge_degree2 != 0;
+  gp.robot_radius_half_px = p.robot_radius_half_px;
+  gp.loop_min_chain = p.loop_min_chain;
+  gp.max_touched = p.max_touched;
+  gp.cluster_l1 = p.cluster_l1;
+  gp.cluster_l1_off_axis = p.cluster_l1_off_axis;
+  return status::ok;
 }
 
 void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r, topogrid_graph& g) {
@@ -193,7 +242,20 @@ void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r,
   g.pixel_count = r.pixel_count;
   g.components = r.components;
   g.cycles = r.cycles;
+  g.skeleton_components = r.skeleton_components;
+  g.kept_pixels = r.kept_pixels;
+  g.vertex_pixels = r.vertex_pixels;
+  g.segments = r.segments;
+  g.pruned_dangling = r.pruned_dangling;
+  g.pruned_self_loops = r.pruned_self_loops;
   g.loops_kept = r.loops_kept;
+  g.pruned_multi = r.pruned_multi;
+  g.pruned_leaves = r.pruned_leaves;
+  g.dropped_fragments = r.dropped_fragments;
+  g.merged_vertices = r.merged_vertices;
+  g.vertices_used = r.vertices_used;
+  g.edges_used = r.edges_used;
+  g.pixels_used = r.pixels_used;
   g.vertex_pixels_used = r.vertex_pixels_used;
   g.queue_used = r.queue_used;
   g.truncated = r.truncated ? 1u : 0u;
@@ -234,7 +296,15 @@ void topogrid_default_params(topogrid_params* p) {
   p->has_unknown = 1;
   p->unknown_value = b.unknown_value;
   p->unknown_policy = TOPOGRID_UNKNOWN_FREE;
-  p->keep = TOPOGRID_KEEP_NEAREST;
+  // Steps 6-10: the C++ library's defaults, taken from graph_params itself so they cannot drift.
+  const topogrid::graph_params g;
+  p->keep = static_cast<uint8_t>(g.keep);
+  p->merge_degree2 = g.merge_degree2 ? 1u : 0u;
+  p->leaves = static_cast<uint8_t>(g.leaves);
+  p->loop_min_chain = g.loop_min_chain;
+  p->max_touched = g.max_touched;
+  p->cluster_l1 = g.cluster_l1;
+  p->cluster_l1_off_axis = g.cluster_l1_off_axis;
 }
 
 void topogrid_log_odds_params(topogrid_params* p) {
@@ -334,12 +404,20 @@ topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_para
     if (s.vertices == 0 || s.edges == 0 || s.pixels == 0 || s.vertex_pixels == 0 || s.queue == 0)
       return pool_storage == nullptr ? TOPOGRID_BAD_ARGUMENT : TOPOGRID_BUFFER_TOO_SMALL;
   }
+  topogrid::graph_params gp;
+  const status params_ok = graph_params_of(*p, gp);
+  if (params_ok != status::ok) return to_c(params_ok);
   topogrid::graph_pools pools;
   const status carved = topogrid::carve_graph_pools(pool_storage, bytes, s, pools);
   if (carved != status::ok) return to_c(carved);
-  topogrid::graph_params gp;
-  gp.keep = keep_of(p->keep);
-  gp.merge_degree2 = p->merge_degree2 != 0;
+  // The bytes past the pools, when they hold one entry per edge pixel: the optional edge list.
+  // (graph_pool_bytes is a multiple of 4, so the list is aligned; it is <= bytes here.)
+  const size_t used = topogrid::graph_pool_bytes(s);
+  if ((bytes - used) / sizeof(topogrid::graph_pixel) >= ws->edge_pixels && ws->edge_pixels > 0) {
+    pools.edge_list =
+        reinterpret_cast<topogrid::graph_pixel*>(static_cast<unsigned char*>(pool_storage) + used);
+    pools.max_edge_list = ws->edge_pixels;
+  }
   topogrid::graph_result r;
   const topogrid_status st =
       with_workspace(ws, [&](auto& w) { return topogrid::build_graph(w, gp, pools, r); });
