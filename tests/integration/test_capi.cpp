@@ -189,21 +189,23 @@ struct both_graphs {
 };
 
 // Steps 3-5 with `skeleton_p`, then steps 6-10 with `p` (the one call when they are the same).
+// Pools of `pool_bytes` (0: TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID) on both sides; `expected` is
+// the status both must return.
 both_graphs same_graph_after(const drawn_grid& g, const topogrid_params& skeleton_p, const topogrid_params& p,
-                             const topogrid::graph_params& gp) {
+                             const topogrid::graph_params& gp, uint64_t pool_bytes = 0,
+                             topogrid_status expected = TOPOGRID_OK) {
   const topogrid_grid grid = c_grid(g);
   c_storage st(TOPOGRID_WORKSPACE_BYTES_INT16(g.width, g.height),
-               TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(g.width, g.height));
+               pool_bytes != 0 ? pool_bytes : TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(g.width, g.height));
   topogrid_workspace ws;
   both_graphs out;
   if (&skeleton_p == &p) {
-    STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
-                                           st.pools.data(), st.pool_bytes(), &ws, &out.c));
+    STATUS_EQUAL(expected, topogrid_run(&grid, &p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
+                                        st.pools.data(), st.pool_bytes(), &ws, &out.c));
   } else {
     STATUS_EQUAL(TOPOGRID_OK, topogrid_run(&grid, &skeleton_p, TOPOGRID_INT16, st.ws.data(), st.ws_bytes(),
                                            nullptr, 0, &ws, nullptr));
-    STATUS_EQUAL(TOPOGRID_OK,
-                 topogrid_build_graph(&ws, &p, st.pools.data(), st.pool_bytes(), nullptr, &out.c));
+    STATUS_EQUAL(expected, topogrid_build_graph(&ws, &p, st.pools.data(), st.pool_bytes(), nullptr, &out.c));
   }
   out.c_vertices.assign(out.c.vertices, out.c.vertices + out.c.vertex_count);
   out.c_edges.assign(out.c.edges, out.c.edges + out.c.edge_count);
@@ -211,7 +213,7 @@ both_graphs same_graph_after(const drawn_grid& g, const topogrid_params& skeleto
   topogrid_test::owned_workspace<int16_t> w(g.width, g.height);
   topogrid_test::owned_pools pools(s.vertices, s.edges, s.pixels, s.vertex_pixels, s.queue);
   STATUS_EQUAL(status::ok, topogrid::extract_skeleton(g.view(), cpp_params(skeleton_p), w.ws));
-  STATUS_EQUAL(status::ok, topogrid::build_graph(w.ws, gp, pools.view(), out.cpp));
+  STATUS_EQUAL(expected, static_cast<int>(topogrid::build_graph(w.ws, gp, pools.view(), out.cpp)));
   same_counts(out.cpp, out.c);
   MEMCMP_EQUAL(pools.vertices.data(), out.c.vertices, out.c.vertex_count * sizeof(topogrid_vertex));
   MEMCMP_EQUAL(pools.edges.data(), out.c.edges, out.c.edge_count * sizeof(topogrid_edge));
@@ -219,8 +221,9 @@ both_graphs same_graph_after(const drawn_grid& g, const topogrid_params& skeleto
   return out;
 }
 
-both_graphs same_graph(const drawn_grid& g, const topogrid_params& p, const topogrid::graph_params& gp) {
-  return same_graph_after(g, p, p, gp);
+both_graphs same_graph(const drawn_grid& g, const topogrid_params& p, const topogrid::graph_params& gp,
+                       uint64_t pool_bytes = 0, topogrid_status expected = TOPOGRID_OK) {
+  return same_graph_after(g, p, p, gp, pool_bytes, expected);
 }
 
 }  // namespace
@@ -720,6 +723,17 @@ TEST(capi, full_pools_give_a_valid_truncated_graph) {
     CHECK(graph.edges[i].a < graph.vertex_count && graph.edges[i].b < graph.vertex_count);
     CHECK(graph.edges[i].first_pixel + graph.edges[i].pixel_count <= graph.pixel_count);
   }
+  // The same pools in C++ give the same truncated graph, count for count.
+  topogrid_test::owned_workspace<int16_t> w(80, 50);
+  topogrid_test::owned_pools cpp_pools(tiny.vertices, tiny.edges, tiny.pixels, tiny.vertex_pixels,
+                                       tiny.queue);
+  STATUS_EQUAL(status::ok, topogrid::extract_skeleton(g.view(), cpp_params(p), w.ws));
+  topogrid::graph_result r;
+  STATUS_EQUAL(status::truncated,
+               topogrid::build_graph(
+                   w.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4),
+                   cpp_pools.view(), r));
+  same_counts(r, graph);
 }
 
 TEST(capi, a_c_compiler_lays_out_every_record_as_the_library_does) {
@@ -859,10 +873,23 @@ TEST(capi, every_graph_threshold_reaches_the_core) {
   const both_graphs wide = same_graph(g, p, gp);
   CHECK(wide.c.vertex_count != plain.c.vertex_count);
   CHECK(wide.c.pruned_self_loops > 0);
+  // max_touched matters only for a segment touching three clusters, which none of the drawn
+  // maps has; this random grid with pools too small for it does (both sides truncate alike).
+  topogrid_test::lcg rng{263};
+  drawn_grid noisy(80, 50);
+  noisy.scatter(rng, 40);
+  noisy.rect(6, 6, 10, 10, topogrid_test::kFree);
   p = base;
-  gp = cpp_base;
-  p.max_touched = gp.max_touched = 2;  // no segment of this map touches three clusters: same graph
-  LONGS_EQUAL(plain.c.edge_count, same_graph(g, p, gp).c.edge_count);
+  p.robot_radius_half_px = 2;
+  p.keep = TOPOGRID_KEEP_ALL;
+  gp = cpp_graph_params(topogrid::keep_mode::all, false, topogrid::leaf_rule::robot, 2);
+  const uint64_t bytes = 4 * TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50);
+  const both_graphs eight = same_graph(noisy, p, gp, bytes, TOPOGRID_TRUNCATED);
+  p.max_touched = gp.max_touched = 2;
+  const both_graphs two = same_graph(noisy, p, gp, bytes, TOPOGRID_TRUNCATED);
+  LONGS_EQUAL(1, eight.c.pruned_multi);
+  LONGS_EQUAL(1, two.c.pruned_multi);
+  LONGS_EQUAL(eight.c.edge_count - 1, two.c.edge_count);  // the third cluster's edge is left out
   // The ring around the pillar is a loop of one cluster when D = 6 px: a minimum chain longer
   // than the ring drops it.
   p = base;
