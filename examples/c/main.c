@@ -28,11 +28,14 @@ int main(void) {
   grid.stride = 0;
   grid.cell_type = TOPOGRID_CELLS_INT8;
 
-  topogrid_default_params(&params); /* OccupancyGrid cells, unknown = free, keep nearest */
+  /* OccupancyGrid cells, unknown = free, keep nearest; dead ends judged by the robot radius
+   * (TOPOGRID_LEAVES_ROBOT, as in C++; TOPOGRID_LEAVES_PAPER keeps the paper's every one),
+   * no merging, the C++ library's graph thresholds. */
+  topogrid_default_params(&params);
   params.origin_x = FLOOR_PLAN_ORIGIN_X;
   params.origin_y = FLOOR_PLAN_ORIGIN_Y;
   params.range_px = 96;
-  params.robot_radius_half_px = 4; /* robot radius D = 2 px, in half pixels */
+  params.robot_radius_half_px = 4; /* robot radius D = 2 px, in half pixels (steps 5 and 10) */
 
   status = topogrid_run(&grid, &params, TOPOGRID_INT16, workspace_storage, sizeof workspace_storage,
                         pool_storage, sizeof pool_storage, &ws, &graph);
@@ -51,7 +54,9 @@ int main(void) {
   print_u32(graph.edge_count);
   topogrid_port_write(" edges, ");
   print_u32(graph.cycles);
-  topogrid_port_write(" cycles\n");
+  topogrid_port_write(" cycles, ");
+  print_u32(graph.pruned_leaves);
+  topogrid_port_write(" dead ends dropped\n");
   for (i = 0; i < graph.vertex_count; ++i) {
     const topogrid_vertex* v = &graph.vertices[i];
     topogrid_port_write("vertex ");
