@@ -507,29 +507,27 @@ TEST(capi, default_params_are_the_occupancy_grid_ones) {
   LONGS_EQUAL(0, p.egvg_distance_half_px);
   LONGS_EQUAL(0, p.robot_radius_half_px);
   LONGS_EQUAL(0, p.range_px);
-  // Steps 6-10: the C++ library's defaults (robot leaves, no merging), pinned.
+  // Steps 6-10: the C++ library's defaults (robot leaves, no merging), pinned, in both.
   const topogrid::graph_params cpp;
-  LONGS_EQUAL(TOPOGRID_LEAVES_ROBOT, p.leaves);
-  LONGS_EQUAL(static_cast<int>(cpp.leaves), p.leaves);
-  LONGS_EQUAL(cpp.merge_degree2 ? 1 : 0, p.merge_degree2);
-  LONGS_EQUAL(static_cast<int>(cpp.keep), p.keep);
-  LONGS_EQUAL(12, p.loop_min_chain);
-  LONGS_EQUAL(8, p.max_touched);
-  LONGS_EQUAL(3, p.cluster_l1);
-  LONGS_EQUAL(4, p.cluster_l1_off_axis);
-  LONGS_EQUAL(cpp.loop_min_chain, p.loop_min_chain);
-  LONGS_EQUAL(cpp.max_touched, p.max_touched);
-  LONGS_EQUAL(cpp.cluster_l1, p.cluster_l1);
-  LONGS_EQUAL(cpp.cluster_l1_off_axis, p.cluster_l1_off_axis);
   topogrid_params lo;
   memset(&lo, 0x5A, sizeof lo);
-  topogrid_log_odds_params(&lo);  // the same graph defaults
-  LONGS_EQUAL(TOPOGRID_LEAVES_ROBOT, lo.leaves);
-  LONGS_EQUAL(0, lo.merge_degree2);
-  LONGS_EQUAL(12, lo.loop_min_chain);
-  LONGS_EQUAL(8, lo.max_touched);
-  LONGS_EQUAL(3, lo.cluster_l1);
-  LONGS_EQUAL(4, lo.cluster_l1_off_axis);
+  topogrid_log_odds_params(&lo);
+  for (const topogrid_params* q : {&p, &lo}) {
+    LONGS_EQUAL(TOPOGRID_KEEP_NEAREST, q->keep);
+    LONGS_EQUAL(TOPOGRID_LEAVES_ROBOT, q->leaves);
+    LONGS_EQUAL(0, q->merge_degree2);
+    LONGS_EQUAL(12, q->loop_min_chain);
+    LONGS_EQUAL(8, q->max_touched);
+    LONGS_EQUAL(3, q->cluster_l1);
+    LONGS_EQUAL(4, q->cluster_l1_off_axis);
+    LONGS_EQUAL(static_cast<int>(cpp.keep), q->keep);
+    LONGS_EQUAL(static_cast<int>(cpp.leaves), q->leaves);
+    LONGS_EQUAL(cpp.merge_degree2 ? 1 : 0, q->merge_degree2);
+    LONGS_EQUAL(cpp.loop_min_chain, q->loop_min_chain);
+    LONGS_EQUAL(cpp.max_touched, q->max_touched);
+    LONGS_EQUAL(cpp.cluster_l1, q->cluster_l1);
+    LONGS_EQUAL(cpp.cluster_l1_off_axis, q->cluster_l1_off_axis);
+  }
   topogrid_default_params(nullptr);  // no crash
   topogrid_log_odds_params(nullptr);
 }
