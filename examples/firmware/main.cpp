@@ -44,13 +44,14 @@ int main() {
   params.robot_radius_half_px = 4;  // robot radius D = 2 px, in half pixels
   params.binarize = topogrid::occupancy_grid_binarization();
 
+  topogrid::graph_params graph_params;  // robot leaf rule: dead ends judged by the same D
+  graph_params.robot_radius_half_px = params.robot_radius_half_px;
   topogrid::graph_result graph;
 
   const uint32_t cycles0 = topogrid_port_cycles();
   const uint32_t ticks0 = topogrid_port_ticks();
   topogrid::status s = topogrid::extract_skeleton(grid, params, g_workspace);
-  if (s == topogrid::status::ok)
-    s = topogrid::build_graph(g_workspace, topogrid::graph_params(), g_pools, graph);
+  if (s == topogrid::status::ok) s = topogrid::build_graph(g_workspace, graph_params, g_pools, graph);
   const uint32_t ticks = topogrid_port_ticks() - ticks0;
   const uint32_t cycles = topogrid_port_cycles() - cycles0;
 

@@ -61,7 +61,9 @@ int main(int argc, char** argv) {
   topogrid::graph_pools pools;
   s = topogrid::carve_graph_pools(pool_buffer.data(), pool_buffer.size() * 8u, sizes, pools);
   topogrid::graph_result g;
-  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, topogrid::graph_params(), pools, g);
+  topogrid::graph_params gp;  // the robot leaf rule judges dead ends by the same D
+  gp.robot_radius_half_px = params.robot_radius_half_px;
+  if (s == topogrid::status::ok) s = topogrid::build_graph(ws, gp, pools, g);
   if (s != topogrid::status::ok) {
     fprintf(stderr, "%s: graph: %s\n", argv[1], topogrid::status_name(s));
     return 1;
