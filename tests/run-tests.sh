@@ -7,8 +7,17 @@
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
+known=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32 python)
 presets=("$@")
-[[ ${#presets[@]} -gt 0 ]] || presets=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32 python)
+[[ ${#presets[@]} -gt 0 ]] || presets=("${known[@]}")
+for preset in "${presets[@]}"; do
+  if [[ " ${known[*]} " != *" $preset "* ]]; then
+    sed -n '2,6s/^# \{0,1\}//p' "$0"
+    [[ $preset == -h || $preset == --help ]] && exit 0
+    echo "run-tests: unknown preset '$preset' (one of: ${known[*]})" >&2
+    exit 2
+  fi
+done
 
 # Only the packages the listed presets need (toolchains/install-deps.sh): host builds run the
 # Verilator checks of hls/ (fpga); the host preset also runs the static analysis below (lint);
