@@ -28,7 +28,7 @@ flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -fno-omit-frame-pointer -I"$root/core/skeleton/include" -I"$root/core/graph/include")
 core_src=("$root"/core/skeleton/src/*.cpp)
 graph_src=("$root"/core/graph/src/*.cpp)
-host_src=("$root"/port/host/src/{file_bytes,numbers,atomic_file,pgm,png,occupancy,map_files}.cpp)
+host_src=("$root"/port/host/src/{file_bytes,numbers,atomic_file,pgm,png,occupancy,map_files,big_buffer}.cpp)
 
 build() {
   local t=$1 bin=$out/fuzz_$1

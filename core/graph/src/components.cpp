@@ -58,7 +58,7 @@ void builder<T>::keep_components() {
   edge_list_count_ = 0;
   edge_list_complete_ = pools_.edge_list != nullptr;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
-    if (edge_list_count_ < pools_.max_edge_list)
+    if (pools_.edge_list != nullptr && edge_list_count_ < pools_.max_edge_list)
       pools_.edge_list[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
     else
       edge_list_complete_ = false;

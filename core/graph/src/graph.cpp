@@ -208,8 +208,13 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   if (words > pools_.max_vertex_pixels) return false;  // two uint32_t words per entry: room for both
   // Word k of the two bitmaps: visited = words [0, words), targets = [words, 2 words).
   if (words > res_.vertex_pixels_used) res_.vertex_pixels_used = words;  // pools sized as reported suffice
-  uint32_t* base = &pools_.vertex_pixels[0].key;                         // graph_vertex_pixel is two uint32_t
-  auto word = [base](uint32_t k) -> uint32_t& { return base[k]; };
+  // Word k of the bitmaps is one of the two words of entry k / 2 (read as words, never through a
+  // pointer that walks past one member).
+  graph_vertex_pixel* const entries = pools_.vertex_pixels;
+  auto word = [entries](uint32_t k) -> uint32_t& {
+    graph_vertex_pixel& e = entries[k / 2u];
+    return (k & 1u) ? e.link : e.key;
+  };
   for (uint32_t k = 0; k < 2u * words; ++k) word(k) = 0;
   const int32_t x0 = int32_t(c.x) - radius, y0 = int32_t(c.y) - radius;
   auto index = [&](int32_t x, int32_t y, uint32_t& i) {

@@ -49,7 +49,7 @@ graph_pool_sizes graph_pool_sizes_for_bytes(int32_t width, int32_t height, size_
   // Past 2^40 bytes (more than any pool can address) the capacities clamp anyway; the limit
   // keeps bytes * 1024 and each term times scale inside 64 bits.
   const uint64_t limited = static_cast<uint64_t>(bytes) > (1ull << 40) ? (1ull << 40) : bytes;
-  const uint64_t scale = limited * 1024u / base_bytes;
+  const uint64_t scale = base_bytes ? limited * 1024u / base_bytes : 0u;
   graph_pool_sizes s;
   s.vertices = clamp_u32(base.vertices * scale / 1024u);
   s.edges = clamp_u32(base.edges * scale / 1024u);

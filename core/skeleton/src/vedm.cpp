@@ -113,8 +113,8 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
                                     int32_t n, pending* out) {
   const T none = coord_traits<T>::none;
   for (int32_t k = 0; k < n; ++k, i += dir) {
-    const cell<T>& cur = c[k * dir];
-    const cell<T>* o = other + k * dir;
+    const cell<T>& cur = c[static_cast<ptrdiff_t>(k) * dir];
+    const cell<T>* o = other + static_cast<ptrdiff_t>(k) * dir;
     const bool reached = (cur.flags & flag::reached) != 0;
     best_vector own;
     if (fresh && reached) {
@@ -166,8 +166,9 @@ TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, 
     x = wins ? x + ox : p.x;
     y = wins ? y : p.y;
     n2 = wins ? cn : p.n2;
-    c[k * dir].dx = static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
-    c[k * dir].dy = static_cast<T>(y);
+    c[static_cast<ptrdiff_t>(k) * dir].dx =
+        static_cast<T>(x);  // |x| < box width <= coord_traits<T>::max_box, or none
+    c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<T>(y);
   }
   chain.x = x;
   chain.y = y;

@@ -109,14 +109,16 @@ void check_world_origin(const pipeline_output& out, const occupancy_map& map, co
   if (x < 0 || y < 0 || x >= map.width || y >= map.height) {
     const double res = *map.resolution;
     throw pipeline_problem{at + " is outside the map (x " + metres(map.origin_x) + " .. " +
-                           metres(map.origin_x + map.width * res) + " m, y " + metres(map.origin_y) + " .. " +
-                           metres(map.origin_y + map.height * res) + " m)"};
+                               metres(map.origin_x + map.width * res) + " m, y " + metres(map.origin_y) +
+                               " .. " + metres(map.origin_y + map.height * res) + " m)",
+                           topogrid::status::origin_outside};
   }
   if (topogrid::is_occupied(
           cells[static_cast<size_t>(y) * static_cast<size_t>(map.width) + static_cast<size_t>(x)],
           out.params.binarize))
-    throw pipeline_problem{at + " is on an occupied pixel (" + std::to_string(x) + ", " + std::to_string(y) +
-                           ")"};
+    throw pipeline_problem{
+        at + " is on an occupied pixel (" + std::to_string(x) + ", " + std::to_string(y) + ")",
+        topogrid::status::origin_occupied};
 }
 
 void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_options& o,
@@ -131,8 +133,9 @@ void choose_origin(pipeline_output& out, const occupancy_map& map, const cli_opt
     // Checked as doubles before the conversion: 1e300 has no int64 value.
     if (!within(o.origin_px->x, 0, map.width - 1) || !within(o.origin_px->y, 0, map.height - 1))
       throw pipeline_problem{"origin (" + number_text(o.origin_px->x) + ", " + number_text(o.origin_px->y) +
-                             ") is outside the " + std::to_string(map.width) + "x" +
-                             std::to_string(map.height) + " grid"};
+                                 ") is outside the " + std::to_string(map.width) + "x" +
+                                 std::to_string(map.height) + " grid",
+                             topogrid::status::origin_outside};
     x = static_cast<int64_t>(o.origin_px->x);
     y = static_cast<int64_t>(o.origin_px->y);
   } else {

@@ -11,7 +11,7 @@
 
 namespace topogrid {
 
-#define TOPOGRID_CPP_STATUS(name, NAME, value) name = value,
+#define TOPOGRID_CPP_STATUS(name, NAME, value) name = (value),
 enum class status : int8_t { TOPOGRID_STATUS_LIST(TOPOGRID_CPP_STATUS) };
 #undef TOPOGRID_CPP_STATUS
 
