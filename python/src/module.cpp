@@ -287,6 +287,7 @@ py::dict params(const run_state& s) {
 py::dict times(const run_state& s) {
   const step_times_us& t = s.out.times;
   py::dict d;
+  d["origin_us"] = t.origin;
   d["filter_us"] = t.filter;
   d["wavefront_us"] = t.wavefront;
   d["vedm_us"] = t.vedm;

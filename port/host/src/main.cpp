@@ -170,9 +170,6 @@ int run(int argc, char** argv) {
   result<pipeline_output> ran = run_pipeline(map, o);
   if (!ran.ok()) return fail(ran.error, exit_failure);
   r = std::move(ran.value);
-  if (r.memory_full)
-    fprintf(stderr, "topogrid: %s: graph truncated: its pools reached --max-memory (%llu MiB)\n",
-            o.map_path.c_str(), static_cast<unsigned long long>(mib(budget)));
   for (const std::string& note : run_notes(map, o, r)) fprintf(stderr, "topogrid: %s\n", note.c_str());
 
   // Every output is written whole first, then all are renamed into place: a failure leaves

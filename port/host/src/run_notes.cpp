@@ -67,7 +67,12 @@ std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& 
   if (map.has_world() && map.origin_yaw != 0)
     notes.push_back("warning: " + name + ": the map's origin yaw (" + fixed(map.origin_yaw, 4) +
                     " rad) is ignored: wx, wy are not rotated (as most map_server users do)");
-  if (run.truncated) notes.push_back("warning: " + name + ": graph truncated (a pool was full)");
+  // memory_full implies truncated: the pools could not grow within --max-memory.
+  if (run.memory_full)
+    notes.push_back("warning: " + name + ": graph truncated: its pools reached --max-memory (" +
+                    std::to_string((max_memory_bytes(o) + (uint64_t(1) << 20) - 1) >> 20) + " MiB)");
+  else if (run.truncated)
+    notes.push_back("warning: " + name + ": graph truncated (a pool was full)");
   if (run.vertices.empty()) {
     const double robot_px = run.params.robot_radius_half_px / 2.0;
     const double widest = widest_clearance_px(run);
