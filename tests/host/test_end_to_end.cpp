@@ -248,7 +248,10 @@ TEST(Pictures, PngHasALegendOfEveryColourAndAScaleBarInMetres) {
   CHECK(pic.height > pic.map_height + 40);  // the legend strip below the map
   // Every legend colour stands in the strip, as a swatch of at least 8 x 8 exact pixels
   // (antialiasing touches only the rims).
-  const std::vector<topogrid_host::rgb8> legend = {{235, 130, 30},
+  const std::vector<topogrid_host::rgb8> legend = {{245, 245, 245},  // free
+                                                   {175, 175, 175},  // unknown
+                                                   {35, 35, 35},     // occupied
+                                                   {235, 130, 30},
                                                    {250, 165, 200},
                                                    {225, 70, 150},
                                                    {150, 0, 20},

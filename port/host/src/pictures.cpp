@@ -114,7 +114,11 @@ std::string count_text(const char* what, size_t n) {
 std::vector<legend_entry> legend_entries(const pipeline_output& run) {
   size_t by_degree[5] = {0, 0, 0, 0, 0};
   for (const topogrid::graph_vertex& v : run.vertices) ++by_degree[v.degree < 4 ? v.degree : 4];
+  // The map's own greys first: without them a reader cannot tell unknown from the reached tint.
   std::vector<legend_entry> e = {
+      {legend_entry::square, map_grey(0), "free"},
+      {legend_entry::square, map_grey(-1), "unknown"},
+      {legend_entry::square, map_grey(100), "occupied"},
       {legend_entry::square, tint_reached(free_grey), "reached zone"},
       {legend_entry::square, seed_colour, "seeds"},
       {legend_entry::square, skeleton_colour, "skeleton"},
