@@ -57,15 +57,6 @@ int64_t steady_ns() {
       .count();
 }
 
-// extract()'s leaves= and merge= onto the command line's options (--leaves, --merge /
-// --no-merge); None keeps the command line's default (cli_options::merging()). The Python layer
-// has checked the values.
-void apply_graph_options(cli_options& o, const std::optional<std::string>& leaves,
-                         std::optional<bool> merge) {
-  if (leaves) o.leaves = *leaves == "paper" ? topogrid::leaf_rule::paper : topogrid::leaf_rule::robot;
-  if (merge) o.merge = *merge;
-}
-
 py::tuple load(const std::string& path) {
   result<occupancy_map> r;
   {
@@ -107,13 +98,11 @@ py::array_t<int8_t> grey_to_occupancy(py::array_t<uint8_t, py::array::c_style> g
 
 // Runs the pipeline with the GIL released. Returns (run, "ok", "") or (None, status, message).
 py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>> grid,
-              const std::vector<std::string>& args, bool int8_mode, const std::optional<std::string>& leaves,
-              std::optional<bool> merge) {
+              const std::vector<std::string>& args, bool int8_mode) {
   const result<cli_options> parsed = parse_cli(args);
   if (!parsed.ok()) return py::make_tuple(py::none(), "bad_argument", parsed.error);
   auto state = std::make_unique<run_state>();
   state->options = parsed.value;
-  apply_graph_options(state->options, leaves, merge);
   state->map = map;
   state->int8_mode = int8_mode;
 
@@ -277,8 +266,8 @@ py::dict params(const run_state& s) {
   d["range_px"] = p.range_px;
   d["egvg_px"] = p.egvg_distance_half_px ? py::cast(p.egvg_distance_half_px / 2.0) : py::none();
   d["wavefront"] = !p.all_occupied;
-  d["unknown"] = p.binarize.unknown == topogrid::unknown_policy::occupied ? "occupied" : "free";
-  d["leaves"] = s.out.graph_params.leaves == topogrid::leaf_rule::paper ? "paper" : "robot";
+  d["unknown"] = unknown_policy_name(p.binarize.unknown);
+  d["leaves"] = leaf_rule_name(s.out.graph_params.leaves);
   d["merge"] = s.out.graph_params.merge_degree2;
   d["workspace"] = s.int8_mode ? "int8" : "int16";
   return d;
@@ -353,8 +342,7 @@ PYBIND11_MODULE(_core, m) {
   m.def("load_map", &load, py::arg("path"));
   m.def("array_map", &array_map);
   m.def("grey_to_occupancy", &grey_to_occupancy, py::arg("grey").noconvert());
-  m.def("run", &run, py::arg("map"), py::arg("grid").noconvert(), py::arg("args"), py::arg("int8"),
-        py::arg("leaves"), py::arg("merge"));
+  m.def("run", &run, py::arg("map"), py::arg("grid").noconvert(), py::arg("args"), py::arg("int8"));
   m.attr("NO_VECTOR") = topogrid::coord_traits<int16_t>::none;
   m.attr("FLAG_REACHED") = topogrid::flag::reached;
   m.attr("FLAG_SEED") = topogrid::flag::seed;

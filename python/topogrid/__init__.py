@@ -555,12 +555,16 @@ def extract(
         args += ["--unknown", unknown]
     if keep is not None:
         args += ["--keep", keep]
+    if leaves is not None:
+        args += ["--leaves", leaves]
+    if merge is not None:
+        args.append("--merge" if merge else "--no-merge")
     if median is not None:
         args += ["--median", _number("median", median)]
     if smooth is not None:
         args += ["--smooth", _number("smooth", smooth)]
 
-    run, status, message = _core.run(core_map, cells, args, workspace == "int8", leaves, merge)
+    run, status, message = _core.run(core_map, cells, args, workspace == "int8")
     if run is None:
         if status == "bad_argument":
             status = next((s for o, s in _OPTION_STATUS.items() if message.startswith(o + ":")), status)

@@ -23,6 +23,42 @@ struct usage_error {
   std::string what;
 };
 
+template <typename E>
+struct named {
+  E value;
+  const char* name;
+};
+
+constexpr named<topogrid::unknown_policy> unknown_names[] = {
+    {topogrid::unknown_policy::free, "free"}, {topogrid::unknown_policy::occupied, "occupied"}};
+constexpr named<topogrid::keep_mode> keep_names[] = {{topogrid::keep_mode::nearest, "nearest"},
+                                                     {topogrid::keep_mode::largest, "largest"},
+                                                     {topogrid::keep_mode::all, "all"}};
+constexpr named<topogrid::leaf_rule> leaf_names[] = {{topogrid::leaf_rule::robot, "robot"},
+                                                     {topogrid::leaf_rule::paper, "paper"}};
+
+template <typename E, size_t N>
+const char* name_of(const named<E> (&table)[N], E v) {
+  for (const named<E>& n : table)
+    if (n.value == v) return n.name;
+  return "?";
+}
+
+// Sets `out` from a non-empty `text`, or refuses with the names the option takes.
+template <typename E, size_t N>
+void parse_choice(const char* option, const named<E> (&table)[N], const std::string& text, E& out) {
+  if (text.empty()) return;
+  std::string expected;
+  for (size_t i = 0; i < N; ++i) {
+    if (text == table[i].name) {
+      out = table[i].value;
+      return;
+    }
+    expected += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(table[i].name);
+  }
+  throw usage_error{std::string(option) + ": expected " + expected + ", got '" + text + "'"};
+}
+
 // The whole text must be a finite decimal number.
 double parse_number(const std::string& option, const std::string& text) {
   if (text.empty()) throw usage_error{option + ": missing number"};
@@ -126,28 +162,15 @@ void convert(const raw_options& raw, cli_options& o) {
     o.origin_px = p;
   }
   if (!raw.origin_world.empty()) o.origin_world = parse_pair("--origin-world", raw.origin_world);
-  if (raw.unknown == "free")
-    o.unknown = topogrid::unknown_policy::free;
-  else if (raw.unknown == "occupied")
-    o.unknown = topogrid::unknown_policy::occupied;
-  else if (!raw.unknown.empty())
-    throw usage_error{"--unknown: expected free or occupied, got '" + raw.unknown + "'"};
+  if (!raw.unknown.empty()) {
+    topogrid::unknown_policy u = topogrid::unknown_policy::free;
+    parse_choice("--unknown", unknown_names, raw.unknown, u);
+    o.unknown = u;
+  }
   if (!raw.median.empty()) o.median = parse_kernel("--median", raw.median);
   if (!raw.smooth.empty()) o.smooth = parse_kernel("--smooth", raw.smooth);
-  if (raw.keep == "nearest")
-    o.keep = topogrid::keep_mode::nearest;
-  else if (raw.keep == "largest")
-    o.keep = topogrid::keep_mode::largest;
-  else if (raw.keep == "all")
-    o.keep = topogrid::keep_mode::all;
-  else if (!raw.keep.empty())
-    throw usage_error{"--keep: expected nearest, largest or all, got '" + raw.keep + "'"};
-  if (raw.leaves == "robot")
-    o.leaves = topogrid::leaf_rule::robot;
-  else if (raw.leaves == "paper")
-    o.leaves = topogrid::leaf_rule::paper;
-  else if (!raw.leaves.empty())
-    throw usage_error{"--leaves: expected robot or paper, got '" + raw.leaves + "'"};
+  parse_choice("--keep", keep_names, raw.keep, o.keep);
+  parse_choice("--leaves", leaf_names, raw.leaves, o.leaves);
   if (!raw.max_memory.empty() &&
       (!parse_memory_size(raw.max_memory, o.max_memory_bytes) || o.max_memory_bytes == 0))
     throw usage_error{"--max-memory: expected a size such as 800M or 2G, got '" + raw.max_memory + "'"};
@@ -156,6 +179,16 @@ void convert(const raw_options& raw, cli_options& o) {
 }
 
 }  // namespace
+
+const char* unknown_policy_name(topogrid::unknown_policy u) {
+  return name_of(unknown_names, u);
+}
+const char* keep_mode_name(topogrid::keep_mode k) {
+  return name_of(keep_names, k);
+}
+const char* leaf_rule_name(topogrid::leaf_rule l) {
+  return name_of(leaf_names, l);
+}
 
 const char* cli_version() {
   return "topogrid " TOPOGRID_VERSION;

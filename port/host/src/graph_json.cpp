@@ -19,18 +19,6 @@
 namespace topogrid_host {
 namespace {
 
-const char* keep_name(topogrid::keep_mode k) {
-  switch (k) {
-    case topogrid::keep_mode::all:
-      return "all";
-    case topogrid::keep_mode::nearest:
-      return "nearest";
-    case topogrid::keep_mode::largest:
-      return "largest";
-  }
-  return "nearest";
-}
-
 // Appends `"name":` (after a comma unless first in its object).
 struct json_text {
   std::string out;
@@ -160,9 +148,9 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   }
   j.key("wavefront");
   j.boolean(!run.params.all_occupied);
-  j.text("unknown", run.unknown == topogrid::unknown_policy::free ? "free" : "occupied");
-  j.text("keep", keep_name(o.keep));
-  j.text("leaves", o.leaves == topogrid::leaf_rule::robot ? "robot" : "paper");
+  j.text("unknown", unknown_policy_name(run.unknown));
+  j.text("keep", keep_mode_name(o.keep));
+  j.text("leaves", leaf_rule_name(o.leaves));
   j.key("merge");
   j.boolean(o.merging());
   j.key("median");

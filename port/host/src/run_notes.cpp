@@ -42,9 +42,7 @@ std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& 
   std::vector<std::string> notes;
   const std::string& name = o.map_path;
   std::vector<std::string> chosen;
-  if (run.unknown_was_default)
-    chosen.push_back(std::string("--unknown ") +
-                     (run.unknown == topogrid::unknown_policy::free ? "free" : "occupied"));
+  if (run.unknown_was_default) chosen.push_back(std::string("--unknown ") + unknown_policy_name(run.unknown));
   if (run.range_was_default)
     chosen.push_back("--range " + std::to_string(run.params.range_px) + " px" +
                      (map.has_world() ? " (the whole map)" : " (min(width, height))"));

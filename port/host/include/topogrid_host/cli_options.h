@@ -57,6 +57,12 @@ result<cli_options> parse_cli(const std::vector<std::string>& args);
 // The --help text: every option, its short form and the defaults by input kind.
 std::string cli_usage();
 
+// The names of the choices, as --unknown, --keep and --leaves take them and the JSON and the
+// Python package print them: one table, so that a name read back is the name written.
+const char* unknown_policy_name(topogrid::unknown_policy u);
+const char* keep_mode_name(topogrid::keep_mode k);
+const char* leaf_rule_name(topogrid::leaf_rule l);
+
 // "topogrid 0.1.0" (the project version), for --version and the outputs.
 const char* cli_version();
 
