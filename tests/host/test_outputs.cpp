@@ -2,6 +2,7 @@
 // no abort, no unbounded read): an output that is an input, a symlink, a device node, a FIFO,
 // two outputs on one file, names that are not UTF-8, inputs that never end, the memory budget,
 // absurd numbers, and a run ended by a signal.
+#include <dirent.h>
 #include <fcntl.h>
 #include <sys/resource.h>
 #include <sys/stat.h>
@@ -238,8 +239,28 @@ TEST(Outputs, FailedAllocationIsOneLine) {
   CHECK((dir.files() == std::vector<std::string>{"big.pgm", "map.pgm"}));
 }
 
-TEST(Outputs, SignalRemovesTheTemporaryFile) {
-  // A large map keeps the run busy long enough to be interrupted.
+// Whether the process holds a file open in `folder` (its output's temporary file, which has no
+// name there: /proc shows it as "FOLDER/#INODE (deleted)").
+bool holds_file_in(pid_t pid, const std::string& folder) {
+  const std::string fds = "/proc/" + std::to_string(pid) + "/fd";
+  bool found = false;
+  if (DIR* d = opendir(fds.c_str())) {
+    while (dirent* e = readdir(d)) {
+      char target[4096];
+      const ssize_t n = readlink((fds + "/" + e->d_name).c_str(), target, sizeof target - 1);
+      if (n <= 0) continue;
+      target[n] = '\0';
+      found = found || std::string(target).compare(0, folder.size() + 1, folder + "/") == 0;
+    }
+    closedir(d);
+  }
+  return found;
+}
+
+// Starts a run on a large map (busy long enough), waits until its output file is open, ends it
+// with `sig`, and checks that nothing but the inputs (or, had it finished, the whole output)
+// is left in the folder.
+void check_signal_leaves_no_temporary(scratch_dir& dir, int sig) {
   const std::string big = dir.write("big.pgm", big_map_pgm());
   const pid_t pid = fork();
   if (pid == 0) {
@@ -248,18 +269,27 @@ TEST(Outputs, SignalRemovesTheTemporaryFile) {
           dir.file("g.json").c_str(), static_cast<char*>(nullptr));
     _exit(127);
   }
-  bool seen = false;
-  for (int i = 0; i < 2000 && !seen; ++i) {
-    for (const std::string& f : dir.files()) seen = seen || f.compare(0, 8, ".g.json.") == 0;
-    if (!seen) usleep(5000);
+  bool open_seen = false;
+  for (int i = 0; i < 2000 && !open_seen; ++i) {
+    open_seen = holds_file_in(pid, dir.path());
+    if (!open_seen) usleep(5000);
   }
-  kill(pid, SIGTERM);
+  kill(pid, sig);
   int status = 0;
   waitpid(pid, &status, 0);
-  CHECK(seen);
-  if (WIFSIGNALED(status)) LONGS_EQUAL(SIGTERM, WTERMSIG(status));
+  CHECK(open_seen);
+  if (WIFSIGNALED(status)) LONGS_EQUAL(sig, WTERMSIG(status));
   CHECK((dir.files() == std::vector<std::string>{"big.pgm", "map.pgm"}) ||
         (dir.files() == std::vector<std::string>{"big.pgm", "g.json", "map.pgm"}));  // finished first
+}
+
+TEST(Outputs, SignalLeavesNoTemporaryFile) {
+  check_signal_leaves_no_temporary(dir, SIGTERM);
+}
+
+// SIGKILL cannot be caught: the output's temporary file has no name until it is complete.
+TEST(Outputs, KillLeavesNoTemporaryFile) {
+  check_signal_leaves_no_temporary(dir, SIGKILL);
 }
 
 TEST_GROUP(MemoryBudget) {

@@ -7,6 +7,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/random.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -83,6 +84,35 @@ bool write_all(int fd, const char* data, size_t n) {
   return true;
 }
 
+// "FOLDER/.NAME.tmp-XXXXXX", for mkstemp.
+std::vector<char> temp_name_pattern(const std::string& target) {
+  const std::string pattern = folder_of(target) + "/." + base_of(target) + ".tmp-XXXXXX";
+  std::vector<char> name(pattern.begin(), pattern.end());
+  name.push_back('\0');
+  return name;
+}
+
+// Gives the unnamed file open on fd a hidden name beside target (for the rename, which is what
+// makes replacing atomic), registered for the signal cleanup. "" or the error's text.
+std::string link_unnamed(int fd, const std::string& target, std::string& name_out, int& slot_out) {
+  const std::string proc_path = "/proc/self/fd/" + std::to_string(fd);
+  for (int attempt = 0; attempt < 100; ++attempt) {
+    std::vector<char> name = temp_name_pattern(target);
+    // mkstemp's six letters, without its file: linkat refuses a name that is taken.
+    unsigned char noise[6];
+    if (getrandom(noise, sizeof noise, 0) != static_cast<ssize_t>(sizeof noise)) return errno_text();
+    static const char letters[] = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789";
+    for (size_t i = 0; i < sizeof noise; ++i) name[name.size() - 7 + i] = letters[noise[i] % 62];
+    if (linkat(AT_FDCWD, proc_path.c_str(), AT_FDCWD, name.data(), AT_SYMLINK_FOLLOW) == 0) {
+      name_out = name.data();
+      slot_out = register_cleanup(name_out);
+      return "";
+    }
+    if (errno != EEXIST) return errno_text();
+  }
+  return "no free temporary name";
+}
+
 // Makes the rename itself durable, not only the bytes.
 void sync_folder(const std::string& folder) {
   const int fd = ::open(folder.c_str(), O_RDONLY | O_DIRECTORY | O_CLOEXEC);
@@ -148,14 +178,26 @@ std::string output_file::prepare(const std::string& path) {
     existing = true;
     new_mode = static_cast<mode_t>(st.st_mode & 07777);
   }
-  const std::string pattern = folder_of(target_) + "/." + base_of(target_) + ".tmp-XXXXXX";
-  std::vector<char> name(pattern.begin(), pattern.end());
-  name.push_back('\0');
-  fd_ = mkostemp(name.data(), O_CLOEXEC);
-  if (fd_ < 0) return fail("cannot create a file in " + folder_of(target_) + ": " + errno_text());
-  temp_ = name.data();
-  slot_ = register_cleanup(temp_);
-  // mkstemp creates 0600: the result gets the old file's mode, or the usual one (umask applies).
+#if defined(O_TMPFILE)
+  // An unnamed file (Linux): it has no name until commit() links it, so no signal, not even
+  // SIGKILL, and no power cut can leave a temporary file behind. commit() names it through
+  // /proc/self/fd, so it is used only where that is mounted; file systems without O_TMPFILE fall
+  // back to a named file.
+  if (access("/proc/self/fd", X_OK) == 0) {
+    fd_ = ::open(folder_of(target_).c_str(), O_TMPFILE | O_RDWR | O_CLOEXEC, new_mode);
+    if (fd_ < 0 && errno != EOPNOTSUPP && errno != EISDIR && errno != EINVAL)
+      return fail("cannot create a file in " + folder_of(target_) + ": " + errno_text());
+  }
+#endif
+  if (fd_ < 0) {
+    std::vector<char> name = temp_name_pattern(target_);
+    fd_ = mkostemp(name.data(), O_CLOEXEC);
+    if (fd_ < 0) return fail("cannot create a file in " + folder_of(target_) + ": " + errno_text());
+    temp_ = name.data();
+    slot_ = register_cleanup(temp_);
+  }
+  // mkstemp creates 0600, O_TMPFILE applies the umask: the result gets the old file's mode, or
+  // the usual one.
   fchmod(fd_, new_mode);
   if (existing && geteuid() == 0 && fchown(fd_, st.st_uid, st.st_gid) != 0) {
     // Keeping the owner is a courtesy root can offer; the bytes matter more.
@@ -226,6 +268,10 @@ std::string output_file::commit() {
     discard();
     kind_ = kind::none;
     return "";
+  }
+  if (temp_.empty()) {
+    const std::string problem = link_unnamed(fd_, target_, temp_, slot_);
+    if (!problem.empty()) return fail("cannot name the finished file: " + problem);
   }
   const int fd = fd_;
   fd_ = -1;

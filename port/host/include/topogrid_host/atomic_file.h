@@ -5,15 +5,18 @@
 //   - a device, a FIFO or a socket is written straight into, never replaced by a file (the
 //     root user's --json /dev/null must leave /dev/null a device);
 //   - an ordinary file, existing or new, appears under its name only when it is complete: the
-//     bytes go to a hidden temporary file in the same folder (so the rename cannot cross file
-//     systems), are flushed to the disk (fsync), and the file is renamed over the target. The
+//     bytes go to a temporary file in the same folder (so the rename cannot cross file systems)
+//     that has no name while it is written (O_TMPFILE, where the file system has it; a hidden
+//     named one elsewhere), are flushed to the disk (fsync), and the file is named and renamed
+//     over the target. The
 //     old file's permissions (and, for root, its owner) are kept; a new file gets 0666 minus the
 //     umask. A symlink is followed: its target is replaced, the link stays. A file with more
 //     than one hard link is rewritten in place (as cp does), so every name sees the new bytes;
 //   - a dangling symlink is refused (as cp refuses to write through one).
 // prepare() does all the checking and creates the temporary file before the run, so a missing
-// or read-only folder is reported before any work; SIGINT, SIGTERM and SIGHUP remove the
-// temporary files (install_output_cleanup), and so does the destructor without commit().
+// or read-only folder is reported before any work. An unnamed file vanishes with the process
+// however it ends; a named one (and the instant between naming and renaming) is removed on
+// SIGINT, SIGTERM and SIGHUP (install_output_cleanup) and by the destructor without commit().
 #include <stdint.h>
 
 #include <string>
