@@ -12,27 +12,30 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 
 // Flood fill through 8-connected edge pixels lacking `bit`, setting it. The queue is a ring:
 // it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
-// unmarked (they will look like another component) and the result is marked truncated.
+// unmarked (they will look like another component) and the result is marked truncated. The ring
+// wraps by a compare, not a division (none in hardware on Cortex-M0+, and this loop runs twice
+// per skeleton pixel).
 template <typename T>
 typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit) {
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
-  uint32_t head = 0, size = 0;
+  uint32_t head = 0, tail = 0, size = 0, peak = 0;
   auto push = [&](int32_t x, int32_t y) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
     set(x, y, bit);
-    q[(head + size) % cap] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
-    note_queue(size);
+    if (size > peak) peak = size;
   };
   push(sx, sy);
   while (size != 0) {
     const graph_queue_item it = q[head];
-    head = (head + 1u) % cap;
+    head = head + 1u == cap ? 0u : head + 1u;
     --size;
     ++comp.pixels;
     const int32_t ox = static_cast<int32_t>(it.x) - ws_.origin_x;
@@ -41,9 +44,13 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     if (d2 < comp.nearest2) comp.nearest2 = d2;
     uint8_t around[8];
     neighbour_flags(it.x, it.y, around);
-    for (int k = 0; k < 8; ++k)
-      if ((around[k] & flag::edge) && !(around[k] & bit)) push(it.x + n8_dx[k], it.y + n8_dy[k]);
+    for (uint32_t m = matching(around, static_cast<uint8_t>(flag::edge | bit), flag::edge); m != 0;
+         m &= m - 1u) {
+      const int k = lowest_bit(m);
+      push(it.x + n8_dx[k], it.y + n8_dy[k]);
+    }
   }
+  note_queue(peak);
   return comp;
 }
 
@@ -81,7 +88,16 @@ void builder<T>::keep_components() {
       best_y = y;
     }
   });
-  if (!all && best_x >= 0) res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+  if (all || best_x < 0) return;
+  if (res_.skeleton_components == 1 && !res_.truncated && edge_list_complete_) {
+    // One component, filled whole: it is every edge pixel of the list, so the second fill
+    // (the same flood from the same pixel) is a walk along the list.
+    for (uint32_t i = 0; i < edge_list_count_; ++i)
+      set(pools_.edge_list[i].x, pools_.edge_list[i].y, flag::graph_keep);
+    res_.kept_pixels = edge_list_count_;
+    return;
+  }
+  res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
   // Step 7's pass clears the marks of these fills.
 }
 

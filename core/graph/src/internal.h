@@ -81,19 +81,47 @@ class builder {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
   // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box: by pointer offsets
-  // away from the box border (the flood fills of steps 6 and 9 spend their time here).
+  // away from the box border (the flood fills of steps 6 and 9 spend their time here), each
+  // row's three cells read through one row pointer.
   void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
     const zone_box& b = ws_.box;
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
       const ptrdiff_t w = ws_.width;
       const cell<T>* p = &ws_.at(x, y);
-      for (int k = 0; k < 8; ++k) out[k] = static_cast<uint8_t>(p[n8_dy[k] * w + n8_dx[k]].flags);
+      const cell<T>* up = p - w;
+      const cell<T>* down = p + w;
+      out[0] = static_cast<uint8_t>(up[-1].flags);
+      out[1] = static_cast<uint8_t>(up[0].flags);
+      out[2] = static_cast<uint8_t>(up[1].flags);
+      out[3] = static_cast<uint8_t>(p[-1].flags);
+      out[4] = static_cast<uint8_t>(p[1].flags);
+      out[5] = static_cast<uint8_t>(down[-1].flags);
+      out[6] = static_cast<uint8_t>(down[0].flags);
+      out[7] = static_cast<uint8_t>(down[1].flags);
       return;
     }
     for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
   }
-  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
-  static bool is_free_segment(uint8_t f);
+  // Bit k set when (around[k] & mask) == want.
+  static uint32_t matching(const uint8_t around[8], uint8_t mask, uint8_t want) {
+    uint32_t m = 0;
+    for (int k = 0; k < 8; ++k) m |= static_cast<uint32_t>((around[k] & mask) == want) << k;
+    return m;
+  }
+  // Index of the lowest set bit of a nonzero 8-bit mask (no builtin: some targets' ctz is a
+  // library call).
+  static int lowest_bit(uint32_t m) {
+    int k = 0;
+    if (!(m & 0x0Fu)) {
+      m >>= 4;
+      k += 4;
+    }
+    if (!(m & 0x03u)) {
+      m >>= 2;
+      k += 2;
+    }
+    return k + static_cast<int>(!(m & 1u));
+  }
 
   uint32_t clearance2(int32_t x, int32_t y) const {
     const cell<T>& c = ws_.at(x, y);
@@ -115,18 +143,28 @@ class builder {
   template <typename F>
   void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
     const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    // Every caller selects cells with a bit set (want != 0, inside mask), so a cell with none of
+    // `mask | clear` needs nothing: most cells, skipped four at a time.
+    const flags_t any = static_cast<flags_t>(mask | clear);
     const int32_t x0 = box.x0, x1 = box.x1;
+    auto visit = [&](cell<T>& c, int32_t x, int32_t y) {
+      flags_t fl = c.flags;
+      // Stored only when a bit goes: a fresh workspace has none, and a pass that writes every
+      // cell dirties the whole grid's cache lines (twice the memory traffic on large grids).
+      if (fl & clear) {
+        fl = static_cast<flags_t>(fl & keep);
+        c.flags = fl;
+      }
+      if ((fl & mask) == want) f(x, y, c);
+    };
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
-      if (clear != 0) {
-        for (int32_t x = x0; x <= x1; ++x) {
-          row[x].flags = static_cast<flags_t>(row[x].flags & keep);
-          if ((row[x].flags & mask) == want) f(x, y, row[x]);
-        }
-      } else {
-        for (int32_t x = x0; x <= x1; ++x)
-          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+      int32_t x = x0;
+      for (; x + 3 <= x1; x += 4) {
+        if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
+        for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
       }
+      for (; x <= x1; ++x) visit(row[x], x, y);
     }
   }
 
@@ -143,8 +181,12 @@ class builder {
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
       const graph_pixel p = pools_.edge_list[i];
       cell<T>& c = ws_.at(p.x, p.y);
-      c.flags = static_cast<flags_t>(c.flags & keep);
-      if ((c.flags & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
+      flags_t fl = c.flags;
+      if (fl & clear) {
+        fl = static_cast<flags_t>(fl & keep);
+        c.flags = fl;
+      }
+      if ((fl & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
     }
   }
 
@@ -180,6 +222,8 @@ class builder {
   // ---- step 9 (segments.cpp) ----
   template <typename F>
   void for_touched(int32_t x, int32_t y, F f) const;
+  template <typename F>
+  void for_touched(int32_t x, int32_t y, const uint8_t around[8], F f) const;
   bool touches(int32_t x, int32_t y, uint32_t cluster) const;
   template <typename Visit>
   uint32_t grow(uint32_t sources, Visit visit);

@@ -47,21 +47,27 @@ struct touched_set {
 
 }  // namespace
 
-template <typename T>
-bool builder<T>::is_free_segment(uint8_t f) {
-  return (f & segment_bits) == (flag::edge | flag::graph_keep);
-}
-
 // Calls f(cluster) for every cluster a skeleton neighbour of (x, y) belongs to.
 template <typename T>
 template <typename F>
 void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
   uint8_t around[8];
   neighbour_flags(x, y, around);
-  for (int k = 0; k < 8; ++k) {
-    const uint8_t fl = around[k];
-    if ((fl & (flag::edge | flag::graph_keep)) != (flag::edge | flag::graph_keep)) continue;
-    if (!(fl & (flag::graph_vertex | flag::graph_zone))) continue;
+  for_touched(x, y, around, f);
+}
+
+// The same from the neighbours' flags already read (grow reads them once for both uses).
+template <typename T>
+template <typename F>
+void builder<T>::for_touched(int32_t x, int32_t y, const uint8_t around[8], F f) const {
+  constexpr uint8_t skeleton_bits = flag::edge | flag::graph_keep;
+  uint32_t m = 0;  // the skeleton neighbours in a vertex or zone: rare, so tested all at once
+  for (int k = 0; k < 8; ++k)
+    m |= static_cast<uint32_t>((around[k] & skeleton_bits) == skeleton_bits &&
+                               (around[k] & (flag::graph_vertex | flag::graph_zone)) != 0)
+         << k;
+  for (; m != 0; m &= m - 1u) {
+    const int k = lowest_bit(m);
     const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
     const uint32_t c = cluster_at(nx, ny);
     if (c != none_id) f(c);
@@ -84,11 +90,11 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
   uint32_t tail = sources;
   for (uint32_t head = 0; head < tail; ++head) {
     const graph_queue_item it = q[head];
-    visit(head);
     uint8_t around[8];
     neighbour_flags(it.x, it.y, around);
-    for (int k = 0; k < 8; ++k) {
-      if (!is_free_segment(around[k])) continue;
+    visit(head, around);
+    for (uint32_t m = matching(around, segment_bits, flag::edge | flag::graph_keep); m != 0; m &= m - 1u) {
+      const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
       if (tail == pools_.max_queue) return none_id;
       set(nx, ny, flag::graph_mark);
@@ -109,8 +115,16 @@ void builder<T>::extract_edges() {
     q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     touched_set touched;
     touched.max_touched = static_cast<int>(params_.max_touched);
-    const uint32_t size =
-        grow(1, [&](uint32_t i) { for_touched(q[i].x, q[i].y, [&](uint32_t c) { touched.add(c); }); });
+    // A pixel touching no cluster cannot be a source of pass 2: its parent (unused in pass 1)
+    // remembers that, so pass 2 reads the neighbours of the few that touch one only.
+    const uint32_t size = grow(1, [&](uint32_t i, const uint8_t around[8]) {
+      bool near = false;
+      for_touched(q[i].x, q[i].y, around, [&](uint32_t c) {
+        touched.add(c);
+        near = true;
+      });
+      q[i].parent = near ? 1u : 0u;
+    });
     if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
       res_.truncated = true;
       return;
@@ -136,15 +150,15 @@ void builder<T>::extract_edges() {
     uint32_t sources = 0;
     for (uint32_t i = 0; i < size; ++i) {
       unset(q[i].x, q[i].y, flag::graph_mark);
-      if (touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
+      if (q[i].parent != 0 && touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
     }
     for (uint32_t i = 0; i < sources; ++i) {
       q[i].parent = i;
       set(q[i].x, q[i].y, flag::graph_mark);
     }
     bool done[graph_max_touched] = {};
-    grow(sources, [&](uint32_t i) {
-      for_touched(q[i].x, q[i].y, [&](uint32_t c) {
+    grow(sources, [&](uint32_t i, const uint8_t around[8]) {
+      for_touched(q[i].x, q[i].y, around, [&](uint32_t c) {
         for (int t = 1; t < touched.count; ++t) {
           if (done[t] || touched.ids[t] != c) continue;
           done[t] = true;
@@ -173,7 +187,7 @@ uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, ui
   q[0] = graph_queue_item{q[start].x, q[start].y, 0};
   set(q[0].x, q[0].y, flag::graph_mark);
   far_end = 0;
-  grow(1, [&](uint32_t i) {
+  grow(1, [&](uint32_t i, const uint8_t*) {
     if (is_end(q[i].x, q[i].y)) far_end = i;
   });
   uint32_t count = 1;
