@@ -14,9 +14,10 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 // it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
 // unmarked (they will look like another component) and the result is marked truncated. The ring
 // wraps by a compare, not a division (none in hardware on Cortex-M0+, and this loop runs twice
-// per skeleton pixel).
+// per skeleton pixel). With clear, the fill runs through the pixels that have `bit` and clears it.
 template <typename T>
-typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit) {
+typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit, bool clear) {
+  const uint8_t want = clear ? static_cast<uint8_t>(flag::edge | bit) : flag::edge;
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
@@ -26,7 +27,10 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
       res_.truncated = true;
       return;
     }
-    set(x, y, bit);
+    if (clear)
+      unset(x, y, bit);
+    else
+      set(x, y, bit);
     q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
@@ -42,9 +46,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
-    uint8_t around[8];
-    neighbour_flags(it.x, it.y, around);
-    for (uint32_t m = matching(around, static_cast<uint8_t>(flag::edge | bit), flag::edge); m != 0;
+    for (uint32_t m = neighbour_mask(it.x, it.y, static_cast<uint8_t>(flag::edge | bit), want); m != 0;
          m &= m - 1u) {
       const int k = lowest_bit(m);
       push(it.x + n8_dx[k], it.y + n8_dy[k]);
@@ -64,6 +66,10 @@ void builder<T>::keep_components() {
   skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
   edge_list_count_ = 0;
   edge_list_complete_ = pools_.edge_list != nullptr;
+  // Each component's first pixel (key) and size, in the vertex-pixel pool (free until step 8;
+  // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
+  graph_vertex_pixel* const starts = pools_.vertex_pixels;
+  uint32_t start_count = 0;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
     if (pools_.edge_list != nullptr && edge_list_count_ < pools_.max_edge_list)
       pools_.edge_list[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
@@ -80,6 +86,8 @@ void builder<T>::keep_components() {
     if (cl.flags & flag::graph_mark) return;
     const component c = fill(x, y, flag::graph_mark);
     ++res_.skeleton_components;
+    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
+    ++start_count;
     const bool better =
         params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
     if (best_x < 0 || better) {
@@ -89,12 +97,19 @@ void builder<T>::keep_components() {
     }
   });
   if (all || best_x < 0) return;
-  if (res_.skeleton_components == 1 && !res_.truncated && edge_list_complete_) {
-    // One component, filled whole: it is every edge pixel of the list, so the second fill
-    // (the same flood from the same pixel) is a walk along the list.
+  // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
+  // takes the keep bit, and fills clear it again from the other components, which are smaller
+  // than a second fill of the kept one. Without truncation the fills met every edge pixel once,
+  // so the other components hold the rest of the list, and a fill from a component's first pixel
+  // repeats its first fill's flood (same queue peak).
+  const uint32_t others = edge_list_count_ - best.pixels;
+  if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
     for (uint32_t i = 0; i < edge_list_count_; ++i)
       set(pools_.edge_list[i].x, pools_.edge_list[i].y, flag::graph_keep);
-    res_.kept_pixels = edge_list_count_;
+    const uint32_t best_key = key(best_x, best_y);
+    for (uint32_t i = 0; i < start_count; ++i)
+      if (starts[i].key != best_key) fill(key_x(starts[i].key), key_y(starts[i].key), flag::graph_keep, true);
+    res_.kept_pixels = best.pixels;
     return;
   }
   res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;

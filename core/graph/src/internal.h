@@ -102,6 +102,23 @@ class builder {
     }
     for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
   }
+  // Bit k set when the flags f of neighbour k (n8 order) have (f & mask) == want; 0 outside the
+  // box. Read straight from the cells: the flood of step 6 needs no more.
+  uint32_t neighbour_mask(int32_t x, int32_t y, uint8_t mask, uint8_t want) const {
+    const zone_box& b = ws_.box;
+    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
+      const ptrdiff_t w = ws_.width;
+      const cell<T>* p = &ws_.at(x, y);
+      const cell<T>* up = p - w;
+      const cell<T>* down = p + w;
+      auto is = [mask, want](const cell<T>& c) { return static_cast<uint32_t>((c.flags & mask) == want); };
+      return is(up[-1]) | is(up[0]) << 1 | is(up[1]) << 2 | is(p[-1]) << 3 | is(p[1]) << 4 |
+             is(down[-1]) << 5 | is(down[0]) << 6 | is(down[1]) << 7;
+    }
+    uint8_t around[8];
+    neighbour_flags(x, y, around);
+    return matching(around, mask, want);
+  }
   // Bit k set when (around[k] & mask) == want.
   static uint32_t matching(const uint8_t around[8], uint8_t mask, uint8_t want) {
     uint32_t m = 0;
@@ -204,7 +221,7 @@ class builder {
     uint32_t nearest2;
   };
 
-  component fill(int32_t sx, int32_t sy, uint8_t bit);
+  component fill(int32_t sx, int32_t sy, uint8_t bit, bool clear = false);
   void keep_components();
 
   // ---- step 7 (vertices.cpp) ----
