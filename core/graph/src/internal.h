@@ -80,16 +80,17 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
-  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box: by pointer offsets
-  // away from the box border (the flood fills of steps 6 and 9 spend their time here), each
-  // row's three cells read through one row pointer.
-  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
+  // The cell (x, y) when all its 8 neighbours lie inside the box (read by pointer offsets: the
+  // flood fills of steps 6 and 9 spend their time there), else null.
+  const cell<T>* inner_cell(int32_t x, int32_t y) const {
     const zone_box& b = ws_.box;
-    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
-      const ptrdiff_t w = ws_.width;
-      const cell<T>* p = &ws_.at(x, y);
-      const cell<T>* up = p - w;
-      const cell<T>* down = p + w;
+    return x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1 ? &ws_.at(x, y) : nullptr;
+  }
+  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box.
+  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
+    if (const cell<T>* p = inner_cell(x, y)) {
+      const cell<T>* up = p - ws_.width;
+      const cell<T>* down = p + ws_.width;
       out[0] = static_cast<uint8_t>(up[-1].flags);
       out[1] = static_cast<uint8_t>(up[0].flags);
       out[2] = static_cast<uint8_t>(up[1].flags);
@@ -105,13 +106,10 @@ class builder {
   // Bit k set when the flags f of neighbour k (n8 order) have (f & mask) == want; 0 outside the
   // box. Read straight from the cells: the flood of step 6 needs no more.
   uint32_t neighbour_mask(int32_t x, int32_t y, uint8_t mask, uint8_t want) const {
-    const zone_box& b = ws_.box;
-    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
-      const ptrdiff_t w = ws_.width;
-      const cell<T>* p = &ws_.at(x, y);
-      const cell<T>* up = p - w;
-      const cell<T>* down = p + w;
+    if (const cell<T>* p = inner_cell(x, y)) {
       auto is = [mask, want](const cell<T>& c) { return static_cast<uint32_t>((c.flags & mask) == want); };
+      const cell<T>* up = p - ws_.width;
+      const cell<T>* down = p + ws_.width;
       return is(up[-1]) | is(up[0]) << 1 | is(up[1]) << 2 | is(p[-1]) << 3 | is(p[1]) << 4 |
              is(down[-1]) << 5 | is(down[0]) << 6 | is(down[1]) << 7;
     }

@@ -26,12 +26,20 @@ void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& r
   n8 = 0;
   const zone_box& b = ws_.box;
   if (x - 2 >= b.x0 && x + 2 <= b.x1 && y - 2 >= b.y0 && y + 2 <= b.y1) {
+    // Written out row by row (ring_dx/dy and n8_dx/dy order): 24 tests per skeleton pixel, the
+    // whole of step 7, without a table of offsets to multiply by the width.
     const ptrdiff_t w = ws_.width;
-    const cell<T>* p = &c;
-    for (int k = 0; k < 16; ++k)
-      if ((p[ring_dy[k] * w + ring_dx[k]].flags & both) == both) ring |= 1u << k;
-    for (int k = 0; k < 8; ++k)
-      if ((p[n8_dy[k] * w + n8_dx[k]].flags & both) == both) n8 |= 1u << k;
+    const cell<T>* r0 = &c - 2 * w;  // row y - 2, then y - 1 .. y + 2
+    const cell<T>* r1 = r0 + w;
+    const cell<T>* r2 = r1 + w;
+    const cell<T>* r3 = r2 + w;
+    const cell<T>* r4 = r3 + w;
+    auto s = [](const cell<T>& q) { return static_cast<uint32_t>((q.flags & both) == both); };
+    ring = s(r0[-2]) | s(r0[-1]) << 1 | s(r0[0]) << 2 | s(r0[1]) << 3 | s(r0[2]) << 4 | s(r1[2]) << 5 |
+           s(r2[2]) << 6 | s(r3[2]) << 7 | s(r4[2]) << 8 | s(r4[1]) << 9 | s(r4[0]) << 10 |
+           s(r4[-1]) << 11 | s(r4[-2]) << 12 | s(r3[-2]) << 13 | s(r2[-2]) << 14 | s(r1[-2]) << 15;
+    n8 = s(r1[-1]) | s(r1[0]) << 1 | s(r1[1]) << 2 | s(r2[-1]) << 3 | s(r2[1]) << 4 | s(r3[-1]) << 5 |
+         s(r3[0]) << 6 | s(r3[1]) << 7;
     return;
   }
   for (int k = 0; k < 16; ++k)
