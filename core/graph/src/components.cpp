@@ -17,11 +17,12 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 // per skeleton pixel). With clear, the fill runs through the pixels that have `bit` and clears it.
 template <typename T>
 typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit, bool clear) {
-  const uint8_t want = clear ? static_cast<uint8_t>(flag::edge | bit) : flag::edge;
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
+  uint32_t shift = 7;  // `bit` moved to bit 7 of each byte (see edge7 in internal.h)
+  for (uint32_t b = bit; b > 1u; b >>= 1) --shift;
   auto push = [&](int32_t x, int32_t y) {
     if (size == cap) {
       res_.truncated = true;
@@ -46,8 +47,13 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
-    for (uint32_t m = neighbour_mask(it.x, it.y, static_cast<uint8_t>(flag::edge | bit), want); m != 0;
-         m &= m - 1u) {
+    uint32_t lo = 0, hi = 0;
+    neighbour_words(it.x, it.y, lo, hi);
+    // Edge pixels without `bit`, or with it when clearing.
+    const uint32_t has_lo = lo << shift, has_hi = hi << shift;
+    const uint32_t m0 = clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
+                              : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
+    for (uint32_t m = m0; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       push(it.x + n8_dx[k], it.y + n8_dy[k]);
     }

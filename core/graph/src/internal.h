@@ -16,7 +16,7 @@ namespace topogrid {
 namespace graph_detail {
 
 constexpr uint32_t none_id = 0xFFFFFFFFu;
-// The 8 neighbours, in the order of neighbour_flags' output.
+// The 8 neighbours, in the order of neighbour_words' bytes and of the neighbour masks' bits.
 constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 
@@ -80,48 +80,47 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
-  // The cell (x, y) when all its 8 neighbours lie inside the box (read by pointer offsets: the
-  // flood fills of steps 6 and 9 spend their time there), else null.
-  const cell<T>* inner_cell(int32_t x, int32_t y) const {
+  // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
+  // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
+  // the box border by pointer offsets (the flood fills of steps 6 and 9 spend their time here).
+  // The words let one pass of shifts test all eight neighbours at once (masks below).
+  void neighbour_words(int32_t x, int32_t y, uint32_t& lo, uint32_t& hi) const {
     const zone_box& b = ws_.box;
-    return x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1 ? &ws_.at(x, y) : nullptr;
-  }
-  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box.
-  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
-    if (const cell<T>* p = inner_cell(x, y)) {
+    auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
+    if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
+      const cell<T>* p = &ws_.at(x, y);
       const cell<T>* up = p - ws_.width;
       const cell<T>* down = p + ws_.width;
-      out[0] = static_cast<uint8_t>(up[-1].flags);
-      out[1] = static_cast<uint8_t>(up[0].flags);
-      out[2] = static_cast<uint8_t>(up[1].flags);
-      out[3] = static_cast<uint8_t>(p[-1].flags);
-      out[4] = static_cast<uint8_t>(p[1].flags);
-      out[5] = static_cast<uint8_t>(down[-1].flags);
-      out[6] = static_cast<uint8_t>(down[0].flags);
-      out[7] = static_cast<uint8_t>(down[1].flags);
+      lo = f(up[-1]) | f(up[0]) << 8 | f(up[1]) << 16 | f(p[-1]) << 24;
+      hi = f(p[1]) | f(down[-1]) << 8 | f(down[0]) << 16 | f(down[1]) << 24;
       return;
     }
-    for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
+    uint32_t w[2] = {0, 0};
+    for (int k = 0; k < 8; ++k) w[k / 4] |= static_cast<uint32_t>(flags(x + n8_dx[k], y + n8_dy[k])) << (8 * (k % 4));
+    lo = w[0];
+    hi = w[1];
   }
-  // Bit k set when the flags f of neighbour k (n8 order) have (f & mask) == want; 0 outside the
-  // box. Read straight from the cells: the flood of step 6 needs no more.
-  uint32_t neighbour_mask(int32_t x, int32_t y, uint8_t mask, uint8_t want) const {
-    if (const cell<T>* p = inner_cell(x, y)) {
-      auto is = [mask, want](const cell<T>& c) { return static_cast<uint32_t>((c.flags & mask) == want); };
-      const cell<T>* up = p - ws_.width;
-      const cell<T>* down = p + ws_.width;
-      return is(up[-1]) | is(up[0]) << 1 | is(up[1]) << 2 | is(p[-1]) << 3 | is(p[1]) << 4 |
-             is(down[-1]) << 5 | is(down[0]) << 6 | is(down[1]) << 7;
-    }
-    uint8_t around[8];
-    neighbour_flags(x, y, around);
-    return matching(around, mask, want);
+  // Bit k of the result = bit 7 of byte k of lo (k < 4) or of byte k - 4 of hi. The bytes' bit 7
+  // moved to bits 0, 8, 16, 24, one multiplication puts them side by side at bits 28-31 (every
+  // partial product lands on its own bit, so nothing carries).
+  static uint32_t high_bits(uint32_t lo, uint32_t hi) {
+    constexpr uint32_t ones = 0x01010101u, spread = 0x10204080u;
+    return (((lo >> 7) & ones) * spread) >> 28 | ((((hi >> 7) & ones) * spread) >> 28) << 4;
   }
-  // Bit k set when (around[k] & mask) == want.
-  static uint32_t matching(const uint8_t around[8], uint8_t mask, uint8_t want) {
-    uint32_t m = 0;
-    for (int k = 0; k < 8; ++k) m |= static_cast<uint32_t>((around[k] & mask) == want) << k;
-    return m;
+  // The flag bits of each byte moved to bit 7 (bit 7 of `w << (7 - b)` is bit b of the same
+  // byte; the other bits are left for high_bits to drop).
+  static uint32_t skeleton7(uint32_t w) { return w & (w << 5); }  // graph_keep (7) and edge (2)
+  static uint32_t edge7(uint32_t w) { return w << 5; }
+  static uint32_t vertex_or_zone7(uint32_t w) { return (w << 3) | (w << 2); }  // bits 4, 5
+  static uint32_t mark7(uint32_t w) { return w << 1; }                         // bit 6
+  // The 8 neighbours (n8 order, one bit each) that are skeleton pixels in a vertex or zone.
+  static uint32_t touch_mask(uint32_t lo, uint32_t hi) {
+    return high_bits(skeleton7(lo) & vertex_or_zone7(lo), skeleton7(hi) & vertex_or_zone7(hi));
+  }
+  // ... that are free pixels of step 9's segments: skeleton, not vertex, zone nor marked.
+  static uint32_t free_segment_mask(uint32_t lo, uint32_t hi) {
+    return high_bits(skeleton7(lo) & ~(vertex_or_zone7(lo) | mark7(lo)),
+                     skeleton7(hi) & ~(vertex_or_zone7(hi) | mark7(hi)));
   }
   // Index of the lowest set bit of a nonzero 8-bit mask (no builtin: some targets' ctz is a
   // library call).
@@ -238,7 +237,7 @@ class builder {
   template <typename F>
   void for_touched(int32_t x, int32_t y, F f) const;
   template <typename F>
-  void for_touched(int32_t x, int32_t y, const uint8_t around[8], F f) const;
+  void for_touched(int32_t x, int32_t y, uint32_t touching, F f) const;
   bool touches(int32_t x, int32_t y, uint32_t cluster) const;
   template <typename Visit>
   uint32_t grow(uint32_t sources, Visit visit);

@@ -51,21 +51,15 @@ struct touched_set {
 template <typename T>
 template <typename F>
 void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
-  uint8_t around[8];
-  neighbour_flags(x, y, around);
-  for_touched(x, y, around, f);
+  uint32_t lo = 0, hi = 0;
+  neighbour_words(x, y, lo, hi);
+  for_touched(x, y, touch_mask(lo, hi), f);
 }
 
-// The same from the neighbours' flags already read (grow reads them once for both uses).
+// The same from touch_mask of the neighbours' flags (grow reads them once for both uses).
 template <typename T>
 template <typename F>
-void builder<T>::for_touched(int32_t x, int32_t y, const uint8_t around[8], F f) const {
-  constexpr uint8_t skeleton_bits = flag::edge | flag::graph_keep;
-  uint32_t m = 0;  // the skeleton neighbours in a vertex or zone: rare, so tested all at once
-  for (int k = 0; k < 8; ++k)
-    m |= static_cast<uint32_t>((around[k] & skeleton_bits) == skeleton_bits &&
-                               (around[k] & (flag::graph_vertex | flag::graph_zone)) != 0)
-         << k;
+void builder<T>::for_touched(int32_t x, int32_t y, uint32_t m, F f) const {
   for (; m != 0; m &= m - 1u) {
     const int k = lowest_bit(m);
     const int32_t nx = x + n8_dx[k], ny = y + n8_dy[k];
@@ -90,10 +84,10 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
   uint32_t tail = sources;
   for (uint32_t head = 0; head < tail; ++head) {
     const graph_queue_item it = q[head];
-    uint8_t around[8];
-    neighbour_flags(it.x, it.y, around);
-    visit(head, around);
-    for (uint32_t m = matching(around, segment_bits, flag::edge | flag::graph_keep); m != 0; m &= m - 1u) {
+    uint32_t lo = 0, hi = 0;
+    neighbour_words(it.x, it.y, lo, hi);
+    visit(head, touch_mask(lo, hi));
+    for (uint32_t m = free_segment_mask(lo, hi); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
       if (tail == pools_.max_queue) return none_id;
@@ -117,9 +111,9 @@ void builder<T>::extract_edges() {
     touched.max_touched = static_cast<int>(params_.max_touched);
     // A pixel touching no cluster cannot be a source of pass 2: its parent (unused in pass 1)
     // remembers that, so pass 2 reads the neighbours of the few that touch one only.
-    const uint32_t size = grow(1, [&](uint32_t i, const uint8_t around[8]) {
+    const uint32_t size = grow(1, [&](uint32_t i, uint32_t touching) {
       bool near = false;
-      for_touched(q[i].x, q[i].y, around, [&](uint32_t c) {
+      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
         touched.add(c);
         near = true;
       });
@@ -157,8 +151,8 @@ void builder<T>::extract_edges() {
       set(q[i].x, q[i].y, flag::graph_mark);
     }
     bool done[graph_max_touched] = {};
-    grow(sources, [&](uint32_t i, const uint8_t around[8]) {
-      for_touched(q[i].x, q[i].y, around, [&](uint32_t c) {
+    grow(sources, [&](uint32_t i, uint32_t touching) {
+      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
         for (int t = 1; t < touched.count; ++t) {
           if (done[t] || touched.ids[t] != c) continue;
           done[t] = true;
@@ -187,7 +181,7 @@ uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, ui
   q[0] = graph_queue_item{q[start].x, q[start].y, 0};
   set(q[0].x, q[0].y, flag::graph_mark);
   far_end = 0;
-  grow(1, [&](uint32_t i, const uint8_t*) {
+  grow(1, [&](uint32_t i, uint32_t) {
     if (is_end(q[i].x, q[i].y)) far_end = i;
   });
   uint32_t count = 1;
