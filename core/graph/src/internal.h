@@ -103,10 +103,11 @@ class builder {
   // Bit k of the result = bit 7 of byte k of lo (k < 4) or of byte k - 4 of hi. The bytes' bit 7
   // moved to bits 0, 8, 16, 24, one multiplication puts them side by side at bits 28-31 (every
   // partial product lands on its own bit, so nothing carries).
-  static uint32_t high_bits(uint32_t lo, uint32_t hi) {
+  static uint32_t high_bits(uint32_t w) {  // the four bits of one word, at bits 0-3
     constexpr uint32_t ones = 0x01010101u, spread = 0x10204080u;
-    return (((lo >> 7) & ones) * spread) >> 28 | ((((hi >> 7) & ones) * spread) >> 28) << 4;
+    return (((w >> 7) & ones) * spread) >> 28;
   }
+  static uint32_t high_bits(uint32_t lo, uint32_t hi) { return high_bits(lo) | high_bits(hi) << 4; }
   // The flag bits of each byte moved to bit 7 (bit 7 of `w << (7 - b)` is bit b of the same
   // byte; the other bits are left for high_bits to drop).
   static uint32_t skeleton7(uint32_t w) { return w & (w << 5); }  // graph_keep (7) and edge (2)

@@ -21,25 +21,27 @@ constexpr int8_t ring_dy[16] = {-2, -2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 
 // (bit k = n8_dx/dy[k]). Away from the box border the cells are read by pointer offsets.
 template <typename T>
 void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const {
-  constexpr flags_t both = flag::edge | flag::graph_keep;
   ring = 0;
   n8 = 0;
   const zone_box& b = ws_.box;
   if (x - 2 >= b.x0 && x + 2 <= b.x1 && y - 2 >= b.y0 && y + 2 <= b.y1) {
-    // Written out row by row (ring_dx/dy and n8_dx/dy order): 24 tests per skeleton pixel, the
-    // whole of step 7, without a table of offsets to multiply by the width.
+    // Packed four flag bytes to a word in ring_dx/dy and n8_dx/dy order, then tested four at a
+    // time (skeleton7 and high_bits of internal.h): 24 tests per skeleton pixel are the whole of
+    // step 7.
     const ptrdiff_t w = ws_.width;
     const cell<T>* r0 = &c - 2 * w;  // row y - 2, then y - 1 .. y + 2
     const cell<T>* r1 = r0 + w;
     const cell<T>* r2 = r1 + w;
     const cell<T>* r3 = r2 + w;
     const cell<T>* r4 = r3 + w;
-    auto s = [](const cell<T>& q) { return static_cast<uint32_t>((q.flags & both) == both); };
-    ring = s(r0[-2]) | s(r0[-1]) << 1 | s(r0[0]) << 2 | s(r0[1]) << 3 | s(r0[2]) << 4 | s(r1[2]) << 5 |
-           s(r2[2]) << 6 | s(r3[2]) << 7 | s(r4[2]) << 8 | s(r4[1]) << 9 | s(r4[0]) << 10 |
-           s(r4[-1]) << 11 | s(r4[-2]) << 12 | s(r3[-2]) << 13 | s(r2[-2]) << 14 | s(r1[-2]) << 15;
-    n8 = s(r1[-1]) | s(r1[0]) << 1 | s(r1[1]) << 2 | s(r2[-1]) << 3 | s(r2[1]) << 4 | s(r3[-1]) << 5 |
-         s(r3[0]) << 6 | s(r3[1]) << 7;
+    auto f = [](const cell<T>& q) { return static_cast<uint32_t>(static_cast<uint8_t>(q.flags)); };
+    auto four = [&f](const cell<T>& c0, const cell<T>& c1, const cell<T>& c2, const cell<T>& c3) {
+      const uint32_t word = f(c0) | f(c1) << 8 | f(c2) << 16 | f(c3) << 24;
+      return high_bits(skeleton7(word));
+    };
+    ring = four(r0[-2], r0[-1], r0[0], r0[1]) | four(r0[2], r1[2], r2[2], r3[2]) << 4 |
+           four(r4[2], r4[1], r4[0], r4[-1]) << 8 | four(r4[-2], r3[-2], r2[-2], r1[-2]) << 12;
+    n8 = four(r1[-1], r1[0], r1[1], r2[-1]) | four(r2[1], r3[-1], r3[0], r3[1]) << 4;
     return;
   }
   for (int k = 0; k < 16; ++k)
