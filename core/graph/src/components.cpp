@@ -71,14 +71,17 @@ void builder<T>::keep_components() {
   constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
   skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
   edge_list_count_ = 0;
-  edge_list_complete_ = pools_.edge_list != nullptr;
+  list_in_pixel_pool_ = pools_.edge_list == nullptr;
+  list_ = list_in_pixel_pool_ ? pools_.pixels : pools_.edge_list;
+  list_capacity_ = list_in_pixel_pool_ ? pools_.max_pixels : pools_.max_edge_list;
+  edge_list_complete_ = list_ != nullptr;
   // Each component's first pixel (key) and size, in the vertex-pixel pool (free until step 8;
   // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
   graph_vertex_pixel* const starts = pools_.vertex_pixels;
   uint32_t start_count = 0;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
-    if (pools_.edge_list != nullptr && edge_list_count_ < pools_.max_edge_list)
-      pools_.edge_list[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
+    if (list_ != nullptr && edge_list_count_ < list_capacity_)
+      list_[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
     else
       edge_list_complete_ = false;
     if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
@@ -111,7 +114,7 @@ void builder<T>::keep_components() {
   const uint32_t others = edge_list_count_ - best.pixels;
   if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
     for (uint32_t i = 0; i < edge_list_count_; ++i)
-      set(pools_.edge_list[i].x, pools_.edge_list[i].y, flag::graph_keep);
+      set(list_[i].x, list_[i].y, flag::graph_keep);
     const uint32_t best_key = key(best_x, best_y);
     for (uint32_t i = 0; i < start_count; ++i)
       if (starts[i].key != best_key) fill(key_x(starts[i].key), key_y(starts[i].key), flag::graph_keep, true);

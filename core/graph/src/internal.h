@@ -49,7 +49,8 @@ class builder {
   // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
   // pass over the zone box (step 6) and four over the skeleton (steps 7, 8, 9 and the final clear
   // of graph_mark): over step 6's list of edge pixels when pools.edge_list holds them all, else
-  // over the skeleton's bounding box. In graph.cpp.
+  // over the skeleton's bounding box (without pools.edge_list, steps 7 and 8 still visit a list
+  // step 6 wrote in the pixel pool, when it holds them all). In graph.cpp.
   void run();
 
  private:
@@ -64,8 +65,13 @@ class builder {
   // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
   // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
   zone_box skeleton_box_ = {0, 0, -1, -1};
-  uint32_t edge_list_count_ = 0;     // entries of pools.edge_list step 6 wrote
-  bool edge_list_complete_ = false;  // every edge pixel is in it
+  // Step 6's list of the edge pixels: pools.edge_list, or, when the caller gave none, the pixel
+  // pool (free until step 9, which then scans the box again).
+  graph_pixel* list_ = nullptr;
+  uint32_t list_capacity_ = 0;
+  bool list_in_pixel_pool_ = false;
+  uint32_t edge_list_count_ = 0;     // entries of list_ step 6 wrote
+  bool edge_list_complete_ = false;  // every edge pixel is in it (and the list still holds them)
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -194,7 +200,7 @@ class builder {
     }
     const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const graph_pixel p = pools_.edge_list[i];
+      const graph_pixel p = list_[i];
       cell<T>& c = ws_.at(p.x, p.y);
       flags_t fl = c.flags;
       if (fl & clear) {

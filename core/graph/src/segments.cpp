@@ -102,6 +102,7 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
 template <typename T>
 void builder<T>::extract_edges() {
   graph_queue_item* q = pools_.queue;
+  if (list_in_pixel_pool_) edge_list_complete_ = false;  // the chains overwrite it: scan the box
   scan_skeleton(0, segment_bits, flag::edge | flag::graph_keep, [&](int32_t x, int32_t y, cell<T>&) {
     ++res_.segments;
     // Pass 1: the whole segment and the clusters it touches.
