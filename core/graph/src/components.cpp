@@ -23,21 +23,18 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
   uint32_t shift = 7;  // `bit` moved to bit 7 of each byte (see edge7 in internal.h)
   for (uint32_t b = bit; b > 1u; b >>= 1) --shift;
-  auto push = [&](int32_t x, int32_t y) {
+  auto push = [&](int32_t x, int32_t y, cell<T>& c) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
-    if (clear)
-      unset(x, y, bit);
-    else
-      set(x, y, bit);
+    c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
     q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
     if (size > peak) peak = size;
   };
-  push(sx, sy);
+  push(sx, sy, ws_.at(sx, sy));
   while (size != 0) {
     const graph_queue_item it = q[head];
     head = head + 1u == cap ? 0u : head + 1u;
@@ -48,14 +45,16 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
     uint32_t lo = 0, hi = 0;
-    neighbour_words(it.x, it.y, lo, hi);
+    const bool inner = neighbour_words(it.x, it.y, lo, hi);
+    cell<T>* const here = &ws_.at(it.x, it.y);
     // Edge pixels without `bit`, or with it when clearing.
     const uint32_t has_lo = lo << shift, has_hi = hi << shift;
     const uint32_t m0 = clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
                               : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
     for (uint32_t m = m0; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
-      push(it.x + n8_dx[k], it.y + n8_dy[k]);
+      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+      push(nx, ny, inner ? here[n8_offset_[k]] : ws_.at(nx, ny));
     }
   }
   note_queue(peak);

@@ -20,6 +20,19 @@ constexpr uint32_t none_id = 0xFFFFFFFFu;
 constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
 
+// The index of the lowest set bit of every nonzero byte (k[0] unused).
+struct lowest_bit_table {
+  uint8_t k[256];
+  constexpr lowest_bit_table() : k() {
+    for (uint32_t m = 1; m < 256; ++m) {
+      uint8_t b = 0;
+      while (!((m >> b) & 1u)) ++b;
+      k[m] = b;
+    }
+  }
+};
+inline constexpr lowest_bit_table lowest_bits{};
+
 inline uint32_t isqrt64(uint64_t v) {
   uint64_t r = 0;
   uint64_t bit = uint64_t(1) << 62;
@@ -43,7 +56,9 @@ template <typename T>
 class builder {
  public:
   builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
-      : ws_(ws), params_(params), pools_(pools), res_(res) {}
+      : ws_(ws), params_(params), pools_(pools), res_(res) {
+    for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width + n8_dx[k];
+  }
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
   // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
@@ -60,6 +75,7 @@ class builder {
   const graph_params& params_;
   const graph_pools& pools_;
   graph_result& res_;
+  ptrdiff_t n8_offset_[8];  // cell offset of neighbour k (n8 order), for the floods' pushes
   uint32_t vertex_pixel_count_ = 0;  // step 7's pixels in pools.vertex_pixels (before centres)
   uint32_t lookup_count_ = 0;        // entries sorted for cluster_at (vertex pixels + centres)
   // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
@@ -89,8 +105,9 @@ class builder {
   // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
   // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
   // the box border by pointer offsets (the flood fills of steps 6 and 9 spend their time here).
-  // The words let one pass of shifts test all eight neighbours at once (masks below).
-  void neighbour_words(int32_t x, int32_t y, uint32_t& lo, uint32_t& hi) const {
+  // The words let one pass of shifts test all eight neighbours at once (masks below). True when
+  // all eight lie inside the box (then n8_offset_ reaches them from the cell (x, y)).
+  bool neighbour_words(int32_t x, int32_t y, uint32_t& lo, uint32_t& hi) const {
     const zone_box& b = ws_.box;
     auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
@@ -99,12 +116,13 @@ class builder {
       const cell<T>* down = p + ws_.width;
       lo = f(up[-1]) | f(up[0]) << 8 | f(up[1]) << 16 | f(p[-1]) << 24;
       hi = f(p[1]) | f(down[-1]) << 8 | f(down[0]) << 16 | f(down[1]) << 24;
-      return;
+      return true;
     }
     uint32_t w[2] = {0, 0};
     for (int k = 0; k < 8; ++k) w[k / 4] |= static_cast<uint32_t>(flags(x + n8_dx[k], y + n8_dy[k])) << (8 * (k % 4));
     lo = w[0];
     hi = w[1];
+    return false;
   }
   // Bit k of the result = bit 7 of byte k of lo (k < 4) or of byte k - 4 of hi. The bytes' bit 7
   // moved to bits 0, 8, 16, 24, one multiplication puts them side by side at bits 28-31 (every
@@ -129,20 +147,9 @@ class builder {
     return high_bits(skeleton7(lo) & ~(vertex_or_zone7(lo) | mark7(lo)),
                      skeleton7(hi) & ~(vertex_or_zone7(hi) | mark7(hi)));
   }
-  // Index of the lowest set bit of a nonzero 8-bit mask (no builtin: some targets' ctz is a
-  // library call).
-  static int lowest_bit(uint32_t m) {
-    int k = 0;
-    if (!(m & 0x0Fu)) {
-      m >>= 4;
-      k += 4;
-    }
-    if (!(m & 0x03u)) {
-      m >>= 2;
-      k += 2;
-    }
-    return k + static_cast<int>(!(m & 1u));
-  }
+  // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
+  // call, and the floods take one per pixel they push).
+  static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
 
   uint32_t clearance2(int32_t x, int32_t y) const {
     const cell<T>& c = ws_.at(x, y);

@@ -85,13 +85,15 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
   for (uint32_t head = 0; head < tail; ++head) {
     const graph_queue_item it = q[head];
     uint32_t lo = 0, hi = 0;
-    neighbour_words(it.x, it.y, lo, hi);
+    const bool inner = neighbour_words(it.x, it.y, lo, hi);
+    cell<T>* const here = &ws_.at(it.x, it.y);
     visit(head, touch_mask(lo, hi));
     for (uint32_t m = free_segment_mask(lo, hi); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
       if (tail == pools_.max_queue) return none_id;
-      set(nx, ny, flag::graph_mark);
+      cell<T>& c = inner ? here[n8_offset_[k]] : ws_.at(nx, ny);
+      c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
     }
   }
