@@ -12,38 +12,52 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 
 // Flood fill through 8-connected edge pixels lacking `bit`, setting it. The queue is a ring:
 // it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
-// unmarked (they will look like another component) and the result is marked truncated.
+// unmarked (they will look like another component) and the result is marked truncated. The ring
+// wraps by a compare, not a division (none in hardware on Cortex-M0+, and this loop runs twice
+// per skeleton pixel). With clear, the fill runs through the pixels that have `bit` and clears it.
 template <typename T>
-typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit) {
+typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit, bool clear) {
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
-  uint32_t head = 0, size = 0;
-  auto push = [&](int32_t x, int32_t y) {
+  uint32_t head = 0, tail = 0, size = 0, peak = 0;
+  uint32_t shift = 7;  // `bit` moved to bit 7 of each byte (see edge7 in internal.h)
+  for (uint32_t b = bit; b > 1u; b >>= 1) --shift;
+  auto push = [&](int32_t x, int32_t y, cell<T>& c) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
-    set(x, y, bit);
-    q[(head + size) % cap] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
+    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
-    note_queue(size);
+    if (size > peak) peak = size;
   };
-  push(sx, sy);
+  push(sx, sy, ws_.at(sx, sy));
   while (size != 0) {
     const graph_queue_item it = q[head];
-    head = (head + 1u) % cap;
+    head = head + 1u == cap ? 0u : head + 1u;
     --size;
     ++comp.pixels;
     const int32_t ox = static_cast<int32_t>(it.x) - ws_.origin_x;
     const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
-    uint8_t around[8];
-    neighbour_flags(it.x, it.y, around);
-    for (int k = 0; k < 8; ++k)
-      if ((around[k] & flag::edge) && !(around[k] & bit)) push(it.x + n8_dx[k], it.y + n8_dy[k]);
+    uint32_t lo = 0, hi = 0;
+    const bool inner = neighbour_words(it.x, it.y, lo, hi);
+    cell<T>* const here = &ws_.at(it.x, it.y);
+    // Edge pixels without `bit`, or with it when clearing.
+    const uint32_t has_lo = lo << shift, has_hi = hi << shift;
+    const uint32_t m0 = clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
+                              : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
+    for (uint32_t m = m0; m != 0; m &= m - 1u) {
+      const int k = lowest_bit(m);
+      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+      push(nx, ny, inner ? here[n8_offset_[k]] : ws_.at(nx, ny));
+    }
   }
+  note_queue(peak);
   return comp;
 }
 
@@ -56,10 +70,17 @@ void builder<T>::keep_components() {
   constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
   skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
   edge_list_count_ = 0;
-  edge_list_complete_ = pools_.edge_list != nullptr;
+  list_in_pixel_pool_ = pools_.edge_list == nullptr;
+  list_ = list_in_pixel_pool_ ? pools_.pixels : pools_.edge_list;
+  list_capacity_ = list_in_pixel_pool_ ? pools_.max_pixels : pools_.max_edge_list;
+  edge_list_complete_ = list_ != nullptr;
+  // Each component's first pixel (key) and size, in the vertex-pixel pool (free until step 8;
+  // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
+  graph_vertex_pixel* const starts = pools_.vertex_pixels;
+  uint32_t start_count = 0;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
-    if (pools_.edge_list != nullptr && edge_list_count_ < pools_.max_edge_list)
-      pools_.edge_list[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
+    if (list_ != nullptr && edge_list_count_ < list_capacity_)
+      list_[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
     else
       edge_list_complete_ = false;
     if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
@@ -73,6 +94,8 @@ void builder<T>::keep_components() {
     if (cl.flags & flag::graph_mark) return;
     const component c = fill(x, y, flag::graph_mark);
     ++res_.skeleton_components;
+    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
+    ++start_count;
     const bool better =
         params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
     if (best_x < 0 || better) {
@@ -81,7 +104,23 @@ void builder<T>::keep_components() {
       best_y = y;
     }
   });
-  if (!all && best_x >= 0) res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+  if (all || best_x < 0) return;
+  // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
+  // takes the keep bit, and fills clear it again from the other components, which are smaller
+  // than a second fill of the kept one. Without truncation the fills met every edge pixel once,
+  // so the other components hold the rest of the list, and a fill from a component's first pixel
+  // repeats its first fill's flood (same queue peak).
+  const uint32_t others = edge_list_count_ - best.pixels;
+  if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
+    for (uint32_t i = 0; i < edge_list_count_; ++i)
+      set(list_[i].x, list_[i].y, flag::graph_keep);
+    const uint32_t best_key = key(best_x, best_y);
+    for (uint32_t i = 0; i < start_count; ++i)
+      if (starts[i].key != best_key) fill(key_x(starts[i].key), key_y(starts[i].key), flag::graph_keep, true);
+    res_.kept_pixels = best.pixels;
+    return;
+  }
+  res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
   // Step 7's pass clears the marks of these fills.
 }
 

@@ -16,9 +16,22 @@ namespace topogrid {
 namespace graph_detail {
 
 constexpr uint32_t none_id = 0xFFFFFFFFu;
-// The 8 neighbours, in the order of neighbour_flags' output.
+// The 8 neighbours, in the order of neighbour_words' bytes and of the neighbour masks' bits.
 constexpr int8_t n8_dx[8] = {-1, 0, 1, -1, 1, -1, 0, 1};
 constexpr int8_t n8_dy[8] = {-1, -1, -1, 0, 0, 1, 1, 1};
+
+// The index of the lowest set bit of every nonzero byte (k[0] unused).
+struct lowest_bit_table {
+  uint8_t k[256];
+  constexpr lowest_bit_table() : k() {
+    for (uint32_t m = 1; m < 256; ++m) {
+      uint8_t b = 0;
+      while (!((m >> b) & 1u)) ++b;
+      k[m] = b;
+    }
+  }
+};
+inline constexpr lowest_bit_table lowest_bits{};
 
 inline uint32_t isqrt64(uint64_t v) {
   uint64_t r = 0;
@@ -43,13 +56,16 @@ template <typename T>
 class builder {
  public:
   builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
-      : ws_(ws), params_(params), pools_(pools), res_(res) {}
+      : ws_(ws), params_(params), pools_(pools), res_(res) {
+    for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width + n8_dx[k];
+  }
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
   // core's step 3 starts from zero flags, and every run ends by clearing it). A run makes one
   // pass over the zone box (step 6) and four over the skeleton (steps 7, 8, 9 and the final clear
   // of graph_mark): over step 6's list of edge pixels when pools.edge_list holds them all, else
-  // over the skeleton's bounding box. In graph.cpp.
+  // over the skeleton's bounding box (without pools.edge_list, steps 7 and 8 still visit a list
+  // step 6 wrote in the pixel pool, when it holds them all). In graph.cpp.
   void run();
 
  private:
@@ -59,13 +75,19 @@ class builder {
   const graph_params& params_;
   const graph_pools& pools_;
   graph_result& res_;
+  ptrdiff_t n8_offset_[8];  // cell offset of neighbour k (n8 order), for the floods' pushes
   uint32_t vertex_pixel_count_ = 0;  // step 7's pixels in pools.vertex_pixels (before centres)
   uint32_t lookup_count_ = 0;        // entries sorted for cluster_at (vertex pixels + centres)
   // The bounding box of all edge pixels (step 6). Every later pass looks only at edge pixels (or
   // clears bits that only edge pixels carry), so it scans this box rather than the whole zone.
   zone_box skeleton_box_ = {0, 0, -1, -1};
-  uint32_t edge_list_count_ = 0;     // entries of pools.edge_list step 6 wrote
-  bool edge_list_complete_ = false;  // every edge pixel is in it
+  // Step 6's list of the edge pixels: pools.edge_list, or, when the caller gave none, the pixel
+  // pool (free until step 9, which then scans the box again).
+  graph_pixel* list_ = nullptr;
+  uint32_t list_capacity_ = 0;
+  bool list_in_pixel_pool_ = false;
+  uint32_t edge_list_count_ = 0;     // entries of list_ step 6 wrote
+  bool edge_list_complete_ = false;  // every edge pixel is in it (and the list still holds them)
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -80,20 +102,54 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
-  // Flags of the 8 neighbours of (x, y), in n8 order, 0 outside the box: by pointer offsets
-  // away from the box border (the flood fills of steps 6 and 9 spend their time here).
-  void neighbour_flags(int32_t x, int32_t y, uint8_t out[8]) const {
+  // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
+  // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
+  // the box border by pointer offsets (the flood fills of steps 6 and 9 spend their time here).
+  // The words let one pass of shifts test all eight neighbours at once (masks below). True when
+  // all eight lie inside the box (then n8_offset_ reaches them from the cell (x, y)).
+  bool neighbour_words(int32_t x, int32_t y, uint32_t& lo, uint32_t& hi) const {
     const zone_box& b = ws_.box;
+    auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
-      const ptrdiff_t w = ws_.width;
       const cell<T>* p = &ws_.at(x, y);
-      for (int k = 0; k < 8; ++k) out[k] = static_cast<uint8_t>(p[n8_dy[k] * w + n8_dx[k]].flags);
-      return;
+      const cell<T>* up = p - ws_.width;
+      const cell<T>* down = p + ws_.width;
+      lo = f(up[-1]) | f(up[0]) << 8 | f(up[1]) << 16 | f(p[-1]) << 24;
+      hi = f(p[1]) | f(down[-1]) << 8 | f(down[0]) << 16 | f(down[1]) << 24;
+      return true;
     }
-    for (int k = 0; k < 8; ++k) out[k] = flags(x + n8_dx[k], y + n8_dy[k]);
+    uint32_t w[2] = {0, 0};
+    for (int k = 0; k < 8; ++k) w[k / 4] |= static_cast<uint32_t>(flags(x + n8_dx[k], y + n8_dy[k])) << (8 * (k % 4));
+    lo = w[0];
+    hi = w[1];
+    return false;
   }
-  // A skeleton pixel of step 9's segments: not a vertex pixel, not in a zone, not yet visited.
-  static bool is_free_segment(uint8_t f);
+  // Bit k of the result = bit 7 of byte k of lo (k < 4) or of byte k - 4 of hi. The bytes' bit 7
+  // moved to bits 0, 8, 16, 24, one multiplication puts them side by side at bits 28-31 (every
+  // partial product lands on its own bit, so nothing carries).
+  static uint32_t high_bits(uint32_t w) {  // the four bits of one word, at bits 0-3
+    constexpr uint32_t ones = 0x01010101u, spread = 0x10204080u;
+    return (((w >> 7) & ones) * spread) >> 28;
+  }
+  static uint32_t high_bits(uint32_t lo, uint32_t hi) { return high_bits(lo) | high_bits(hi) << 4; }
+  // The flag bits of each byte moved to bit 7 (bit 7 of `w << (7 - b)` is bit b of the same
+  // byte; the other bits are left for high_bits to drop).
+  static uint32_t skeleton7(uint32_t w) { return w & (w << 5); }  // graph_keep (7) and edge (2)
+  static uint32_t edge7(uint32_t w) { return w << 5; }
+  static uint32_t vertex_or_zone7(uint32_t w) { return (w << 3) | (w << 2); }  // bits 4, 5
+  static uint32_t mark7(uint32_t w) { return w << 1; }                         // bit 6
+  // The 8 neighbours (n8 order, one bit each) that are skeleton pixels in a vertex or zone.
+  static uint32_t touch_mask(uint32_t lo, uint32_t hi) {
+    return high_bits(skeleton7(lo) & vertex_or_zone7(lo), skeleton7(hi) & vertex_or_zone7(hi));
+  }
+  // ... that are free pixels of step 9's segments: skeleton, not vertex, zone nor marked.
+  static uint32_t free_segment_mask(uint32_t lo, uint32_t hi) {
+    return high_bits(skeleton7(lo) & ~(vertex_or_zone7(lo) | mark7(lo)),
+                     skeleton7(hi) & ~(vertex_or_zone7(hi) | mark7(hi)));
+  }
+  // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
+  // call, and the floods take one per pixel they push).
+  static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
 
   uint32_t clearance2(int32_t x, int32_t y) const {
     const cell<T>& c = ws_.at(x, y);
@@ -115,18 +171,28 @@ class builder {
   template <typename F>
   void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
     const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
+    // Every caller selects cells with a bit set (want != 0, inside mask), so a cell with none of
+    // `mask | clear` needs nothing: most cells, skipped four at a time.
+    const flags_t any = static_cast<flags_t>(mask | clear);
     const int32_t x0 = box.x0, x1 = box.x1;
+    auto visit = [&](cell<T>& c, int32_t x, int32_t y) {
+      flags_t fl = c.flags;
+      // Stored only when a bit goes: a fresh workspace has none, and a pass that writes every
+      // cell dirties the whole grid's cache lines (twice the memory traffic on large grids).
+      if (fl & clear) {
+        fl = static_cast<flags_t>(fl & keep);
+        c.flags = fl;
+      }
+      if ((fl & mask) == want) f(x, y, c);
+    };
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
-      if (clear != 0) {
-        for (int32_t x = x0; x <= x1; ++x) {
-          row[x].flags = static_cast<flags_t>(row[x].flags & keep);
-          if ((row[x].flags & mask) == want) f(x, y, row[x]);
-        }
-      } else {
-        for (int32_t x = x0; x <= x1; ++x)
-          if ((row[x].flags & mask) == want) f(x, y, row[x]);
+      int32_t x = x0;
+      for (; x + 3 <= x1; x += 4) {
+        if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
+        for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
       }
+      for (; x <= x1; ++x) visit(row[x], x, y);
     }
   }
 
@@ -141,10 +207,14 @@ class builder {
     }
     const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const graph_pixel p = pools_.edge_list[i];
+      const graph_pixel p = list_[i];
       cell<T>& c = ws_.at(p.x, p.y);
-      c.flags = static_cast<flags_t>(c.flags & keep);
-      if ((c.flags & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
+      flags_t fl = c.flags;
+      if (fl & clear) {
+        fl = static_cast<flags_t>(fl & keep);
+        c.flags = fl;
+      }
+      if ((fl & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
     }
   }
 
@@ -162,7 +232,7 @@ class builder {
     uint32_t nearest2;
   };
 
-  component fill(int32_t sx, int32_t sy, uint8_t bit);
+  component fill(int32_t sx, int32_t sy, uint8_t bit, bool clear = false);
   void keep_components();
 
   // ---- step 7 (vertices.cpp) ----
@@ -180,6 +250,8 @@ class builder {
   // ---- step 9 (segments.cpp) ----
   template <typename F>
   void for_touched(int32_t x, int32_t y, F f) const;
+  template <typename F>
+  void for_touched(int32_t x, int32_t y, uint32_t touching, F f) const;
   bool touches(int32_t x, int32_t y, uint32_t cluster) const;
   template <typename Visit>
   uint32_t grow(uint32_t sources, Visit visit);
