@@ -14,7 +14,10 @@ build=${1:-$root/build/stack-m4}
 bound=${2:-512}
 command -v arm-none-eabi-g++ >/dev/null || { echo "arm-none-eabi-g++ not found: skipped"; exit 77; }
 
+# No compiler launcher: a ccache hit (CMAKE_CXX_COMPILER_LAUNCHER in the environment) writes no
+# .ci files.
 cmake -S "$root" -B "$build" -DCMAKE_TOOLCHAIN_FILE="$root/toolchains/cortex-m4.cmake" \
+  -DCMAKE_C_COMPILER_LAUNCHER= -DCMAKE_CXX_COMPILER_LAUNCHER= \
   -DCMAKE_BUILD_TYPE=MinSizeRel -DCMAKE_CXX_FLAGS_MINSIZEREL="-Os -DNDEBUG -fcallgraph-info=su" \
   -DTOPOGRID_BUILD_TESTS=OFF >"$build.configure.log" 2>&1 || { cat "$build.configure.log"; exit 1; }
 targets=(topogrid_core)

@@ -137,7 +137,7 @@ def main():
         "Per step, for each map: instructions = SysTick (mtime on rv32) ticks x (1e9 / tick rate) / 128.",
         "Per-pixel figures divide steps 3-5 by the reached pixels and by the zone box pixels. DWT",
         "CYCCNT reads 0 under QEMU (not modelled), so no cycle count is given for M4/M7; real cycles",
-        "on a Cortex-M4 are roughly 1.1-1.6 times these counts (docs/design.md, "Measuring under QEMU").",
+        'on a Cortex-M4 are roughly 1.1-1.6 times these counts ([design.md](design.md), "Measuring under QEMU").',
         "",
         "| target | map | reached | step 3 | step 4 | step 5 | 3-5 per reached px | 3-5 per box px | steps 6-10 |",
         "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
