@@ -11,6 +11,7 @@ add_executable(host_tests
   test_default_origin.cpp)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR}/port/host/src)  # number_text.h
 target_link_libraries(host_tests PRIVATE topogrid_cli ZLIB::ZLIB nlohmann_json::nlohmann_json PkgConfig::CPPUTEST)
 target_compile_definitions(host_tests PRIVATE
   TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"

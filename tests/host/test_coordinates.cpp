@@ -1,6 +1,14 @@
 // Coordinates: world <-> pixel as map_server, and a known feature at a known world position.
 
+#include <math.h>
+#include <stdint.h>
+
+#include <charconv>
+#include <memory>
+#include <string>
+
 #include "host_fixture.h"
+#include "number_text.h"
 #include "run_helpers.h"
 
 // CppUTest last: its leak-checking macros must not meet the standard headers.
@@ -89,4 +97,36 @@ TEST(Coordinates, LengthsRoundUpToTheNextHalfPixel) {
   LONGS_EQUAL(10, length_to_half_px(0.25 / 0.05));  // 5.000000000000001 px stays 5 px
   LONGS_EQUAL(5, length_to_half_px(2.3));           // 2.3 px -> 2.5 px
   LONGS_EQUAL(4, length_to_half_px(2.0));
+}
+
+// The JSON writer's integer shortcuts (port/host/src/number_text.h) print what to_chars and
+// put_fixed print, for every value a graph can hold in the ranges tested.
+TEST(Coordinates, FastNumberTextEqualsPutFixed) {
+  for (uint32_t v = 0; v < 100000; ++v) {
+    char fast[8], slow[8];
+    char* end = topogrid_host::put_digits(fast, v);
+    char* want = std::to_chars(slow, slow + sizeof slow, v).ptr;
+    CHECK_TRUE(std::string(fast, static_cast<size_t>(end - fast)) == std::string(slow, static_cast<size_t>(want - slow)));
+  }
+  auto q4_same = [](int64_t q4) {
+    std::string fast, slow;
+    topogrid_host::put_q4(fast, q4);
+    topogrid_host::put_fixed(slow, static_cast<double>(q4) / 16.0, topogrid_host::q4_decimals);
+    return fast == slow;
+  };
+  for (int64_t q4 = -70000; q4 <= 70000; ++q4) CHECK_TRUE(q4_same(q4));
+  for (const int64_t q4 : {int64_t(INT32_MIN), int64_t(INT32_MAX), int64_t(UINT32_MAX), int64_t(1) << 36})
+    CHECK_TRUE(q4_same(q4));
+  auto roots = std::make_unique<topogrid_host::root_texts>();
+  for (uint32_t pass = 0; pass < 2; ++pass) {  // the second pass reads the remembered texts
+    for (uint32_t sq = 0; sq < 300000; sq += 7) {
+      std::string fast, slow;
+      roots->put(fast, sq);
+      topogrid_host::put_fixed(slow, sqrt(static_cast<double>(sq)), topogrid_host::root_decimals);
+      CHECK_TRUE(fast == slow);
+    }
+  }
+  std::string top;
+  roots->put(top, UINT32_MAX);
+  STRCMP_EQUAL("65536", top.c_str());
 }

@@ -10,7 +10,9 @@
 // coordinates (metres) of x/y exactly as given (map_server pixel centres), without the offset.
 #include <math.h>
 
-#include <utility>
+#include <memory>
+#include <string>
+#include <vector>
 
 #include "number_text.h"
 #include "topogrid_host/outputs.h"
@@ -70,6 +72,54 @@ struct json_text {
   void null() { out += "null"; }
 };
 
+// The text of one number per index (a column's or a row's world coordinate), in one string.
+struct number_table {
+  std::string text;
+  std::vector<uint32_t> start;  // index i's text is text[start[i], start[i + 1])
+
+  template <typename Format>
+  void fill(int32_t count, Format format) {
+    start.resize(static_cast<size_t>(count) + 1);
+    for (int32_t i = 0; i < count; ++i) {
+      start[static_cast<size_t>(i)] = static_cast<uint32_t>(text.size());
+      format(text, i);
+    }
+    start[static_cast<size_t>(count)] = static_cast<uint32_t>(text.size());
+  }
+};
+
+// "[[x,y],[x,y],...]" written through a pointer into room made once (at most 14 bytes a pixel:
+// two 5-digit uint16 values) instead of appended piece by piece: the pixel lists are nearly all
+// of a large graph's JSON, and std::string's appends cost about 30 instructions a byte.
+void put_pixel_list(std::string& out, const topogrid::graph_pixel* px, uint32_t count) {
+  const size_t at = out.size();
+  out.resize(at + 2 + 14 * size_t(count));
+  char* p = &out[at];
+  *p++ = '[';
+  for (uint32_t k = 0; k < count; ++k) {
+    if (k) *p++ = ',';
+    *p++ = '[';
+    p = put_digits(p, px[k].x);
+    *p++ = ',';
+    p = put_digits(p, px[k].y);
+    *p++ = ']';
+  }
+  *p++ = ']';
+  out.resize(static_cast<size_t>(p - out.data()));
+}
+
+// "[a,b,...]" of the table's texts for one coordinate of each pixel.
+void put_listed(std::string& out, const topogrid::graph_pixel* px, uint32_t count, const number_table& table,
+                uint16_t topogrid::graph_pixel::*axis) {
+  out += '[';
+  for (uint32_t k = 0; k < count; ++k) {
+    if (k) out += ',';
+    const uint32_t i = px[k].*axis;
+    out.append(table.text, table.start[i], table.start[i + 1] - table.start[i]);
+  }
+  out += ']';
+}
+
 }  // namespace
 
 std::vector<std::string> defaulted_settings(const pipeline_output& run) {
@@ -89,6 +139,13 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   out.reserve(4096 + run.vertices.size() * 128 + run.edges.size() * 160 +
               run.pixels.size() * (world ? 40 : 12));
   auto metres = [&](double px) { put_fixed(out, px * res, md); };
+  // A pixel's world x depends on its column alone and its y on its row alone: each is formatted
+  // once per column and row instead of once per listed pixel.
+  number_table world_x, world_y;
+  if (world && !run.pixels.empty()) {
+    world_x.fill(map.width, [&](std::string& t, int32_t col) { put_fixed(t, map.pixel_to_world(col, 0).x, md); });
+    world_y.fill(map.height, [&](std::string& t, int32_t row) { put_fixed(t, map.pixel_to_world(0, row).y, md); });
+  }
   // A pixel length and, with a resolution, its metre twin.
   auto length_pair = [&](const char* px_key, const char* m_key, double px, int decimals) {
     j.key(px_key);
@@ -219,6 +276,8 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   j.text("status", run.truncated ? "truncated" : "ok");
   out += ",\n";
 
+  // The same texts put_fixed writes, made faster (number_text.h).
+  std::unique_ptr<root_texts> roots(new root_texts);
   out += "\"vertices\":[";
   for (size_t i = 0; i < run.vertices.size(); ++i) {
     const topogrid::graph_vertex& v = run.vertices[i];
@@ -227,11 +286,15 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j.integer("id", static_cast<long long>(i));
     const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4);
     j.key("x");
-    put_fixed(out, x, q4_decimals);
+    put_q4(out, v.x_q4);
     j.key("y");
-    put_fixed(out, y, q4_decimals);
-    const double clearance = sqrt(static_cast<double>(v.clearance2));
-    length_pair("clearance_px", "clearance_m", clearance, root_decimals);
+    put_q4(out, v.y_q4);
+    j.key("clearance_px");
+    roots->put(out, v.clearance2);
+    if (world) {
+      j.key("clearance_m");
+      metres(sqrt(static_cast<double>(v.clearance2)));
+    }
     j.integer("degree", v.degree);
     if (world) {
       const world_point w = map.pixel_to_world(x, y);
@@ -250,31 +313,26 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j.integer("id", static_cast<long long>(i));
     j.integer("a", e.a);
     j.integer("b", e.b);
-    const double length = q4_to_px(e.length_q4), clearance = sqrt(static_cast<double>(e.min_clearance2));
-    length_pair("length_px", "length_m", length, q4_decimals);
-    length_pair("min_clearance_px", "min_clearance_m", clearance, root_decimals);
+    j.key("length_px");
+    put_q4(out, e.length_q4);
+    if (world) {
+      j.key("length_m");
+      metres(q4_to_px(e.length_q4));
+    }
+    j.key("min_clearance_px");
+    roots->put(out, e.min_clearance2);
+    if (world) {
+      j.key("min_clearance_m");
+      metres(sqrt(static_cast<double>(e.min_clearance2)));
+    }
     const topogrid::graph_pixel* px = run.pixels.data() + e.first_pixel;
     j.key("pixels");
-    out += '[';
-    for (uint32_t k = 0; k < e.pixel_count; ++k) {
-      if (k) out += ',';
-      out += '[';
-      put_int(out, px[k].x);
-      out += ',';
-      put_int(out, px[k].y);
-      out += ']';
-    }
-    out += ']';
+    put_pixel_list(out, px, e.pixel_count);
     if (world) {  // world coordinates of `pixels`, element by element
-      for (const auto& [name, axis] : {std::pair{"wx", &world_point::x}, std::pair{"wy", &world_point::y}}) {
-        j.key(name);
-        out += '[';
-        for (uint32_t k = 0; k < e.pixel_count; ++k) {
-          if (k) out += ',';
-          put_fixed(out, map.pixel_to_world(px[k].x, px[k].y).*axis, md);
-        }
-        out += ']';
-      }
+      j.key("wx");
+      put_listed(out, px, e.pixel_count, world_x, &topogrid::graph_pixel::x);
+      j.key("wy");
+      put_listed(out, px, e.pixel_count, world_y, &topogrid::graph_pixel::y);
     }
     j.close('}');
   }
