@@ -11,10 +11,12 @@
 #include <math.h>
 
 #include <memory>
+#include <utility>
 #include <string>
 #include <vector>
 
 #include "number_text.h"
+#include "topogrid_host/big_buffer.h"
 #include "topogrid_host/outputs.h"
 #include "topogrid_host/units.h"
 
@@ -138,6 +140,7 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   std::string& out = j.out;
   out.reserve(4096 + run.vertices.size() * 128 + run.edges.size() * 160 +
               run.pixels.size() * (world ? 40 : 12));
+  advise_huge_pages(&out[0], out.capacity());  // 12 MB for a 4000x4000 maze: 4 KiB faults add up
   auto metres = [&](double px) { put_fixed(out, px * res, md); };
   // A pixel's world x depends on its column alone and its y on its row alone: each is formatted
   // once per column and row instead of once per listed pixel.
@@ -337,7 +340,7 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j.close('}');
   }
   out += "]\n}\n";
-  return out;
+  return std::move(out);  // a member of j: a plain return would copy the whole text
 }
 
 std::string vedm_dump(const pipeline_output& run) {

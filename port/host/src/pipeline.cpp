@@ -253,6 +253,15 @@ bool grow_pools(topogrid::graph_pool_sizes& s, const topogrid::graph_result& use
   return grew;
 }
 
+// v = the first n items of `from`, in pages offered for huge pages before the copy touches them.
+template <typename T>
+void copy_huge(std::vector<T>& v, const T* from, uint32_t n) {
+  v.clear();
+  v.reserve(n);
+  advise_huge_pages(v.data(), size_t(n) * sizeof(T));
+  v.assign(from, from + n);
+}
+
 // Steps 6-10 with pools that grow within `budget` bytes, carved from one uninitialised buffer
 // (build_graph writes before it reads). Returns the time of build_graph alone.
 int64_t run_graph(pipeline_output& out, uint64_t budget) {
@@ -265,20 +274,22 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
     out.memory_full = true;
   }
   // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
-  std::unique_ptr<topogrid::graph_pixel[]> edge_list(new topogrid::graph_pixel[out.ws.edges + 1u]);
-  std::unique_ptr<uint64_t[]> buffer;
+  // Both in huge pages (big_buffer.h): at 4000x4000 the pools are 8-22 MB, which in 4 KiB pages
+  // cost a few thousand page faults while build_graph first writes them.
+  big_buffer<topogrid::graph_pixel> edge_list(out.ws.edges + 1u);
+  big_buffer<uint64_t> buffer;
   topogrid::graph_pools pools;
   int64_t build_us = 0;
   topogrid::status s;
   for (;;) {
     const size_t bytes = topogrid::graph_pool_bytes(sizes);
-    buffer.reset();  // the old pools go before the new ones come
-    buffer.reset(new uint64_t[(bytes + 7u) / 8u]);
+    buffer = big_buffer<uint64_t>();  // the old pools go before the new ones come
+    buffer = big_buffer<uint64_t>((bytes + 7u) / 8u);
     const topogrid::status carved =
-        topogrid::carve_graph_pools(buffer.get(), (bytes + 7u) / 8u * 8u, sizes, pools);
+        topogrid::carve_graph_pools(buffer.data(), (bytes + 7u) / 8u * 8u, sizes, pools);
     if (carved != topogrid::status::ok)
       throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved), carved};
-    pools.edge_list = edge_list.get();
+    pools.edge_list = edge_list.data();
     pools.max_edge_list = out.ws.edges;
     out.pool_bytes = bytes;
     const auto t = clock_type::now();
@@ -300,9 +311,9 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
   } else {
     out.memory_full = false;
   }
-  out.vertices.assign(pools.vertices, pools.vertices + out.graph.vertex_count);
-  out.edges.assign(pools.edges, pools.edges + out.graph.edge_count);
-  out.pixels.assign(pools.pixels, pools.pixels + out.graph.pixel_count);
+  copy_huge(out.vertices, pools.vertices, out.graph.vertex_count);
+  copy_huge(out.edges, pools.edges, out.graph.edge_count);
+  copy_huge(out.pixels, pools.pixels, out.graph.pixel_count);
   return build_us;
 }
 
