@@ -27,7 +27,8 @@ add_library(topogrid_cli STATIC
   src/run_notes.cpp
   src/graph_formats.cpp
   src/pictures.cpp)
-target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph
+find_package(Threads REQUIRED)  # pipeline.h's workspace_ahead
+target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph Threads::Threads
   PRIVATE CLI11::CLI11 PkgConfig::CAIRO)
 target_compile_definitions(topogrid_cli PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
 target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)

@@ -45,6 +45,10 @@ void print_times(const step_times_us& t, int64_t reading, int64_t writing) {
     fprintf(stderr, "time %s: %lld us\n", what, static_cast<long long>(us));
   };
   line("reading", reading);
+  // On the second thread, at the same time as reading and origin: not part of the wall time
+  // unless the main thread waited for it before step 3 (the next line).
+  line("workspace first touch (second thread)", t.ahead_touch);
+  line("waiting for it", t.ahead_wait);
   line("origin", t.origin);
   line("step 1 (filters)", t.filter);
   line("step 3 (wavefront)", t.wavefront);
@@ -147,11 +151,16 @@ int run(int argc, char** argv) {
             exit_failure);
   }
 
-  // The budget is checked on the image's header, before its raster is read.
+  // The budget is checked on the image's header, before its raster is read; then the
+  // workspace is made ahead, on the second core, while the raster is read (pipeline.h).
   const uint64_t budget = max_memory_bytes(o);
+  workspace_ahead ahead;
   const auto check_memory = [&](const image_header& h) -> std::string {
     const uint64_t need = h.decode_bytes + run_memory_bytes(h.width, h.height, o);
-    if (need <= budget) return "";
+    if (need <= budget) {
+      ahead.start(h.width, h.height);
+      return "";
+    }
     return "a " + std::to_string(h.width) + "x" + std::to_string(h.height) + " map needs about " +
            std::to_string(mib(need)) + " MiB, more than --max-memory (" + std::to_string(mib(budget)) +
            " MiB" + (o.max_memory_bytes ? "" : ", half the RAM") + ")";
@@ -167,7 +176,9 @@ int run(int argc, char** argv) {
         return fail(out.path + ": is the input file " + in.path + " (" + out.option + " would overwrite it)",
                     exit_failure);
 
-  result<pipeline_output> ran = run_pipeline(map, o);
+  pipeline_input in;
+  in.ahead = &ahead;
+  result<pipeline_output> ran = run_pipeline(map, o, in);
   if (!ran.ok()) return fail(ran.error, exit_failure);
   r = std::move(ran.value);
   for (const std::string& note : run_notes(map, o, r)) fprintf(stderr, "topogrid: %s\n", note.c_str());

@@ -8,6 +8,9 @@
 
 #include <chrono>
 #include <memory>
+#include <system_error>
+#include <thread>
+#include <utility>
 
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
@@ -458,6 +461,43 @@ bool default_origin(const int8_t* cells, int32_t width, int32_t height, const to
   return search.find(half_side, ox, oy) || search.find(0, ox, oy) || search.find(-1, ox, oy);
 }
 
+workspace_ahead::~workspace_ahead() {
+  finish();
+}
+
+void workspace_ahead::start(int32_t width, int32_t height) {
+  finish();
+  storage_ = big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(width) * static_cast<size_t>(height));
+  width_ = width;
+  height_ = height;
+  char* const bytes = reinterpret_cast<char*>(storage_.data());
+  const size_t size = storage_.size() * sizeof(topogrid::cell<int16_t>);
+  try {
+    toucher_ = std::thread([this, bytes, size] {
+      const auto t = clock_type::now();
+      // One write a 4 KiB page faults it in (a whole huge page where the kernel gave one).
+      for (size_t i = 0; i < size; i += 4096) static_cast<volatile char*>(bytes)[i] = 0;
+      touch_us_ = micros_since(t);
+    });
+  } catch (const std::system_error&) {
+    // No second thread: the core touches the pages itself, as without workspace_ahead.
+  }
+}
+
+void workspace_ahead::finish() {
+  if (toucher_.joinable()) toucher_.join();
+}
+
+big_buffer<topogrid::cell<int16_t>> workspace_ahead::take(int32_t width, int32_t height, step_times_us& times) {
+  const auto t = clock_type::now();
+  finish();
+  times.ahead_wait = micros_since(t);
+  times.ahead_touch = touch_us_;
+  if (width != width_ || height != height_) return {};
+  width_ = height_ = 0;
+  return std::move(storage_);
+}
+
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
   return run_pipeline(map, o, pipeline_input());
 }
@@ -487,8 +527,10 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     choose_origin(out, map, o, cells);
     out.times.origin = micros_since(t_origin);
 
-    out.storage =
-        big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+    if (in.ahead) out.storage = in.ahead->take(map.width, map.height, out.times);
+    if (!out.storage.data())
+      out.storage =
+          big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};

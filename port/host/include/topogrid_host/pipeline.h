@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include <string>
+#include <thread>
 #include <vector>
 
 #include "topogrid/graph.h"
@@ -24,7 +25,9 @@ namespace topogrid_host {
 uint32_t length_to_half_px(double px);
 
 struct step_times_us {
-  int64_t origin = 0;     // choosing the wavefront origin
+  int64_t ahead_touch = 0;  // workspace_ahead's thread touching the workspace (overlaps reading)
+  int64_t ahead_wait = 0;   // the main thread waiting for it before step 3 (0: it had finished)
+  int64_t origin = 0;       // choosing the wavefront origin
   int64_t filter = 0;     // step 1 (0 when off)
   int64_t wavefront = 0;  // step 3 / 3' (binarization, step 2, is inside it)
   int64_t vedm = 0;       // step 4
@@ -75,12 +78,38 @@ uint64_t max_memory_bytes(const cli_options& o);
 // workspace afterwards, so every output reads one type; the values are the same.
 enum class workspace_mode { int16, int8 };
 
+// The workspace's storage made ahead of the run: allocated at once, its pages touched by a
+// second thread while the caller goes on (main.cpp: while the map's raster is read and
+// converted), so that step 3 does not take the first-touch page faults of the 6 bytes a pixel
+// on the main thread (96 MB at 4000x4000: 17-35 ms in huge pages on the 2-core VM of
+// docs/benchmarks.md, over 100 ms in 4 KiB pages). Only bytes the core writes before it reads
+// them are touched (big_buffer.h), so no output can depend on the thread or its timing.
+class workspace_ahead {
+ public:
+  workspace_ahead() = default;
+  ~workspace_ahead();  // waits for the thread
+  workspace_ahead(const workspace_ahead&) = delete;
+  workspace_ahead& operator=(const workspace_ahead&) = delete;
+  // Throws std::bad_alloc. Without a thread (none can start) the pages are left to the core.
+  void start(int32_t width, int32_t height);
+  // The storage, once the thread is done, when it was made for width x height; else empty.
+  big_buffer<topogrid::cell<int16_t>> take(int32_t width, int32_t height, step_times_us& times);
+
+ private:
+  void finish();
+  big_buffer<topogrid::cell<int16_t>> storage_;
+  int32_t width_ = 0, height_ = 0;
+  std::thread toucher_;
+  int64_t touch_us_ = 0;  // written by the thread, read after the join
+};
+
 // What run_pipeline reads besides the map's metadata: `cells` (map.width * map.height values,
 // row 0 on top) instead of map.cells when not null, so a caller's buffer (the Python package's
 // numpy array) is read in place, never copied.
 struct pipeline_input {
   const int8_t* cells = nullptr;
   workspace_mode mode = workspace_mode::int16;
+  workspace_ahead* ahead = nullptr;  // the workspace's storage, when made ahead
 };
 
 // Errors are one line "MAP: problem"; `why`, when not null, receives the core status the
