@@ -6,6 +6,7 @@
 #include <stdint.h>
 
 #include <string>
+#include <vector>
 
 #include "file_bytes.h"
 #include "topogrid_host/image.h"
@@ -28,12 +29,19 @@ class image_sink {
   }
   // Row y (top first): width * channels samples, each within maxval.
   virtual void row(int32_t y, const uint16_t* samples) = 0;
+  // The same for 8-bit samples (maxval <= 255), as the file holds them: widened for row()
+  // unless the sink reads bytes itself (occupancy_sink: one table look-up a pixel).
+  virtual void row8(int32_t y, const uint8_t* samples, size_t count) {
+    wide_.assign(samples, samples + count);
+    row(y, wide_.data());
+  }
 
  protected:
   virtual void start(const image_header& h) = 0;
 
  private:
   const header_check& check_;
+  std::vector<uint16_t> wide_;
 };
 
 // Each returns "" or the error line "PATH: problem".

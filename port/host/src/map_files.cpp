@@ -105,6 +105,11 @@ class occupancy_sink : public image_sink {
     table_->convert_row(samples, map_.width,
                         &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
   }
+  void row8(int32_t y, const uint8_t* samples, size_t count) override {
+    if (!table_->convert_grey8(samples, map_.width,
+                               &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]))
+      image_sink::row8(y, samples, count);
+  }
 
  private:
   occupancy_map& map_;

@@ -60,6 +60,21 @@ occupancy_table::occupancy_table(int32_t channels, uint32_t maxval, const map_in
   by_sum_.resize(static_cast<size_t>(count * maxval + 1));
   for (size_t sum = 0; sum < by_sum_.size(); ++sum)
     by_sum_[sum] = interpret(shade_sum{sum, count * maxval}, how);
+  if (channels == 1 && maxval <= 255) {
+    by_grey8_.assign(256, 0);  // samples above maxval are refused before conversion
+    for (uint32_t v = 0; v <= maxval; ++v) by_grey8_[v] = by_sum_[3u * v];
+  }
+}
+
+bool occupancy_table::convert_grey8(const uint8_t* px, int32_t width, int8_t* cells) const {
+  if (by_grey8_.empty()) return false;
+  const int8_t* table = by_grey8_.data();
+  int32_t x = 0;
+  // Eight look-ups an iteration: the loop's own counting was as much work as the look-ups.
+  for (; x + 8 <= width; x += 8)
+    for (int32_t k = 0; k < 8; ++k) cells[x + k] = table[px[x + k]];
+  for (; x < width; ++x) cells[x] = table[px[x]];
+  return true;
 }
 
 void occupancy_table::convert_row(const uint16_t* px, int32_t width, int8_t* cells) const {

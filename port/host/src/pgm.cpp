@@ -142,6 +142,13 @@ std::string decode_pgm(input_file& file, image_sink& sink) {
     for (int32_t y = 0; y < header.height; ++y) {
       if (!in.read_exact(raw.data(), raw.size()))
         return file_error(path, in.failed() ? "read error" : "truncated PGM pixel data");
+      if (sample_bytes == 1) {
+        uint8_t highest = 0;  // a loop the compiler vectorises: no sample stored on the way
+        for (size_t x = 0; x < width; ++x) highest = raw[x] > highest ? raw[x] : highest;
+        if (highest > header.maxval) return file_error(path, "PGM sample above maxval");
+        sink.row8(y, raw.data(), width);
+        continue;
+      }
       uint32_t highest = 0;
       for (size_t x = 0; x < width; ++x) {
         // 16-bit samples are big-endian (netpbm).

@@ -84,12 +84,15 @@ class occupancy_table {
   occupancy_table(int32_t channels, uint32_t maxval, const map_interpretation& how);
   // `width` pixels of `channels` samples each -> `width` cells.
   void convert_row(const uint16_t* samples, int32_t width, int8_t* cells) const;
+  // The same for grey 8-bit samples; false (nothing written) for other images.
+  bool convert_grey8(const uint8_t* samples, int32_t width, int8_t* cells) const;
 
  private:
   int32_t channels_;
   uint32_t maxval_;
   bool fold_alpha_, scale_needs_opaque_;
   std::vector<int8_t> by_sum_;
+  std::vector<int8_t> by_grey8_;  // a grey 8-bit image: by_sum_[3 * sample], for 0 .. maxval
 };
 
 // Limits of the YAML reader: a map_server YAML is a few lines; numbers a map can mean.
