@@ -44,8 +44,7 @@ int main() {
   params.robot_radius_half_px = 4;  // robot radius D = 2 px, in half pixels
   params.binarize = topogrid::occupancy_grid_binarization();
 
-  topogrid::graph_params graph_params;  // robot leaf rule: dead ends judged by the same D
-  graph_params.robot_radius_half_px = params.robot_radius_half_px;
+  topogrid::graph_params graph_params;  // robot leaf rule: dead ends judged by step 5's D
   topogrid::graph_result graph;
 
   const uint32_t cycles0 = topogrid_port_cycles();

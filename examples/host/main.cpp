@@ -61,8 +61,7 @@ int main(int argc, char** argv) {
   topogrid::graph_pools pools;
   s = topogrid::carve_graph_pools(pool_buffer.data(), pool_buffer.size() * 8u, sizes, pools);
   topogrid::graph_result g;
-  topogrid::graph_params gp;  // the robot leaf rule judges dead ends by the same D
-  gp.robot_radius_half_px = params.robot_radius_half_px;
+  topogrid::graph_params gp;  // the robot leaf rule judges dead ends by step 5's D (in ws)
   if (s == topogrid::status::ok) s = topogrid::build_graph(ws, gp, pools, g);
   if (s != topogrid::status::ok) {
     fprintf(stderr, "%s: graph: %s\n", argv[1], topogrid::status_name(s));

@@ -17,7 +17,6 @@ pipeline_options robot(bool merge = true) {
   pipeline_options o;
   o.robot_radius_half_px = kHalfPx;
   o.graph.leaves = topogrid::leaf_rule::robot;
-  o.graph.robot_radius_half_px = kHalfPx;
   o.graph.merge_degree2 = merge;
   return o;
 }

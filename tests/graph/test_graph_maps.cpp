@@ -182,7 +182,6 @@ TEST(graph_maps, paper_robustness_offsets_of_2d_with_step_3_prime) {
   paper.graph.leaves = topogrid::leaf_rule::paper;
   run_options robot = paper;
   robot.graph.leaves = topogrid::leaf_rule::robot;
-  robot.graph.robot_radius_half_px = robot.robot_radius_half_px;
   robot.graph.merge_degree2 = true;
   long worst_v[2] = {0, 0}, worst_c[2] = {0, 0};
   for (size_t i = 0; i < cases.size(); ++i) {
@@ -235,7 +234,6 @@ TEST(graph_maps, the_edge_list_changes_nothing) {
       o.graph.keep = topogrid::keep_mode::all;
       if (mode == 1) {
         o.graph.leaves = topogrid::leaf_rule::robot;
-        o.graph.robot_radius_half_px = kRobotHalfPx;
         o.graph.merge_degree2 = true;
       } else {
         o.graph.leaves = topogrid::leaf_rule::paper;

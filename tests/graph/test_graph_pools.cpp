@@ -209,7 +209,6 @@ TEST(graph_pools, pools_as_large_as_reported_are_enough) {
   // the fragments' flood use the pools beyond what the final graph holds).
   pipeline_options robot;
   robot.graph.leaves = topogrid::leaf_rule::robot;
-  robot.graph.robot_radius_half_px = robot.robot_radius_half_px;
   robot.graph.merge_degree2 = true;
   robot.graph.keep = topogrid::keep_mode::all;
   for (const pipeline_options& mode : {pipeline_options(), robot}) {

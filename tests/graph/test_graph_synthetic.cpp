@@ -233,7 +233,6 @@ TEST(graph_synthetic, merging_degree2_chains_keeps_the_topology) {
   for (int m = 0; m < 2; ++m) {
     pipeline_options o;
     o.graph.leaves = topogrid::leaf_rule::robot;
-    o.graph.robot_radius_half_px = o.robot_radius_half_px;
     const built_graph plain = run_pipeline(maps[m], origin_x[m], origin_y[m], o);
     o.graph.merge_degree2 = true;
     const built_graph merged = run_pipeline(maps[m], origin_x[m], origin_y[m], o);

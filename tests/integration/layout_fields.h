@@ -43,6 +43,7 @@
   F(topogrid_workspace, bound_height_) \
   F(topogrid_workspace, origin_x_) \
   F(topogrid_workspace, origin_y_) \
+  F(topogrid_workspace, robot_radius_half_px_) \
   F(topogrid_workspace, mode_) \
   F(topogrid_workspace, stage_) \
   S(topogrid_workspace) \

@@ -68,15 +68,13 @@ topogrid_params c_params() {
   return p;
 }
 
-// The C++ graph parameters of a C run with D = `robot_radius_half_px`: the library's defaults
-// with the robot radius given, as the command line sets them (C's defaults must be these).
-topogrid::graph_params cpp_graph_params(topogrid::keep_mode keep, bool merge, topogrid::leaf_rule leaves,
-                                        uint32_t robot_radius_half_px) {
+// The C++ graph parameters of a C run: the library's defaults, as the command line sets them
+// (C's defaults must be these). D is the workspace's, from step 5, on both sides.
+topogrid::graph_params cpp_graph_params(topogrid::keep_mode keep, bool merge, topogrid::leaf_rule leaves) {
   topogrid::graph_params gp;
   gp.keep = keep;
   gp.merge_degree2 = merge;
   gp.leaves = leaves;
-  gp.robot_radius_half_px = robot_radius_half_px;
   return gp;
 }
 
@@ -118,7 +116,7 @@ struct cpp_run {
     status = topogrid::extract_skeleton(g.view(), topogrid_test::params_at(8, 8, 80, 4), ws.ws);
     if (status == topogrid::status::ok)
       status = topogrid::build_graph(
-          ws.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4),
+          ws.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot),
           pools.view(), result);
   }
 };
@@ -585,13 +583,13 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   p.robot_radius_half_px = 12;  // D = 6 px: the corner spurs go, the ring round the pillar stays
   const topogrid::leaf_rule robot = topogrid::leaf_rule::robot;
   p.keep = TOPOGRID_KEEP_ALL;
-  const both_graphs all = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::all, false, robot, 12));
+  const both_graphs all = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::all, false, robot));
   p.keep = TOPOGRID_KEEP_NEAREST;
   const both_graphs nearest =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::nearest, false, robot, 12));
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::nearest, false, robot));
   p.keep = TOPOGRID_KEEP_LARGEST;
   const both_graphs largest =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, false, robot, 12));
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, false, robot));
   // Three different answers: the small room, the large one, both.
   CHECK(all.c.components >= 2);
   LONGS_EQUAL(1, nearest.c.components);
@@ -601,7 +599,7 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   CHECK(all.c.vertex_count > largest.c.vertex_count);
   p.merge_degree2 = 1;
   const both_graphs merged =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, true, robot, 12));
+      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, true, robot));
   for (const topogrid_vertex& v : largest.c_vertices) LONGS_EQUAL(2, v.degree);  // the ring, split by step 9
   CHECK(merged.c.vertex_count < largest.c.vertex_count);
 }
@@ -729,7 +727,7 @@ TEST(capi, full_pools_give_a_valid_truncated_graph) {
   topogrid::graph_result r;
   STATUS_EQUAL(status::truncated,
                topogrid::build_graph(
-                   w.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4),
+                   w.ws, cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot),
                    cpp_pools.view(), r));
   same_counts(r, graph);
 }
@@ -768,28 +766,26 @@ TEST(capi, leaf_rules_and_the_robot_radius_equal_the_cpp_ones) {
   const drawn_grid g = two_rooms();
   const topogrid::keep_mode nearest = topogrid::keep_mode::nearest;
   topogrid_params p = c_params();  // D = 2 px
-  const both_graphs robot = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot, 4));
+  const both_graphs robot = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot));
   CHECK(robot.c.pruned_leaves > 0);  // the rooms' corner spurs
   CHECK(robot.c.vertices_used > robot.c.vertex_count);
   p.leaves = TOPOGRID_LEAVES_PAPER;
-  const both_graphs paper = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::paper, 4));
+  const both_graphs paper = same_graph(g, p, cpp_graph_params(nearest, false, topogrid::leaf_rule::paper));
   LONGS_EQUAL(0, paper.c.pruned_leaves);
   CHECK(paper.c.vertex_count > robot.c.vertex_count);
   LONGS_EQUAL(robot.c.cycles, paper.c.cycles);  // only dead ends go
-  p.robot_radius_half_px = 0;                   // the paper's rule does not need D
-  const both_graphs paper_no_d =
-      same_graph_after(g, c_params(), p, cpp_graph_params(nearest, false, topogrid::leaf_rule::paper, 0));
-  LONGS_EQUAL(paper.c.vertex_count, paper_no_d.c.vertex_count);
-  LONGS_EQUAL(paper.c.edge_count, paper_no_d.c.edge_count);
-  // The graph step takes D from the parameters it is given: the skeleton of D = 2 px judged
-  // with D = 20 px loses one more dead end, as in C++ with graph_params::robot_radius_half_px = 40.
-  p = c_params();
-  p.robot_radius_half_px = 40;
-  const both_graphs wider =
-      same_graph_after(g, c_params(), p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot, 40));
-  LONGS_EQUAL(robot.c.kept_pixels, wider.c.kept_pixels);  // the same skeleton
-  LONGS_EQUAL(robot.c.pruned_leaves + 1, wider.c.pruned_leaves);
-  LONGS_EQUAL(robot.c.vertex_count - 1, wider.c.vertex_count);
+  // The graph step takes D from the workspace, the one step 5 ran with: the parameters' D is
+  // not read at graph time, so 0 or another D there changes nothing (as in C++, where
+  // graph_params has no D).
+  for (const uint32_t other_d : {0u, 40u}) {
+    p = c_params();
+    p.robot_radius_half_px = other_d;
+    const both_graphs same =
+        same_graph_after(g, c_params(), p, cpp_graph_params(nearest, false, topogrid::leaf_rule::robot));
+    LONGS_EQUAL(robot.c.pruned_leaves, same.c.pruned_leaves);
+    LONGS_EQUAL(robot.c.vertex_count, same.c.vertex_count);
+    LONGS_EQUAL(robot.c.edge_count, same.c.edge_count);
+  }
 }
 
 TEST(capi, graph_parameters_out_of_range_are_refused) {
@@ -809,17 +805,15 @@ TEST(capi, graph_parameters_out_of_range_are_refused) {
   };
   STATUS_EQUAL(TOPOGRID_OK, build(base));
   topogrid_params p = base;
-  p.robot_radius_half_px = 0;  // the robot rule needs D
-  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
-  p.robot_radius_half_px = 1;
-  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
-  p.robot_radius_half_px = 65536;
-  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(p));
-  p.robot_radius_half_px = 65535;
+  p.robot_radius_half_px = 0;  // not read by the graph step: D is the workspace's
   STATUS_EQUAL(TOPOGRID_OK, build(p));
-  p.robot_radius_half_px = 0;
   p.leaves = TOPOGRID_LEAVES_PAPER;
   STATUS_EQUAL(TOPOGRID_OK, build(p));
+  // A D written into the workspace's internal state past the limit is refused, not used.
+  const uint32_t step5_d = c.ws.robot_radius_half_px_;
+  c.ws.robot_radius_half_px_ = 65536;
+  STATUS_EQUAL(TOPOGRID_BAD_ROBOT_RADIUS, build(base));
+  c.ws.robot_radius_half_px_ = step5_d;
   p = base;
   p.leaves = 2;
   STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, build(p));
@@ -855,7 +849,7 @@ TEST(capi, every_graph_threshold_reaches_the_core) {
   const drawn_grid g = two_rooms();
   const topogrid_params base = c_params();
   const topogrid::graph_params cpp_base =
-      cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 4);
+      cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot);
   const both_graphs plain = same_graph(g, base, cpp_base);
   // Each variant gives the C++ graph of the same value, and a different graph from the default.
   topogrid_params p = base;
@@ -880,7 +874,7 @@ TEST(capi, every_graph_threshold_reaches_the_core) {
   p = base;
   p.robot_radius_half_px = 2;
   p.keep = TOPOGRID_KEEP_ALL;
-  gp = cpp_graph_params(topogrid::keep_mode::all, false, topogrid::leaf_rule::robot, 2);
+  gp = cpp_graph_params(topogrid::keep_mode::all, false, topogrid::leaf_rule::robot);
   const uint64_t bytes = 4 * TOPOGRID_GRAPH_POOL_BYTES_FOR_GRID(80, 50);
   const both_graphs eight = same_graph(noisy, p, gp, bytes, TOPOGRID_TRUNCATED);
   p.max_touched = gp.max_touched = 2;
@@ -892,7 +886,7 @@ TEST(capi, every_graph_threshold_reaches_the_core) {
   // than the ring drops it.
   p = base;
   p.robot_radius_half_px = 12;
-  gp = cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot, 12);
+  gp = cpp_graph_params(topogrid::keep_mode::nearest, false, topogrid::leaf_rule::robot);
   const both_graphs ring = same_graph(g, p, gp);
   LONGS_EQUAL(1, ring.c.loops_kept);
   p.loop_min_chain = gp.loop_min_chain = 200;

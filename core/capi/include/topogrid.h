@@ -122,7 +122,7 @@ typedef struct topogrid_params {
   uint8_t has_unknown;
   int16_t unknown_value;
   uint8_t unknown_policy; /* TOPOGRID_UNKNOWN_* */
-  /* steps 6-10 (topogrid::graph_params; its D is robot_radius_half_px above) */
+  /* steps 6-10 (topogrid::graph_params; D is the robot_radius_half_px step 5 ran with) */
   uint8_t keep;          /* TOPOGRID_KEEP_* */
   uint8_t merge_degree2; /* 1: merge chains of degree-2 vertices into one edge */
   uint8_t leaves;        /* TOPOGRID_LEAVES_*; ROBOT judges dead ends by the same D as step 5 */
@@ -159,6 +159,7 @@ typedef struct topogrid_workspace {
   size_t capacity_cells_;
   int32_t bound_width_, bound_height_;
   int32_t origin_x_, origin_y_;
+  uint32_t robot_radius_half_px_; /* the D step 5 ran with: the graph's dead-end rule reads it */
   uint8_t mode_;
   uint8_t stage_;
 } topogrid_workspace;
@@ -254,9 +255,8 @@ topogrid_pool_sizes topogrid_pool_sizes_for_bytes(int32_t width, int32_t height,
  * (topogrid::graph_pools::edge_list): steps 7-9 then visit the edge pixels instead of scanning
  * the skeleton's box; same graph, fewer instructions on large grids. With `sizes` NULL the pools
  * take the whole buffer, so pass sizes to have room for it.
- * D for the dead ends is p->robot_radius_half_px, the one step 5 ran with: with
- * TOPOGRID_LEAVES_ROBOT a D outside 2 .. 65535 gives TOPOGRID_BAD_ROBOT_RADIUS; a `leaves`,
- * `keep` or threshold out of its range gives TOPOGRID_BAD_ARGUMENT. Returns TOPOGRID_OK or
+ * D for the dead ends is the one step 5 ran with, kept in the workspace (p->robot_radius_half_px
+ * is not read here); a `leaves`, `keep` or threshold out of its range gives TOPOGRID_BAD_ARGUMENT. Returns TOPOGRID_OK or
  * TOPOGRID_TRUNCATED (graph valid, incomplete; both >= 0) or an error (< 0, and then `graph`
  * is empty). `graph` points into the pools. */
 topogrid_status topogrid_build_graph(topogrid_workspace* ws, const topogrid_params* p, void* pool_storage,

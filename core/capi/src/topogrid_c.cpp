@@ -81,9 +81,7 @@ static_assert(TOPOGRID_GRAPH_MAX_TOUCHED == topogrid::graph_max_touched &&
                   TOPOGRID_GRAPH_MAX_CLUSTER_L1 == topogrid::graph_max_cluster_l1,
               "graph threshold bounds");
 // graph_params_of copies each graph_params field from a topogrid_params field as wide.
-static_assert(sizeof(topogrid_params::robot_radius_half_px) ==
-                      sizeof(topogrid::graph_params::robot_radius_half_px) &&
-                  sizeof(topogrid_params::loop_min_chain) == sizeof(topogrid::graph_params::loop_min_chain) &&
+static_assert(sizeof(topogrid_params::loop_min_chain) == sizeof(topogrid::graph_params::loop_min_chain) &&
                   sizeof(topogrid_params::max_touched) == sizeof(topogrid::graph_params::max_touched) &&
                   sizeof(topogrid_params::cluster_l1) == sizeof(topogrid::graph_params::cluster_l1) &&
                   sizeof(topogrid_params::cluster_l1_off_axis) ==
@@ -137,6 +135,7 @@ topogrid::workspace<T> cpp_workspace(const topogrid_workspace& c) {
   ws.reached = c.reached;
   ws.seeds = c.seeds;
   ws.edges = c.edge_pixels;
+  ws.robot_radius_half_px = c.robot_radius_half_px_;
   ws.stage = c.stage_;
   return ws;
 }
@@ -154,6 +153,7 @@ void store_workspace(const topogrid::workspace<T>& ws, topogrid_workspace& c) {
   c.box_y1 = ws.box.y1;
   c.origin_x_ = ws.origin_x;
   c.origin_y_ = ws.origin_y;
+  c.robot_radius_half_px_ = ws.robot_radius_half_px;
   c.stage_ = ws.stage;
 }
 
@@ -202,9 +202,8 @@ topogrid::graph_pool_sizes cpp_sizes(const topogrid_pool_sizes& s) {
 }
 
 // The graph parameters a C caller means by `p`; bad_argument for a keep mode or leaf rule
-// that names none, bad_robot_radius when the robot leaf rule has no valid D (the C++ library
-// would silently drop nothing with D = 0; in C the D of step 5 is always at hand, so a
-// missing one is an error). The thresholds are range-checked by build_graph itself.
+// that names none. D is not among them: build_graph reads the one step 5 ran with from the
+// workspace. The thresholds are range-checked by build_graph itself.
 status graph_params_of(const topogrid_params& p, topogrid::graph_params& gp) {
   gp = topogrid::graph_params();
   if (p.keep == TOPOGRID_KEEP_ALL)
@@ -221,11 +220,7 @@ status graph_params_of(const topogrid_params& p, topogrid::graph_params& gp) {
     gp.leaves = topogrid::leaf_rule::paper;
   else
     return status::bad_argument;
-  if (gp.leaves == topogrid::leaf_rule::robot &&
-      (p.robot_radius_half_px < 2 || p.robot_radius_half_px > topogrid::max_half_px))
-    return status::bad_robot_radius;
   gp.merge_degree2 = p.merge_degree2 != 0;
-  gp.robot_radius_half_px = p.robot_radius_half_px;
   gp.loop_min_chain = p.loop_min_chain;
   gp.max_touched = p.max_touched;
   gp.cluster_l1 = p.cluster_l1;

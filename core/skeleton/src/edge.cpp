@@ -93,6 +93,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
     }
   }
   ws.edges = edges;
+  ws.robot_radius_half_px = p.robot_radius_half_px;
   ws.stage = 5;
   return status::ok;
 }

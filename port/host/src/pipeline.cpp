@@ -211,6 +211,7 @@ void widen(const topogrid::workspace<int8_t>& narrow, topogrid::workspace<int16_
   wide.reached = narrow.reached;
   wide.seeds = narrow.seeds;
   wide.edges = narrow.edges;
+  wide.robot_radius_half_px = narrow.robot_radius_half_px;
   wide.stage = narrow.stage;
   auto to16 = [](int8_t v) {
     return v == topogrid::coord_traits<int8_t>::none ? topogrid::coord_traits<int16_t>::none
@@ -517,7 +518,6 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.graph_params.leaves = o.leaves;
     out.graph_params.merge_degree2 = o.merging();
     resolve_lengths(out, map, o);
-    out.graph_params.robot_radius_half_px = out.params.robot_radius_half_px;
 
     const auto t1 = clock_type::now();
     const int8_t* cells = apply_filters(out, map, o, in.cells ? in.cells : map.cells.data());

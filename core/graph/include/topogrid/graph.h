@@ -214,10 +214,9 @@ struct graph_params {
   // so that default parameters keep the graphs firmware and C API users had; the command line
   // merges by default (docs/graph.md, "Merging").
   bool merge_degree2 = false;
+  // The robot rule judges dead ends by D, the robot radius: the one step 5 ran with
+  // (workspace::robot_radius_half_px), so a graph cannot be built with another D by mistake.
   leaf_rule leaves = leaf_rule::robot;
-  // D, the robot radius, in half pixels (as skeleton_params::robot_radius_half_px): the robot
-  // leaf rule needs it. 0 = unknown: the robot rule then drops nothing (as leaf_rule::paper).
-  uint32_t robot_radius_half_px = 0;
   // Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its
   // chain has at least this many pixels (default 12: four clustering radii, about the smallest
   // ring a robot of D >= 2 px can drive around a pillar); shorter ones are pruned as spurs.

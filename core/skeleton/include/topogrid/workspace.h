@@ -109,6 +109,7 @@ class workspace {
   uint32_t reached = 0;  // counts left by steps 3 and 5
   uint32_t seeds = 0;
   uint32_t edges = 0;
+  uint32_t robot_radius_half_px = 0;  // D that step 5 ran with: build_graph's robot leaf rule reads it
   uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
 
   workspace() = default;
