@@ -106,7 +106,8 @@ TEST(Coordinates, FastNumberTextEqualsPutFixed) {
     char fast[8], slow[8];
     char* end = topogrid_host::put_digits(fast, v);
     char* want = std::to_chars(slow, slow + sizeof slow, v).ptr;
-    CHECK_TRUE(std::string(fast, static_cast<size_t>(end - fast)) == std::string(slow, static_cast<size_t>(want - slow)));
+    CHECK_TRUE(std::string(fast, static_cast<size_t>(end - fast)) ==
+               std::string(slow, static_cast<size_t>(want - slow)));
   }
   auto q4_same = [](int64_t q4) {
     std::string fast, slow;

@@ -585,11 +585,9 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   p.keep = TOPOGRID_KEEP_ALL;
   const both_graphs all = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::all, false, robot));
   p.keep = TOPOGRID_KEEP_NEAREST;
-  const both_graphs nearest =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::nearest, false, robot));
+  const both_graphs nearest = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::nearest, false, robot));
   p.keep = TOPOGRID_KEEP_LARGEST;
-  const both_graphs largest =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, false, robot));
+  const both_graphs largest = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, false, robot));
   // Three different answers: the small room, the large one, both.
   CHECK(all.c.components >= 2);
   LONGS_EQUAL(1, nearest.c.components);
@@ -598,8 +596,7 @@ TEST(capi, keep_modes_and_merging_equal_the_cpp_ones) {
   LONGS_EQUAL(0, nearest.c.cycles);
   CHECK(all.c.vertex_count > largest.c.vertex_count);
   p.merge_degree2 = 1;
-  const both_graphs merged =
-      same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, true, robot));
+  const both_graphs merged = same_graph(g, p, cpp_graph_params(topogrid::keep_mode::largest, true, robot));
   for (const topogrid_vertex& v : largest.c_vertices) LONGS_EQUAL(2, v.degree);  // the ring, split by step 9
   CHECK(merged.c.vertex_count < largest.c.vertex_count);
 }

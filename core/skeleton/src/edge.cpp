@@ -47,6 +47,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   // robot_radius_half_px is D in half pixels, i.e. 2D in whole pixels, so
   // M >= 2D  <=>  M^2 >= diameter^2;  M' >= D  <=>  M'^2 >= ceil(diameter^2 / 4).
   const uint32_t robot_diameter_px = p.robot_radius_half_px;
+  ws.robot_radius_half_px = p.robot_radius_half_px;  // for build_graph; before the loop, which p stays out of
   const uint32_t m_min2 = robot_diameter_px * robot_diameter_px;
   const uint32_t mp_min2 = m_min2 / 4u + ((m_min2 % 4u) != 0u ? 1u : 0u);
   const bool egvg = p.egvg_distance_half_px != 0;
@@ -93,7 +94,6 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
     }
   }
   ws.edges = edges;
-  ws.robot_radius_half_px = p.robot_radius_half_px;
   ws.stage = 5;
   return status::ok;
 }

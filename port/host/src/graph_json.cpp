@@ -146,8 +146,10 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   // once per column and row instead of once per listed pixel.
   number_table world_x, world_y;
   if (world && !run.pixels.empty()) {
-    world_x.fill(map.width, [&](std::string& t, int32_t col) { put_fixed(t, map.pixel_to_world(col, 0).x, md); });
-    world_y.fill(map.height, [&](std::string& t, int32_t row) { put_fixed(t, map.pixel_to_world(0, row).y, md); });
+    world_x.fill(map.width,
+                 [&](std::string& t, int32_t col) { put_fixed(t, map.pixel_to_world(col, 0).x, md); });
+    world_y.fill(map.height,
+                 [&](std::string& t, int32_t row) { put_fixed(t, map.pixel_to_world(0, row).y, md); });
   }
   // A pixel length and, with a resolution, its metre twin.
   auto length_pair = [&](const char* px_key, const char* m_key, double px, int decimals) {

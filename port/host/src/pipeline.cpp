@@ -489,7 +489,8 @@ void workspace_ahead::finish() {
   if (toucher_.joinable()) toucher_.join();
 }
 
-big_buffer<topogrid::cell<int16_t>> workspace_ahead::take(int32_t width, int32_t height, step_times_us& times) {
+big_buffer<topogrid::cell<int16_t>> workspace_ahead::take(int32_t width, int32_t height,
+                                                          step_times_us& times) {
   const auto t = clock_type::now();
   finish();
   times.ahead_wait = micros_since(t);
@@ -529,8 +530,8 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
 
     if (in.ahead) out.storage = in.ahead->take(map.width, map.height, out.times);
     if (!out.storage.data())
-      out.storage =
-          big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+      out.storage = big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) *
+                                                        static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};

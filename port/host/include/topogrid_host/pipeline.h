@@ -28,11 +28,11 @@ struct step_times_us {
   int64_t ahead_touch = 0;  // workspace_ahead's thread touching the workspace (overlaps reading)
   int64_t ahead_wait = 0;   // the main thread waiting for it before step 3 (0: it had finished)
   int64_t origin = 0;       // choosing the wavefront origin
-  int64_t filter = 0;     // step 1 (0 when off)
-  int64_t wavefront = 0;  // step 3 / 3' (binarization, step 2, is inside it)
-  int64_t vedm = 0;       // step 4
-  int64_t edges = 0;      // step 5
-  int64_t graph = 0;      // steps 6-10, build_graph alone (without allocating its pools)
+  int64_t filter = 0;       // step 1 (0 when off)
+  int64_t wavefront = 0;    // step 3 / 3' (binarization, step 2, is inside it)
+  int64_t vedm = 0;         // step 4
+  int64_t edges = 0;        // step 5
+  int64_t graph = 0;        // steps 6-10, build_graph alone (without allocating its pools)
 };
 
 struct pipeline_output {
