@@ -60,7 +60,9 @@ TEST(DefaultOrigin, SameChoiceAsAWholeGridSearch) {
     const topogrid::binarize_params b = topogrid::occupancy_grid_binarization(
         round % 8 < 4 ? topogrid::unknown_policy::free : topogrid::unknown_policy::occupied);
     const int32_t w = 1 + static_cast<int32_t>(rng() % 120), h = 1 + static_cast<int32_t>(rng() % 120);
-    const int32_t k = static_cast<int32_t>(rng() % 4);
+    // Mostly small squares (the ring of table rows is then shorter than the box), some wider
+    // than half the box (the ring is the whole table).
+    const int32_t k = static_cast<int32_t>(round % 10 == 9 ? 20 + rng() % 40 : rng() % 4);
     // Mostly walls, with free pixels of a density that moves the answer near or far.
     const uint32_t free_per_mille = (round % 4 == 0)   ? 0
                                     : (round % 4 == 1) ? 5

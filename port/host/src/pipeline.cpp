@@ -406,32 +406,48 @@ struct origin_search {
   bool best_in_box(int32_t k, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int64_t& best, int32_t& ox,
                    int32_t& oy) const {
     // A summed-area table of blocked() over the box and the k pixels around it tells in O(1)
-    // whether a square is all known-free.
+    // whether a square is all known-free. Its rows are made as the scan reaches them and only
+    // the 2k + 2 a square reads are kept (a ring), so the table stays small and in the cache
+    // instead of a fresh buffer of the box's size (megabytes of page faults on a large map).
     const int32_t r = k > 0 ? k : 0;
     const int32_t wx0 = clamp(int64_t(x0) - r, width), wx1 = clamp(int64_t(x1) + r, width);
     const int32_t wy0 = clamp(int64_t(y0) - r, height), wy1 = clamp(int64_t(y1) + r, height);
     const size_t w1 = static_cast<size_t>(wx1 - wx0) + 2;
-    std::vector<uint32_t> sat;
-    if (k >= 0) {
-      sat.assign(w1 * (static_cast<size_t>(wy1 - wy0) + 2), 0);
-      for (int32_t y = wy0; y <= wy1; ++y) {
-        uint32_t row = 0;
-        const size_t j = static_cast<size_t>(y - wy0);
+    const size_t rows = static_cast<size_t>(wy1 - wy0) + 2;  // table rows 0 (zeros) .. wy1 - wy0 + 1
+    const size_t ring = k >= 0 ? (2 * size_t(r) + 2 < rows ? 2 * size_t(r) + 2 : rows) : 0;
+    std::vector<uint32_t> sat(ring * w1, 0);
+    size_t made = 1;  // table rows below `made` are in the ring (row 0: the zeros assign left)
+    auto table_row = [&](size_t j) { return &sat[(j % ring) * w1]; };
+    auto make_rows_to = [&](size_t last) {
+      for (; made <= last; ++made) {
+        uint32_t* const out = table_row(made);
+        const uint32_t* const above = table_row(made - 1);
+        const int32_t y = wy0 + static_cast<int32_t>(made) - 1;
+        uint32_t run = 0;
+        out[0] = 0;
         for (int32_t x = wx0; x <= wx1; ++x) {
           const size_t i = static_cast<size_t>(x - wx0);
-          row += blocked(x, y) ? 1u : 0u;
-          sat[(j + 1) * w1 + i + 1] = sat[j * w1 + i + 1] + row;
+          run += blocked(x, y) ? 1u : 0u;
+          out[i + 1] = above[i + 1] + run;
         }
       }
-    }
+    };
+    const uint32_t* b0_row = nullptr;
+    const uint32_t* b1_row = nullptr;
     auto square_is_free = [&](int32_t x, int32_t y) {
       if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
-      const size_t a0 = static_cast<size_t>(x - k - wx0), b0 = static_cast<size_t>(y - k - wy0);
-      const size_t a1 = static_cast<size_t>(x + k + 1 - wx0), b1 = static_cast<size_t>(y + k + 1 - wy0);
-      return sat[b1 * w1 + a1] - sat[b0 * w1 + a1] - sat[b1 * w1 + a0] + sat[b0 * w1 + a0] == 0;
+      const size_t a0 = static_cast<size_t>(x - k - wx0), a1 = static_cast<size_t>(x + k + 1 - wx0);
+      return b1_row[a1] - b0_row[a1] - b1_row[a0] + b0_row[a0] == 0;
     };
     bool found = false;
     for (int32_t y = y0; y <= y1; ++y) {
+      if (k >= 0) {
+        if (y - k < 0 || y + k >= height) continue;  // no square of this row fits in the grid
+        const size_t b0 = static_cast<size_t>(y - k - wy0), b1 = static_cast<size_t>(y + k + 1 - wy0);
+        make_rows_to(b1);
+        b0_row = table_row(b0);
+        b1_row = table_row(b1);
+      }
       for (int32_t x = x0; x <= x1; ++x) {
         const bool ok =
             k >= 0
