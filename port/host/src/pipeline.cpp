@@ -8,6 +8,9 @@
 
 #include <chrono>
 #include <memory>
+#include <system_error>
+#include <thread>
+#include <utility>
 
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
@@ -208,6 +211,7 @@ void widen(const topogrid::workspace<int8_t>& narrow, topogrid::workspace<int16_
   wide.reached = narrow.reached;
   wide.seeds = narrow.seeds;
   wide.edges = narrow.edges;
+  wide.robot_radius_half_px = narrow.robot_radius_half_px;
   wide.stage = narrow.stage;
   auto to16 = [](int8_t v) {
     return v == topogrid::coord_traits<int8_t>::none ? topogrid::coord_traits<int16_t>::none
@@ -253,6 +257,15 @@ bool grow_pools(topogrid::graph_pool_sizes& s, const topogrid::graph_result& use
   return grew;
 }
 
+// v = the first n items of `from`, in pages offered for huge pages before the copy touches them.
+template <typename T>
+void copy_huge(std::vector<T>& v, const T* from, uint32_t n) {
+  v.clear();
+  v.reserve(n);
+  advise_huge_pages(v.data(), size_t(n) * sizeof(T));
+  v.assign(from, from + n);
+}
+
 // Steps 6-10 with pools that grow within `budget` bytes, carved from one uninitialised buffer
 // (build_graph writes before it reads). Returns the time of build_graph alone.
 int64_t run_graph(pipeline_output& out, uint64_t budget) {
@@ -265,20 +278,22 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
     out.memory_full = true;
   }
   // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
-  std::unique_ptr<topogrid::graph_pixel[]> edge_list(new topogrid::graph_pixel[out.ws.edges + 1u]);
-  std::unique_ptr<uint64_t[]> buffer;
+  // Both in huge pages (big_buffer.h): at 4000x4000 the pools are 8-22 MB, which in 4 KiB pages
+  // cost a few thousand page faults while build_graph first writes them.
+  big_buffer<topogrid::graph_pixel> edge_list(out.ws.edges + 1u);
+  big_buffer<uint64_t> buffer;
   topogrid::graph_pools pools;
   int64_t build_us = 0;
   topogrid::status s;
   for (;;) {
     const size_t bytes = topogrid::graph_pool_bytes(sizes);
-    buffer.reset();  // the old pools go before the new ones come
-    buffer.reset(new uint64_t[(bytes + 7u) / 8u]);
+    buffer = big_buffer<uint64_t>();  // the old pools go before the new ones come
+    buffer = big_buffer<uint64_t>((bytes + 7u) / 8u);
     const topogrid::status carved =
-        topogrid::carve_graph_pools(buffer.get(), (bytes + 7u) / 8u * 8u, sizes, pools);
+        topogrid::carve_graph_pools(buffer.data(), (bytes + 7u) / 8u * 8u, sizes, pools);
     if (carved != topogrid::status::ok)
       throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved), carved};
-    pools.edge_list = edge_list.get();
+    pools.edge_list = edge_list.data();
     pools.max_edge_list = out.ws.edges;
     out.pool_bytes = bytes;
     const auto t = clock_type::now();
@@ -300,9 +315,9 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
   } else {
     out.memory_full = false;
   }
-  out.vertices.assign(pools.vertices, pools.vertices + out.graph.vertex_count);
-  out.edges.assign(pools.edges, pools.edges + out.graph.edge_count);
-  out.pixels.assign(pools.pixels, pools.pixels + out.graph.pixel_count);
+  copy_huge(out.vertices, pools.vertices, out.graph.vertex_count);
+  copy_huge(out.edges, pools.edges, out.graph.edge_count);
+  copy_huge(out.pixels, pools.pixels, out.graph.pixel_count);
   return build_us;
 }
 
@@ -391,32 +406,48 @@ struct origin_search {
   bool best_in_box(int32_t k, int32_t x0, int32_t y0, int32_t x1, int32_t y1, int64_t& best, int32_t& ox,
                    int32_t& oy) const {
     // A summed-area table of blocked() over the box and the k pixels around it tells in O(1)
-    // whether a square is all known-free.
+    // whether a square is all known-free. Its rows are made as the scan reaches them and only
+    // the 2k + 2 a square reads are kept (a ring), so the table stays small and in the cache
+    // instead of a fresh buffer of the box's size (megabytes of page faults on a large map).
     const int32_t r = k > 0 ? k : 0;
     const int32_t wx0 = clamp(int64_t(x0) - r, width), wx1 = clamp(int64_t(x1) + r, width);
     const int32_t wy0 = clamp(int64_t(y0) - r, height), wy1 = clamp(int64_t(y1) + r, height);
     const size_t w1 = static_cast<size_t>(wx1 - wx0) + 2;
-    std::vector<uint32_t> sat;
-    if (k >= 0) {
-      sat.assign(w1 * (static_cast<size_t>(wy1 - wy0) + 2), 0);
-      for (int32_t y = wy0; y <= wy1; ++y) {
-        uint32_t row = 0;
-        const size_t j = static_cast<size_t>(y - wy0);
+    const size_t rows = static_cast<size_t>(wy1 - wy0) + 2;  // table rows 0 (zeros) .. wy1 - wy0 + 1
+    const size_t ring = k >= 0 ? (2 * size_t(r) + 2 < rows ? 2 * size_t(r) + 2 : rows) : 0;
+    std::vector<uint32_t> sat(ring * w1, 0);
+    size_t made = 1;  // table rows below `made` are in the ring (row 0: the zeros assign left)
+    auto table_row = [&](size_t j) { return &sat[(j % ring) * w1]; };
+    auto make_rows_to = [&](size_t last) {
+      for (; made <= last; ++made) {
+        uint32_t* const out = table_row(made);
+        const uint32_t* const above = table_row(made - 1);
+        const int32_t y = wy0 + static_cast<int32_t>(made) - 1;
+        uint32_t run = 0;
+        out[0] = 0;
         for (int32_t x = wx0; x <= wx1; ++x) {
           const size_t i = static_cast<size_t>(x - wx0);
-          row += blocked(x, y) ? 1u : 0u;
-          sat[(j + 1) * w1 + i + 1] = sat[j * w1 + i + 1] + row;
+          run += blocked(x, y) ? 1u : 0u;
+          out[i + 1] = above[i + 1] + run;
         }
       }
-    }
+    };
+    const uint32_t* b0_row = nullptr;
+    const uint32_t* b1_row = nullptr;
     auto square_is_free = [&](int32_t x, int32_t y) {
       if (x - k < 0 || y - k < 0 || x + k >= width || y + k >= height) return false;
-      const size_t a0 = static_cast<size_t>(x - k - wx0), b0 = static_cast<size_t>(y - k - wy0);
-      const size_t a1 = static_cast<size_t>(x + k + 1 - wx0), b1 = static_cast<size_t>(y + k + 1 - wy0);
-      return sat[b1 * w1 + a1] - sat[b0 * w1 + a1] - sat[b1 * w1 + a0] + sat[b0 * w1 + a0] == 0;
+      const size_t a0 = static_cast<size_t>(x - k - wx0), a1 = static_cast<size_t>(x + k + 1 - wx0);
+      return b1_row[a1] - b0_row[a1] - b1_row[a0] + b0_row[a0] == 0;
     };
     bool found = false;
     for (int32_t y = y0; y <= y1; ++y) {
+      if (k >= 0) {
+        if (y - k < 0 || y + k >= height) continue;  // no square of this row fits in the grid
+        const size_t b0 = static_cast<size_t>(y - k - wy0), b1 = static_cast<size_t>(y + k + 1 - wy0);
+        make_rows_to(b1);
+        b0_row = table_row(b0);
+        b1_row = table_row(b1);
+      }
       for (int32_t x = x0; x <= x1; ++x) {
         const bool ok =
             k >= 0
@@ -447,6 +478,44 @@ bool default_origin(const int8_t* cells, int32_t width, int32_t height, const to
   return search.find(half_side, ox, oy) || search.find(0, ox, oy) || search.find(-1, ox, oy);
 }
 
+workspace_ahead::~workspace_ahead() {
+  finish();
+}
+
+void workspace_ahead::start(int32_t width, int32_t height) {
+  finish();
+  storage_ = big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(width) * static_cast<size_t>(height));
+  width_ = width;
+  height_ = height;
+  char* const bytes = reinterpret_cast<char*>(storage_.data());
+  const size_t size = storage_.size() * sizeof(topogrid::cell<int16_t>);
+  try {
+    toucher_ = std::thread([this, bytes, size] {
+      const auto t = clock_type::now();
+      // One write a 4 KiB page faults it in (a whole huge page where the kernel gave one).
+      for (size_t i = 0; i < size; i += 4096) static_cast<volatile char*>(bytes)[i] = 0;
+      touch_us_ = micros_since(t);
+    });
+  } catch (const std::system_error&) {
+    // No second thread: the core touches the pages itself, as without workspace_ahead.
+  }
+}
+
+void workspace_ahead::finish() {
+  if (toucher_.joinable()) toucher_.join();
+}
+
+big_buffer<topogrid::cell<int16_t>> workspace_ahead::take(int32_t width, int32_t height,
+                                                          step_times_us& times) {
+  const auto t = clock_type::now();
+  finish();
+  times.ahead_wait = micros_since(t);
+  times.ahead_touch = touch_us_;
+  if (width != width_ || height != height_) return {};
+  width_ = height_ = 0;
+  return std::move(storage_);
+}
+
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& o) {
   return run_pipeline(map, o, pipeline_input());
 }
@@ -466,7 +535,6 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     out.graph_params.leaves = o.leaves;
     out.graph_params.merge_degree2 = o.merging();
     resolve_lengths(out, map, o);
-    out.graph_params.robot_radius_half_px = out.params.robot_radius_half_px;
 
     const auto t1 = clock_type::now();
     const int8_t* cells = apply_filters(out, map, o, in.cells ? in.cells : map.cells.data());
@@ -476,8 +544,10 @@ result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options
     choose_origin(out, map, o, cells);
     out.times.origin = micros_since(t_origin);
 
-    out.storage =
-        big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) * static_cast<size_t>(map.height));
+    if (in.ahead) out.storage = in.ahead->take(map.width, map.height, out.times);
+    if (!out.storage.data())
+      out.storage = big_buffer<topogrid::cell<int16_t>>(static_cast<size_t>(map.width) *
+                                                        static_cast<size_t>(map.height));
     topogrid::status s =
         topogrid::workspace_init(out.ws, out.storage.data(), out.storage.size(), map.width, map.height);
     if (s != topogrid::status::ok) throw pipeline_problem{core_problem(s, out.params, map, in.mode), s};
