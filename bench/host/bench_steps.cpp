@@ -9,7 +9,8 @@
 //   step1     median 3x3 then binomial 3x3 on the raw grid (optional; its output is not fed to
 //             step 3, so every other step sees the same cells as the peers)
 //   step3     wavefront (binarization, step 2, is done on the fly inside it), or step 3'
-//   step4     vEDM;  step5  edge test;  step6-10  build_graph (when the graph module is built)
+//   step4     vEDM;  step5  edge test;  step6-10  build_graph (when the graph module is built) as
+//             the command line runs it: nearest component, robot leaves, merging, the edge list
 //   total     steps 2-10 (the sum per run, then the median): step 1 is not in it
 // Range r covers the whole grid from the origin (the free pixel nearest the centre); D = 5 px.
 // Nothing is allocated while a run is timed; a first, untimed run warms the caches and sizes the
@@ -75,14 +76,19 @@ bool parse(int argc, char** argv, options& o) {
 }
 
 #ifdef TOPOGRID_BENCH_GRAPH
-// Pools sized like the command line's (port/host pipeline.cpp), carved from one buffer.
+// Pools sized like the command line's (port/host pipeline.cpp), carved from one buffer, with
+// the optional edge list the command line also gives, so that steps 6-10 cost what they cost there.
 struct owned_pools {
   std::vector<uint64_t> buffer;
+  std::vector<graph_pixel> edge_list;
   graph_pools view;
   void size_for(uint32_t edge_pixels) {
     const graph_pool_sizes sizes = graph_pool_sizes_for_skeleton(edge_pixels);
     buffer.assign((graph_pool_bytes(sizes) + 7u) / 8u, 0);
     carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, view);
+    edge_list.assign(edge_pixels + 1u, graph_pixel{});
+    view.edge_list = edge_list.data();
+    view.max_edge_list = edge_pixels;
   }
 };
 #endif
@@ -121,6 +127,7 @@ struct pipeline {
     const instant i4 = instant::now();
 #ifdef TOPOGRID_BENCH_GRAPH
     graph_params gp;
+    gp.merge_degree2 = true;  // the command line's default with the robot leaf rule
     const status gs = build_graph(w.ws, gp, pools.view, result);
     if (!succeeded(gs)) return false;
     vertices = result.vertex_count;
