@@ -34,6 +34,19 @@
 #define TOPOGRID_USE_ARM_SIMD32 0
 #endif
 #endif
+// x86-64 hosts prepare the other row's candidates in int16 mode four pixels at a time with
+// SSE2, their baseline (prepare_sse2); -DTOPOGRID_VEDM_SSE2=0 selects the plain path, which every
+// other target and mode uses.
+#if !defined(TOPOGRID_VEDM_SSE2)
+#if defined(__SSE2__)
+#define TOPOGRID_VEDM_SSE2 1
+#else
+#define TOPOGRID_VEDM_SSE2 0
+#endif
+#endif
+#if TOPOGRID_VEDM_SSE2
+#include <emmintrin.h>
+#endif
 #if TOPOGRID_USE_ARM_SIMD32
 #include <arm_acle.h>
 #include <string.h>
@@ -41,6 +54,10 @@
 
 namespace topogrid {
 namespace {
+
+// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
+// for the stack of the smallest targets (16 bytes each).
+constexpr int32_t run_length = 16;
 
 // A pixel's value before the serial chain of its sweep: its vector (the first minimum of the
 // pixel's own vector and, in sweeps with another row, that row's three candidates) and the key
@@ -150,15 +167,116 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
   }
 }
 
+#if TOPOGRID_VEDM_SSE2
+// The pending values of a run in int16 mode on SSE2 hosts, as arrays (the vector code stores
+// four pixels of one field at a time), in column order; [k] is the k-th pixel of the sweep.
+struct pending_columns {
+  int32_t x[run_length], y[run_length];
+  uint32_t n2[run_length], key[run_length];
+  int32_t first, stride;  // the index of the sweep's first pixel, and +-1
+
+  pending operator[](int32_t k) const {
+    const int32_t j = first + k * stride;
+    pending p;
+    p.x = x[j];
+    p.y = y[j];
+    p.n2 = n2[j];
+    p.key = key[j];
+    return p;
+  }
+};
+
+// The n2 of each lane, or INT32_MAX where none_mask: the compares are signed (SSE2 has no
+// unsigned ones), and every real n2 is below INT32_MAX, so they order as the plain path's
+// uint32 norms with UINT32_MAX for none.
+TOPOGRID_ALWAYS_INLINE __m128i norm2_or_max(__m128i words, __m128i none_mask) {
+  return _mm_or_si128(_mm_andnot_si128(none_mask, _mm_madd_epi16(words, words)), _mm_srli_epi32(none_mask, 1));
+}
+
+// The lanes of `when` where mask, else those of `otherwise`.
+TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherwise) {
+  return _mm_or_si128(_mm_and_si128(mask, when), _mm_andnot_si128(mask, otherwise));
+}
+
+TOPOGRID_ALWAYS_INLINE __m128i load4(const uint32_t* p) {
+  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+}
+
+TOPOGRID_ALWAYS_INLINE void store4(void* p, __m128i v) {
+  _mm_storeu_si128(static_cast<__m128i*>(p), v);
+}
+
+// prepare() in int16 mode on SSE2 hosts (the x86-64 baseline) for the n pixels from c (column
+// i, the run's leftmost) to the right, four at a time: a cell's (dx, dy) is one 32-bit lane, a
+// candidate one PADDW and its squared norm one PMADDWD, as in the Cortex-M DSP path
+// (other_row_best). The same candidates, order and strict compares give the same values as
+// prepare(); vectors stay within +-32766, so no candidate's PADDW wraps.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy>
+TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int16_t>* other, int32_t i,
+                                         int32_t last, int32_t n, pending_columns& out) {
+  constexpr uint32_t none_word = 0x80008000u;  // (none, none)
+  // The words copied out of the interleaved cells, padded to whole vectors; `up` is the other
+  // row from column i - 1, with none beyond the row's ends.
+  uint32_t own[run_length], flags[run_length], up[run_length + 2];
+  const int32_t padded = (n + 3) & ~3;
+  for (int32_t j = 0; j < n; ++j) {
+    __builtin_memcpy(&own[j], &c[j], sizeof own[j]);
+    flags[j] = c[j].flags;
+  }
+  for (int32_t j = n; j < padded; ++j) own[j] = flags[j] = 0;
+  if (has_other) {
+    for (int32_t j = 0; j < n; ++j) __builtin_memcpy(&up[j + 1], &other[j], sizeof up[j]);
+    up[0] = none_word;
+    if (i > 0) __builtin_memcpy(&up[0], &other[-1], sizeof up[0]);
+    for (int32_t j = n + 1; j < padded + 2; ++j) up[j] = none_word;
+    if (i + n - 1 < last) __builtin_memcpy(&up[n + 1], &other[n], sizeof up[n + 1]);
+  }
+  const __m128i low_half = _mm_set1_epi32(0xFFFF), low_none = _mm_set1_epi32(0x8000);
+  const __m128i reached_bit = _mm_set1_epi32(flag::reached), int32_max = _mm_set1_epi32(INT32_MAX);
+  for (int32_t j = 0; j < padded; j += 4) {
+    __m128i w = load4(own + j);
+    const __m128i reached = _mm_cmpeq_epi32(_mm_and_si128(load4(flags + j), reached_bit), reached_bit);
+    if (fresh) w = select(reached, _mm_set1_epi32(static_cast<int32_t>(none_word)), w);
+    __m128i n2 = norm2_or_max(w, _mm_cmpeq_epi32(_mm_and_si128(w, low_half), low_none));
+    __m128i from_other = _mm_setzero_si128();
+    if (has_other) {
+      __m128i best = w, best_n2 = int32_max;
+      for (int32_t ox = -1; ox <= 1; ++ox) {
+        const __m128i u = load4(up + j + 1 + ox);
+        const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+        const __m128i v = _mm_add_epi16(u, _mm_set1_epi32(static_cast<int32_t>(offset)));
+        const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u, low_half), low_none));
+        const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
+        best = select(better, v, best);
+        best_n2 = select(better, v_n2, best_n2);
+      }
+      from_other = _mm_and_si128(reached, _mm_cmpgt_epi32(n2, best_n2));
+      w = select(from_other, best, w);
+      n2 = select(from_other, best_n2, n2);
+    }
+    const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max);
+    // key = 2 n2 + from_other (-1 in the mask's lanes), all ones without a vector, 0 if fixed
+    const __m128i key = _mm_or_si128(_mm_sub_epi32(_mm_slli_epi32(n2, 1), from_other), lacks);
+    store4(out.x + j, _mm_srai_epi32(_mm_slli_epi32(w, 16), 16));
+    store4(out.y + j, _mm_srai_epi32(w, 16));
+    store4(out.n2 + j, _mm_or_si128(n2, lacks));
+    store4(out.key + j, _mm_and_si128(key, reached));
+  }
+  out.first = dir > 0 ? 0 : n - 1;
+  out.stride = dir;
+}
+#endif
+
 // The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
 // one pixel along the row, against each prepared value. Writes the results.
-template <int32_t dir, typename T>
-TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
+// `in`: pending values, [k] for the k-th pixel.
+template <int32_t dir, typename T, typename Pending>
+TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const Pending& in, best_vector& chain) {
   constexpr int32_t ox = -dir;
   int32_t x = chain.x, y = chain.y;
   uint32_t n2 = chain.n2;
   for (int32_t k = 0; k < n; ++k) {
-    const pending& p = in[k];
+    const pending& p = in[k];  // a temporary for pending_columns
     // |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1, exact modulo 2^32; meaningless without a vector.
     const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
     const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
@@ -174,10 +292,6 @@ TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, 
   chain.y = y;
   chain.n2 = n2;
 }
-
-// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
-// for the stack of the smallest targets (16 bytes each).
-constexpr int32_t run_length = 16;
 
 // A sweep with the chain as the only candidate (the second sweep of each row): the pixel's own
 // vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
@@ -219,6 +333,16 @@ void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
   for (int32_t done = 0; done <= last;) {
     const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
     const int32_t i0 = dir > 0 ? done : last - done;
+#if TOPOGRID_VEDM_SSE2
+    if constexpr (sizeof(T) == 2) {
+      const int32_t left = dir > 0 ? i0 : i0 - (n - 1);  // the run's leftmost column
+      pending_columns columns;
+      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, columns);
+      chain_run<dir>(row + i0, n, columns, chain);
+      done += n;
+      continue;
+    }
+#endif
     if (done == 0 || done + n > last) {
       prepare<fresh, has_other, true, dir, oy>(row + i0, other + i0, i0, last, n, run);
     } else {
