@@ -169,21 +169,23 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
 
 #if TOPOGRID_VEDM_SSE2
 // The pending values of a run in int16 mode on SSE2 hosts, as arrays (the vector code stores
-// four pixels of one field at a time), in column order; [k] is the k-th pixel of the sweep.
+// four pixels of one field at a time), in column order from the run's leftmost column. With
+// the key and the vector, the chain's state when the pixel's value is its final one: in that
+// domain the chain's serial path per pixel is an add, a compare and selects (chain_columns).
 struct pending_columns {
   int32_t x[run_length], y[run_length];
-  uint32_t n2[run_length], key[run_length];
-  int32_t first, stride;  // the index of the sweep's first pixel, and +-1
+  uint32_t key[run_length];
+  uint32_t chain_key[run_length], chain_step[run_length];  // chain_state::key, step
+};
 
-  pending operator[](int32_t k) const {
-    const int32_t j = first + k * stride;
-    pending p;
-    p.x = x[j];
-    p.y = y[j];
-    p.n2 = n2[j];
-    p.key = key[j];
-    return p;
-  }
+// The chain after a pixel whose final vector is (x, y): the key of the next pixel's chain
+// candidate, 2 |(x + ox, y)|^2 = 2 |(x, y)|^2 + 2 + 4 ox x, is key + step (modulo 2^32, as the
+// norms), and when that candidate wins, the step after it is step + 4. Without a vector,
+// key + step = UINT32_MAX, which beats no key (the plain path's n2 == UINT32_MAX test): that
+// state lasts one pixel, since the chain then loses and takes the pixel's own state.
+struct chain_state {
+  int32_t x, y;
+  uint32_t key, step;
 };
 
 // The n2 of each lane, or INT32_MAX where none_mask: the compares are signed (SSE2 has no
@@ -198,8 +200,11 @@ TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherw
   return _mm_or_si128(_mm_and_si128(mask, when), _mm_andnot_si128(mask, otherwise));
 }
 
+// Four words just stored one by one: assembled from four loads, since one 16-byte load of
+// them waits for the stores to retire (no store forwarding), which measured slower.
 TOPOGRID_ALWAYS_INLINE __m128i load4(const uint32_t* p) {
-  return _mm_loadu_si128(reinterpret_cast<const __m128i*>(p));
+  return _mm_set_epi32(static_cast<int32_t>(p[3]), static_cast<int32_t>(p[2]), static_cast<int32_t>(p[1]),
+                       static_cast<int32_t>(p[0]));
 }
 
 TOPOGRID_ALWAYS_INLINE void store4(void* p, __m128i v) {
@@ -254,29 +259,69 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
       w = select(from_other, best, w);
       n2 = select(from_other, best_n2, n2);
     }
-    const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max);
+    const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max), twice = _mm_slli_epi32(n2, 1);
     // key = 2 n2 + from_other (-1 in the mask's lanes), all ones without a vector, 0 if fixed
-    const __m128i key = _mm_or_si128(_mm_sub_epi32(_mm_slli_epi32(n2, 1), from_other), lacks);
-    store4(out.x + j, _mm_srai_epi32(_mm_slli_epi32(w, 16), 16));
+    const __m128i key = _mm_or_si128(_mm_sub_epi32(twice, from_other), lacks);
+    const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+    // step = 2 + 4 ox x with ox = -dir; without a vector the key is ~step (key + step = all ones)
+    const __m128i x4 = _mm_slli_epi32(x, 2), two = _mm_set1_epi32(2);
+    const __m128i step = dir < 0 ? _mm_add_epi32(two, x4) : _mm_sub_epi32(two, x4);
+    store4(out.x + j, x);
     store4(out.y + j, _mm_srai_epi32(w, 16));
-    store4(out.n2 + j, _mm_or_si128(n2, lacks));
     store4(out.key + j, _mm_and_si128(key, reached));
+    store4(out.chain_key + j, select(lacks, _mm_andnot_si128(step, lacks), twice));
+    store4(out.chain_step + j, step);
   }
-  out.first = dir > 0 ? 0 : n - 1;
-  out.stride = dir;
+}
+
+// The serial chain over the n prepared pixels from c in direction dir (c is the run's
+// leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
+// chain_state. GCC makes branches of the selects here; masks instead measured slower.
+template <int32_t dir>
+TOPOGRID_ALWAYS_INLINE void chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
+                                          chain_state& state) {
+  chain_state s = state;
+  for (int32_t k = 0; k < n; ++k) {
+    const int32_t j = dir > 0 ? k : n - 1 - k;
+    const uint32_t candidate = s.key + s.step;
+    const bool wins = candidate < in.key[j];
+    s.key = wins ? candidate : in.chain_key[j];
+    s.step = wins ? s.step + 4u : in.chain_step[j];
+    s.x = wins ? s.x - dir : in.x[j];
+    s.y = wins ? s.y : in.y[j];
+    c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
+    c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
+  }
+  state = s;
+}
+
+// sweep() in int16 mode on SSE2 hosts.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy>
+void sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
+  pending_columns run;
+  chain_state chain;  // no vector
+  chain.x = chain.y = coord_traits<int16_t>::none;
+  chain.key = UINT32_MAX;
+  chain.step = 0;
+  for (int32_t done = 0; done <= last;) {
+    const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
+    const int32_t left = dir > 0 ? done : last - done - (n - 1);  // the run's leftmost column
+    prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
+    chain_columns<dir>(row + (dir > 0 ? left : left + n - 1), n, run, chain);
+    done += n;
+  }
 }
 #endif
 
 // The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
 // one pixel along the row, against each prepared value. Writes the results.
-// `in`: pending values, [k] for the k-th pixel.
-template <int32_t dir, typename T, typename Pending>
-TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const Pending& in, best_vector& chain) {
+template <int32_t dir, typename T>
+TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, best_vector& chain) {
   constexpr int32_t ox = -dir;
   int32_t x = chain.x, y = chain.y;
   uint32_t n2 = chain.n2;
   for (int32_t k = 0; k < n; ++k) {
-    const pending& p = in[k];  // a temporary for pending_columns
+    const pending& p = in[k];
     // |(x + ox, y)|^2 = |(x, y)|^2 + 2 ox x + 1, exact modulo 2^32; meaningless without a vector.
     const uint32_t cn = n2 + 1u + static_cast<uint32_t>(2 * ox * x);
     const uint32_t ck = n2 == UINT32_MAX ? UINT32_MAX : 2u * cn;
@@ -326,6 +371,9 @@ uint32_t chain_sweep(cell<T>* row, int32_t last) {
 // the row above or below) at offsets -1, 0, +1.
 template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
 void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
+#if TOPOGRID_VEDM_SSE2
+  if constexpr (sizeof(T) == 2) return sweep_sse2<fresh, has_other, dir, oy>(row, last, other);
+#endif
   pending run[run_length];
   best_vector chain;  // the previous pixel's final vector
   chain.x = chain.y = coord_traits<T>::none;
@@ -333,16 +381,6 @@ void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
   for (int32_t done = 0; done <= last;) {
     const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
     const int32_t i0 = dir > 0 ? done : last - done;
-#if TOPOGRID_VEDM_SSE2
-    if constexpr (sizeof(T) == 2) {
-      const int32_t left = dir > 0 ? i0 : i0 - (n - 1);  // the run's leftmost column
-      pending_columns columns;
-      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, columns);
-      chain_run<dir>(row + i0, n, columns, chain);
-      done += n;
-      continue;
-    }
-#endif
     if (done == 0 || done + n > last) {
       prepare<fresh, has_other, true, dir, oy>(row + i0, other + i0, i0, last, n, run);
     } else {
