@@ -200,6 +200,24 @@ TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherw
   return _mm_or_si128(_mm_and_si128(mask, when), _mm_andnot_si128(mask, otherwise));
 }
 
+// Lane arithmetic as GCC / Clang vector operations, which wrap in unsigned lanes: they compile
+// to PADDW, PADDD, PSUBD, and clang-tidy 14 reports those intrinsics without a location (so a
+// NOLINT cannot mark them).
+typedef uint16_t u16x8 __attribute__((vector_size(16)));
+typedef uint32_t u32x4 __attribute__((vector_size(16)));
+
+// The lanes moved by (ox, oy): dx + ox in the low half, dy + oy in the high half.
+TOPOGRID_ALWAYS_INLINE __m128i moved(__m128i words, int32_t ox, int32_t oy) {
+  const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+  return (__m128i)((u16x8)words + (u16x8)_mm_set1_epi32(static_cast<int32_t>(offset)));
+}
+
+// chain_state::step of each lane's x: 2 + 4 ox x.
+TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i x, int32_t ox) {
+  const u32x4 two = {2u, 2u, 2u, 2u}, x4 = (u32x4)_mm_slli_epi32(x, 2);
+  return (__m128i)(ox > 0 ? two + x4 : two - x4);
+}
+
 // Four words just stored one by one: assembled from four loads, since one 16-byte load of
 // them waits for the stores to retire (no store forwarding), which measured slower.
 TOPOGRID_ALWAYS_INLINE __m128i load4(const uint32_t* p) {
@@ -220,20 +238,19 @@ template <bool fresh, bool has_other, int32_t dir, int32_t oy>
 TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int16_t>* other, int32_t i,
                                          int32_t last, int32_t n, pending_columns& out) {
   constexpr uint32_t none_word = 0x80008000u;  // (none, none)
-  // The words copied out of the interleaved cells, padded to whole vectors; `up` is the other
-  // row from column i - 1, with none beyond the row's ends.
-  uint32_t own[run_length], flags[run_length], up[run_length + 2];
+  // The words copied out of the interleaved cells, in whole vectors (the lanes past n give
+  // values nobody reads); `up` is the other row from column i - 1, with none beyond the row's
+  // ends.
+  uint32_t own[run_length] = {}, flags[run_length] = {}, up[run_length + 2] = {};
   const int32_t padded = (n + 3) & ~3;
   for (int32_t j = 0; j < n; ++j) {
     __builtin_memcpy(&own[j], &c[j], sizeof own[j]);
     flags[j] = c[j].flags;
   }
-  for (int32_t j = n; j < padded; ++j) own[j] = flags[j] = 0;
   if (has_other) {
     for (int32_t j = 0; j < n; ++j) __builtin_memcpy(&up[j + 1], &other[j], sizeof up[j]);
-    up[0] = none_word;
+    up[0] = up[n + 1] = none_word;
     if (i > 0) __builtin_memcpy(&up[0], &other[-1], sizeof up[0]);
-    for (int32_t j = n + 1; j < padded + 2; ++j) up[j] = none_word;
     if (i + n - 1 < last) __builtin_memcpy(&up[n + 1], &other[n], sizeof up[n + 1]);
   }
   const __m128i low_half = _mm_set1_epi32(0xFFFF), low_none = _mm_set1_epi32(0x8000);
@@ -248,8 +265,7 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
       __m128i best = w, best_n2 = int32_max;
       for (int32_t ox = -1; ox <= 1; ++ox) {
         const __m128i u = load4(up + j + 1 + ox);
-        const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
-        const __m128i v = _mm_add_epi16(u, _mm_set1_epi32(static_cast<int32_t>(offset)));
+        const __m128i v = moved(u, ox, oy);
         const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u, low_half), low_none));
         const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
         best = select(better, v, best);
@@ -260,12 +276,11 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
       n2 = select(from_other, best_n2, n2);
     }
     const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max), twice = _mm_slli_epi32(n2, 1);
-    // key = 2 n2 + from_other (-1 in the mask's lanes), all ones without a vector, 0 if fixed
-    const __m128i key = _mm_or_si128(_mm_sub_epi32(twice, from_other), lacks);
+    // key = 2 n2 + 1 where from_other (2 n2 is even), all ones without a vector, 0 if fixed
+    const __m128i key = _mm_or_si128(_mm_or_si128(twice, _mm_srli_epi32(from_other, 31)), lacks);
     const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
-    // step = 2 + 4 ox x with ox = -dir; without a vector the key is ~step (key + step = all ones)
-    const __m128i x4 = _mm_slli_epi32(x, 2), two = _mm_set1_epi32(2);
-    const __m128i step = dir < 0 ? _mm_add_epi32(two, x4) : _mm_sub_epi32(two, x4);
+    // without a vector the chain's key is ~step (key + step = all ones)
+    const __m128i step = chain_steps(x, -dir);
     store4(out.x + j, x);
     store4(out.y + j, _mm_srai_epi32(w, 16));
     store4(out.key + j, _mm_and_si128(key, reached));
