@@ -34,6 +34,19 @@
 #define TOPOGRID_USE_ARM_SIMD32 0
 #endif
 #endif
+// x86-64 hosts prepare the other row's candidates in int16 mode four pixels at a time with
+// SSE2, their baseline (prepare_sse2); -DTOPOGRID_VEDM_SSE2=0 selects the plain path, which every
+// other target and mode uses.
+#if !defined(TOPOGRID_VEDM_SSE2)
+#if defined(__SSE2__)
+#define TOPOGRID_VEDM_SSE2 1
+#else
+#define TOPOGRID_VEDM_SSE2 0
+#endif
+#endif
+#if TOPOGRID_VEDM_SSE2
+#include <emmintrin.h>
+#endif
 #if TOPOGRID_USE_ARM_SIMD32
 #include <arm_acle.h>
 #include <string.h>
@@ -41,6 +54,10 @@
 
 namespace topogrid {
 namespace {
+
+// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
+// for the stack of the smallest targets (16 bytes each).
+constexpr int32_t run_length = 16;
 
 // A pixel's value before the serial chain of its sweep: its vector (the first minimum of the
 // pixel's own vector and, in sweeps with another row, that row's three candidates) and the key
@@ -150,6 +167,167 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
   }
 }
 
+#if TOPOGRID_VEDM_SSE2
+// The pending values of a run in int16 mode on SSE2 hosts, as arrays (the vector code stores
+// four pixels of one field at a time), in column order from the run's leftmost column. With
+// the key and the vector, the chain's state when the pixel's value is its final one: in that
+// domain the chain's serial path per pixel is an add, a compare and selects (chain_columns).
+struct pending_columns {
+  int32_t x[run_length], y[run_length];
+  uint32_t key[run_length];
+  uint32_t chain_key[run_length], chain_step[run_length];  // chain_state::key, step
+};
+
+// The chain after a pixel whose final vector is (x, y): the key of the next pixel's chain
+// candidate, 2 |(x + ox, y)|^2 = 2 |(x, y)|^2 + 2 + 4 ox x, is key + step (modulo 2^32, as the
+// norms), and when that candidate wins, the step after it is step + 4. Without a vector,
+// key + step = UINT32_MAX, which beats no key (the plain path's n2 == UINT32_MAX test): that
+// state lasts one pixel, since the chain then loses and takes the pixel's own state.
+struct chain_state {
+  int32_t x, y;
+  uint32_t key, step;
+};
+
+// The n2 of each lane, or INT32_MAX where none_mask: the compares are signed (SSE2 has no
+// unsigned ones), and every real n2 is below INT32_MAX, so they order as the plain path's
+// uint32 norms with UINT32_MAX for none.
+TOPOGRID_ALWAYS_INLINE __m128i norm2_or_max(__m128i words, __m128i none_mask) {
+  return _mm_or_si128(_mm_andnot_si128(none_mask, _mm_madd_epi16(words, words)), _mm_srli_epi32(none_mask, 1));
+}
+
+// The lanes of `when` where mask, else those of `otherwise`.
+TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherwise) {
+  return _mm_or_si128(_mm_and_si128(mask, when), _mm_andnot_si128(mask, otherwise));
+}
+
+// Lane arithmetic as GCC / Clang vector operations, which wrap in unsigned lanes: they compile
+// to PADDW, PADDD, PSUBD, and clang-tidy 14 reports those intrinsics without a location (so a
+// NOLINT cannot mark them).
+typedef uint16_t u16x8 __attribute__((vector_size(16)));
+typedef uint32_t u32x4 __attribute__((vector_size(16)));
+
+// The lanes moved by (ox, oy): dx + ox in the low half, dy + oy in the high half.
+TOPOGRID_ALWAYS_INLINE __m128i moved(__m128i words, int32_t ox, int32_t oy) {
+  const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+  return (__m128i)((u16x8)words + (u16x8)_mm_set1_epi32(static_cast<int32_t>(offset)));
+}
+
+// chain_state::step of each lane's x: 2 + 4 ox x.
+TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i x, int32_t ox) {
+  const u32x4 two = {2u, 2u, 2u, 2u}, x4 = (u32x4)_mm_slli_epi32(x, 2);
+  return (__m128i)(ox > 0 ? two + x4 : two - x4);
+}
+
+// Four words just stored one by one: assembled from four loads, since one 16-byte load of
+// them waits for the stores to retire (no store forwarding), which measured slower.
+TOPOGRID_ALWAYS_INLINE __m128i load4(const uint32_t* p) {
+  return _mm_set_epi32(static_cast<int32_t>(p[3]), static_cast<int32_t>(p[2]), static_cast<int32_t>(p[1]),
+                       static_cast<int32_t>(p[0]));
+}
+
+TOPOGRID_ALWAYS_INLINE void store4(void* p, __m128i v) {
+  _mm_storeu_si128(static_cast<__m128i*>(p), v);
+}
+
+// prepare() in int16 mode on SSE2 hosts (the x86-64 baseline) for the n pixels from c (column
+// i, the run's leftmost) to the right, four at a time: a cell's (dx, dy) is one 32-bit lane, a
+// candidate one PADDW and its squared norm one PMADDWD, as in the Cortex-M DSP path
+// (other_row_best). The same candidates, order and strict compares give the same values as
+// prepare(); vectors stay within +-32766, so no candidate's PADDW wraps.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy>
+TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int16_t>* other, int32_t i,
+                                         int32_t last, int32_t n, pending_columns& out) {
+  constexpr uint32_t none_word = 0x80008000u;  // (none, none)
+  // The words copied out of the interleaved cells, in whole vectors (the lanes past n give
+  // values nobody reads); `up` is the other row from column i - 1, with none beyond the row's
+  // ends.
+  uint32_t own[run_length] = {}, flags[run_length] = {}, up[run_length + 2] = {};
+  const int32_t padded = (n + 3) & ~3;
+  for (int32_t j = 0; j < n; ++j) {
+    __builtin_memcpy(&own[j], &c[j], sizeof own[j]);
+    flags[j] = c[j].flags;
+  }
+  if (has_other) {
+    for (int32_t j = 0; j < n; ++j) __builtin_memcpy(&up[j + 1], &other[j], sizeof up[j]);
+    up[0] = up[n + 1] = none_word;
+    if (i > 0) __builtin_memcpy(&up[0], &other[-1], sizeof up[0]);
+    if (i + n - 1 < last) __builtin_memcpy(&up[n + 1], &other[n], sizeof up[n + 1]);
+  }
+  const __m128i low_half = _mm_set1_epi32(0xFFFF), low_none = _mm_set1_epi32(0x8000);
+  const __m128i reached_bit = _mm_set1_epi32(flag::reached), int32_max = _mm_set1_epi32(INT32_MAX);
+  for (int32_t j = 0; j < padded; j += 4) {
+    __m128i w = load4(own + j);
+    const __m128i reached = _mm_cmpeq_epi32(_mm_and_si128(load4(flags + j), reached_bit), reached_bit);
+    if (fresh) w = select(reached, _mm_set1_epi32(static_cast<int32_t>(none_word)), w);
+    __m128i n2 = norm2_or_max(w, _mm_cmpeq_epi32(_mm_and_si128(w, low_half), low_none));
+    __m128i from_other = _mm_setzero_si128();
+    if (has_other) {
+      __m128i best = w, best_n2 = int32_max;
+      for (int32_t ox = -1; ox <= 1; ++ox) {
+        const __m128i u = load4(up + j + 1 + ox);
+        const __m128i v = moved(u, ox, oy);
+        const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u, low_half), low_none));
+        const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
+        best = select(better, v, best);
+        best_n2 = select(better, v_n2, best_n2);
+      }
+      from_other = _mm_and_si128(reached, _mm_cmpgt_epi32(n2, best_n2));
+      w = select(from_other, best, w);
+      n2 = select(from_other, best_n2, n2);
+    }
+    const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max), twice = _mm_slli_epi32(n2, 1);
+    // key = 2 n2 + 1 where from_other (2 n2 is even), all ones without a vector, 0 if fixed
+    const __m128i key = _mm_or_si128(_mm_or_si128(twice, _mm_srli_epi32(from_other, 31)), lacks);
+    const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+    // without a vector the chain's key is ~step (key + step = all ones)
+    const __m128i step = chain_steps(x, -dir);
+    store4(out.x + j, x);
+    store4(out.y + j, _mm_srai_epi32(w, 16));
+    store4(out.key + j, _mm_and_si128(key, reached));
+    store4(out.chain_key + j, select(lacks, _mm_andnot_si128(step, lacks), twice));
+    store4(out.chain_step + j, step);
+  }
+}
+
+// The serial chain over the n prepared pixels from c in direction dir (c is the run's
+// leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
+// chain_state. GCC makes branches of the selects here; masks instead measured slower.
+template <int32_t dir>
+TOPOGRID_ALWAYS_INLINE void chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
+                                          chain_state& state) {
+  chain_state s = state;
+  for (int32_t k = 0; k < n; ++k) {
+    const int32_t j = dir > 0 ? k : n - 1 - k;
+    const uint32_t candidate = s.key + s.step;
+    const bool wins = candidate < in.key[j];
+    s.key = wins ? candidate : in.chain_key[j];
+    s.step = wins ? s.step + 4u : in.chain_step[j];
+    s.x = wins ? s.x - dir : in.x[j];
+    s.y = wins ? s.y : in.y[j];
+    c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
+    c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
+  }
+  state = s;
+}
+
+// sweep() in int16 mode on SSE2 hosts.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy>
+void sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
+  pending_columns run;
+  chain_state chain;  // no vector
+  chain.x = chain.y = coord_traits<int16_t>::none;
+  chain.key = UINT32_MAX;
+  chain.step = 0;
+  for (int32_t done = 0; done <= last;) {
+    const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
+    const int32_t left = dir > 0 ? done : last - done - (n - 1);  // the run's leftmost column
+    prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
+    chain_columns<dir>(row + (dir > 0 ? left : left + n - 1), n, run, chain);
+    done += n;
+  }
+}
+#endif
+
 // The serial chain over n prepared pixels from c: the previous pixel's final vector, moved by
 // one pixel along the row, against each prepared value. Writes the results.
 template <int32_t dir, typename T>
@@ -174,10 +352,6 @@ TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, 
   chain.y = y;
   chain.n2 = n2;
 }
-
-// Pixels prepared ahead of the chain at a time: enough for the loop to pipeline, small enough
-// for the stack of the smallest targets (16 bytes each).
-constexpr int32_t run_length = 16;
 
 // A sweep with the chain as the only candidate (the second sweep of each row): the pixel's own
 // vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
@@ -212,6 +386,9 @@ uint32_t chain_sweep(cell<T>* row, int32_t last) {
 // the row above or below) at offsets -1, 0, +1.
 template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
 void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
+#if TOPOGRID_VEDM_SSE2
+  if constexpr (sizeof(T) == 2) return sweep_sse2<fresh, has_other, dir, oy>(row, last, other);
+#endif
   pending run[run_length];
   best_vector chain;  // the previous pixel's final vector
   chain.x = chain.y = coord_traits<T>::none;
