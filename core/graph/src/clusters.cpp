@@ -2,7 +2,8 @@
 //
 // - Step 8 joins vertex pixels at L1 <= cluster_l1, or <= cluster_l1_off_axis off the row and
 //   column (the paper's 3 and 4 by default), with a union-find whose pairs come from a window
-//   read in the flags image (41 pixels by default): linear in practice.
+//   (41 pixels by default) looked up in the sorted vertex pixels by one cursor per row of the
+//   window: linear in practice.
 #include "internal.h"
 
 namespace topogrid {
@@ -89,21 +90,31 @@ void builder<T>::cluster_vertices() {
     ++n;
   });
   vertex_pixel_count_ = n;
-  // Join each pixel with the earlier ones (in raster order) in its clustering window.
+  // Join each pixel with the earlier ones (in raster order) in its clustering window. The window's
+  // vertex pixels of row y + dy are a run of the sorted entries, found from a cursor per row
+  // offset: the run's first key only grows with i, so each cursor moves n times in all (41
+  // flag reads and a binary search per hit before; the entries are the pixels with graph_vertex).
   const int32_t on_axis = static_cast<int32_t>(params_.cluster_l1);
   const int32_t window = static_cast<int32_t>(params_.cluster_l1_off_axis);
+  const int32_t last_x = ws_.width - 1;
+  uint32_t cursor[graph_max_cluster_l1 + 1] = {};
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t x = key_x(e[i].key), y = key_y(e[i].key);
     for (int32_t dy = -window; dy <= 0; ++dy) {
+      if (y + dy < 0) continue;
       const int32_t ady = -dy;
       const int32_t reach = window - ady;
-      for (int32_t dx = -reach; dx <= (dy == 0 ? -1 : reach); ++dx) {
+      const int32_t first_x = x - reach < 0 ? 0 : x - reach;
+      const int32_t end_x = dy == 0 ? x - 1 : (x + reach > last_x ? last_x : x + reach);
+      if (end_x < first_x) continue;
+      uint32_t& j = cursor[ady];
+      const uint32_t first_key = key(first_x, y + dy), end_key = key(end_x, y + dy);
+      while (j < n && e[j].key < first_key) ++j;
+      for (uint32_t k = j; k < n && e[k].key <= end_key; ++k) {
+        const int32_t dx = key_x(e[k].key) - x;
         const int32_t adx = dx < 0 ? -dx : dx;
         if ((dx == 0 && ady > on_axis) || (dy == 0 && adx > on_axis)) continue;  // on-axis: L1 <= cluster_l1
-        if (!(flags(x + dx, y + dy) & flag::graph_vertex)) continue;
-        const uint32_t j = find_key(key(x + dx, y + dy), n);
-        if (j == none_id) continue;
-        const uint32_t ri = find_root(e, i), rj = find_root(e, j);
+        const uint32_t ri = find_root(e, i), rj = find_root(e, k);
         if (ri < rj)
           e[rj].link = ri;
         else if (rj < ri)

@@ -33,6 +33,16 @@ struct lowest_bit_table {
 };
 inline constexpr lowest_bit_table lowest_bits{};
 
+// The number of set bits of every byte (step 7 counts two per skeleton pixel: a loop over the
+// bits took a branch per bit, and some targets have no popcount instruction).
+struct bit_count_table {
+  uint8_t n[256];
+  constexpr bit_count_table() : n() {
+    for (uint32_t m = 1; m < 256; ++m) n[m] = static_cast<uint8_t>(n[m >> 1] + (m & 1u));
+  }
+};
+inline constexpr bit_count_table bit_counts{};
+
 inline uint32_t isqrt64(uint64_t v) {
   uint64_t r = 0;
   uint64_t bit = uint64_t(1) << 62;

@@ -52,9 +52,7 @@ void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& r
 
 template <typename T>
 uint32_t builder<T>::popcount16(uint32_t v) {
-  uint32_t n = 0;
-  for (; v != 0; v &= v - 1u) ++n;
-  return n;
+  return uint32_t(bit_counts.n[v & 0xFFu]) + bit_counts.n[(v >> 8) & 0xFFu];
 }
 
 template <typename T>
