@@ -15,14 +15,19 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 // unmarked (they will look like another component) and the result is marked truncated. The ring
 // wraps by a compare, not a division (none in hardware on Cortex-M0+, and this loop runs twice
 // per skeleton pixel). With clear, the fill runs through the pixels that have `bit` and clears it.
+// The bit and the direction are template arguments, so that the loop tests neither.
 template <typename T>
-typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t bit, bool clear) {
+template <uint8_t bit, bool clear>
+typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
   component comp = {0, 0xFFFFFFFFu};
-  graph_queue_item* q = pools_.queue;
+  graph_queue_item* const q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
+  const grid_view v = view();
+  const int32_t origin_x = ws_.origin_x, origin_y = ws_.origin_y;
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
-  uint32_t shift = 7;  // `bit` moved to bit 7 of each byte (see edge7 in internal.h)
-  for (uint32_t b = bit; b > 1u; b >>= 1) --shift;
+  // `bit` moved to bit 7 of each byte (see edge7 in internal.h).
+  constexpr uint32_t shift = bit == 0x80u ? 0 : bit == 0x40u ? 1 : bit == 0x20u ? 2 : bit == 0x10u ? 3 : 99;
+  static_assert(shift < 4, "fill takes one of the graph module's bits (4-7)");
   auto push = [&](int32_t x, int32_t y, cell<T>& c) {
     if (size == cap) {
       res_.truncated = true;
@@ -40,13 +45,13 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     head = head + 1u == cap ? 0u : head + 1u;
     --size;
     ++comp.pixels;
-    const int32_t ox = static_cast<int32_t>(it.x) - ws_.origin_x;
-    const int32_t oy = static_cast<int32_t>(it.y) - ws_.origin_y;
+    const int32_t ox = static_cast<int32_t>(it.x) - origin_x;
+    const int32_t oy = static_cast<int32_t>(it.y) - origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
     uint32_t lo = 0, hi = 0;
-    const bool inner = neighbour_words(it.x, it.y, lo, hi);
-    cell<T>* const here = &ws_.at(it.x, it.y);
+    cell<T>* here = nullptr;
+    const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
     // Edge pixels without `bit`, or with it when clearing.
     const uint32_t has_lo = lo << shift, has_hi = hi << shift;
     const uint32_t m0 = clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
@@ -54,7 +59,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy, uint8_t 
     for (uint32_t m = m0; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      push(nx, ny, inner ? here[n8_offset_[k]] : ws_.at(nx, ny));
+      push(nx, ny, inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx]);
     }
   }
   note_queue(peak);
@@ -92,7 +97,7 @@ void builder<T>::keep_components() {
       ++res_.kept_pixels;
     }
     if (cl.flags & flag::graph_mark) return;
-    const component c = fill(x, y, flag::graph_mark);
+    const component c = fill<flag::graph_mark, false>(x, y);
     ++res_.skeleton_components;
     if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
     ++start_count;
@@ -116,11 +121,11 @@ void builder<T>::keep_components() {
       set(list_[i].x, list_[i].y, flag::graph_keep);
     const uint32_t best_key = key(best_x, best_y);
     for (uint32_t i = 0; i < start_count; ++i)
-      if (starts[i].key != best_key) fill(key_x(starts[i].key), key_y(starts[i].key), flag::graph_keep, true);
+      if (starts[i].key != best_key) fill<flag::graph_keep, true>(key_x(starts[i].key), key_y(starts[i].key));
     res_.kept_pixels = best.pixels;
     return;
   }
-  res_.kept_pixels = fill(best_x, best_y, flag::graph_keep).pixels;
+  res_.kept_pixels = fill<flag::graph_keep, false>(best_x, best_y).pixels;
   // Step 7's pass clears the marks of these fills.
 }
 

@@ -52,7 +52,9 @@ template <typename T>
 template <typename F>
 void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
   uint32_t lo = 0, hi = 0;
-  neighbour_words(x, y, lo, hi);
+  cell<T>* here = nullptr;
+  const grid_view v = view();
+  neighbour_words(v, x, y, lo, hi, here);
   for_touched(x, y, touch_mask(lo, hi), f);
 }
 
@@ -80,19 +82,21 @@ bool builder<T>::touches(int32_t x, int32_t y, uint32_t cluster) const {
 template <typename T>
 template <typename Visit>
 uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
-  graph_queue_item* q = pools_.queue;
+  graph_queue_item* const q = pools_.queue;
+  const uint32_t cap = pools_.max_queue;
+  const grid_view v = view();
   uint32_t tail = sources;
   for (uint32_t head = 0; head < tail; ++head) {
     const graph_queue_item it = q[head];
     uint32_t lo = 0, hi = 0;
-    const bool inner = neighbour_words(it.x, it.y, lo, hi);
-    cell<T>* const here = &ws_.at(it.x, it.y);
+    cell<T>* here = nullptr;
+    const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
     visit(head, touch_mask(lo, hi));
     for (uint32_t m = free_segment_mask(lo, hi); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      if (tail == pools_.max_queue) return none_id;
-      cell<T>& c = inner ? here[n8_offset_[k]] : ws_.at(nx, ny);
+      if (tail == cap) return none_id;
+      cell<T>& c = inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx];
       c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
     }
