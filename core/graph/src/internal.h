@@ -173,8 +173,8 @@ class builder {
   // call, and the floods take one per pixel they push).
   static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
 
-  uint32_t clearance2(int32_t x, int32_t y) const {
-    const cell<T>& c = ws_.at(x, y);
+  uint32_t clearance2(int32_t x, int32_t y) const { return clearance2_of(ws_.at(x, y)); }
+  static uint32_t clearance2_of(const cell<T>& c) {
     if (c.dx == coord_traits<T>::none) return 0;
     const int32_t dx = c.dx;
     const int32_t dy = c.dy;

@@ -149,13 +149,17 @@ void builder<T>::extract_edges() {
     // touches another cluster ends the shortest chain to it.
     const uint32_t a = touched.ids[0];
     uint32_t sources = 0;
+    const grid_view v = view();  // not reloaded after each store to the queue
+    auto mark = [&v](const graph_queue_item& it) -> flags_t& {
+      return v.cells[ptrdiff_t(it.y) * v.width + it.x].flags;
+    };
     for (uint32_t i = 0; i < size; ++i) {
-      unset(q[i].x, q[i].y, flag::graph_mark);
+      mark(q[i]) = static_cast<flags_t>(mark(q[i]) & static_cast<flags_t>(~flag::graph_mark));
       if (q[i].parent != 0 && touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
     }
     for (uint32_t i = 0; i < sources; ++i) {
       q[i].parent = i;
-      set(q[i].x, q[i].y, flag::graph_mark);
+      mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
     }
     bool done[graph_max_touched] = {};
     grow(sources, [&](uint32_t i, uint32_t touching) {
@@ -336,27 +340,27 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
   e.b = b;
   e.first_pixel = first;
   e.pixel_count = count;
-  e.min_clearance2 = 0xFFFFFFFFu;
+  // In locals: a store to the edge (32 bits) could alias the workspace's fields, which the
+  // clearance reads would then reload for every pixel.
+  const grid_view v = view();
+  const graph_pixel* const px = pools_.pixels;
+  auto clearance2_at = [&v](const graph_pixel& p) {
+    return clearance2_of(v.cells[ptrdiff_t(p.y) * v.width + p.x]);
+  };
+  uint32_t min2 = 0xFFFFFFFFu;
   const uint32_t lo = segment > first ? segment : first;
   const uint32_t hi = segment + segment_count < first + count ? segment + segment_count : first + count;
-  for (uint32_t k = lo; k < hi; ++k) {
-    const uint32_t c2 = clearance2(pools_.pixels[k].x, pools_.pixels[k].y);
-    if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+  // No segment pixel in this edge: the joins are all it has.
+  const uint32_t from = lo < hi ? lo : first, to = lo < hi ? hi : first + count;
+  for (uint32_t k = from; k < to; ++k) {
+    const uint32_t c2 = clearance2_at(px[k]);
+    if (c2 < min2) min2 = c2;
   }
-  uint32_t straight = 0, diagonal = 0;
-  for (uint32_t k = 0; k < count; ++k) {
-    const graph_pixel& p = pools_.pixels[first + k];
-    if (lo >= hi) {  // no segment pixel in this edge: the joins are all it has
-      const uint32_t c2 = clearance2(p.x, p.y);
-      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
-    }
-    if (k == 0) continue;
-    const graph_pixel& prev = pools_.pixels[first + k - 1u];
-    if (prev.x != p.x && prev.y != p.y)
-      ++diagonal;
-    else
-      ++straight;
-  }
+  e.min_clearance2 = min2;
+  uint32_t diagonal = 0;
+  for (uint32_t k = first + 1u; k < first + count; ++k)
+    if (px[k - 1u].x != px[k].x && px[k - 1u].y != px[k].y) ++diagonal;
+  const uint32_t straight = count == 0 ? 0u : count - 1u - diagonal;
   const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
   const uint64_t len =
       chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
