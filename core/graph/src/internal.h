@@ -112,15 +112,15 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
-  // The grid's storage, width and zone box, copied into a flood's locals: the floods store
-  // 32-bit queue entries, which the compiler must assume may alias the workspace's fields, so
-  // it reloaded them for every pixel popped.
+  // The grid's storage and width, copied into a flood's locals: the floods store 32-bit queue
+  // entries, which the compiler must assume may alias the workspace's fields, so it reloaded
+  // them for every pixel popped. (Not the box: on Cortex-M4 its copy spilled to the stack of
+  // step 9's deepest chain, tests/rules.)
   struct grid_view {
     cell<T>* cells;
     ptrdiff_t width;
-    zone_box box;
   };
-  grid_view view() const { return grid_view{&ws_.at(0, 0), ptrdiff_t(ws_.width), ws_.box}; }
+  grid_view view() const { return grid_view{&ws_.at(0, 0), ptrdiff_t(ws_.width)}; }
 
   // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
   // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
@@ -129,7 +129,7 @@ class builder {
   // all eight lie inside the box (then n8_offset_ reaches them from `here`, the cell (x, y)).
   bool neighbour_words(const grid_view& v, int32_t x, int32_t y, uint32_t& lo, uint32_t& hi,
                        cell<T>*& here) const {
-    const zone_box& b = v.box;
+    const zone_box& b = ws_.box;
     auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
     here = v.cells + (ptrdiff_t(y) * v.width + x);
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
@@ -210,14 +210,6 @@ class builder {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
-      for (; x + 7 <= x1; x += 8) {
-        const cell<T>* r = row + x;
-        if (!((r[0].flags | r[1].flags | r[2].flags | r[3].flags | r[4].flags | r[5].flags | r[6].flags |
-               r[7].flags) &
-              any))
-          continue;
-        for (int32_t k = 0; k < 8; ++k) visit(row[x + k], x + k, y);
-      }
       for (; x + 3 <= x1; x += 4) {
         if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
         for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);

@@ -53,8 +53,7 @@ template <typename F>
 void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
   uint32_t lo = 0, hi = 0;
   cell<T>* here = nullptr;
-  const grid_view v = view();
-  neighbour_words(v, x, y, lo, hi, here);
+  neighbour_words(view(), x, y, lo, hi, here);
   for_touched(x, y, touch_mask(lo, hi), f);
 }
 
@@ -149,9 +148,10 @@ void builder<T>::extract_edges() {
     // touches another cluster ends the shortest chain to it.
     const uint32_t a = touched.ids[0];
     uint32_t sources = 0;
-    const grid_view v = view();  // not reloaded after each store to the queue
-    auto mark = [&v](const graph_queue_item& it) -> flags_t& {
-      return v.cells[ptrdiff_t(it.y) * v.width + it.x].flags;
+    cell<T>* const cells = &ws_.at(0, 0);  // not reloaded after each store to the queue
+    const ptrdiff_t width = ws_.width;
+    auto mark = [cells, width](const graph_queue_item& it) -> flags_t& {
+      return cells[ptrdiff_t(it.y) * width + it.x].flags;
     };
     for (uint32_t i = 0; i < size; ++i) {
       mark(q[i]) = static_cast<flags_t>(mark(q[i]) & static_cast<flags_t>(~flag::graph_mark));
@@ -342,10 +342,11 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
   e.pixel_count = count;
   // In locals: a store to the edge (32 bits) could alias the workspace's fields, which the
   // clearance reads would then reload for every pixel.
-  const grid_view v = view();
+  const cell<T>* const cells = &ws_.at(0, 0);
+  const ptrdiff_t width = ws_.width;
   const graph_pixel* const px = pools_.pixels;
-  auto clearance2_at = [&v](const graph_pixel& p) {
-    return clearance2_of(v.cells[ptrdiff_t(p.y) * v.width + p.x]);
+  auto clearance2_at = [cells, width](const graph_pixel& p) {
+    return clearance2_of(cells[ptrdiff_t(p.y) * width + p.x]);
   };
   uint32_t min2 = 0xFFFFFFFFu;
   const uint32_t lo = segment > first ? segment : first;
