@@ -33,6 +33,16 @@ struct lowest_bit_table {
 };
 inline constexpr lowest_bit_table lowest_bits{};
 
+// The number of set bits of every byte (step 7 counts two per skeleton pixel: a loop over the
+// bits took a branch per bit, and some targets have no popcount instruction).
+struct bit_count_table {
+  uint8_t n[256];
+  constexpr bit_count_table() : n() {
+    for (uint32_t m = 1; m < 256; ++m) n[m] = static_cast<uint8_t>(n[m >> 1] + (m & 1u));
+  }
+};
+inline constexpr bit_count_table bit_counts{};
+
 inline uint32_t isqrt64(uint64_t v) {
   uint64_t r = 0;
   uint64_t bit = uint64_t(1) << 62;
@@ -102,18 +112,30 @@ class builder {
   bool skeleton(int32_t x, int32_t y) const {
     return (flags(x, y) & (flag::edge | flag::graph_keep)) == (flag::edge | flag::graph_keep);
   }
+  // The grid's storage and width, copied into a flood's locals: the floods store 32-bit queue
+  // entries, which the compiler must assume may alias the workspace's fields, so it reloaded
+  // them for every pixel popped. (Not the box: on Cortex-M4 its copy spilled to the stack of
+  // step 9's deepest chain, tests/rules.)
+  struct grid_view {
+    cell<T>* cells;
+    ptrdiff_t width;
+  };
+  grid_view view() const { return grid_view{&ws_.at(0, 0), ptrdiff_t(ws_.width)}; }
+
   // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
   // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
   // the box border by pointer offsets (the flood fills of steps 6 and 9 spend their time here).
   // The words let one pass of shifts test all eight neighbours at once (masks below). True when
-  // all eight lie inside the box (then n8_offset_ reaches them from the cell (x, y)).
-  bool neighbour_words(int32_t x, int32_t y, uint32_t& lo, uint32_t& hi) const {
+  // all eight lie inside the box (then n8_offset_ reaches them from `here`, the cell (x, y)).
+  bool neighbour_words(const grid_view& v, int32_t x, int32_t y, uint32_t& lo, uint32_t& hi,
+                       cell<T>*& here) const {
     const zone_box& b = ws_.box;
     auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
+    here = v.cells + (ptrdiff_t(y) * v.width + x);
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
-      const cell<T>* p = &ws_.at(x, y);
-      const cell<T>* up = p - ws_.width;
-      const cell<T>* down = p + ws_.width;
+      const cell<T>* p = here;
+      const cell<T>* up = p - v.width;
+      const cell<T>* down = p + v.width;
       lo = f(up[-1]) | f(up[0]) << 8 | f(up[1]) << 16 | f(p[-1]) << 24;
       hi = f(p[1]) | f(down[-1]) << 8 | f(down[0]) << 16 | f(down[1]) << 24;
       return true;
@@ -151,8 +173,8 @@ class builder {
   // call, and the floods take one per pixel they push).
   static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
 
-  uint32_t clearance2(int32_t x, int32_t y) const {
-    const cell<T>& c = ws_.at(x, y);
+  uint32_t clearance2(int32_t x, int32_t y) const { return clearance2_of(ws_.at(x, y)); }
+  static uint32_t clearance2_of(const cell<T>& c) {
     if (c.dx == coord_traits<T>::none) return 0;
     const int32_t dx = c.dx;
     const int32_t dy = c.dy;
@@ -232,7 +254,8 @@ class builder {
     uint32_t nearest2;
   };
 
-  component fill(int32_t sx, int32_t sy, uint8_t bit, bool clear = false);
+  template <uint8_t bit, bool clear>
+  component fill(int32_t sx, int32_t sy);
   void keep_components();
 
   // ---- step 7 (vertices.cpp) ----

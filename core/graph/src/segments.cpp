@@ -52,7 +52,8 @@ template <typename T>
 template <typename F>
 void builder<T>::for_touched(int32_t x, int32_t y, F f) const {
   uint32_t lo = 0, hi = 0;
-  neighbour_words(x, y, lo, hi);
+  cell<T>* here = nullptr;
+  neighbour_words(view(), x, y, lo, hi, here);
   for_touched(x, y, touch_mask(lo, hi), f);
 }
 
@@ -80,19 +81,21 @@ bool builder<T>::touches(int32_t x, int32_t y, uint32_t cluster) const {
 template <typename T>
 template <typename Visit>
 uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
-  graph_queue_item* q = pools_.queue;
+  graph_queue_item* const q = pools_.queue;
+  const uint32_t cap = pools_.max_queue;
+  const grid_view v = view();
   uint32_t tail = sources;
   for (uint32_t head = 0; head < tail; ++head) {
     const graph_queue_item it = q[head];
     uint32_t lo = 0, hi = 0;
-    const bool inner = neighbour_words(it.x, it.y, lo, hi);
-    cell<T>* const here = &ws_.at(it.x, it.y);
+    cell<T>* here = nullptr;
+    const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
     visit(head, touch_mask(lo, hi));
     for (uint32_t m = free_segment_mask(lo, hi); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      if (tail == pools_.max_queue) return none_id;
-      cell<T>& c = inner ? here[n8_offset_[k]] : ws_.at(nx, ny);
+      if (tail == cap) return none_id;
+      cell<T>& c = inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx];
       c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
     }
@@ -145,13 +148,18 @@ void builder<T>::extract_edges() {
     // touches another cluster ends the shortest chain to it.
     const uint32_t a = touched.ids[0];
     uint32_t sources = 0;
+    cell<T>* const cells = &ws_.at(0, 0);  // not reloaded after each store to the queue
+    const ptrdiff_t width = ws_.width;
+    auto mark = [cells, width](const graph_queue_item& it) -> flags_t& {
+      return cells[ptrdiff_t(it.y) * width + it.x].flags;
+    };
     for (uint32_t i = 0; i < size; ++i) {
-      unset(q[i].x, q[i].y, flag::graph_mark);
+      mark(q[i]) = static_cast<flags_t>(mark(q[i]) & static_cast<flags_t>(~flag::graph_mark));
       if (q[i].parent != 0 && touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
     }
     for (uint32_t i = 0; i < sources; ++i) {
       q[i].parent = i;
-      set(q[i].x, q[i].y, flag::graph_mark);
+      mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
     }
     bool done[graph_max_touched] = {};
     grow(sources, [&](uint32_t i, uint32_t touching) {
@@ -332,27 +340,28 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
   e.b = b;
   e.first_pixel = first;
   e.pixel_count = count;
-  e.min_clearance2 = 0xFFFFFFFFu;
+  // In locals: a store to the edge (32 bits) could alias the workspace's fields, which the
+  // clearance reads would then reload for every pixel.
+  const cell<T>* const cells = &ws_.at(0, 0);
+  const ptrdiff_t width = ws_.width;
+  const graph_pixel* const px = pools_.pixels;
+  auto clearance2_at = [cells, width](const graph_pixel& p) {
+    return clearance2_of(cells[ptrdiff_t(p.y) * width + p.x]);
+  };
+  uint32_t min2 = 0xFFFFFFFFu;
   const uint32_t lo = segment > first ? segment : first;
   const uint32_t hi = segment + segment_count < first + count ? segment + segment_count : first + count;
-  for (uint32_t k = lo; k < hi; ++k) {
-    const uint32_t c2 = clearance2(pools_.pixels[k].x, pools_.pixels[k].y);
-    if (c2 < e.min_clearance2) e.min_clearance2 = c2;
+  // No segment pixel in this edge: the joins are all it has.
+  const uint32_t from = lo < hi ? lo : first, to = lo < hi ? hi : first + count;
+  for (uint32_t k = from; k < to; ++k) {
+    const uint32_t c2 = clearance2_at(px[k]);
+    if (c2 < min2) min2 = c2;
   }
-  uint32_t straight = 0, diagonal = 0;
-  for (uint32_t k = 0; k < count; ++k) {
-    const graph_pixel& p = pools_.pixels[first + k];
-    if (lo >= hi) {  // no segment pixel in this edge: the joins are all it has
-      const uint32_t c2 = clearance2(p.x, p.y);
-      if (c2 < e.min_clearance2) e.min_clearance2 = c2;
-    }
-    if (k == 0) continue;
-    const graph_pixel& prev = pools_.pixels[first + k - 1u];
-    if (prev.x != p.x && prev.y != p.y)
-      ++diagonal;
-    else
-      ++straight;
-  }
+  e.min_clearance2 = min2;
+  uint32_t diagonal = 0;
+  for (uint32_t k = first + 1u; k < first + count; ++k)
+    if (px[k - 1u].x != px[k].x && px[k - 1u].y != px[k].y) ++diagonal;
+  const uint32_t straight = count == 0 ? 0u : count - 1u - diagonal;
   const uint64_t chain = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u;
   const uint64_t len =
       chain + centre_gap_q4(a, pools_.pixels[first]) + centre_gap_q4(b, pools_.pixels[first + count - 1u]);
