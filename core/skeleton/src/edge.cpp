@@ -2,6 +2,12 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
+#if defined(__GNUC__)
+#define TOPOGRID_NOINLINE __attribute__((noinline))
+#else
+#define TOPOGRID_NOINLINE
+#endif
+
 namespace topogrid {
 namespace {
 
@@ -35,6 +41,126 @@ inline bool on_egvg_boundary(const workspace<T>& ws, int32_t x, int32_t y, uint3
   return false;
 }
 
+// |V(n) - V(c)|^2 for n the right or lower neighbour of c; 0 when n holds no vector (a missing
+// neighbour gives no evidence of an edge).
+template <typename T>
+TOPOGRID_ALWAYS_INLINE uint32_t jump2(const cell<T>& c, const cell<T>& n) {
+  return n.dx != coord_traits<T>::none ? norm2(n.dx - c.dx, n.dy - c.dy) : 0u;
+}
+
+template <typename T>
+TOPOGRID_ALWAYS_INLINE bool has_vector(const cell<T>& c) {
+  return (c.flags & flag::reached) && c.dx != coord_traits<T>::none;
+}
+
+template <typename T>
+TOPOGRID_ALWAYS_INLINE typename coord_traits<T>::flags_type with_edge(typename coord_traits<T>::flags_type f,
+                                                                      bool edge) {
+  return static_cast<typename coord_traits<T>::flags_type>((f & ~flag::edge) | (edge ? flag::edge : 0u));
+}
+
+// norm2 in unsigned arithmetic, for differences that may involve `none` (up to 65534 in
+// magnitude) and are then discarded: the same value as norm2 whenever both vectors exist.
+TOPOGRID_ALWAYS_INLINE uint32_t wrapped_norm2(int32_t x, int32_t y) {
+  return static_cast<uint32_t>(x) * static_cast<uint32_t>(x) +
+         static_cast<uint32_t>(y) * static_cast<uint32_t>(y);
+}
+
+// The thresholds of the test, squared (see edge_test).
+struct edge_limits {
+  uint32_t m_min2;   // M^2 >= this
+  uint32_t mp_min2;  // M'^2 >= this
+  uint32_t l2_floor;
+  bool egvg;
+};
+
+// The second half of the test, for a pixel c at (x, y) whose jump M to its neighbour n (the
+// right one when along_x, else the lower one) passed: the average pixel is the midpoint of the
+// two seeds, s0 = p + V, s1 = n + V(n), and its clearance M' must reach D. Outside the zone
+// there is no evidence against the passage: the test passes.
+template <typename T>
+bool passage_fits(const workspace<T>& ws, int32_t x, int32_t y, const cell<T>& c, const cell<T>& n,
+                  bool along_x, uint32_t mp_min2) {
+  const int32_t sx2 = 2 * x + c.dx + n.dx + (along_x ? 1 : 0);
+  const int32_t sy2 = 2 * y + c.dy + n.dy + (along_x ? 0 : 1);
+  const vector_at a = get(ws, (sx2 + 1) >> 1, (sy2 + 1) >> 1);  // round half up
+  return !(a.valid && norm2(a.x, a.y) < mp_min2);
+}
+
+// The test without the Extended GVG rule for a pixel with a vector, given the squared jumps to
+// its right and lower neighbours (the biased Jacobian): the larger one must reach M.
+template <typename T>
+TOPOGRID_ALWAYS_INLINE bool jump_test(const workspace<T>& ws, int32_t x, int32_t y, const cell<T>& c,
+                                      const cell<T>* right, const cell<T>* below, uint32_t mr2, uint32_t md2,
+                                      const edge_limits& lim) {
+  const bool along_x = mr2 >= md2;
+  if ((along_x ? mr2 : md2) < lim.m_min2) return false;
+  return passage_fits(ws, x, y, c, along_x ? *right : *below, along_x, lim.mp_min2);  // M >= 2: not null
+}
+
+// One pixel with the bounds checked: right or below is null beyond the box.
+template <typename T>
+bool edge_at(const workspace<T>& ws, int32_t x, int32_t y, const cell<T>& c, const cell<T>* right,
+             const cell<T>* below, const edge_limits& lim) {
+  if (!has_vector(c)) return false;
+  if (lim.egvg) {
+    if (norm2(c.dx, c.dy) > lim.l2_floor) return false;
+    if (on_egvg_boundary(ws, x, y, lim.l2_floor)) return true;
+  }
+  const uint32_t mr2 = right ? jump2(c, *right) : 0u, md2 = below ? jump2(c, *below) : 0u;
+  return jump_test(ws, x, y, c, right, below, mr2, md2, lim);
+}
+
+// passage_fits for the interior pixel i of a row whose jump passed, out of line: the loop over
+// the row keeps its registers for the pixels that fail (most of them).
+template <typename T>
+TOPOGRID_NOINLINE bool passage_at(const workspace<T>& ws, int32_t y, const cell<T>* row, const cell<T>* below,
+                                  int32_t i, uint32_t mp_min2) {
+  const uint32_t mr2 = jump2(row[i], row[i + 1]), md2 = jump2(row[i], below[i]);
+  const bool along_x = mr2 >= md2;
+  return passage_fits(ws, ws.box.x0 + i, y, row[i], along_x ? row[i + 1] : below[i], along_x, mp_min2);
+}
+
+// One row of the box; `below` is null on its last row. Without the Extended GVG rule the
+// pixels that have both neighbours take a loop without bounds checks: most of them fail the
+// jump test after three cells' loads and two squared norms, and the right neighbour's vector
+// is the next pixel's own, so it stays in registers (the flags stores could alias it in memory).
+template <typename T>
+uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
+  using flags_type = typename coord_traits<T>::flags_type;
+  constexpr int32_t none = coord_traits<T>::none;
+  cell<T>* row = &ws.at(ws.box.x0, y);
+  const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
+  const int32_t last = ws.box.width() - 1;
+  uint32_t edges = 0;
+  int32_t i = 0;
+  if (below && !lim.egvg) {
+    int32_t cx = row[0].dx, cy = row[0].dy;
+    for (; i < last; ++i) {
+      const int32_t rx = row[i + 1].dx, ry = row[i + 1].dy, bx = below[i].dx, by = below[i].dy;
+      // Both norms unconditionally and selects, not branches: few live values stay in registers.
+      const uint32_t nr2 = wrapped_norm2(rx - cx, ry - cy), nd2 = wrapped_norm2(bx - cx, by - cy);
+      const uint32_t mr2 = rx != none ? nr2 : 0u, md2 = bx != none ? nd2 : 0u;
+      const flags_type f = row[i].flags;
+      const bool jump = (mr2 > md2 ? mr2 : md2) >= lim.m_min2;
+      const bool edge =
+          jump && (f & flag::reached) && cx != none && passage_at(ws, y, row, below, i, lim.mp_min2);
+      row[i].flags = with_edge<T>(f, edge);
+      edges += edge ? 1u : 0u;
+      cx = rx;
+      cy = ry;
+    }
+  }
+  for (; i <= last; ++i) {
+    cell<T>& c = row[i];
+    const bool edge =
+        edge_at(ws, ws.box.x0 + i, y, c, i < last ? row + i + 1 : nullptr, below ? below + i : nullptr, lim);
+    c.flags = with_edge<T>(c.flags, edge);
+    edges += edge ? 1u : 0u;
+  }
+  return edges;
+}
+
 }  // namespace
 
 template <typename T>
@@ -47,51 +173,14 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   // robot_radius_half_px is D in half pixels, i.e. 2D in whole pixels, so
   // M >= 2D  <=>  M^2 >= diameter^2;  M' >= D  <=>  M'^2 >= ceil(diameter^2 / 4).
   const uint32_t robot_diameter_px = p.robot_radius_half_px;
-  const uint32_t m_min2 = robot_diameter_px * robot_diameter_px;
-  const uint32_t mp_min2 = m_min2 / 4u + ((m_min2 % 4u) != 0u ? 1u : 0u);
-  const bool egvg = p.egvg_distance_half_px != 0;
-  const uint32_t l2_floor =
-      egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
+  edge_limits lim;
+  lim.m_min2 = robot_diameter_px * robot_diameter_px;
+  lim.mp_min2 = lim.m_min2 / 4u + ((lim.m_min2 % 4u) != 0u ? 1u : 0u);
+  lim.egvg = p.egvg_distance_half_px != 0;
+  lim.l2_floor =
+      lim.egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
-  const vector_at missing = {false, 0, 0};
-  const int32_t last = ws.box.width() - 1;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    cell<T>* row = &ws.at(ws.box.x0, y);
-    const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
-    for (int32_t i = 0; i <= last; ++i) {
-      const int32_t x = ws.box.x0 + i;
-      cell<T>& c = row[i];
-      c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags & ~flag::edge);
-      if (!(c.flags & flag::reached)) continue;
-      const vector_at v = vector_of(c);
-      if (!v.valid) continue;
-      if (egvg) {
-        if (norm2(v.x, v.y) > l2_floor) continue;
-        if (on_egvg_boundary(ws, x, y, l2_floor)) {
-          c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags | flag::edge);
-          ++edges;
-          continue;
-        }
-      }
-      // The biased Jacobian: differences to the right and lower neighbours (a missing
-      // neighbour gives no evidence of an edge).
-      const vector_at r = i < last ? vector_of(row[i + 1]) : missing;
-      const vector_at d = below ? vector_of(below[i]) : missing;
-      const uint32_t mr2 = r.valid ? norm2(r.x - v.x, r.y - v.y) : 0u;
-      const uint32_t md2 = d.valid ? norm2(d.x - v.x, d.y - v.y) : 0u;
-      const bool along_x = mr2 >= md2;
-      if ((along_x ? mr2 : md2) < m_min2) continue;
-      // The average pixel is the midpoint of the two seeds: s0 = p + V, s1 = n + V(n).
-      const vector_at& n = along_x ? r : d;
-      const int32_t sx2 = 2 * x + v.x + n.x + (along_x ? 1 : 0);
-      const int32_t sy2 = 2 * y + v.y + n.y + (along_x ? 0 : 1);
-      const vector_at a = get(ws, (sx2 + 1) >> 1, (sy2 + 1) >> 1);  // round half up
-      // Outside the zone there is no evidence against the passage: the test passes.
-      if (a.valid && norm2(a.x, a.y) < mp_min2) continue;
-      c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags | flag::edge);
-      ++edges;
-    }
-  }
+  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row(ws, y, lim);
   ws.edges = edges;
   ws.stage = 5;
   return status::ok;
