@@ -46,6 +46,63 @@ inline int32_t isqrt(int32_t v) {
   return static_cast<int32_t>(root);
 }
 
+// The columns of each row inside the range disk, clipped to the box.
+class range_disk {
+ public:
+  range_disk(const skeleton_params& p, const zone_box& box)
+      : ox_(p.origin_x), oy_(p.origin_y), r2_(p.range_px * p.range_px), box_(box), whole_rows_(holds_box()) {}
+
+  // lo > hi when the row has none.
+  void columns(int32_t y, int32_t& lo, int32_t& hi) const {
+    if (whole_rows_) {
+      lo = box_.x0;
+      hi = box_.x1;
+      return;
+    }
+    const int32_t ddy = y - oy_, rest = r2_ - ddy * ddy;
+    if (rest < 0) {
+      lo = 1;
+      hi = 0;
+      return;
+    }
+    const int32_t half = isqrt(rest);
+    lo = max32(ox_ - half, box_.x0);
+    hi = min32(ox_ + half, box_.x1);
+  }
+
+ private:
+  // True when the disk holds the whole box (the range covers the grid, as by default): then
+  // every row's columns are the box's, with no square root per row.
+  bool holds_box() const {
+    const uint32_t fx = static_cast<uint32_t>(max32(ox_ - box_.x0, box_.x1 - ox_));
+    const uint32_t fy = static_cast<uint32_t>(max32(oy_ - box_.y0, box_.y1 - oy_));
+    return fx * fx + fy * fy <= static_cast<uint32_t>(r2_);  // both sides below 2^31
+  }
+
+  int32_t ox_, oy_, r2_;
+  zone_box box_;
+  bool whole_rows_;
+};
+
+// Step 2's test as one compare and one equality: free when v <= threshold, except that the
+// unknown value flips that answer when its policy disagrees with the threshold (flip_ then
+// holds it; otherwise a value no cell has). Same answers as is_occupied for every cell value.
+class free_test {
+ public:
+  explicit free_test(const binarize_params& b)
+      : threshold_(b.threshold),
+        flip_(b.has_unknown && (b.unknown == unknown_policy::occupied) != (b.unknown_value > b.threshold)
+                  ? b.unknown_value
+                  : INT32_MIN) {}
+  bool operator()(int32_t v) const { return (v <= threshold_) != (v == flip_); }
+  bool flips() const { return flip_ != INT32_MIN; }
+  int32_t threshold() const { return threshold_; }
+
+ private:
+  int32_t threshold_;
+  int32_t flip_;
+};
+
 // Step 3 as a span flood fill. The reached set is the 4-connected free component of the origin
 // inside the range disk, which does not depend on the order of the visits; filling whole
 // spans reads and writes the rows in raster order, where a breadth-first FIFO in L1 rings hops
@@ -55,9 +112,12 @@ inline int32_t isqrt(int32_t v) {
 // row's reached pixels are always whole spans: a free, in-range pixel that is not reached
 // starts a span nobody has filled. Filled spans wait on a stack linked through the dx, dy words
 // of their leftmost pixel (relative to the box, so the link fits in T), one link per span: no
-// queue beyond the three integers per pixel. Popping a span scans the rows above and below it
-// (one column wider on each side, for the diagonal neighbours) once: it fills the spans it
-// finds there and marks the occupied pixels as seeds, which are thereby exactly the occupied
+// queue beyond the three integers per pixel. Every other pixel of the span holds its last
+// column (relative to the box) in dx, so that neither popping a span nor meeting a filled one
+// in a neighbour row scans for its end; a span of one pixel stores its link's y as -1 - y
+// instead (the bottom of the stack has dx none and its dy carries only that sign). Popping a span scans the
+// rows above and below it (one column wider on each side, for the diagonal neighbours) once: it fills the
+// spans it finds there and marks the occupied pixels as seeds, which are thereby exactly the occupied
 // 8-neighbours of reached pixels.
 template <typename T, typename V>
 class span_fill {
@@ -66,48 +126,36 @@ class span_fill {
       : grid_(grid),
         p_(p),
         ws_(ws),
-        r2_(p.range_px * p.range_px),
+        free_(p.binarize),
+        disk_(p, ws.box),
         stride_(grid.stride ? grid.stride : grid.width) {}
 
   void run() {
     int32_t lo = 0, hi = 0;
-    disk_columns(p_.origin_y, lo, hi);
+    disk_.columns(p_.origin_y, lo, hi);
     fill_span(p_.origin_x, p_.origin_y, lo, hi);
+    const int32_t x0 = ws_.box.x0, y0 = ws_.box.y0;
     while (has_top_) {
       const int32_t y = top_y_, a = top_x_;
       cell<T>* row = &ws_.at(0, y);
-      has_top_ = row[a].dx != coord_traits<T>::none;
-      top_x_ = ws_.box.x0 + row[a].dx;
-      top_y_ = ws_.box.y0 + row[a].dy;
-      int32_t b = a;
-      while (b < ws_.box.x1 && (row[b + 1].flags & flag::reached)) ++b;
+      const int32_t link_x = row[a].dx, link_y = row[a].dy;
+      const int32_t b = link_y < 0 ? a : x0 + row[a + 1].dx;
+      has_top_ = link_x != coord_traits<T>::none;
+      top_x_ = x0 + link_x;
+      top_y_ = y0 + (link_y < 0 ? -1 - link_y : link_y);
       const V* cells = grid_row(y);
-      if (a > ws_.box.x0) seed_if_occupied(row[a - 1], cells[a - 1]);
+      if (a > x0) seed_if_occupied(row[a - 1], cells[a - 1]);
       if (b < ws_.box.x1) seed_if_occupied(row[b + 1], cells[b + 1]);
-      if (y > ws_.box.y0) scan_neighbour_row(y - 1, a, b);
+      if (y > y0) scan_neighbour_row(y - 1, a, b);
       if (y < ws_.box.y1) scan_neighbour_row(y + 1, a, b);
     }
   }
 
  private:
   const V* grid_row(int32_t y) const { return grid_.cells + y * stride_; }
-  bool free_cell(V v) const { return !is_occupied(v, p_.binarize); }
-
-  // The columns of row y inside the range disk, clipped to the box; lo > hi when none.
-  void disk_columns(int32_t y, int32_t& lo, int32_t& hi) const {
-    const int32_t ddy = y - p_.origin_y, rest = r2_ - ddy * ddy;
-    if (rest < 0) {
-      lo = 1;
-      hi = 0;
-      return;
-    }
-    const int32_t half = isqrt(rest);
-    lo = p_.origin_x - half > ws_.box.x0 ? p_.origin_x - half : ws_.box.x0;
-    hi = p_.origin_x + half < ws_.box.x1 ? p_.origin_x + half : ws_.box.x1;
-  }
 
   void seed_if_occupied(cell<T>& c, V v) {
-    if (!(c.flags & (flag::reached | flag::seed)) && !free_cell(v)) mark_seed(c, ws_);
+    if (!(c.flags & (flag::reached | flag::seed)) && !free_(v)) mark_seed(c, ws_);
   }
 
   // Fills the span of row y through the free, unreached pixel x (lo <= x <= hi) and pushes it.
@@ -115,33 +163,58 @@ class span_fill {
   int32_t fill_span(int32_t x, int32_t y, int32_t lo, int32_t hi) {
     const V* cells = grid_row(y);
     cell<T>* row = &ws_.at(0, y);
-    int32_t l = x, r = x;
-    while (l > lo && free_cell(cells[l - 1])) --l;
-    while (r < hi && free_cell(cells[r + 1])) ++r;
-    for (int32_t i = l; i <= r; ++i) row[i].flags = flag::reached;
+    int32_t l = x;
+    while (l > lo && free_(cells[l - 1])) --l;
+    int32_t r = x;
+    if (free_.flips()) {
+      while (r < hi && free_(cells[r + 1])) ++r;
+    } else {
+      const int32_t threshold = free_.threshold();  // the common case: one compare per pixel
+      while (r < hi && cells[r + 1] <= threshold) ++r;
+    }
     ws_.reached += static_cast<uint32_t>(r - l + 1);
     // The link to the span below it on the stack (none: the bottom), relative to the box.
+    const int32_t link_y = has_top_ ? top_y_ - ws_.box.y0 : 0;
+    row[l].flags = flag::reached;
     row[l].dx = has_top_ ? static_cast<T>(top_x_ - ws_.box.x0) : coord_traits<T>::none;
-    row[l].dy = has_top_ ? static_cast<T>(top_y_ - ws_.box.y0) : coord_traits<T>::none;
+    row[l].dy = static_cast<T>(r > l ? link_y : -1 - link_y);
+    const T last = static_cast<T>(r - ws_.box.x0);
+    for (int32_t i = l + 1; i <= r; ++i) {
+      row[i].flags = flag::reached;
+      row[i].dx = last;
+    }
     has_top_ = true;
     top_x_ = l;
     top_y_ = y;
     return r;
   }
 
+  // The last column of the filled span that holds pixel x of `row`.
+  int32_t span_end(const cell<T>* row, int32_t x) const {
+    const bool leftmost = x == ws_.box.x0 || !(row[x - 1].flags & flag::reached);
+    if (!leftmost) return ws_.box.x0 + row[x].dx;
+    return row[x].dy < 0 ? x : ws_.box.x0 + row[x + 1].dx;
+  }
+
   // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
-  // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds.
+  // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds. A span met there
+  // that is filled already (the one this span was found from, often) is skipped whole.
   void scan_neighbour_row(int32_t ny, int32_t a, int32_t b) {
     int32_t lo = 0, hi = 0;
-    disk_columns(ny, lo, hi);
+    disk_.columns(ny, lo, hi);
     const V* cells = grid_row(ny);
     cell<T>* row = &ws_.at(0, ny);
     const int32_t x0 = a > ws_.box.x0 ? a - 1 : a, x1 = b < ws_.box.x1 ? b + 1 : b;
+    const int32_t fill_lo = max32(a, lo), fill_hi = min32(b, hi);  // where a free pixel starts a span
     for (int32_t x = x0; x <= x1; ++x) {
-      if (row[x].flags & (flag::reached | flag::seed)) continue;
-      if (!free_cell(cells[x])) {
+      const uint32_t f = row[x].flags;
+      if (f & flag::reached) {
+        x = span_end(row, x);
+      } else if (f & flag::seed) {
+        continue;
+      } else if (!free_(cells[x])) {
         mark_seed(row[x], ws_);
-      } else if (x >= a && x <= b && x >= lo && x <= hi) {
+      } else if (x >= fill_lo && x <= fill_hi) {
         x = fill_span(x, ny, lo, hi);
       }
     }
@@ -150,29 +223,39 @@ class span_fill {
   const grid_view<V>& grid_;
   const skeleton_params& p_;
   workspace<T>& ws_;
-  const int32_t r2_;
+  const free_test free_;
+  const range_disk disk_;
   const int32_t stride_;
   bool has_top_ = false;
   int32_t top_x_ = 0, top_y_ = 0;
 };
 
+// Step 3': row by row, over each row's columns inside the range disk.
 template <typename T, typename V>
 void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
-  const int32_t r2 = p.range_px * p.range_px;
+  const free_test free_cell(p.binarize);
+  const range_disk disk(p, ws.box);
+  const int32_t stride = grid.stride ? grid.stride : grid.width;
+  uint32_t reached = 0, seeds = 0;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    const int32_t ddy = y - p.origin_y;
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
-      const int32_t ddx = x - p.origin_x;
-      if (ddx * ddx + ddy * ddy > r2) continue;
-      cell<T>& c = ws.at(x, y);
-      if (is_occupied(grid.at(x, y), p.binarize)) {
-        mark_seed(c, ws);
+    int32_t lo = 0, hi = 0;
+    disk.columns(y, lo, hi);
+    const V* cells = grid.cells + y * stride;
+    cell<T>* row = &ws.at(0, y);
+    for (int32_t x = lo; x <= hi; ++x) {
+      if (free_cell(cells[x])) {
+        row[x].flags = flag::reached;
+        ++reached;
       } else {
-        c.flags = flag::reached;
-        ++ws.reached;
+        row[x].flags = flag::seed;  // the box was cleared: no other bit is set
+        row[x].dx = 0;
+        row[x].dy = 0;
+        ++seeds;
       }
     }
   }
+  ws.reached = reached;
+  ws.seeds = seeds;
 }
 
 }  // namespace
