@@ -52,22 +52,25 @@ class range_disk {
   range_disk(const skeleton_params& p, const zone_box& box)
       : ox_(p.origin_x), oy_(p.origin_y), r2_(p.range_px * p.range_px), box_(box), whole_rows_(holds_box()) {}
 
-  // lo > hi when the row has none.
-  void columns(int32_t y, int32_t& lo, int32_t& hi) const {
+  // lo > hi when the row has none. The span fill asks for rows y - 1 and y + 1 around the rows
+  // it pops, so the last answers are kept, one per row modulo 4 (distinct for three
+  // consecutive rows), and the square root is taken about once per row.
+  void columns(int32_t y, int32_t& lo, int32_t& hi) {
     if (whole_rows_) {
       lo = box_.x0;
       hi = box_.x1;
       return;
     }
-    const int32_t ddy = y - oy_, rest = r2_ - ddy * ddy;
-    if (rest < 0) {
-      lo = 1;
-      hi = 0;
-      return;
+    const uint32_t k = static_cast<uint32_t>(y) & 3u;
+    if (row_[k] != y) {
+      row_[k] = y;
+      const int32_t ddy = y - oy_, rest = r2_ - ddy * ddy;
+      const int32_t half = rest < 0 ? -1 : isqrt(rest);  // no columns: lo > hi
+      lo_[k] = rest < 0 ? box_.x1 + 1 : max32(ox_ - half, box_.x0);
+      hi_[k] = rest < 0 ? box_.x0 - 1 : min32(ox_ + half, box_.x1);
     }
-    const int32_t half = isqrt(rest);
-    lo = max32(ox_ - half, box_.x0);
-    hi = min32(ox_ + half, box_.x1);
+    lo = lo_[k];
+    hi = hi_[k];
   }
 
  private:
@@ -82,6 +85,9 @@ class range_disk {
   int32_t ox_, oy_, r2_;
   zone_box box_;
   bool whole_rows_;
+  int32_t row_[4] = {-1, -1, -1, -1};  // rows are >= 0
+  int32_t lo_[4] = {0, 0, 0, 0};
+  int32_t hi_[4] = {0, 0, 0, 0};
 };
 
 // Step 2's test as one compare and one equality: free when v <= threshold, except that the
@@ -224,7 +230,7 @@ class span_fill {
   const skeleton_params& p_;
   workspace<T>& ws_;
   const free_test free_;
-  const range_disk disk_;
+  range_disk disk_;
   const int32_t stride_;
   bool has_top_ = false;
   int32_t top_x_ = 0, top_y_ = 0;
@@ -234,7 +240,7 @@ class span_fill {
 template <typename T, typename V>
 void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
   const free_test free_cell(p.binarize);
-  const range_disk disk(p, ws.box);
+  range_disk disk(p, ws.box);
   const int32_t stride = grid.stride ? grid.stride : grid.width;
   uint32_t reached = 0, seeds = 0;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
