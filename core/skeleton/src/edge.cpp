@@ -2,6 +2,12 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
+// The Cortex-M4/M7 DSP path of the interior loop in int16 mode (arm_simd.h), as in step 4: a
+// jump is one SSUB16 and its squared norm one SMUAD. The lanes cannot wrap: V(n) - V(c) is the
+// difference of two seeds in the box, minus the offset, so within +-32767. Same norms, so the
+// same edges as the plain path.
+#include "arm_simd.h"
+
 #if defined(__GNUC__)
 #define TOPOGRID_NOINLINE __attribute__((noinline))
 #else
@@ -111,45 +117,98 @@ bool edge_at(const workspace<T>& ws, int32_t x, int32_t y, const cell<T>& c, con
   return jump_test(ws, x, y, c, right, below, mr2, md2, lim);
 }
 
-// passage_fits for the interior pixel i of a row whose jump passed, out of line: the loop over
-// the row keeps its registers for the pixels that fail (most of them).
+// The rest of the test for an interior pixel c of a row (below: the pixel under it) whose jump
+// passed, out of line so that the loop over the row keeps its registers for the pixels that
+// fail (most of them): sets or clears flag::edge, returns 1 for an edge.
 template <typename T>
-TOPOGRID_NOINLINE bool passage_at(const workspace<T>& ws, int32_t y, const cell<T>* row, const cell<T>* below,
-                                  int32_t i, uint32_t mp_min2) {
-  const uint32_t mr2 = jump2(row[i], row[i + 1]), md2 = jump2(row[i], below[i]);
+TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y, const cell<T>* row, cell<T>* c,
+                                        const cell<T>* below, uint32_t mp_min2) {
+  const uint32_t mr2 = jump2(*c, c[1]), md2 = jump2(*c, *below);
   const bool along_x = mr2 >= md2;
-  return passage_fits(ws, ws.box.x0 + i, y, row[i], along_x ? row[i + 1] : below[i], along_x, mp_min2);
+  const int32_t x = ws.box.x0 + static_cast<int32_t>(c - row);
+  const bool edge = passage_fits(ws, x, y, *c, along_x ? c[1] : *below, along_x, mp_min2);
+  c->flags = with_edge<T>(c->flags, edge);
+  return edge ? 1u : 0u;
 }
 
-// One row of the box; `below` is null on its last row. Without the Extended GVG rule the
-// pixels that have both neighbours take a loop without bounds checks: most of them fail the
-// jump test after three cells' loads and two squared norms, and the right neighbour's vector
-// is the next pixel's own, so it stays in registers (the flags stores could alias it in memory).
+// The pixels of a row that have both neighbours (all but the last), without the Extended GVG
+// rule and without bounds checks: most of them fail the jump test after three cells' loads and
+// two squared norms, and the right neighbour's vector is the next pixel's own, so it stays in
+// registers (the flags stores could alias it in memory). Returns the edges found.
 template <typename T>
-uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
+uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below, int32_t last,
+                      const edge_limits& lim) {
   using flags_type = typename coord_traits<T>::flags_type;
   constexpr int32_t none = coord_traits<T>::none;
+  const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
+  uint32_t edges = 0;
+  cell<T>* c = row;
+  const cell<T>* d = below;
+  int32_t cx = c->dx, cy = c->dy;
+  for (cell<T>* const end = row + last; c != end; ++c, ++d) {
+    const int32_t rx = c[1].dx, ry = c[1].dy, bx = d->dx, by = d->dy;
+    // Both norms unconditionally and selects, not branches: few live values stay in registers.
+    const uint32_t nr2 = wrapped_norm2(rx - cx, ry - cy), nd2 = wrapped_norm2(bx - cx, by - cy);
+    const uint32_t mr2 = rx != none ? nr2 : 0u, md2 = bx != none ? nd2 : 0u;
+    const flags_type f = c->flags;
+    if ((mr2 > md2 ? mr2 : md2) >= m_min2 && (f & flag::reached) && cx != none) {
+      edges += mark_passage(ws, y, row, c, d, mp_min2);
+    } else {
+      c->flags = with_edge<T>(f, false);
+    }
+    cx = rx;
+    cy = ry;
+  }
+  return edges;
+}
+
+#if TOPOGRID_USE_ARM_SIMD32
+TOPOGRID_ALWAYS_INLINE uint32_t vector_word(const cell<int16_t>& c) {
+  uint32_t w;
+  __builtin_memcpy(&w, &c, sizeof w);  // dx in the low half, dy in the high half (a builtin: -ffreestanding)
+  return w;
+}
+
+TOPOGRID_ALWAYS_INLINE uint32_t packed_jump2(uint32_t n, uint32_t c) {
+  const int16x2_t j = __ssub16(static_cast<int16x2_t>(n), static_cast<int16x2_t>(c));
+  return static_cast<uint32_t>(__smuad(j, j));
+}
+
+template <>
+uint32_t interior_row<int16_t>(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
+                               const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
+  const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
+  uint32_t edges = 0;
+  cell<int16_t>* c = row;
+  const cell<int16_t>* d = below;
+  uint32_t cw = vector_word(*c);
+  for (cell<int16_t>* const end = row + last; c != end; ++c, ++d) {
+    const uint32_t rw = vector_word(c[1]), bw = vector_word(*d);
+    const uint32_t nr2 = packed_jump2(rw, cw), nd2 = packed_jump2(bw, cw);
+    const uint32_t mr2 = (rw & 0xFFFFu) != 0x8000u ? nr2 : 0u, md2 = (bw & 0xFFFFu) != 0x8000u ? nd2 : 0u;
+    const uint16_t f = c->flags;
+    if ((mr2 > md2 ? mr2 : md2) >= m_min2 && (f & flag::reached) && (cw & 0xFFFFu) != 0x8000u) {
+      edges += mark_passage(ws, y, row, c, d, mp_min2);
+    } else {
+      c->flags = with_edge<int16_t>(f, false);
+    }
+    cw = rw;
+  }
+  return edges;
+}
+#endif
+
+// One row of the box; `below` is null on its last row.
+template <typename T>
+uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   cell<T>* row = &ws.at(ws.box.x0, y);
   const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
   const int32_t last = ws.box.width() - 1;
   uint32_t edges = 0;
   int32_t i = 0;
   if (below && !lim.egvg) {
-    int32_t cx = row[0].dx, cy = row[0].dy;
-    for (; i < last; ++i) {
-      const int32_t rx = row[i + 1].dx, ry = row[i + 1].dy, bx = below[i].dx, by = below[i].dy;
-      // Both norms unconditionally and selects, not branches: few live values stay in registers.
-      const uint32_t nr2 = wrapped_norm2(rx - cx, ry - cy), nd2 = wrapped_norm2(bx - cx, by - cy);
-      const uint32_t mr2 = rx != none ? nr2 : 0u, md2 = bx != none ? nd2 : 0u;
-      const flags_type f = row[i].flags;
-      const bool jump = (mr2 > md2 ? mr2 : md2) >= lim.m_min2;
-      const bool edge =
-          jump && (f & flag::reached) && cx != none && passage_at(ws, y, row, below, i, lim.mp_min2);
-      row[i].flags = with_edge<T>(f, edge);
-      edges += edge ? 1u : 0u;
-      cx = rx;
-      cy = ry;
-    }
+    edges = interior_row(ws, y, row, below, last, lim);
+    i = last;
   }
   for (; i <= last; ++i) {
     cell<T>& c = row[i];
