@@ -11,16 +11,34 @@ inline int32_t min32(int32_t a, int32_t b) {
   return a < b ? a : b;
 }
 
+// Cells are cleared 12 bytes at a time, as three words of a pattern of cleared cells held in
+// registers: three word stores where the target has unaligned ones (cells are 6 or 3 bytes)
+// instead of three narrow stores per cell.
 template <typename T>
 void clear_box(workspace<T>& ws) {
-  const T none = coord_traits<T>::none;
+  constexpr int32_t group = 12 / static_cast<int32_t>(sizeof(cell<T>));
+  static_assert(group * sizeof(cell<T>) == 12, "two int16 cells or four int8 cells");
+  cell<T> cleared[group];
+  for (cell<T>& c : cleared) {
+    c.dx = coord_traits<T>::none;
+    c.dy = coord_traits<T>::none;
+    c.flags = 0;
+  }
+  uint32_t w0, w1, w2;  // builtins: -ffreestanding
+  __builtin_memcpy(&w0, reinterpret_cast<const unsigned char*>(cleared), 4);
+  __builtin_memcpy(&w1, reinterpret_cast<const unsigned char*>(cleared) + 4, 4);
+  __builtin_memcpy(&w2, reinterpret_cast<const unsigned char*>(cleared) + 8, 4);
+  const int32_t n = ws.box.width();
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
     cell<T>* row = &ws.at(ws.box.x0, y);
-    for (int32_t i = 0, n = ws.box.width(); i < n; ++i) {
-      row[i].dx = none;
-      row[i].dy = none;
-      row[i].flags = 0;
+    cell<T>* const end = row + n - n % group;
+    for (cell<T>* c = row; c != end; c += group) {
+      unsigned char* bytes = reinterpret_cast<unsigned char*>(c);
+      __builtin_memcpy(bytes, &w0, 4);
+      __builtin_memcpy(bytes + 4, &w1, 4);
+      __builtin_memcpy(bytes + 8, &w2, 4);
     }
+    for (cell<T>* c = end; c != row + n; ++c) *c = cleared[0];
   }
 }
 
@@ -176,7 +194,9 @@ class span_fill {
       while (r < hi && free_(cells[r + 1])) ++r;
     } else {
       const int32_t threshold = free_.threshold();  // the common case: one compare per pixel
-      while (r < hi && cells[r + 1] <= threshold) ++r;
+      const V* v = cells + x;
+      for (const V* const stop = cells + hi; v != stop && v[1] <= threshold;) ++v;
+      r = static_cast<int32_t>(v - cells);
     }
     ws_.reached += static_cast<uint32_t>(r - l + 1);
     // The link to the span below it on the stack (none: the bottom), relative to the box.
@@ -185,9 +205,9 @@ class span_fill {
     row[l].dx = has_top_ ? static_cast<T>(top_x_ - ws_.box.x0) : coord_traits<T>::none;
     row[l].dy = static_cast<T>(r > l ? link_y : -1 - link_y);
     const T last = static_cast<T>(r - ws_.box.x0);
-    for (int32_t i = l + 1; i <= r; ++i) {
-      row[i].flags = flag::reached;
-      row[i].dx = last;
+    for (cell<T>*c = row + l + 1, *const stop = row + r + 1; c != stop; ++c) {
+      c->flags = flag::reached;
+      c->dx = last;
     }
     has_top_ = true;
     top_x_ = l;
