@@ -11,9 +11,9 @@ inline int32_t min32(int32_t a, int32_t b) {
   return a < b ? a : b;
 }
 
-// Cells are cleared 12 bytes at a time, as three words of a pattern of cleared cells held in
-// registers: three word stores where the target has unaligned ones (cells are 6 or 3 bytes)
-// instead of three narrow stores per cell.
+// Cells are cleared 12 bytes at a time from a 4-byte boundary on, as three aligned words of a
+// pattern of cleared cells held in registers (cells are 6 or 3 bytes): three word stores
+// instead of three narrow stores per cell, on every target.
 template <typename T>
 void clear_box(workspace<T>& ws) {
   constexpr int32_t group = 12 / static_cast<int32_t>(sizeof(cell<T>));
@@ -28,17 +28,18 @@ void clear_box(workspace<T>& ws) {
   __builtin_memcpy(&w0, reinterpret_cast<const unsigned char*>(cleared), 4);
   __builtin_memcpy(&w1, reinterpret_cast<const unsigned char*>(cleared) + 4, 4);
   __builtin_memcpy(&w2, reinterpret_cast<const unsigned char*>(cleared) + 8, 4);
-  const int32_t n = ws.box.width();
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    cell<T>* row = &ws.at(ws.box.x0, y);
-    cell<T>* const end = row + n - n % group;
-    for (cell<T>* c = row; c != end; c += group) {
-      unsigned char* bytes = reinterpret_cast<unsigned char*>(c);
+    cell<T>* c = &ws.at(ws.box.x0, y);
+    cell<T>* const stop = c + ws.box.width();
+    // At most one int16 cell (2-byte aligned) or three int8 cells up to the boundary.
+    while (c != stop && (reinterpret_cast<uintptr_t>(c) & 3u) != 0) *c++ = cleared[0];
+    for (cell<T>* const end = c + (stop - c) / group * group; c != end; c += group) {
+      unsigned char* bytes = static_cast<unsigned char*>(__builtin_assume_aligned(c, 4));
       __builtin_memcpy(bytes, &w0, 4);
       __builtin_memcpy(bytes + 4, &w1, 4);
       __builtin_memcpy(bytes + 8, &w2, 4);
     }
-    for (cell<T>* c = end; c != row + n; ++c) *c = cleared[0];
+    while (c != stop) *c++ = cleared[0];
   }
 }
 
