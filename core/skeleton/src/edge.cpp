@@ -2,10 +2,10 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
-// The Cortex-M4/M7 DSP path of the interior loop in int16 mode (arm_simd.h), as in step 4: a
-// jump is one SSUB16 and its squared norm one SMUAD. The lanes cannot wrap: V(n) - V(c) is the
-// difference of two seeds in the box, minus the offset, so within +-32767. Same norms, so the
-// same edges as the plain path.
+// The Cortex-M4/M7 DSP path of the interior loop (arm_simd.h), as in step 4: a jump is one
+// SSUB16 (int8: SSUB8) and its squared norm one SMUAD. The lanes cannot wrap: V(n) - V(c) is
+// the difference of two seeds in the box, minus the offset, so within +-32767 (int8: -128 ..
+// 126, the box being at most 128 wide). Same norms, so the same edges as the plain path.
 #include "arm_simd.h"
 
 #if defined(__GNUC__)
@@ -136,8 +136,8 @@ TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y, const
 // two squared norms, and the right neighbour's vector is the next pixel's own, so it stays in
 // registers (the flags stores could alias it in memory). Returns the edges found.
 template <typename T>
-uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below, int32_t last,
-                      const edge_limits& lim) {
+uint32_t plain_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below,
+                            int32_t last, const edge_limits& lim) {
   using flags_type = typename coord_traits<T>::flags_type;
   constexpr int32_t none = coord_traits<T>::none;
   const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
@@ -163,40 +163,72 @@ uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cel
 }
 
 #if TOPOGRID_USE_ARM_SIMD32
+// A cell's (dx, dy) as one word: the low half holds dx, the next 16 (int16) or 8 (int8) bits dy.
 TOPOGRID_ALWAYS_INLINE uint32_t vector_word(const cell<int16_t>& c) {
   uint32_t w;
-  __builtin_memcpy(&w, &c, sizeof w);  // dx in the low half, dy in the high half (a builtin: -ffreestanding)
+  __builtin_memcpy(&w, &c, sizeof w);  // a builtin: -ffreestanding
   return w;
 }
+TOPOGRID_ALWAYS_INLINE uint32_t vector_word(const cell<int8_t>& c) {
+  uint16_t h;
+  __builtin_memcpy(&h, &c, sizeof h);
+  return h;
+}
 
-TOPOGRID_ALWAYS_INLINE uint32_t packed_jump2(uint32_t n, uint32_t c) {
+// |V(n) - V(c)|^2 from the two words, without the check for none.
+TOPOGRID_ALWAYS_INLINE uint32_t packed_jump2(uint32_t n, uint32_t c, int16_t) {
   const int16x2_t j = __ssub16(static_cast<int16x2_t>(n), static_cast<int16x2_t>(c));
   return static_cast<uint32_t>(__smuad(j, j));
 }
+TOPOGRID_ALWAYS_INLINE uint32_t packed_jump2(uint32_t n, uint32_t c, int8_t) {
+  // The byte differences in bytes 0 and 1; copied to bytes 0 and 2, they widen to two halves.
+  const uint32_t j = static_cast<uint32_t>(__ssub8(static_cast<int8x4_t>(n), static_cast<int8x4_t>(c)));
+  const int16x2_t h = __sxtb16(static_cast<int8x4_t>(j | (j << 8)));
+  return static_cast<uint32_t>(__smuad(h, h));
+}
 
-template <>
-uint32_t interior_row<int16_t>(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
-                               const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
+template <typename T>
+TOPOGRID_ALWAYS_INLINE bool word_has_vector(uint32_t w) {
+  constexpr uint32_t mask = (1u << (8u * sizeof(T))) - 1u;
+  return (w & mask) != (static_cast<uint32_t>(coord_traits<T>::none) & mask);
+}
+
+// interior_row with the words: one load per neighbour, a jump one SSUB16 (int8: SSUB8 and a
+// widening) and its squared norm one SMUAD.
+template <typename T>
+uint32_t packed_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below,
+                             int32_t last, const edge_limits& lim) {
+  using flags_type = typename coord_traits<T>::flags_type;
   const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
   uint32_t edges = 0;
-  cell<int16_t>* c = row;
-  const cell<int16_t>* d = below;
+  cell<T>* c = row;
+  const cell<T>* d = below;
   uint32_t cw = vector_word(*c);
-  for (cell<int16_t>* const end = row + last; c != end; ++c, ++d) {
+  for (cell<T>* const end = row + last; c != end; ++c, ++d) {
     const uint32_t rw = vector_word(c[1]), bw = vector_word(*d);
-    const uint32_t nr2 = packed_jump2(rw, cw), nd2 = packed_jump2(bw, cw);
-    const uint32_t mr2 = (rw & 0xFFFFu) != 0x8000u ? nr2 : 0u, md2 = (bw & 0xFFFFu) != 0x8000u ? nd2 : 0u;
-    const uint16_t f = c->flags;
-    if ((mr2 > md2 ? mr2 : md2) >= m_min2 && (f & flag::reached) && (cw & 0xFFFFu) != 0x8000u) {
+    const uint32_t nr2 = packed_jump2(rw, cw, T()), nd2 = packed_jump2(bw, cw, T());
+    const uint32_t mr2 = word_has_vector<T>(rw) ? nr2 : 0u, md2 = word_has_vector<T>(bw) ? nd2 : 0u;
+    const flags_type f = c->flags;
+    if ((mr2 > md2 ? mr2 : md2) >= m_min2 && (f & flag::reached) && word_has_vector<T>(cw)) {
       edges += mark_passage(ws, y, row, c, d, mp_min2);
     } else {
-      c->flags = with_edge<int16_t>(f, false);
+      c->flags = with_edge<T>(f, false);
     }
     cw = rw;
   }
   return edges;
 }
 #endif
+
+template <typename T>
+uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below, int32_t last,
+                      const edge_limits& lim) {
+#if TOPOGRID_USE_ARM_SIMD32
+  return packed_interior_row(ws, y, row, below, last, lim);
+#else
+  return plain_interior_row(ws, y, row, below, last, lim);
+#endif
+}
 
 // One row of the box; `below` is null on its last row.
 template <typename T>
