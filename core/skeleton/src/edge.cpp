@@ -100,8 +100,10 @@ TOPOGRID_ALWAYS_INLINE bool jump_test(const workspace<T>& ws, int32_t x, int32_t
                                       const cell<T>* right, const cell<T>* below, uint32_t mr2, uint32_t md2,
                                       const edge_limits& lim) {
   const bool along_x = mr2 >= md2;
-  if ((along_x ? mr2 : md2) < lim.m_min2) return false;
-  return passage_fits(ws, x, y, c, along_x ? *right : *below, along_x, lim.mp_min2);  // M >= 2: not null
+  const cell<T>* n = along_x ? right : below;
+  // A missing neighbour's jump is 0, below M: n is null only where the test fails anyway.
+  if (n == nullptr || (along_x ? mr2 : md2) < lim.m_min2) return false;
+  return passage_fits(ws, x, y, c, *n, along_x, lim.mp_min2);
 }
 
 // One pixel with the bounds checked: right or below is null beyond the box.
