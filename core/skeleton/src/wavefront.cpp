@@ -11,9 +11,17 @@ inline int32_t min32(int32_t a, int32_t b) {
   return a < b ? a : b;
 }
 
-// Cells are cleared 12 bytes at a time from a 4-byte boundary on, as three aligned words of a
-// pattern of cleared cells held in registers (cells are 6 or 3 bytes): three word stores
-// instead of three narrow stores per cell, on every target.
+// Cells are cleared 12 bytes at a time, as three words of a pattern of cleared cells held in
+// registers (cells are 6 or 3 bytes): three word stores instead of three narrow stores per
+// cell. Aligned words from a 4-byte boundary on, so that targets without unaligned stores
+// (Cortex-M0+, RV32) do not fall back to bytes; x86 stores words anywhere, and its compiler
+// then merges the copies into wider stores.
+#if defined(__x86_64__) || defined(__i386__)
+constexpr bool unaligned_words = true;
+#else
+constexpr bool unaligned_words = false;
+#endif
+
 template <typename T>
 void clear_box(workspace<T>& ws) {
   constexpr int32_t group = 12 / static_cast<int32_t>(sizeof(cell<T>));
@@ -32,9 +40,10 @@ void clear_box(workspace<T>& ws) {
     cell<T>* c = &ws.at(ws.box.x0, y);
     cell<T>* const stop = c + ws.box.width();
     // At most one int16 cell (2-byte aligned) or three int8 cells up to the boundary.
-    while (c != stop && (reinterpret_cast<uintptr_t>(c) & 3u) != 0) *c++ = cleared[0];
+    while (!unaligned_words && c != stop && (reinterpret_cast<uintptr_t>(c) & 3u) != 0) *c++ = cleared[0];
     for (cell<T>* const end = c + (stop - c) / group * group; c != end; c += group) {
-      unsigned char* bytes = static_cast<unsigned char*>(__builtin_assume_aligned(c, 4));
+      unsigned char* bytes = unaligned_words ? reinterpret_cast<unsigned char*>(c)
+                                             : static_cast<unsigned char*>(__builtin_assume_aligned(c, 4));
       __builtin_memcpy(bytes, &w0, 4);
       __builtin_memcpy(bytes + 4, &w1, 4);
       __builtin_memcpy(bytes + 8, &w2, 4);
