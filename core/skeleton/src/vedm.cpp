@@ -23,17 +23,12 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
-// The Cortex-M4/M7 DSP path for the other row's candidates in int16 mode: a cell's (dx, dy) is
-// one 32-bit word, a candidate is one SADD16 and its squared norm one SMUAD. Same candidates,
-// same order, same strict compare, so the same vectors as the plain path, which stays for every
-// other target and mode (-DTOPOGRID_USE_ARM_SIMD32=0 selects it here too).
-#if !defined(TOPOGRID_USE_ARM_SIMD32)
-#if defined(__ARM_FEATURE_SIMD32) && defined(__ARM_FEATURE_UNALIGNED) && !defined(__ARM_BIG_ENDIAN)
-#define TOPOGRID_USE_ARM_SIMD32 1
-#else
-#define TOPOGRID_USE_ARM_SIMD32 0
-#endif
-#endif
+// The Cortex-M4/M7 DSP path for the other row's candidates in int16 mode (arm_simd.h says when):
+// a cell's (dx, dy) is one 32-bit word, a candidate is one SADD16 and its squared norm one
+// SMUAD. Same candidates, same order, same strict compare, so the same vectors as the plain
+// path, which stays for every other target and mode.
+#include "arm_simd.h"
+
 // x86-64 hosts prepare the other row's candidates in int16 mode four pixels at a time with
 // SSE2, their baseline (prepare_sse2); -DTOPOGRID_VEDM_SSE2=0 selects the plain path, which every
 // other target and mode uses.
@@ -48,7 +43,6 @@
 #include <emmintrin.h>
 #endif
 #if TOPOGRID_USE_ARM_SIMD32
-#include <arm_acle.h>
 #include <string.h>
 #endif
 
