@@ -55,14 +55,22 @@ def main():
              "`-icount shift=7,align=off,sleep=off` from the SysTick (Cortex-M) or mtime (RV32) ticks the "
              "firmware prints around each step. Images from tests/target, MinSizeRel (-Os), D = 5 px; "
              "cortex-m0plus code runs on the mps2-an385 model (a Cortex-M3 running ARMv6-M code), cortex-m4 on "
-             "mps2-an386, cortex-m7 on mps2-an500, rv32 on virt. Steps 6-10 keep the largest component. "
+             "mps2-an386, cortex-m7 on mps2-an500, rv32 on virt. Steps 6-10 keep the largest component and "
+             "judge dead ends by the robot (step 5's D), without merging. "
              "Built at commit %s." % commit, ""]
     lines += table(["target", "mode", "case", "box px", "reached", "step 3", "step 4", "step 5", "steps 6-10",
                     "steps 3-5", "steps 3-10"], md_rows)
     if m4:
+        lines.append("")
+        for mode, goal in (("int16", 400), ("int8", 450)):
+            rows = [r for r in m4 if r[1] == mode]
+            if rows:
+                worst = max(float(r[-1]) for r in rows)
+                lines.append("Goal of issue 13, Cortex-M4 %s steps 3-10 under %d instructions per pixel: worst "
+                             "case %.1f, %s." % (mode, goal, worst, "met" if worst < goal else "not met"))
         worst = max(float(r[-1]) for r in m4)
-        lines += ["", "Goal of issue 6, within 100 instructions per pixel on Cortex-M4 (steps 3-10): "
-                  "worst case %.1f, %s." % (worst, "met" if worst <= 100 else "not met")]
+        lines.append("Goal of issue 6, within 100 instructions per pixel on Cortex-M4 (steps 3-10): "
+                     "worst case %.1f, %s." % (worst, "met" if worst <= 100 else "not met"))
     replace_block(md, "target-bench", lines)
     return 0
 
