@@ -35,8 +35,9 @@
 #endif
 #endif
 // x86-64 hosts prepare the other row's candidates in int16 mode four pixels at a time with
-// SSE2, their baseline (prepare_sse2); -DTOPOGRID_VEDM_SSE2=0 selects the plain path, which every
-// other target and mode uses.
+// SSE2, their baseline (prepare_sse2), and the chain-only sweeps the same way (their own norms
+// and keys); -DTOPOGRID_VEDM_SSE2=0 selects the plain path, which every other target and mode
+// uses.
 #if !defined(TOPOGRID_VEDM_SSE2)
 #if defined(__SSE2__)
 #define TOPOGRID_VEDM_SSE2 1
@@ -229,44 +230,91 @@ TOPOGRID_ALWAYS_INLINE void store4(void* p, __m128i v) {
   _mm_storeu_si128(static_cast<__m128i*>(p), v);
 }
 
+// The 32-bit lanes a[ia], b[ib] (in lanes 0 and 2), as SHUFPS picks them.
+template <int ia, int ib>
+TOPOGRID_ALWAYS_INLINE __m128i pick(__m128i a, __m128i b) {
+  return _mm_castps_si128(
+      _mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(ib, ib, ia, ia)));
+}
+
+// Lanes 0 and 2 of a, then of b.
+TOPOGRID_ALWAYS_INLINE __m128i even_lanes(__m128i a, __m128i b) {
+  return _mm_castps_si128(
+      _mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(2, 0, 2, 0)));
+}
+
+// The (dx, dy) words of the four cells p[0..3], and with flags their flags in the low halves of
+// *flags, loaded straight from those 24 bytes (two overlapping loads, bytes 0..15 and 8..23:
+// SSE2 has no byte shuffle, and copying the words out one by one costs about six instructions
+// a pixel). Cell k's word starts at 16-bit offset 3 k, so it is a 32-bit lane of a load or of
+// the load moved by 16 bits (PSRLDQ), and so is its flags word.
+template <bool flags_too>
+TOPOGRID_ALWAYS_INLINE __m128i cell_words(const cell<int16_t>* p, __m128i* flags) {
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(p);
+  const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes));
+  const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + 8));
+  const __m128i a1 = _mm_srli_si128(a, 2), b1 = _mm_srli_si128(b, 2);
+  // a: dx0 dy0 | f0 dx1 | dy1 f1 | dx2 dy2    b: dy1 f1 | dx2 dy2 | f2 dx3 | dy3 f3
+  if (flags_too) *flags = even_lanes(pick<1, 2>(a, a1), pick<2, 3>(b, b1));
+  return even_lanes(pick<0, 1>(a, a1), pick<1, 2>(b, b1));
+}
+
+// The other row's words at columns k - 1, k, k + 1 of the four pixels from the cell o (column
+// k), which cell_words reads from two loads: o[-1..2] and o[1..4].
+TOPOGRID_ALWAYS_INLINE void other_words(const cell<int16_t>* o, __m128i* words) {
+  words[0] = cell_words<false>(o - 1, nullptr);
+  words[2] = cell_words<false>(o + 1, nullptr);
+  words[1] = _mm_castps_si128(
+      _mm_shuffle_ps(_mm_castsi128_ps(words[0]), _mm_castsi128_ps(words[2]), _MM_SHUFFLE(2, 1, 2, 1)));
+}
+
 // prepare() in int16 mode on SSE2 hosts (the x86-64 baseline) for the n pixels from c (column
 // i, the run's leftmost) to the right, four at a time: a cell's (dx, dy) is one 32-bit lane, a
 // candidate one PADDW and its squared norm one PMADDWD, as in the Cortex-M DSP path
 // (other_row_best). The same candidates, order and strict compares give the same values as
-// prepare(); vectors stay within +-32766, so no candidate's PADDW wraps.
+// prepare(); vectors stay within +-32766, so no candidate's PADDW wraps. A run of run_length
+// pixels whose other-row neighbours all exist loads the cells straight (cell_words); the
+// others, at most two a row, copy them out one by one.
 template <bool fresh, bool has_other, int32_t dir, int32_t oy>
 TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int16_t>* other, int32_t i,
                                          int32_t last, int32_t n, pending_columns& out) {
   constexpr uint32_t none_word = 0x80008000u;  // (none, none)
-  // The words copied out of the interleaved cells, in whole vectors (the lanes past n give
-  // values nobody reads); `up` is the other row from column i - 1, with none beyond the row's
-  // ends.
-  uint32_t own[run_length] = {}, flags[run_length] = {}, up[run_length + 2] = {};
-  const int32_t padded = (n + 3) & ~3;
-  for (int32_t j = 0; j < n; ++j) {
-    __builtin_memcpy(&own[j], &c[j], sizeof own[j]);
-    flags[j] = c[j].flags;
-  }
-  if (has_other) {
-    for (int32_t j = 0; j < n; ++j) __builtin_memcpy(&up[j + 1], &other[j], sizeof up[j]);
-    up[0] = up[n + 1] = none_word;
-    if (i > 0) __builtin_memcpy(&up[0], &other[-1], sizeof up[0]);
-    if (i + n - 1 < last) __builtin_memcpy(&up[n + 1], &other[n], sizeof up[n + 1]);
-  }
+  const bool straight = n == run_length && (!has_other || (i > 0 && i + n <= last));
   const __m128i low_half = _mm_set1_epi32(0xFFFF), low_none = _mm_set1_epi32(0x8000);
   const __m128i reached_bit = _mm_set1_epi32(flag::reached), int32_max = _mm_set1_epi32(INT32_MAX);
-  for (int32_t j = 0; j < padded; j += 4) {
-    __m128i w = load4(own + j);
-    const __m128i reached = _mm_cmpeq_epi32(_mm_and_si128(load4(flags + j), reached_bit), reached_bit);
+  for (int32_t j = 0; j < n; j += 4) {  // whole vectors: the lanes past n give values nobody reads
+    __m128i w, f, u[3];
+    if (straight) {
+      w = cell_words<true>(c + j, &f);
+      if (has_other) other_words(other + j, u);
+    } else {
+      // The words copied out one by one (the lanes past n give values nobody reads); `up` is the
+      // other row from column i + j - 1, with none beyond the row's ends.
+      uint32_t own[4] = {}, flags[4] = {}, up[6] = {};
+      for (int32_t k = 0; k < 4 && j + k < n; ++k) {
+        __builtin_memcpy(&own[k], &c[j + k], sizeof own[k]);
+        flags[k] = c[j + k].flags;
+      }
+      w = load4(own);
+      f = load4(flags);
+      if (has_other) {
+        for (int32_t k = 0; k < 6; ++k) {
+          const int32_t column = i + j - 1 + k;
+          up[k] = none_word;
+          if (column >= 0 && column <= last) __builtin_memcpy(&up[k], &other[j - 1 + k], sizeof up[k]);
+        }
+        for (int32_t ox = -1; ox <= 1; ++ox) u[ox + 1] = load4(up + 1 + ox);
+      }
+    }
+    const __m128i reached = _mm_cmpeq_epi32(_mm_and_si128(f, reached_bit), reached_bit);
     if (fresh) w = select(reached, _mm_set1_epi32(static_cast<int32_t>(none_word)), w);
     __m128i n2 = norm2_or_max(w, _mm_cmpeq_epi32(_mm_and_si128(w, low_half), low_none));
     __m128i from_other = _mm_setzero_si128();
     if (has_other) {
       __m128i best = w, best_n2 = int32_max;
       for (int32_t ox = -1; ox <= 1; ++ox) {
-        const __m128i u = load4(up + j + 1 + ox);
-        const __m128i v = moved(u, ox, oy);
-        const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u, low_half), low_none));
+        const __m128i v = moved(u[ox + 1], ox, oy);
+        const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u[ox + 1], low_half), low_none));
         const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
         best = select(better, v, best);
         best_n2 = select(better, v_n2, best_n2);
@@ -292,14 +340,17 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
 // The serial chain over the n prepared pixels from c in direction dir (c is the run's
 // leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
 // chain_state. GCC makes branches of the selects here; masks instead measured slower.
-template <int32_t dir>
-TOPOGRID_ALWAYS_INLINE void chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
-                                          chain_state& state) {
+template <bool count, int32_t dir>
+TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
+                                              chain_state& state) {
   chain_state s = state;
+  uint32_t missing = 0;
   for (int32_t k = 0; k < n; ++k) {
     const int32_t j = dir > 0 ? k : n - 1 - k;
     const uint32_t candidate = s.key + s.step;
     const bool wins = candidate < in.key[j];
+    // a reached pixel without a vector keeps none unless the chain brings one
+    if (count) missing += in.key[j] == UINT32_MAX && !wins;
     s.key = wins ? candidate : in.chain_key[j];
     s.step = wins ? s.step + 4u : in.chain_step[j];
     s.x = wins ? s.x - dir : in.x[j];
@@ -308,23 +359,32 @@ TOPOGRID_ALWAYS_INLINE void chain_columns(cell<int16_t>* c, int32_t n, const pen
     c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
   }
   state = s;
+  return missing;
 }
 
-// sweep() in int16 mode on SSE2 hosts.
-template <bool fresh, bool has_other, int32_t dir, int32_t oy>
-void sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
+// sweep() in int16 mode on SSE2 hosts, and without has_other also chain_sweep().
+template <bool fresh, bool has_other, bool count, int32_t dir, int32_t oy>
+uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
   pending_columns run;
   chain_state chain;  // no vector
   chain.x = chain.y = coord_traits<int16_t>::none;
   chain.key = UINT32_MAX;
   chain.step = 0;
+  uint32_t missing = 0;
   for (int32_t done = 0; done <= last;) {
     const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
     const int32_t left = dir > 0 ? done : last - done - (n - 1);  // the run's leftmost column
-    prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
-    chain_columns<dir>(row + (dir > 0 ? left : left + n - 1), n, run, chain);
+    cell<int16_t>* const first = row + (dir > 0 ? left : left + n - 1);
+    if (n == run_length) {  // a constant trip count: the chain unrolls without exit tests
+      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
+      missing += chain_columns<count, dir>(first, run_length, run, chain);
+    } else {
+      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
+      missing += chain_columns<count, dir>(first, n, run, chain);
+    }
     done += n;
   }
+  return missing;
 }
 #endif
 
@@ -355,8 +415,13 @@ TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, 
 
 // A sweep with the chain as the only candidate (the second sweep of each row): the pixel's own
 // vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
+// On SSE2 hosts in int16 mode the own norms and keys are still prepared ahead, four at a time,
+// and the chain left with an add, a compare and selects (sweep_sse2).
 template <bool count, int32_t dir, typename T>
 uint32_t chain_sweep(cell<T>* row, int32_t last) {
+#if TOPOGRID_VEDM_SSE2
+  if constexpr (sizeof(T) == 2) return sweep_sse2<false, false, count, dir, 0>(row, last, row);
+#endif
   constexpr int32_t ox = -dir;
   const T none = coord_traits<T>::none;
   int32_t x = none, y = none;
@@ -387,7 +452,10 @@ uint32_t chain_sweep(cell<T>* row, int32_t last) {
 template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
 void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
 #if TOPOGRID_VEDM_SSE2
-  if constexpr (sizeof(T) == 2) return sweep_sse2<fresh, has_other, dir, oy>(row, last, other);
+  if constexpr (sizeof(T) == 2) {
+    sweep_sse2<fresh, has_other, false, dir, oy>(row, last, other);
+    return;
+  }
 #endif
   pending run[run_length];
   best_vector chain;  // the previous pixel's final vector
