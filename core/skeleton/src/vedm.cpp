@@ -282,6 +282,7 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
   const bool straight = n == run_length && (!has_other || (i > 0 && i + n <= last));
   const __m128i low_half = _mm_set1_epi32(0xFFFF), low_none = _mm_set1_epi32(0x8000);
   const __m128i reached_bit = _mm_set1_epi32(flag::reached), int32_max = _mm_set1_epi32(INT32_MAX);
+  const __m128i real_n2_max = _mm_set1_epi32(2 * 32766 * 32766);
   for (int32_t j = 0; j < n; j += 4) {  // whole vectors: the lanes past n give values nobody reads
     __m128i w, f, u[3];
     if (straight) {
@@ -311,14 +312,19 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
     __m128i n2 = norm2_or_max(w, _mm_cmpeq_epi32(_mm_and_si128(w, low_half), low_none));
     __m128i from_other = _mm_setzero_si128();
     if (has_other) {
+      // A candidate from a cell without a vector, (none + ox, none + oy) in wrapping lanes, has
+      // both components at least 32767 in size, so its PMADDWD is at least 2 * 32767^2 (and below
+      // 2^31); a real one, from the pixel to a seed in the box, at most 2 * 32766^2. So those
+      // candidates lose to every real one and need no mask; without a real one the best is none.
       __m128i best = w, best_n2 = int32_max;
       for (int32_t ox = -1; ox <= 1; ++ox) {
         const __m128i v = moved(u[ox + 1], ox, oy);
-        const __m128i v_n2 = norm2_or_max(v, _mm_cmpeq_epi32(_mm_and_si128(u[ox + 1], low_half), low_none));
+        const __m128i v_n2 = _mm_madd_epi16(v, v);
         const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
         best = select(better, v, best);
         best_n2 = select(better, v_n2, best_n2);
       }
+      best_n2 = _mm_or_si128(best_n2, _mm_srli_epi32(_mm_cmpgt_epi32(best_n2, real_n2_max), 1));
       from_other = _mm_and_si128(reached, _mm_cmpgt_epi32(n2, best_n2));
       w = select(from_other, best, w);
       n2 = select(from_other, best_n2, n2);
