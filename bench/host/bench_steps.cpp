@@ -27,6 +27,7 @@
 #include "bench_grids.h"
 #include "pgm_fixture.h"
 #include "topogrid/steps.h"
+#include "topogrid_host/big_buffer.h"
 #ifdef TOPOGRID_BENCH_GRAPH
 #include "topogrid/graph.h"
 #endif
@@ -79,12 +80,13 @@ bool parse(int argc, char** argv, options& o) {
 // Pools sized like the command line's (port/host pipeline.cpp), carved from one buffer, with
 // the optional edge list the command line also gives, so that steps 6-10 cost what they cost there.
 struct owned_pools {
-  std::vector<uint64_t> buffer;
+  topogrid_host::big_buffer<uint64_t> buffer;
   std::vector<graph_pixel> edge_list;
   graph_pools view;
   void size_for(uint32_t edge_pixels) {
     const graph_pool_sizes sizes = graph_pool_sizes_for_skeleton(edge_pixels);
-    buffer.assign((graph_pool_bytes(sizes) + 7u) / 8u, 0);
+    buffer = topogrid_host::big_buffer<uint64_t>();
+    buffer = topogrid_host::big_buffer<uint64_t>((graph_pool_bytes(sizes) + 7u) / 8u);
     carve_graph_pools(buffer.data(), buffer.size() * 8u, sizes, view);
     edge_list.assign(edge_pixels + 1u, graph_pixel{});
     view.edge_list = edge_list.data();
@@ -96,7 +98,15 @@ struct owned_pools {
 struct pipeline {
   const drawn_grid& grid;
   skeleton_params params;
-  topogrid_test::owned_workspace<int16_t> w;
+  // The workspace in the command line's storage (huge pages where the OS gives them): in 4 KiB
+  // pages a 4000 x 4000 grid's steps pay TLB misses the command line does not.
+  struct host_workspace {
+    topogrid_host::big_buffer<cell<int16_t>> storage;
+    workspace<int16_t> ws;
+    host_workspace(int32_t w, int32_t h) : storage(static_cast<size_t>(w) * static_cast<size_t>(h)) {
+      workspace_init(ws, storage.data(), storage.size(), w, h);
+    }
+  } w;
   std::vector<int8_t> median_out, smooth_out;
   uint32_t vertices = 0, graph_edges = 0;
   bool graph_truncated = false;
