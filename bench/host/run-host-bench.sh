@@ -50,7 +50,7 @@ side_by_side() {
   ((quick)) && sizes=300,1000
   "$python" "$root/bench/host/side_by_side.py" --bench-steps "$steps_bin" --topogrid "$build/bin/topogrid" \
     --peers "$root/bench/host/peers.py" --csv "$out/host-side-by-side.csv" --docs "$docs" --sizes "$sizes" \
-    --commit "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
+    --rounds "${TOPOGRID_BENCH_ROUNDS:-9}" --commit "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 }
 if ((side_only)); then
   side_by_side
