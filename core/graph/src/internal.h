@@ -190,22 +190,27 @@ class builder {
   // f(x, y, cell) for the cells whose flags masked by `mask` equal `want`. The whole-box passes
   // are most of the module's time on large maps, so the loop is kept tight (row pointers, the
   // test inline, f only for the few cells it selects).
+  // One cell of scan and scan_skeleton: clears the bits `clear`, then tells whether the flags
+  // masked by `mask` equal `want`. Stored only when a bit goes: a fresh workspace has none, and
+  // a pass that writes every cell dirties the whole grid's cache lines (twice the memory traffic
+  // on large grids).
+  static bool clear_and_select(cell<T>& c, uint8_t clear, uint8_t mask, uint8_t want) {
+    flags_t fl = c.flags;
+    if (fl & clear) {
+      fl = static_cast<flags_t>(fl & static_cast<flags_t>(~static_cast<flags_t>(clear)));
+      c.flags = fl;
+    }
+    return (fl & mask) == want;
+  }
+
   template <typename F>
   void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
-    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
     // Every caller selects cells with a bit set (want != 0, inside mask), so a cell with none of
     // `mask | clear` needs nothing: most cells, skipped four at a time.
     const flags_t any = static_cast<flags_t>(mask | clear);
     const int32_t x0 = box.x0, x1 = box.x1;
     auto visit = [&](cell<T>& c, int32_t x, int32_t y) {
-      flags_t fl = c.flags;
-      // Stored only when a bit goes: a fresh workspace has none, and a pass that writes every
-      // cell dirties the whole grid's cache lines (twice the memory traffic on large grids).
-      if (fl & clear) {
-        fl = static_cast<flags_t>(fl & keep);
-        c.flags = fl;
-      }
-      if ((fl & mask) == want) f(x, y, c);
+      if (clear_and_select(c, clear, mask, want)) f(x, y, c);
     };
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
@@ -227,16 +232,10 @@ class builder {
       scan(skeleton_box_, clear, mask, want, f);
       return;
     }
-    const flags_t keep = static_cast<flags_t>(~static_cast<flags_t>(clear));
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
       const graph_pixel p = list_[i];
       cell<T>& c = ws_.at(p.x, p.y);
-      flags_t fl = c.flags;
-      if (fl & clear) {
-        fl = static_cast<flags_t>(fl & keep);
-        c.flags = fl;
-      }
-      if ((fl & mask) == want) f(int32_t(p.x), int32_t(p.y), c);
+      if (clear_and_select(c, clear, mask, want)) f(int32_t(p.x), int32_t(p.y), c);
     }
   }
 
