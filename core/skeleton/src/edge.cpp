@@ -8,12 +8,6 @@
 // 126, the box being at most 128 wide). Same norms, so the same edges as the plain path.
 #include "arm_simd.h"
 
-#if defined(__GNUC__)
-#define TOPOGRID_NOINLINE __attribute__((noinline))
-#else
-#define TOPOGRID_NOINLINE
-#endif
-
 namespace topogrid {
 namespace {
 

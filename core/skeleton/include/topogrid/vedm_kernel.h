@@ -10,10 +10,13 @@
 
 // The update is a handful of instructions called for every candidate of every pixel; -Os on the
 // Cortex-M keeps it out of line otherwise, and the call and spills then cost more than it.
+// Its opposite keeps a rarely taken path out of a hot loop, so the loop keeps its registers.
 #if defined(__GNUC__)
 #define TOPOGRID_ALWAYS_INLINE inline __attribute__((always_inline))
+#define TOPOGRID_NOINLINE __attribute__((noinline))
 #else
 #define TOPOGRID_ALWAYS_INLINE inline
+#define TOPOGRID_NOINLINE
 #endif
 
 namespace topogrid {
