@@ -7,7 +7,9 @@ target_link_libraries(rules_tests PRIVATE topogrid_core PkgConfig::CPPUTEST)
 add_test(NAME rules_tests COMMAND rules_tests -v)
 
 # Builds the core and the graph module for Cortex-M4 in its own directory (a nested CMake
-# run of the cross toolchain) and checks the worst call chain's stack against 768 bytes (the graph module's deepest chain, step 9 splitting a loop, is about 600).
+# run of the cross toolchain) and checks the worst call chain's stack against 768 bytes (the
+# graph module's deepest chain, under step 9, is 764 bytes at 0.2.0: little headroom, so more
+# inlining there shows up here first).
 find_package(Python3 COMPONENTS Interpreter)
 if(Python3_FOUND)
   add_test(NAME stack_bound_cortex_m4
