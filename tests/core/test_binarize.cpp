@@ -53,3 +53,36 @@ TEST(Binarize, UnknownPolicyDecidesWhatTheWavefrontCrosses) {
     CHECK_EQUAL(policy == unknown_policy::free, crossed);
   }
 }
+
+// Steps 3 and 3' test cells with a precomputed form of step 2's rule (wavefront.cpp); it must
+// give is_occupied's answer for every int8 value, threshold, unknown value and policy. A row
+// [free, v, free] from the left: the right end is reached through v exactly when v is free.
+TEST(Binarize, WavefrontCrossesExactlyTheCellsIsOccupiedCallsFree) {
+  for (const int16_t threshold : {-128, -1, 0, 50, 126}) {
+    for (const bool has_unknown : {false, true}) {
+      for (const int16_t unknown_value : {-1, 60}) {
+        for (const unknown_policy policy : {unknown_policy::free, unknown_policy::occupied}) {
+          binarize_params b = log_odds_binarization(threshold);
+          b.has_unknown = has_unknown;
+          b.unknown_value = unknown_value;
+          b.unknown = policy;
+          for (int32_t v = -128; v <= 127; ++v) {
+            drawn_grid g(3, 1, -128);
+            g.at(1, 0) = static_cast<int8_t>(v);
+            if (is_occupied(-128, b)) continue;  // no free ends to start from
+            for (const bool all_occupied : {false, true}) {
+              owned_workspace<int16_t> w(g.width, g.height);
+              skeleton_params p = params_at(0, 0, 10, 4);
+              p.binarize = b;
+              p.all_occupied = all_occupied;
+              STATUS_EQUAL(status::ok, wavefront(g.view(), p, w.ws));
+              const bool free = !is_occupied(v, b);
+              CHECK_EQUAL(free, (w.ws.flags_at(1, 0) & flag::reached) != 0);
+              if (!all_occupied) CHECK_EQUAL(free, (w.ws.flags_at(2, 0) & flag::reached) != 0);
+            }
+          }
+        }
+      }
+    }
+  }
+}
