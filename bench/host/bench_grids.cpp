@@ -64,6 +64,19 @@ bool parse_size(const std::string& text, int32_t& size) {
   return true;
 }
 
+// Any image the command line reads as a plain map (plain-image defaults), such as the maps of
+// bench/host/make-big-maps.py.
+bool load_file(const std::string& path, drawn_grid& out) {
+  const topogrid_host::result<topogrid_host::occupancy_map> map = topogrid_host::read_plain_image_map(path);
+  if (!map.ok()) {
+    fprintf(stderr, "bench: cannot read %s\n", path.c_str());
+    return false;
+  }
+  out = drawn_grid(map.value.width, map.value.height);
+  out.cells = map.value.cells;
+  return true;
+}
+
 bool load_map(const std::string& name, drawn_grid& out) {
   if (topogrid_test::load_bundled_map(name.c_str(), out)) return true;
   fprintf(stderr, "bench: cannot read bundled map %s\n", name.c_str());
@@ -82,6 +95,7 @@ bool make_grid(const std::string& spec, drawn_grid& out) {
     return true;
   }
   if (kind == "map" && !rest.empty()) return load_map(rest, out);
+  if (kind == "file" && !rest.empty()) return load_file(rest, out);
   const size_t second = rest.find(':');
   if (kind == "crop" && second != std::string::npos && parse_size(rest.substr(second + 1), size)) {
     drawn_grid map(1, 1);
@@ -98,7 +112,7 @@ bool make_grid(const std::string& spec, drawn_grid& out) {
     return true;
   }
   fprintf(stderr,
-          "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME, crop:NAME:SIZE or scaled:NAME:SIZE)\n",
+          "bench: bad grid spec '%s' (synthetic:SIZE, map:NAME, crop:NAME:SIZE, scaled:NAME:SIZE or file:PATH)\n",
           spec.c_str());
   return false;
 }

@@ -6,6 +6,8 @@
 //   map:NAME            a bundled real map, whole
 //   crop:NAME:SIZE      a SIZE x SIZE crop around the map's central free pixel (unknown outside)
 //   scaled:NAME:SIZE    the whole map resampled (nearest cell) to SIZE x SIZE
+//   file:PATH           an image file read as the command line reads a plain image (for the
+//                       4000x4000 maps of bench/host/make-big-maps.py)
 // Cells are OccupancyGrid values (0 free, 100 occupied, -1 unknown).
 #include <stdint.h>
 

@@ -3,7 +3,7 @@
 //
 //   bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]
 //               [--dump-grid FILE] [--robot-radius-half-px N]
-//   GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE (bench_grids.h)
+//   GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE | scaled:NAME:SIZE | file:PATH (bench_grids.h)
 //
 // Steps, numbered as in the paper:
 //   step1     median 3x3 then binomial 3x3 on the raw grid (optional; its output is not fed to
@@ -169,7 +169,7 @@ int main(int argc, char** argv) {
     fprintf(stderr,
             "usage: bench_steps GRID [--all-occupied] [--repeats N | --budget-ms MS] [--header]\n"
             "                   [--dump-grid FILE] [--robot-radius-half-px N]\n"
-            "  GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE\n");
+            "  GRID: synthetic:SIZE | map:NAME | crop:NAME:SIZE | scaled:NAME:SIZE | file:PATH\n");
     return 2;
   }
   drawn_grid g(1, 1);
