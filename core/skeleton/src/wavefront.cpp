@@ -22,6 +22,15 @@ constexpr bool unaligned_words = true;
 constexpr bool unaligned_words = false;
 #endif
 
+// Hosts prefetch the rows a filled span will scan (span_fill::prefetch_row): their grids outgrow
+// the caches. The microcontrollers' zones fit in their memory, which has no cache to fill
+// (Cortex-M0+/M4, RV32) or a small one; a prefetch there is an instruction for nothing.
+#if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
+constexpr bool prefetch_rows = true;
+#else
+constexpr bool prefetch_rows = false;
+#endif
+
 template <typename T>
 void clear_box(workspace<T>& ws) {
   constexpr int32_t group = 12 / static_cast<int32_t>(sizeof(cell<T>));
@@ -219,10 +228,24 @@ class span_fill {
       c->flags = flag::reached;
       c->dx = last;
     }
+    // Popping the span scans its rows above and below, which are rarely in cache by then on
+    // a large grid: the fill follows corridors across it (step 3 on a 4000x4000 maze: about a
+    // fifth faster with these prefetches, docs/benchmarks.md).
+    if (prefetch_rows && y > ws_.box.y0) prefetch_row(&ws_.at(0, y - 1), grid_row(y - 1), l, r);
+    if (prefetch_rows && y < ws_.box.y1) prefetch_row(&ws_.at(0, y + 1), grid_row(y + 1), l, r);
     has_top_ = true;
     top_x_ = l;
     top_y_ = y;
     return r;
+  }
+
+  // The first three 64-byte lines of cells of a span's neighbour row from column l - 1, and the
+  // grid's line at l: past them the hardware prefetcher follows the scan.
+  static void prefetch_row(const cell<T>* row, const V* cells, int32_t l, int32_t r) {
+    constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
+    const int32_t stop = min32(r + 1, l + 3 * line_cells);
+    for (int32_t x = l > 0 ? l - 1 : l; x <= stop; x += line_cells) __builtin_prefetch(row + x);
+    __builtin_prefetch(cells + l);
   }
 
   // The last column of the filled span that holds pixel x of `row`.
