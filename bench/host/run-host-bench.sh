@@ -8,8 +8,9 @@
 #      tables of docs/benchmarks.md and the plot docs/img/host-steps.png;
 #   4. side by side (side_by_side.py): for 300x300, 1000x1000 and 4000x4000, a real map resampled
 #      and the synthetic rooms, the whole `topogrid` process, steps 3-10 in process and OpenCV's
-#      distanceTransform (one thread, default threads), as ratios: bench/results/host-side-by-side.csv
-#      and its block of docs/benchmarks.md.
+#      distanceTransform (one thread, default threads), as ratios, and the same for the 4000x4000
+#      real and maze maps of make-big-maps.py: bench/results/host-side-by-side.csv and its block of
+#      docs/benchmarks.md.
 # Needs python3-numpy, -scipy, -opencv, -skimage, -matplotlib (Debian packages).
 #   bench/host/run-host-bench.sh [--quick]      --quick: sizes up to 1000, short budgets
 #   bench/host/run-host-bench.sh --side-by-side only part 4 (a few minutes): rerun it after any
@@ -46,10 +47,14 @@ steps_bin=$build/bin/bench_steps
 mkdir -p "$out"
 
 side_by_side() {
-  local sizes=300,1000,4000
+  local sizes=300,1000,4000 big=()
   ((quick)) && sizes=300,1000
+  if ((!quick)); then  # the maze and the real map of issue 13's targets, as whole-process inputs
+    [[ -f $build/big-maps/maze-4000.pgm ]] || "$python" "$root/bench/host/make-big-maps.py" "$build/big-maps"
+    big=(--grid "file:$build/big-maps/real-4000.pgm" --grid "file:$build/big-maps/maze-4000.pgm")
+  fi
   "$python" "$root/bench/host/side_by_side.py" --bench-steps "$steps_bin" --topogrid "$build/bin/topogrid" \
-    --peers "$root/bench/host/peers.py" --csv "$out/host-side-by-side.csv" --docs "$docs" --sizes "$sizes" \
+    --peers "$root/bench/host/peers.py" --csv "$out/host-side-by-side.csv" --docs "$docs" --sizes "$sizes" "${big[@]}" \
     --rounds "${TOPOGRID_BENCH_ROUNDS:-9}" --commit "$(git -C "$root" rev-parse --short HEAD 2>/dev/null || echo unknown)"
 }
 if ((side_only)); then

@@ -8,12 +8,14 @@
              with its default thread count (peers.py, wall time)
 
 Grids: a real map resampled to SIZE x SIZE (bench_steps' scaled:MAP:SIZE) and the synthetic
-rooms (synthetic:SIZE), for each SIZE. All runs use the same cells, origin (the free pixel
+rooms (synthetic:SIZE), for each SIZE, then each --grid given (such as file:PATH for the maps of
+bench/host/make-big-maps.py). All runs use the same cells, origin (the free pixel
 nearest the centre), range (the longer side) and D = 5 px. Each figure is the median of ROUNDS
 runs. Writes a CSV and, with --docs, the side-by-side block of DOCS/benchmarks.md.
 
   side_by_side.py --bench-steps BIN --topogrid BIN --peers PEERS.PY --csv OUT.CSV
                   [--docs DIR] [--sizes 300,1000,4000] [--map willow_garage] [--rounds 5]
+                  [--grid SPEC]...
 """
 import argparse
 import os
@@ -93,20 +95,21 @@ def main():
     ap.add_argument("--map", default="willow_garage")
     ap.add_argument("--rounds", type=int, default=5)
     ap.add_argument("--commit", default="unknown")
+    ap.add_argument("--grid", action="append", default=[], help="a further bench_steps grid spec")
     a = ap.parse_args()
     rows = []
     with tempfile.TemporaryDirectory() as tmp:
         raw, pgm = os.path.join(tmp, "grid.raw"), os.path.join(tmp, "grid.pgm")
-        for size in [int(s) for s in a.sizes.split(",")]:
-            for grid in ("scaled:%s:%d" % (a.map, size), "synthetic:%d" % size):
-                print("side-by-side: %s" % grid, file=sys.stderr, flush=True)
-                budget_ms = 1000 if size < 4000 else 3000
-                w, h, steps_ns, reached = bench_steps(a.bench_steps, grid, raw, budget_ms)
-                cells = np.fromfile(raw, dtype=np.int8).reshape(h, w)
-                write_pgm(cells, pgm)
-                whole_ns = whole_process(a.topogrid, pgm, central_free_pixel(cells), max(w, h), tmp, a.rounds)
-                cv1_ns, (threads, cvn_ns) = opencv(a.peers, raw, w, h, grid, budget_ms / 1000.0)
-                rows.append((grid, w, h, reached, whole_ns, steps_ns, cv1_ns, cvn_ns, threads))
+        grids = [g for size in a.sizes.split(",") for g in ("scaled:%s:%s" % (a.map, size), "synthetic:" + size)]
+        for grid in grids + a.grid:
+            print("side-by-side: %s" % grid, file=sys.stderr, flush=True)
+            budget_ms = 1000 if grid.split(":")[-1].isdigit() and int(grid.split(":")[-1]) < 4000 else 3000
+            w, h, steps_ns, reached = bench_steps(a.bench_steps, grid, raw, budget_ms)
+            cells = np.fromfile(raw, dtype=np.int8).reshape(h, w)
+            write_pgm(cells, pgm)
+            whole_ns = whole_process(a.topogrid, pgm, central_free_pixel(cells), max(w, h), tmp, a.rounds)
+            cv1_ns, (threads, cvn_ns) = opencv(a.peers, raw, w, h, grid, budget_ms / 1000.0)
+            rows.append((grid, w, h, reached, whole_ns, steps_ns, cv1_ns, cvn_ns, threads))
     with open(a.csv, "w") as f:
         f.write("grid,width,height,reached,whole_ns,steps3_10_ns,opencv_1t_ns,opencv_mt_ns,opencv_threads\n")
         for r in rows:
@@ -121,6 +124,8 @@ def main():
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
     for grid, w, h, reached, whole, steps, cv1, cvn, threads in rows:
+        if grid.startswith("file:"):
+            grid = "file:" + os.path.basename(grid)
         table.append("| %s | %dx%d | %.0f%% | %.1f | %.1f | %.1f | %.1f (%d) | %.2f | %.2f | %.2f |" % (
             grid, w, h, 100.0 * reached / (w * h), whole / 1e6, steps / 1e6, cv1 / 1e6, cvn / 1e6, threads,
             whole / cvn, steps / cv1, steps / cvn))
