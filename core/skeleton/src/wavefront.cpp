@@ -1,6 +1,15 @@
 // Step 3 (wavefront) and step 3' (every occupied pixel a seed).
 #include "topogrid/steps.h"
 
+// x86 hosts find the end of a free run 16 int8 cells at a time with SSE2 (free_run_end); every
+// other target, and int16 grids, use the plain loop.
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#define TOPOGRID_WAVEFRONT_SSE2 1
+#else
+#define TOPOGRID_WAVEFRONT_SSE2 0
+#endif
+
 namespace topogrid {
 namespace {
 
@@ -11,7 +20,7 @@ inline int32_t min32(int32_t a, int32_t b) {
   return a < b ? a : b;
 }
 
-// Cells are cleared 12 bytes at a time, as three words of a pattern of cleared cells held in
+// Cells are cleared and filled 12 bytes at a time, as three words of a pattern of cells held in
 // registers (cells are 6 or 3 bytes): three word stores instead of three narrow stores per
 // cell. Aligned words from a 4-byte boundary on, so that targets without unaligned stores
 // (Cortex-M0+, RV32) do not fall back to bytes; x86 stores words anywhere, and its compiler
@@ -31,34 +40,61 @@ constexpr bool prefetch_rows = true;
 constexpr bool prefetch_rows = false;
 #endif
 
+// Writes `pattern` into every cell of [c, stop): 12 bytes at a time as three words held in
+// registers (see above).
 template <typename T>
-void clear_box(workspace<T>& ws) {
+void fill_cells(cell<T>* c, cell<T>* const stop, const cell<T>& pattern) {
   constexpr int32_t group = 12 / static_cast<int32_t>(sizeof(cell<T>));
   static_assert(group * sizeof(cell<T>) == 12, "two int16 cells or four int8 cells");
-  cell<T> cleared[group];
-  for (cell<T>& c : cleared) {
-    c.dx = coord_traits<T>::none;
-    c.dy = coord_traits<T>::none;
-    c.flags = 0;
-  }
+  cell<T> cells[group];
+  for (cell<T>& each : cells) each = pattern;
   uint32_t w0, w1, w2;  // builtins: -ffreestanding
-  __builtin_memcpy(&w0, reinterpret_cast<const unsigned char*>(cleared), 4);
-  __builtin_memcpy(&w1, reinterpret_cast<const unsigned char*>(cleared) + 4, 4);
-  __builtin_memcpy(&w2, reinterpret_cast<const unsigned char*>(cleared) + 8, 4);
+  __builtin_memcpy(&w0, reinterpret_cast<const unsigned char*>(cells), 4);
+  __builtin_memcpy(&w1, reinterpret_cast<const unsigned char*>(cells) + 4, 4);
+  __builtin_memcpy(&w2, reinterpret_cast<const unsigned char*>(cells) + 8, 4);
+  // At most one int16 cell (2-byte aligned) or three int8 cells up to the boundary.
+  while (!unaligned_words && c != stop && (reinterpret_cast<uintptr_t>(c) & 3u) != 0) *c++ = pattern;
+  for (cell<T>* const end = c + (stop - c) / group * group; c != end; c += group) {
+    unsigned char* bytes = unaligned_words ? reinterpret_cast<unsigned char*>(c)
+                                           : static_cast<unsigned char*>(__builtin_assume_aligned(c, 4));
+    __builtin_memcpy(bytes, &w0, 4);
+    __builtin_memcpy(bytes + 4, &w1, 4);
+    __builtin_memcpy(bytes + 8, &w2, 4);
+  }
+  while (c != stop) *c++ = pattern;
+}
+
+template <typename T>
+void clear_box(workspace<T>& ws) {
+  cell<T> cleared;
+  cleared.dx = coord_traits<T>::none;
+  cleared.dy = coord_traits<T>::none;
+  cleared.flags = 0;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
     cell<T>* c = &ws.at(ws.box.x0, y);
-    cell<T>* const stop = c + ws.box.width();
-    // At most one int16 cell (2-byte aligned) or three int8 cells up to the boundary.
-    while (!unaligned_words && c != stop && (reinterpret_cast<uintptr_t>(c) & 3u) != 0) *c++ = cleared[0];
-    for (cell<T>* const end = c + (stop - c) / group * group; c != end; c += group) {
-      unsigned char* bytes = unaligned_words ? reinterpret_cast<unsigned char*>(c)
-                                             : static_cast<unsigned char*>(__builtin_assume_aligned(c, 4));
-      __builtin_memcpy(bytes, &w0, 4);
-      __builtin_memcpy(bytes + 4, &w1, 4);
-      __builtin_memcpy(bytes + 8, &w2, 4);
-    }
-    while (c != stop) *c++ = cleared[0];
+    fill_cells(c, c + ws.box.width(), cleared);
   }
+}
+
+// The last column of the run of free cells from column x (free) on, up to hi, where free means
+// <= threshold (free_test without a flip).
+template <typename V>
+inline int32_t free_run_end(const V* cells, int32_t x, int32_t hi, int32_t threshold) {
+  int32_t j = x + 1;
+#if TOPOGRID_WAVEFRONT_SSE2
+  if constexpr (sizeof(V) == 1) {
+    if (threshold >= -128 && threshold <= 127) {  // else one answer for every int8 value: the loop
+      const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
+      for (; j + 16 <= hi + 1; j += 16) {
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + j));
+        const int occupied = _mm_movemask_epi8(_mm_cmpgt_epi8(v, limit));  // one bit a cell
+        if (occupied != 0) return j + __builtin_ctz(static_cast<unsigned>(occupied)) - 1;
+      }
+    }
+  }
+#endif
+  while (j <= hi && cells[j] <= threshold) ++j;
+  return j - 1;
 }
 
 template <typename T>
@@ -212,10 +248,7 @@ class span_fill {
     if (free_.flips()) {
       while (r < hi && free_(cells[r + 1])) ++r;
     } else {
-      const int32_t threshold = free_.threshold();  // the common case: one compare per pixel
-      const V* v = cells + x;
-      for (const V* const stop = cells + hi; v != stop && v[1] <= threshold;) ++v;
-      r = static_cast<int32_t>(v - cells);
+      r = free_run_end(cells, x, hi, free_.threshold());  // the common case: one compare per pixel
     }
     ws_.reached += static_cast<uint32_t>(r - l + 1);
     // The link to the span below it on the stack (none: the bottom), relative to the box.
@@ -223,11 +256,13 @@ class span_fill {
     row[l].flags = flag::reached;
     row[l].dx = has_top_ ? static_cast<T>(top_x_ - ws_.box.x0) : coord_traits<T>::none;
     row[l].dy = static_cast<T>(r > l ? link_y : -1 - link_y);
-    const T last = static_cast<T>(r - ws_.box.x0);
-    for (cell<T>*c = row + l + 1, *const stop = row + r + 1; c != stop; ++c) {
-      c->flags = flag::reached;
-      c->dx = last;
-    }
+    // The rest of the span: reached, its last column in dx, dy as clear_box left it (nothing
+    // writes a free pixel before its span is filled).
+    cell<T> filled;
+    filled.dx = static_cast<T>(r - ws_.box.x0);
+    filled.dy = coord_traits<T>::none;
+    filled.flags = flag::reached;
+    fill_cells(row + l + 1, row + r + 1, filled);
     // Popping the span scans its rows above and below, which are rarely in cache by then on
     // a large grid: the fill follows corridors across it (step 3 on a 4000x4000 maze: about a
     // fifth faster with these prefetches, docs/benchmarks.md).
