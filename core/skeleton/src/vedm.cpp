@@ -165,22 +165,25 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
 #if TOPOGRID_VEDM_SSE2
 // The pending values of a run in int16 mode on SSE2 hosts, as arrays (the vector code stores
 // four pixels of one field at a time), in column order from the run's leftmost column. With
-// the key and the vector, the chain's state when the pixel's value is its final one: in that
-// domain the chain's serial path per pixel is an add, a compare and selects (chain_columns).
+// the key and the vector, the chain's state when the pixel keeps that value (chain_state).
 struct pending_columns {
   int32_t x[run_length], y[run_length];
   uint32_t key[run_length];
-  uint32_t chain_key[run_length], chain_step[run_length];  // chain_state::key, step
+  uint32_t next[run_length], next_step[run_length];  // chain_state::candidate, step
 };
 
-// The chain after a pixel whose final vector is (x, y): the key of the next pixel's chain
-// candidate, 2 |(x + ox, y)|^2 = 2 |(x, y)|^2 + 2 + 4 ox x, is key + step (modulo 2^32, as the
-// norms), and when that candidate wins, the step after it is step + 4. Without a vector,
-// key + step = UINT32_MAX, which beats no key (the plain path's n2 == UINT32_MAX test): that
-// state lasts one pixel, since the chain then loses and takes the pixel's own state.
+// The chain after a pixel: `candidate`, the key of the next pixel's chain candidate, and
+// `step`, what the candidate after that adds when the next pixel takes its candidate. After a
+// pixel whose final vector is (x, y), candidate = 2 |(x + ox, y)|^2 = 2 |(x, y)|^2 + 2 + 4 ox x
+// and step = 2 |(x + 2 ox, y)|^2 - candidate = 6 + 4 ox x (modulo 2^32, as the norms); a pixel
+// that takes its candidate gives candidate + step and step + 4. Both depend only on the pixel's
+// value, so for a pixel that keeps its prepared value they are prepared too, and a pixel's
+// serial path is a compare and selects. Without a vector the candidate is UINT32_MAX, which
+// beats no key (the plain path's n2 == UINT32_MAX test): that state lasts one pixel, since the
+// chain then loses and takes the next pixel's prepared state.
 struct chain_state {
   int32_t x, y;
-  uint32_t key, step;
+  uint32_t candidate, step;
 };
 
 // The n2 of each lane, or INT32_MAX where none_mask: the compares are signed (SSE2 has no
@@ -207,10 +210,10 @@ TOPOGRID_ALWAYS_INLINE __m128i moved(__m128i words, int32_t ox, int32_t oy) {
   return (__m128i)((u16x8)words + (u16x8)_mm_set1_epi32(static_cast<int32_t>(offset)));
 }
 
-// chain_state::step of each lane's x: 2 + 4 ox x.
-TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i x, int32_t ox) {
-  const u32x4 two = {2u, 2u, 2u, 2u}, x4 = (u32x4)_mm_slli_epi32(x, 2);
-  return (__m128i)(ox > 0 ? two + x4 : two - x4);
+// 2 + 4 ox x for each lane's x (the candidate's increment over the pixel's key), plus `plus`.
+TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i x, int32_t ox, uint32_t plus) {
+  const u32x4 base = {2u + plus, 2u + plus, 2u + plus, 2u + plus}, x4 = (u32x4)_mm_slli_epi32(x, 2);
+  return (__m128i)(ox > 0 ? base + x4 : base - x4);
 }
 
 // Four words just stored one by one: assembled from four loads, since one 16-byte load of
@@ -327,19 +330,19 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
     // key = 2 n2 + 1 where from_other (2 n2 is even), all ones without a vector, 0 if fixed
     const __m128i key = _mm_or_si128(_mm_or_si128(twice, _mm_srli_epi32(from_other, 31)), lacks);
     const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
-    // without a vector the chain's key is ~step (key + step = all ones)
-    const __m128i step = chain_steps(x, -dir);
     store4(out.x + j, x);
     store4(out.y + j, _mm_srai_epi32(w, 16));
     store4(out.key + j, _mm_and_si128(key, reached));
-    store4(out.chain_key + j, select(lacks, _mm_andnot_si128(step, lacks), twice));
-    store4(out.chain_step + j, step);
+    // without a vector the candidate is all ones
+    store4(out.next + j, _mm_or_si128((__m128i)((u32x4)twice + (u32x4)chain_steps(x, -dir, 0)), lacks));
+    store4(out.next_step + j, chain_steps(x, -dir, 4));
   }
 }
 
 // The serial chain over the n prepared pixels from c in direction dir (c is the run's
 // leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
-// chain_state. GCC makes branches of the selects here; masks instead measured slower.
+// chain_state: the candidate is at hand, so the serial path is the compare. GCC makes branches
+// of the selects here; masks instead measured slower.
 template <bool count, int32_t dir>
 TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
                                               chain_state& state) {
@@ -347,12 +350,12 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
   uint32_t missing = 0;
   for (int32_t k = 0; k < n; ++k) {
     const int32_t j = dir > 0 ? k : n - 1 - k;
-    const uint32_t candidate = s.key + s.step;
-    const bool wins = candidate < in.key[j];
+    const bool wins = s.candidate < in.key[j];
     // a reached pixel without a vector keeps none unless the chain brings one
     if (count) missing += in.key[j] == UINT32_MAX && !wins;
-    s.key = wins ? candidate : in.chain_key[j];
-    s.step = wins ? s.step + 4u : in.chain_step[j];
+    const uint32_t candidate = s.candidate + s.step;
+    s.candidate = wins ? candidate : in.next[j];
+    s.step = wins ? s.step + 4u : in.next_step[j];
     s.x = wins ? s.x - dir : in.x[j];
     s.y = wins ? s.y : in.y[j];
     c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
@@ -368,7 +371,7 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
   pending_columns run;
   chain_state chain;  // no vector
   chain.x = chain.y = coord_traits<int16_t>::none;
-  chain.key = UINT32_MAX;
+  chain.candidate = UINT32_MAX;
   chain.step = 0;
   uint32_t missing = 0;
   for (int32_t done = 0; done <= last;) {
