@@ -20,3 +20,6 @@ target_compile_definitions(host_tests PRIVATE
   TOPOGRID_BINARY="$<TARGET_FILE:topogrid>")
 add_dependencies(host_tests topogrid)
 add_test(NAME host_tests COMMAND host_tests -v)
+# The golden summary with step 4's SSE2 baseline path (tests/core/CMakeLists.txt says why).
+add_test(NAME host_tests.vedm_baseline COMMAND host_tests -v -g EndToEnd)
+set_tests_properties(host_tests.vedm_baseline PROPERTIES ENVIRONMENT TOPOGRID_VEDM_BASELINE=1)

@@ -40,8 +40,23 @@
 #define TOPOGRID_VEDM_SSE2 0
 #endif
 #endif
+// With GCC or Clang, x86-64 hosts with AVX2 run the same passes compiled for AVX2, with the
+// interior runs prepared eight pixels at a time (passes_avx2, prepare_avx2), chosen at run time
+// (use_avx2): the SSE2 code stays the baseline for every x86-64 CPU. The environment variable
+// TOPOGRID_VEDM_BASELINE or -DTOPOGRID_VEDM_AVX2=0 keeps to the SSE2 code.
+#if !defined(TOPOGRID_VEDM_AVX2)
+#if TOPOGRID_VEDM_SSE2 && defined(__GNUC__) && defined(__x86_64__)
+#define TOPOGRID_VEDM_AVX2 1
+#else
+#define TOPOGRID_VEDM_AVX2 0
+#endif
+#endif
 #if TOPOGRID_VEDM_SSE2
 #include <emmintrin.h>
+#endif
+#if TOPOGRID_VEDM_AVX2
+#include <immintrin.h>
+#include <stdlib.h>
 #endif
 #if TOPOGRID_USE_ARM_SIMD32
 #include <string.h>
@@ -339,6 +354,97 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
   }
 }
 
+#if TOPOGRID_VEDM_AVX2
+#define TOPOGRID_AVX2 __attribute__((target("avx2")))
+
+// 16 bytes from `low` in the low 128-bit lane, 16 from `high` in the high one.
+TOPOGRID_AVX2 TOPOGRID_ALWAYS_INLINE __m256i load2(const unsigned char* low, const unsigned char* high) {
+  return _mm256_inserti128_si256(
+      _mm256_castsi128_si256(_mm_loadu_si128(reinterpret_cast<const __m128i*>(low))),
+      _mm_loadu_si128(reinterpret_cast<const __m128i*>(high)), 1);
+}
+
+TOPOGRID_AVX2 TOPOGRID_ALWAYS_INLINE void store8(void* p, __m256i v) {
+  _mm256_storeu_si256(static_cast<__m256i*>(p), v);
+}
+
+// The (dx, dy) words of the eight cells p[0..7] (the low 128-bit lane holds p[0..3], the high
+// one p[4..7]) and with flags_too their flags in the low halves of *flags: per lane, PSHUFB
+// picks cells 0..2 (and the flags of 0 and 1) from bytes 0..15 and cell 3 (and the flags of 2
+// and 3) from bytes 8..23 of the lane's four cells.
+template <bool flags_too>
+TOPOGRID_AVX2 TOPOGRID_ALWAYS_INLINE __m256i cell_words8(const cell<int16_t>* p, __m256i* flags) {
+  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(p);
+  const __m256i a = load2(bytes, bytes + 24), b = load2(bytes + 8, bytes + 32);
+  const __m256i words_a = _mm256_setr_epi8(0, 1, 2, 3, 6, 7, 8, 9, 12, 13, 14, 15, -1, -1, -1, -1, 0, 1, 2, 3,
+                                           6, 7, 8, 9, 12, 13, 14, 15, -1, -1, -1, -1);
+  const __m256i words_b = _mm256_setr_epi8(-1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 10, 11, 12, 13, -1,
+                                           -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 10, 11, 12, 13);
+  if (flags_too) {
+    const __m256i flags_a = _mm256_setr_epi8(4, 5, -1, -1, 10, 11, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1, 4,
+                                             5, -1, -1, 10, 11, -1, -1, -1, -1, -1, -1, -1, -1, -1, -1);
+    const __m256i flags_b = _mm256_setr_epi8(-1, -1, -1, -1, -1, -1, -1, -1, 8, 9, -1, -1, 14, 15, -1, -1, -1,
+                                             -1, -1, -1, -1, -1, -1, -1, 8, 9, -1, -1, 14, 15, -1, -1);
+    *flags = _mm256_or_si256(_mm256_shuffle_epi8(a, flags_a), _mm256_shuffle_epi8(b, flags_b));
+  }
+  return _mm256_or_si256(_mm256_shuffle_epi8(a, words_a), _mm256_shuffle_epi8(b, words_b));
+}
+
+// prepare_sse2 for a run of run_length pixels whose other-row neighbours all exist, eight
+// pixels at a time: the same lane operations in 256-bit registers, so the same values. They are
+// written out again rather than shared with prepare_sse2 through a template: GCC refuses to
+// inline AVX2 operations into a function compiled without AVX2, which such a template would be.
+template <bool fresh, bool has_other, int32_t dir, int32_t oy>
+TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_t>* other,
+                                       pending_columns& out) {
+  const __m256i low_half = _mm256_set1_epi32(0xFFFF), low_none = _mm256_set1_epi32(0x8000);
+  const __m256i reached_bit = _mm256_set1_epi32(flag::reached), int32_max = _mm256_set1_epi32(INT32_MAX);
+  const __m256i real_n2_max = _mm256_set1_epi32(2 * 32766 * 32766);
+  const __m256i two = _mm256_set1_epi32(2), six = _mm256_set1_epi32(6);
+  for (int32_t j = 0; j < run_length; j += 8) {
+    __m256i f;
+    __m256i w = cell_words8<true>(c + j, &f);
+    const __m256i reached = _mm256_cmpeq_epi32(_mm256_and_si256(f, reached_bit), reached_bit);
+    if (fresh) w = _mm256_blendv_epi8(w, _mm256_set1_epi32(static_cast<int32_t>(0x80008000u)), reached);
+    const __m256i none = _mm256_cmpeq_epi32(_mm256_and_si256(w, low_half), low_none);
+    __m256i n2 =
+        _mm256_or_si256(_mm256_andnot_si256(none, _mm256_madd_epi16(w, w)), _mm256_srli_epi32(none, 1));
+    __m256i from_other = _mm256_setzero_si256();
+    if (has_other) {
+      __m256i u[3];
+      u[0] = cell_words8<false>(other + j - 1, nullptr);
+      u[2] = cell_words8<false>(other + j + 1, nullptr);
+      u[1] = _mm256_castps_si256(
+          _mm256_shuffle_ps(_mm256_castsi256_ps(u[0]), _mm256_castsi256_ps(u[2]), _MM_SHUFFLE(2, 1, 2, 1)));
+      __m256i best = w, best_n2 = int32_max;
+      for (int32_t ox = -1; ox <= 1; ++ox) {  // as in prepare_sse2
+        const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
+        const __m256i v = _mm256_add_epi16(u[ox + 1], _mm256_set1_epi32(static_cast<int32_t>(offset)));
+        const __m256i v_n2 = _mm256_madd_epi16(v, v);
+        const __m256i better = _mm256_cmpgt_epi32(best_n2, v_n2);
+        best = _mm256_blendv_epi8(best, v, better);
+        best_n2 = _mm256_blendv_epi8(best_n2, v_n2, better);
+      }
+      best_n2 = _mm256_or_si256(best_n2, _mm256_srli_epi32(_mm256_cmpgt_epi32(best_n2, real_n2_max), 1));
+      from_other = _mm256_and_si256(reached, _mm256_cmpgt_epi32(n2, best_n2));
+      w = _mm256_blendv_epi8(w, best, from_other);
+      n2 = _mm256_blendv_epi8(n2, best_n2, from_other);
+    }
+    const __m256i lacks = _mm256_cmpeq_epi32(n2, int32_max), twice = _mm256_slli_epi32(n2, 1);
+    const __m256i key = _mm256_or_si256(_mm256_or_si256(twice, _mm256_srli_epi32(from_other, 31)), lacks);
+    const __m256i x = _mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16), x4 = _mm256_slli_epi32(x, 2);
+    // 2 + 4 ox x and 6 + 4 ox x, ox = -dir (chain_steps)
+    const __m256i step = dir < 0 ? _mm256_add_epi32(two, x4) : _mm256_sub_epi32(two, x4);
+    const __m256i next_step = dir < 0 ? _mm256_add_epi32(six, x4) : _mm256_sub_epi32(six, x4);
+    store8(out.x + j, x);
+    store8(out.y + j, _mm256_srai_epi32(w, 16));
+    store8(out.key + j, _mm256_and_si256(key, reached));
+    store8(out.next + j, _mm256_or_si256(_mm256_add_epi32(twice, step), lacks));
+    store8(out.next_step + j, next_step);
+  }
+}
+#endif
+
 // The serial chain over the n prepared pixels from c in direction dir (c is the run's
 // leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
 // chain_state: the candidate is at hand, so the serial path is the compare. GCC makes branches
@@ -366,7 +472,7 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
 }
 
 // sweep() in int16 mode on SSE2 hosts, and without has_other also chain_sweep().
-template <bool fresh, bool has_other, bool count, int32_t dir, int32_t oy>
+template <bool fresh, bool has_other, bool count, int32_t dir, int32_t oy, bool wide>
 uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
   pending_columns run;
   chain_state chain;  // no vector
@@ -379,7 +485,14 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
     const int32_t left = dir > 0 ? done : last - done - (n - 1);  // the run's leftmost column
     cell<int16_t>* const first = row + (dir > 0 ? left : left + n - 1);
     if (n == run_length) {  // a constant trip count: the chain unrolls without exit tests
-      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
+#if TOPOGRID_VEDM_AVX2
+      if (wide && (!has_other || (left > 0 && left + n <= last))) {
+        prepare_avx2<fresh, has_other, dir, oy>(row + left, other + left, run);
+      } else
+#endif
+      {
+        prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
+      }
       missing += chain_columns<count, dir>(first, run_length, run, chain);
     } else {
       prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
@@ -420,10 +533,10 @@ TOPOGRID_ALWAYS_INLINE void chain_run(cell<T>* c, int32_t n, const pending* in, 
 // vector is at hand, so there is nothing to prepare ahead and the chain runs straight through.
 // On SSE2 hosts in int16 mode the own norms and keys are still prepared ahead, four at a time,
 // and the chain left with an add, a compare and selects (sweep_sse2).
-template <bool count, int32_t dir, typename T>
+template <bool count, int32_t dir, bool wide, typename T>
 uint32_t chain_sweep(cell<T>* row, int32_t last) {
 #if TOPOGRID_VEDM_SSE2
-  if constexpr (sizeof(T) == 2) return sweep_sse2<false, false, count, dir, 0>(row, last, row);
+  if constexpr (sizeof(T) == 2) return sweep_sse2<false, false, count, dir, 0, wide>(row, last, row);
 #endif
   constexpr int32_t ox = -dir;
   const T none = coord_traits<T>::none;
@@ -452,11 +565,11 @@ uint32_t chain_sweep(cell<T>* row, int32_t last) {
 // left), with another row: candidates, in order, the pixel's own vector, the previous pixel of
 // the sweep (offset -dir, 0), then, with has_other, the pixels of the row `other` (offset oy:
 // the row above or below) at offsets -1, 0, +1.
-template <bool fresh, bool has_other, int32_t dir, int32_t oy, typename T>
+template <bool fresh, bool has_other, int32_t dir, int32_t oy, bool wide, typename T>
 void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
 #if TOPOGRID_VEDM_SSE2
   if constexpr (sizeof(T) == 2) {
-    sweep_sse2<fresh, has_other, false, dir, oy>(row, last, other);
+    sweep_sse2<fresh, has_other, false, dir, oy, wide>(row, last, other);
     return;
   }
 #endif
@@ -477,13 +590,9 @@ void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
   }
 }
 
-}  // namespace
-
-template <typename T>
-status vector_distance_map(workspace<T>& ws) {
-  const status bound = ws.check();
-  if (bound != status::ok) return bound;
-  if (ws.stage < 3) return status::not_ready;
+// The passes of step 4 over the checked workspace.
+template <bool wide, typename T>
+void passes(workspace<T>& ws) {
   const zone_box& box = ws.box;
   const int32_t last = box.width() - 1;
   // Bounded: every repeat gives at least one of the ws.reached pixels its first vector.
@@ -492,30 +601,63 @@ status vector_distance_map(workspace<T>& ws) {
       cell<T>* row = &ws.at(box.x0, y);
       if (pair == 0) {
         if (y > box.y0) {
-          sweep<true, true, +1, -1>(row, last, row - ws.width);
+          sweep<true, true, +1, -1, wide>(row, last, row - ws.width);
         } else {
-          sweep<true, false, +1, -1>(row, last, row);
+          sweep<true, false, +1, -1, wide>(row, last, row);
         }
       } else if (y > box.y0) {
-        sweep<false, true, +1, -1>(row, last, row - ws.width);
+        sweep<false, true, +1, -1, wide>(row, last, row - ws.width);
       } else {
-        sweep<false, false, +1, -1>(row, last, row);
+        sweep<false, false, +1, -1, wide>(row, last, row);
       }
-      chain_sweep<false, -1>(row, last);
+      chain_sweep<false, -1, wide>(row, last);
     }
     uint32_t missing = 0;
     for (int32_t y = box.y1; y >= box.y0; --y) {
       cell<T>* row = &ws.at(box.x0, y);
       if (y < box.y1) {
-        sweep<false, true, -1, 1>(row, last, row + ws.width);
+        sweep<false, true, -1, 1, wide>(row, last, row + ws.width);
       } else {
-        sweep<false, false, -1, 1>(row, last, row);
+        sweep<false, false, -1, 1, wide>(row, last, row);
       }
-      missing += chain_sweep<true, +1>(row, last);
+      missing += chain_sweep<true, +1, wide>(row, last);
     }
     if (missing == 0 || missing == missing_before) break;
     missing_before = missing;
   }
+}
+
+#if TOPOGRID_VEDM_AVX2
+// The same passes, with every sweep inlined (flatten) and so compiled for AVX2: the SSE2 code
+// in three-operand VEX form.
+__attribute__((target("avx2"), flatten)) void passes_avx2(workspace<int16_t>& ws) {
+  passes<true>(ws);
+}
+
+// Whether this CPU runs AVX2 (and the OS keeps its registers: libgcc checks), and the
+// environment does not ask for the baseline (TOPOGRID_VEDM_BASELINE set: the tests cover both).
+bool use_avx2() {
+  return __builtin_cpu_supports("avx2") && getenv("TOPOGRID_VEDM_BASELINE") == nullptr;
+}
+#endif
+
+}  // namespace
+
+template <typename T>
+status vector_distance_map(workspace<T>& ws) {
+  const status bound = ws.check();
+  if (bound != status::ok) return bound;
+  if (ws.stage < 3) return status::not_ready;
+#if TOPOGRID_VEDM_AVX2
+  if constexpr (sizeof(T) == 2) {
+    if (use_avx2()) {
+      passes_avx2(ws);
+      ws.stage = 4;
+      return status::ok;
+    }
+  }
+#endif
+  passes<false>(ws);
   ws.stage = 4;
   return status::ok;
 }
