@@ -364,6 +364,10 @@ TOPOGRID_AVX2 TOPOGRID_ALWAYS_INLINE __m256i load2(const unsigned char* low, con
       _mm_loadu_si128(reinterpret_cast<const __m128i*>(high)), 1);
 }
 
+// As u16x8, u32x4 (clang-tidy reports these intrinsics too).
+typedef uint16_t u16x16 __attribute__((vector_size(32)));
+typedef uint32_t u32x8 __attribute__((vector_size(32)));
+
 TOPOGRID_AVX2 TOPOGRID_ALWAYS_INLINE void store8(void* p, __m256i v) {
   _mm256_storeu_si256(static_cast<__m256i*>(p), v);
 }
@@ -400,7 +404,7 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
   const __m256i low_half = _mm256_set1_epi32(0xFFFF), low_none = _mm256_set1_epi32(0x8000);
   const __m256i reached_bit = _mm256_set1_epi32(flag::reached), int32_max = _mm256_set1_epi32(INT32_MAX);
   const __m256i real_n2_max = _mm256_set1_epi32(2 * 32766 * 32766);
-  const __m256i two = _mm256_set1_epi32(2), six = _mm256_set1_epi32(6);
+  const u32x8 two = {2u, 2u, 2u, 2u, 2u, 2u, 2u, 2u}, six = two + 4u;
   for (int32_t j = 0; j < run_length; j += 8) {
     __m256i f;
     __m256i w = cell_words8<true>(c + j, &f);
@@ -419,7 +423,8 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
       __m256i best = w, best_n2 = int32_max;
       for (int32_t ox = -1; ox <= 1; ++ox) {  // as in prepare_sse2
         const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
-        const __m256i v = _mm256_add_epi16(u[ox + 1], _mm256_set1_epi32(static_cast<int32_t>(offset)));
+        const __m256i v =
+            (__m256i)((u16x16)u[ox + 1] + (u16x16)_mm256_set1_epi32(static_cast<int32_t>(offset)));
         const __m256i v_n2 = _mm256_madd_epi16(v, v);
         const __m256i better = _mm256_cmpgt_epi32(best_n2, v_n2);
         best = _mm256_blendv_epi8(best, v, better);
@@ -432,15 +437,15 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
     }
     const __m256i lacks = _mm256_cmpeq_epi32(n2, int32_max), twice = _mm256_slli_epi32(n2, 1);
     const __m256i key = _mm256_or_si256(_mm256_or_si256(twice, _mm256_srli_epi32(from_other, 31)), lacks);
-    const __m256i x = _mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16), x4 = _mm256_slli_epi32(x, 2);
+    const __m256i x = _mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16);
     // 2 + 4 ox x and 6 + 4 ox x, ox = -dir (chain_steps)
-    const __m256i step = dir < 0 ? _mm256_add_epi32(two, x4) : _mm256_sub_epi32(two, x4);
-    const __m256i next_step = dir < 0 ? _mm256_add_epi32(six, x4) : _mm256_sub_epi32(six, x4);
+    const u32x8 x4 = (u32x8)_mm256_slli_epi32(x, 2);
+    const u32x8 step = dir < 0 ? two + x4 : two - x4, next_step = dir < 0 ? six + x4 : six - x4;
     store8(out.x + j, x);
     store8(out.y + j, _mm256_srai_epi32(w, 16));
     store8(out.key + j, _mm256_and_si256(key, reached));
-    store8(out.next + j, _mm256_or_si256(_mm256_add_epi32(twice, step), lacks));
-    store8(out.next_step + j, next_step);
+    store8(out.next + j, _mm256_or_si256((__m256i)((u32x8)twice + step), lacks));
+    store8(out.next_step + j, (__m256i)next_step);
   }
 }
 #endif
