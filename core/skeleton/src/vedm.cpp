@@ -485,25 +485,27 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
   chain.candidate = UINT32_MAX;
   chain.step = 0;
   uint32_t missing = 0;
-  for (int32_t done = 0; done <= last;) {
-    const int32_t n = last + 1 - done < run_length ? last + 1 - done : run_length;
-    const int32_t left = dir > 0 ? done : last - done - (n - 1);  // the run's leftmost column
-    cell<int16_t>* const first = row + (dir > 0 ? left : left + n - 1);
-    if (n == run_length) {  // a constant trip count: the chain unrolls without exit tests
+  int32_t done = 0;
+  // Full runs, then the shorter last one in their own loop: a constant trip count, so the chain
+  // unrolls without exit tests (with one call for both, GCC merged them and kept the tests).
+  for (; last + 1 - done >= run_length; done += run_length) {
+    const int32_t left = dir > 0 ? done : last + 1 - done - run_length;  // the run's leftmost column
+    cell<int16_t>* const first = row + (dir > 0 ? left : left + run_length - 1);
 #if TOPOGRID_VEDM_AVX2
-      if (wide && (!has_other || (left > 0 && left + n <= last))) {
-        prepare_avx2<fresh, has_other, dir, oy>(row + left, other + left, run);
-      } else
+    if (wide && (!has_other || (left > 0 && left + run_length <= last))) {
+      prepare_avx2<fresh, has_other, dir, oy>(row + left, other + left, run);
+    } else
 #endif
-      {
-        prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
-      }
-      missing += chain_columns<count, dir>(first, run_length, run, chain);
-    } else {
-      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
-      missing += chain_columns<count, dir>(first, n, run, chain);
+    {
+      prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
     }
-    done += n;
+    missing += chain_columns<count, dir>(first, run_length, run, chain);
+  }
+  const int32_t n = last + 1 - done;
+  if (n > 0) {
+    const int32_t left = dir > 0 ? done : 0;
+    prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
+    missing += chain_columns<count, dir>(row + (dir > 0 ? left : n - 1), n, run, chain);
   }
   return missing;
 }
