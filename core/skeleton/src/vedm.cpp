@@ -454,7 +454,9 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
 // leftmost pixel when dir > 0, its rightmost otherwise), as chain_run, in the key domain of
 // chain_state: the candidate is at hand, so the serial path is the compare. GCC makes branches
 // of the selects here; masks instead measured slower.
-template <bool count, int32_t dir>
+// `kept`: a pixel that loses to the chain keeps the vector its cell holds (the chain-only
+// sweeps), so only the pixels the chain wins are written.
+template <bool count, bool kept, int32_t dir>
 TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const pending_columns& in,
                                               chain_state& state) {
   chain_state s = state;
@@ -469,8 +471,10 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
     s.step = wins ? s.step + 4u : in.next_step[j];
     s.x = wins ? s.x - dir : in.x[j];
     s.y = wins ? s.y : in.y[j];
-    c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
-    c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
+    if (!kept || wins) {
+      c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
+      c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
+    }
   }
   state = s;
   return missing;
@@ -499,13 +503,13 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
     {
       prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
     }
-    missing += chain_columns<count, dir>(first, run_length, run, chain);
+    missing += chain_columns<count, !fresh && !has_other, dir>(first, run_length, run, chain);
   }
   const int32_t n = last + 1 - done;
   if (n > 0) {
     const int32_t left = dir > 0 ? done : 0;
     prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
-    missing += chain_columns<count, dir>(row + (dir > 0 ? left : n - 1), n, run, chain);
+    missing += chain_columns<count, !fresh && !has_other, dir>(row + (dir > 0 ? left : n - 1), n, run, chain);
   }
   return missing;
 }
