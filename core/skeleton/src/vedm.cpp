@@ -647,7 +647,9 @@ __attribute__((target("avx2"), flatten)) void passes_avx2(workspace<int16_t>& ws
 
 // Whether this CPU runs AVX2 (and the OS keeps its registers: libgcc checks), and the
 // environment does not ask for the baseline (TOPOGRID_VEDM_BASELINE set: the tests cover both).
+// __builtin_cpu_init first: a caller's static constructor may run before libgcc's own.
 bool use_avx2() {
+  __builtin_cpu_init();
   return __builtin_cpu_supports("avx2") && getenv("TOPOGRID_VEDM_BASELINE") == nullptr;
 }
 #endif
