@@ -41,7 +41,7 @@
 #endif
 #endif
 #if TOPOGRID_VEDM_SSE2
-#include <emmintrin.h>
+#include "sse2_cells.h"
 #endif
 #if TOPOGRID_USE_ARM_SIMD32
 #include <string.h>
@@ -163,6 +163,11 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
 }
 
 #if TOPOGRID_VEDM_SSE2
+using sse2::cell_words;
+using sse2::select;
+using sse2::u16x8;
+using sse2::u32x4;
+
 // The pending values of a run in int16 mode on SSE2 hosts, as arrays (the vector code stores
 // four pixels of one field at a time), in column order from the run's leftmost column. With
 // the key and the vector, the chain's state when the pixel's value is its final one: in that
@@ -190,17 +195,6 @@ TOPOGRID_ALWAYS_INLINE __m128i norm2_or_max(__m128i words, __m128i none_mask) {
   return _mm_or_si128(_mm_andnot_si128(none_mask, _mm_madd_epi16(words, words)), _mm_srli_epi32(none_mask, 1));
 }
 
-// The lanes of `when` where mask, else those of `otherwise`.
-TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherwise) {
-  return _mm_or_si128(_mm_and_si128(mask, when), _mm_andnot_si128(mask, otherwise));
-}
-
-// Lane arithmetic as GCC / Clang vector operations, which wrap in unsigned lanes: they compile
-// to PADDW, PADDD, PSUBD, and clang-tidy 14 reports those intrinsics without a location (so a
-// NOLINT cannot mark them).
-typedef uint16_t u16x8 __attribute__((vector_size(16)));
-typedef uint32_t u32x4 __attribute__((vector_size(16)));
-
 // The lanes moved by (ox, oy): dx + ox in the low half, dy + oy in the high half.
 TOPOGRID_ALWAYS_INLINE __m128i moved(__m128i words, int32_t ox, int32_t oy) {
   const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
@@ -222,35 +216,6 @@ TOPOGRID_ALWAYS_INLINE __m128i load4(const uint32_t* p) {
 
 TOPOGRID_ALWAYS_INLINE void store4(void* p, __m128i v) {
   _mm_storeu_si128(static_cast<__m128i*>(p), v);
-}
-
-// The 32-bit lanes a[ia], b[ib] (in lanes 0 and 2), as SHUFPS picks them.
-template <int ia, int ib>
-TOPOGRID_ALWAYS_INLINE __m128i pick(__m128i a, __m128i b) {
-  return _mm_castps_si128(
-      _mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(ib, ib, ia, ia)));
-}
-
-// Lanes 0 and 2 of a, then of b.
-TOPOGRID_ALWAYS_INLINE __m128i even_lanes(__m128i a, __m128i b) {
-  return _mm_castps_si128(
-      _mm_shuffle_ps(_mm_castsi128_ps(a), _mm_castsi128_ps(b), _MM_SHUFFLE(2, 0, 2, 0)));
-}
-
-// The (dx, dy) words of the four cells p[0..3], and with flags their flags in the low halves of
-// *flags, loaded straight from those 24 bytes (two overlapping loads, bytes 0..15 and 8..23:
-// SSE2 has no byte shuffle, and copying the words out one by one costs about six instructions
-// a pixel). Cell k's word starts at 16-bit offset 3 k, so it is a 32-bit lane of a load or of
-// the load moved by 16 bits (PSRLDQ), and so is its flags word.
-template <bool flags_too>
-TOPOGRID_ALWAYS_INLINE __m128i cell_words(const cell<int16_t>* p, __m128i* flags) {
-  const unsigned char* bytes = reinterpret_cast<const unsigned char*>(p);
-  const __m128i a = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes));
-  const __m128i b = _mm_loadu_si128(reinterpret_cast<const __m128i*>(bytes + 8));
-  const __m128i a1 = _mm_srli_si128(a, 2), b1 = _mm_srli_si128(b, 2);
-  // a: dx0 dy0 | f0 dx1 | dy1 f1 | dx2 dy2    b: dy1 f1 | dx2 dy2 | f2 dx3 | dy3 f3
-  if (flags_too) *flags = even_lanes(pick<1, 2>(a, a1), pick<2, 3>(b, b1));
-  return even_lanes(pick<0, 1>(a, a1), pick<1, 2>(b, b1));
 }
 
 // The other row's words at columns k - 1, k, k + 1 of the four pixels from the cell o (column
