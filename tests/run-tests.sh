@@ -1,18 +1,19 @@
 #!/usr/bin/env bash
 # The README's test command: installs what is missing, then builds and runs every test suite:
-# host (Release), host-debug (ASan + UBSan), the four bare-metal targets under QEMU, the
+# host (Release), host-debug (ASan + UBSan), host-plain (steps 4 and 5 without their SSE2
+# paths, as the targets without SIMD run them), the four bare-metal targets under QEMU, the
 # static analysis of core/ (cppcheck, clang-tidy) and the Python package (pytest).
 #   tests/run-tests.sh            everything
 #   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ... python)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-known=(host host-debug cortex-m0plus cortex-m4 cortex-m7 rv32 python)
+known=(host host-debug host-plain cortex-m0plus cortex-m4 cortex-m7 rv32 python)
 presets=("$@")
 [[ ${#presets[@]} -gt 0 ]] || presets=("${known[@]}")
 for preset in "${presets[@]}"; do
   if [[ " ${known[*]} " != *" $preset "* ]]; then
-    sed -n '2,6s/^# \{0,1\}//p' "$0"
+    sed -n '2,7s/^# \{0,1\}//p' "$0"
     [[ $preset == -h || $preset == --help ]] && exit 0
     echo "run-tests: unknown preset '$preset' (one of: ${known[*]})" >&2
     exit 2

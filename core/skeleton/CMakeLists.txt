@@ -14,4 +14,7 @@ target_compile_options(topogrid_core PRIVATE $<TARGET_PROPERTY:topogrid_rules,IN
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
+if(NOT TOPOGRID_SIMD)
+  target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_EDGE_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)
+endif()
 set_target_properties(topogrid_core PROPERTIES OUTPUT_NAME topogrid_core)

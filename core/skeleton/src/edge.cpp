@@ -8,6 +8,20 @@
 // 126, the box being at most 128 wide). Same norms, so the same edges as the plain path.
 #include "arm_simd.h"
 
+// x86-64 hosts test the interior of a row in int16 mode four pixels at a time with SSE2, their
+// baseline (sse2_interior_row), as step 4 prepares its candidates (vedm.cpp);
+// -DTOPOGRID_EDGE_SSE2=0 selects the plain path, which every other target and mode uses.
+#if !defined(TOPOGRID_EDGE_SSE2)
+#if defined(__SSE2__)
+#define TOPOGRID_EDGE_SSE2 1
+#else
+#define TOPOGRID_EDGE_SSE2 0
+#endif
+#endif
+#if TOPOGRID_EDGE_SSE2
+#include "sse2_cells.h"
+#endif
+
 namespace topogrid {
 namespace {
 
@@ -127,19 +141,20 @@ TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y, const
   return edge ? 1u : 0u;
 }
 
-// The pixels of a row that have both neighbours (all but the last), without the Extended GVG
-// rule and without bounds checks: most of them fail the jump test after three cells' loads and
-// two squared norms, and the right neighbour's vector is the next pixel's own, so it stays in
-// registers (the flags stores could alias it in memory). Returns the edges found.
+// The pixels of a row from column `first` (relative to the box) that have both neighbours (all
+// but the last), without the Extended GVG rule and without bounds checks: most of them fail the
+// jump test after three cells' loads and two squared norms, and the right neighbour's vector is
+// the next pixel's own, so it stays in registers (the flags stores could alias it in memory).
+// Returns the edges found.
 template <typename T>
 uint32_t plain_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below,
-                            int32_t last, const edge_limits& lim) {
+                            int32_t first, int32_t last, const edge_limits& lim) {
   using flags_type = typename coord_traits<T>::flags_type;
   constexpr int32_t none = coord_traits<T>::none;
   const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
   uint32_t edges = 0;
-  cell<T>* c = row;
-  const cell<T>* d = below;
+  cell<T>* c = row + first;
+  const cell<T>* d = below + first;
   int32_t cx = c->dx, cy = c->dy;
   for (cell<T>* const end = row + last; c != end; ++c, ++d) {
     const int32_t rx = c[1].dx, ry = c[1].dy, bx = d->dx, by = d->dy;
@@ -216,13 +231,112 @@ uint32_t packed_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, co
 }
 #endif
 
+#if TOPOGRID_EDGE_SSE2
+using sse2::select;
+using sse2::u16x8;
+
+// |V(n) - V(c)|^2 of each lane, from the words of n and c (PSUBW, PMADDWD). The lanes cannot
+// wrap where both hold a vector, as on the Cortex-M (arm_simd.h).
+TOPOGRID_ALWAYS_INLINE __m128i jump_norms(__m128i n, __m128i c) {
+  const __m128i j = (__m128i)((u16x8)n - (u16x8)c);
+  return _mm_madd_epi16(j, j);
+}
+
+// The test without the Extended GVG rule, as edge_at, of the pixels c[k] (k = 0..3) of a row's
+// interior from column x whose bit 1 + 4 k is set in `doubtful` (those sse2_interior_row cannot
+// rule out), given the four pixels' words and their right and lower neighbours': the jumps, the
+// direction and the average pixel (passage_fits) in vector lanes, the rest pixel by pixel. Sets
+// or clears their flag::edge; returns the edges found. `threshold`: M^2 - 1 (sse2_interior_row).
+TOPOGRID_NOINLINE uint32_t test_doubtful(const workspace<int16_t>& ws, int32_t x, int32_t y, cell<int16_t>* c,
+                                         __m128i own, __m128i right, __m128i lower, __m128i threshold,
+                                         uint32_t doubtful, uint32_t mp_min2) {
+  // jump2: 0 to a neighbour without a vector (dx none, in the high half after the shift)
+  const __m128i none_dx = _mm_set1_epi32(INT32_MIN);
+  const __m128i mr2 = _mm_andnot_si128(_mm_cmpeq_epi32(_mm_slli_epi32(right, 16), none_dx), jump_norms(right, own));
+  const __m128i md2 = _mm_andnot_si128(_mm_cmpeq_epi32(_mm_slli_epi32(lower, 16), none_dx), jump_norms(lower, own));
+  const __m128i along_y = _mm_cmpgt_epi32(md2, mr2);  // along_x: mr2 >= md2
+  const uint32_t passes =
+      static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpgt_epi32(select(along_y, md2, mr2), threshold)));
+  // The average pixel relative to c: the midpoint of V(c) and V(n) + (n - c), the vectors to the
+  // two seeds, rounded half up: PAVGW's (a + b + 1) >> 1, on the lanes biased to unsigned.
+  const __m128i step = select(along_y, _mm_set1_epi32(1 << 16), _mm_set1_epi32(1));
+  const __m128i to_s1 = (__m128i)((u16x8)select(along_y, lower, right) + (u16x8)step);
+  const __m128i bias = _mm_set1_epi16(INT16_MIN);
+  int16_t average[8];  // (x, y) of each lane
+  _mm_storeu_si128(reinterpret_cast<__m128i*>(average),
+                   _mm_xor_si128(_mm_avg_epu16(_mm_xor_si128(own, bias), _mm_xor_si128(to_s1, bias)), bias));
+  uint32_t edges = 0;
+  for (; doubtful != 0; doubtful &= doubtful - 1u) {
+    const int32_t k = __builtin_ctz(doubtful) >> 2;
+    cell<int16_t>& p = c[k];
+    bool edge = false;
+    if ((passes & doubtful & (0u - doubtful)) != 0 && has_vector(p)) {
+      const size_t lane = 2u * static_cast<size_t>(k);
+      const vector_at a = get(ws, x + k + average[lane], y + average[lane + 1]);
+      edge = !(a.valid && norm2(a.x, a.y) < mp_min2);
+    }
+    p.flags = with_edge<int16_t>(p.flags, edge);
+    edges += edge ? 1u : 0u;
+  }
+  return edges;
+}
+
+// plain_interior_row in int16 mode on SSE2 hosts, four pixels c[0..3] at a time: their words
+// (sse2::cell_words), the right neighbours' (the next four's words moved by a lane), the lower
+// ones', the two jumps' squared norms (jump_norms) against M^2. This test only rules pixels
+// out: those whose jumps both fail and whose flags hold no edge bit would keep the flags they
+// have, so they are not written (most pixels: their cache lines stay clean); test_doubtful
+// decides the others exactly. The neighbours without a vector and the pixel's own vector and
+// reached bit are left to it, as they make few pixels doubtful: (none - none) is 0; a seed's
+// jump to or from none is -32768 in both halves, whose PMADDWD wraps to a negative number; a
+// seed's (0, 0) is within one pixel of a reached neighbour's vector, below M; and a reached
+// pixel with a vector is next to one without only at the edge of step 3's range disk.
+uint32_t sse2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
+                           const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
+  uint32_t edges = 0;
+  int32_t i = 0;
+  if (last >= 7) {
+    // M^2 - 1 as a signed threshold (jumps' norms are below 2^31); INT32_MAX: no jump reaches M.
+    const uint32_t m_min2_less1 = lim.m_min2 - 1u;
+    const __m128i threshold =
+        _mm_set1_epi32(m_min2_less1 < INT32_MAX ? static_cast<int32_t>(m_min2_less1) : INT32_MAX);
+    __m128i flags;
+    __m128i own = sse2::cell_words<true>(row, &flags);
+    // The four pixels from column i, and the four after them for their right neighbours' words.
+    for (; i + 7 <= last; i += 4) {
+      __m128i next_flags;
+      const __m128i next = sse2::cell_words<true>(row + i + 4, &next_flags);
+      const __m128i ends = _mm_castps_si128(_mm_shuffle_ps(_mm_castsi128_ps(own), _mm_castsi128_ps(next),
+                                                           _MM_SHUFFLE(0, 0, 3, 3)));  // own 3, 3, next 0, 0
+      const __m128i right = _mm_castps_si128(
+          _mm_shuffle_ps(_mm_castsi128_ps(own), _mm_castsi128_ps(ends), _MM_SHUFFLE(2, 0, 2, 1)));
+      const __m128i lower = sse2::cell_words<false>(below + i, nullptr);
+      const __m128i passes = _mm_or_si128(_mm_cmpgt_epi32(jump_norms(right, own), threshold),
+                                          _mm_cmpgt_epi32(jump_norms(lower, own), threshold));
+      static_assert(flag::edge == 1u << 2, "edge_bits");
+      const __m128i edge_bits = _mm_slli_epi16(flags, 15 - 2);  // flag::edge in each half's sign bit
+      // the sign bits of the lanes' low halves: bits 1, 5, 9, 13
+      const uint32_t doubtful = static_cast<uint32_t>(_mm_movemask_epi8(_mm_or_si128(passes, edge_bits))) & 0x2222u;
+      if (doubtful != 0)
+        edges += test_doubtful(ws, ws.box.x0 + i, y, row + i, own, right, lower, threshold, doubtful, lim.mp_min2);
+      own = next;
+      flags = next_flags;
+    }
+  }
+  return edges + plain_interior_row(ws, y, row, below, i, last, lim);
+}
+#endif
+
 template <typename T>
 uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below, int32_t last,
                       const edge_limits& lim) {
 #if TOPOGRID_USE_ARM_SIMD32
   return packed_interior_row(ws, y, row, below, last, lim);
 #else
-  return plain_interior_row(ws, y, row, below, last, lim);
+#if TOPOGRID_EDGE_SSE2
+  if constexpr (sizeof(T) == 2) return sse2_interior_row(ws, y, row, below, last, lim);
+#endif
+  return plain_interior_row(ws, y, row, below, 0, last, lim);
 #endif
 }
 

@@ -2,7 +2,8 @@
 #define TOPOGRID_SSE2_CELLS_H
 // SSE2 helpers for the int16 loops on x86-64 hosts (their baseline): lane selects and
 // arithmetic, and a cell's (dx, dy) as one 32-bit lane, loaded four cells at a time. Included
-// only where a step's SSE2 path is selected (TOPOGRID_VEDM_SSE2, vedm.cpp).
+// only where a step's SSE2 path is selected (TOPOGRID_VEDM_SSE2 in vedm.cpp, TOPOGRID_EDGE_SSE2
+// in edge.cpp).
 #include <emmintrin.h>
 
 #include "topogrid/vedm_kernel.h"
