@@ -78,7 +78,7 @@ void builder<T>::cluster_vertices() {
   graph_vertex_pixel* e = pools_.vertex_pixels;
   uint32_t n = 0;
   // Collect in raster order, so the entries are sorted by key.
-  scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
+  auto collect = [&](int32_t x, int32_t y, cell<T>& c) {
     ++res_.vertex_pixels;
     if (n == pools_.max_vertex_pixels) {
       // not clustered: it stays a plain skeleton pixel
@@ -88,7 +88,19 @@ void builder<T>::cluster_vertices() {
     }
     e[n] = graph_vertex_pixel{key(x, y), n};
     ++n;
-  });
+  };
+  if (vertex_plane_on_) {
+    // Step 7's record of its vertex pixels: the cells' flags read only for those.
+    const uint32_t* const vertices = vertex_plane();
+    for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      const int32_t x = list_[i].x, y = list_[i].y;
+      const uint32_t b = plane_bit(x, y);
+      if ((vertices[b >> 5] >> (b & 31u)) & 1u) collect(x, y, ws_.at(x, y));
+    }
+    vertex_plane_on_ = false;  // the edges pool's storage is step 9's from here on
+  } else {
+    scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, collect);
+  }
   vertex_pixel_count_ = n;
   // Join each pixel with the earlier ones (in raster order) in its clustering window. The window's
   // vertex pixels of row y + dy are a run of the sorted entries, found from a cursor per row

@@ -10,36 +10,32 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 
 }  // namespace
 
-// Flood fill through 8-connected edge pixels lacking `bit`, setting it. The queue is a ring:
-// it only holds the front of the fill. If the ring is full, the pixels it cannot take stay
-// unmarked (they will look like another component) and the result is marked truncated. The ring
-// wraps by a compare, not a division (none in hardware on Cortex-M0+, and this loop runs twice
-// per skeleton pixel). With clear, the fill runs through the pixels that have `bit` and clears it.
-// The bit and the direction are template arguments, so that the loop tests neither.
+// The breadth-first flood of fill and plane_fill from (sx, sy): neighbours(x, y) gives the 8
+// neighbours (n8 order) it takes from the pixel popped, take(x, y, k) marks one it pushes (k < 0:
+// the start, else the popped pixel's neighbour k). The queue is a ring: it only holds the front
+// of the fill. If the ring is full, the pixels it cannot take stay unmarked (they will look like
+// another component) and the result is marked truncated. The ring wraps by a compare, not a
+// division (none in hardware on Cortex-M0+, and this loop runs twice per skeleton pixel).
 template <typename T>
-template <uint8_t bit, bool clear>
-typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
+template <typename Neighbours, typename Take>
+typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbours neighbours, Take take) {
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* const q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
-  const grid_view v = view();
   const int32_t origin_x = ws_.origin_x, origin_y = ws_.origin_y;
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
-  // `bit` moved to bit 7 of each byte (see edge7 in internal.h).
-  constexpr uint32_t shift = bit == 0x80u ? 0 : bit == 0x40u ? 1 : bit == 0x20u ? 2 : bit == 0x10u ? 3 : 99;
-  static_assert(shift < 4, "fill takes one of the graph module's bits (4-7)");
-  auto push = [&](int32_t x, int32_t y, cell<T>& c) {
+  auto push = [&](int32_t x, int32_t y, int k) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
-    c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
+    take(x, y, k);
     q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
     if (size > peak) peak = size;
   };
-  push(sx, sy, ws_.at(sx, sy));
+  push(sx, sy, -1);
   while (size != 0) {
     const graph_queue_item it = q[head];
     head = head + 1u == cap ? 0u : head + 1u;
@@ -49,21 +45,87 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
     const int32_t oy = static_cast<int32_t>(it.y) - origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
-    uint32_t lo = 0, hi = 0;
-    cell<T>* here = nullptr;
-    const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
-    // Edge pixels without `bit`, or with it when clearing.
-    const uint32_t has_lo = lo << shift, has_hi = hi << shift;
-    const uint32_t m0 = clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
-                              : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
-    for (uint32_t m = m0; m != 0; m &= m - 1u) {
+    for (uint32_t m = neighbours(it.x, it.y); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
-      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      push(nx, ny, inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx]);
+      push(it.x + n8_dx[k], it.y + n8_dy[k], k);
     }
   }
   note_queue(peak);
   return comp;
+}
+
+// Flood fill through 8-connected edge pixels lacking `bit`, setting it. With clear, the fill runs
+// through the pixels that have `bit` and clears it. The bit and the direction are template
+// arguments, so that the loop tests neither.
+template <typename T>
+template <uint8_t bit, bool clear>
+typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
+  const grid_view v = view();
+  // `bit` moved to bit 7 of each byte (see edge7 in internal.h).
+  constexpr uint32_t shift = bit == 0x80u ? 0 : bit == 0x40u ? 1 : bit == 0x20u ? 2 : bit == 0x10u ? 3 : 99;
+  static_assert(shift < 4, "fill takes one of the graph module's bits (4-7)");
+  bool inner = false;
+  cell<T>* here = nullptr;  // the pixel popped, when inner
+  auto neighbours = [&](int32_t x, int32_t y) {
+    uint32_t lo = 0, hi = 0;
+    inner = neighbour_words(v, x, y, lo, hi, here);
+    // Edge pixels without `bit`, or with it when clearing.
+    const uint32_t has_lo = lo << shift, has_hi = hi << shift;
+    return clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
+                 : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
+  };
+  auto take = [&](int32_t x, int32_t y, int k) {
+    cell<T>& c = k >= 0 && inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(y) * v.width + x];
+    c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
+  };
+  return flood(sx, sy, neighbours, take);
+}
+
+// The plane's geometry for skeleton_box_; false when there is no complete list or the edges pool
+// cannot hold it.
+template <typename T>
+bool builder<T>::make_plane() {
+  plane_on_ = vertex_plane_on_ = false;
+  if (!edge_list_complete_ || edge_list_count_ == 0 || pools_.edges == nullptr) return false;
+  const uint32_t columns = static_cast<uint32_t>(skeleton_box_.width() + 2 * plane_margin);
+  const uint32_t rows = static_cast<uint32_t>(skeleton_box_.height() + 2 * plane_margin);
+  const uint32_t stride = (columns + 31u) / 32u + 1u;
+  const uint64_t plane_bytes = uint64_t(stride) * rows * sizeof(uint32_t);
+  const uint64_t room = uint64_t(pools_.max_edges) * sizeof(graph_edge);
+  if (plane_bytes > room) return false;
+  plane_row_bits_ = 32u * stride;
+  plane_on_ = true;
+  vertex_plane_on_ = 2u * plane_bytes <= room;
+  return true;
+}
+
+template <typename T>
+void builder<T>::load_plane() {
+  uint32_t* const w = plane();
+  for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] = 0;
+  toggle_plane();
+}
+
+template <typename T>
+void builder<T>::toggle_plane() {
+  for (uint32_t i = 0; i < edge_list_count_; ++i) plane_toggle(plane_bit(list_[i].x, list_[i].y));
+}
+
+// fill over the plane's set bits, clearing them: the same pixels in the same order (the plane's
+// set bits are the edge pixels the cells' test would take, and a push clears the bit where fill
+// sets or clears the cell's), the same queue and truncation. The cells are not touched.
+template <typename T>
+typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
+  uint32_t here = 0;  // the bit of the pixel popped
+  auto neighbours = [&](int32_t x, int32_t y) {
+    here = plane_bit(x, y);
+    return plane_neighbours(here);
+  };
+  auto take = [&](int32_t x, int32_t y, int k) {
+    plane_unset(k < 0 ? plane_bit(x, y)
+                      : here + static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(plane_row_bits_) + n8_dx[k]));
+  };
+  return flood(sx, sy, neighbours, take);
 }
 
 template <typename T>
@@ -83,6 +145,20 @@ void builder<T>::keep_components() {
   // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
   graph_vertex_pixel* const starts = pools_.vertex_pixels;
   uint32_t start_count = 0;
+  // Each component is flooded from its first pixel in raster order, after the list and box are
+  // complete, so that the floods can run in the plane.
+  auto component_at = [&](int32_t x, int32_t y, const component& c) {
+    ++res_.skeleton_components;
+    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
+    ++start_count;
+    const bool better =
+        params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
+    if (best_x < 0 || better) {
+      best = c;
+      best_x = x;
+      best_y = y;
+    }
+  };
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
     if (list_ != nullptr && edge_list_count_ < list_capacity_)
       list_[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
@@ -96,19 +172,25 @@ void builder<T>::keep_components() {
       cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
       ++res_.kept_pixels;
     }
-    if (cl.flags & flag::graph_mark) return;
-    const component c = fill<flag::graph_mark, false>(x, y);
-    ++res_.skeleton_components;
-    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
-    ++start_count;
-    const bool better =
-        params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
-    if (best_x < 0 || better) {
-      best = c;
-      best_x = x;
-      best_y = y;
-    }
   });
+  // With the plane, the floods below leave its bits set exactly on the kept pixels, and step 7
+  // sets their keep bits in the cells as it visits them (one pass over those cells, not two).
+  if (make_plane()) {
+    load_plane();
+    for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      const int32_t x = list_[i].x, y = list_[i].y;
+      if (plane_has(plane_bit(x, y))) component_at(x, y, plane_fill(x, y));
+    }
+  } else if (edge_list_complete_) {
+    for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      const int32_t x = list_[i].x, y = list_[i].y;
+      if (!(flags(x, y) & flag::graph_mark)) component_at(x, y, fill<flag::graph_mark, false>(x, y));
+    }
+  } else {
+    scan(ws_.box, 0, flag::edge | flag::graph_mark, flag::edge,
+         [&](int32_t x, int32_t y, cell<T>&) { component_at(x, y, fill<flag::graph_mark, false>(x, y)); });
+  }
+  if (all && plane_on_) load_plane();
   if (all || best_x < 0) return;
   // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
   // takes the keep bit, and fills clear it again from the other components, which are smaller
@@ -117,12 +199,26 @@ void builder<T>::keep_components() {
   // repeats its first fill's flood (same queue peak).
   const uint32_t others = edge_list_count_ - best.pixels;
   if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
-    for (uint32_t i = 0; i < edge_list_count_; ++i)
-      set(list_[i].x, list_[i].y, flag::graph_keep);
+    if (plane_on_)
+      load_plane();
+    else
+      for (uint32_t i = 0; i < edge_list_count_; ++i) set(list_[i].x, list_[i].y, flag::graph_keep);
     const uint32_t best_key = key(best_x, best_y);
-    for (uint32_t i = 0; i < start_count; ++i)
-      if (starts[i].key != best_key) fill<flag::graph_keep, true>(key_x(starts[i].key), key_y(starts[i].key));
+    for (uint32_t i = 0; i < start_count; ++i) {
+      if (starts[i].key == best_key) continue;
+      const int32_t x = key_x(starts[i].key), y = key_y(starts[i].key);
+      if (plane_on_)
+        plane_fill(x, y);
+      else
+        fill<flag::graph_keep, true>(x, y);
+    }
     res_.kept_pixels = best.pixels;
+    return;
+  }
+  if (plane_on_) {
+    load_plane();
+    res_.kept_pixels = plane_fill(best_x, best_y).pixels;
+    toggle_plane();  // set: the pixels the flood took
     return;
   }
   res_.kept_pixels = fill<flag::graph_keep, false>(best_x, best_y).pixels;

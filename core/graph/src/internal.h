@@ -95,9 +95,23 @@ class builder {
   // pool (free until step 9, which then scans the box again).
   graph_pixel* list_ = nullptr;
   uint32_t list_capacity_ = 0;
-  bool list_in_pixel_pool_ = false;
   uint32_t edge_list_count_ = 0;     // entries of list_ step 6 wrote
+  bool list_in_pixel_pool_ = false;
   bool edge_list_complete_ = false;  // every edge pixel is in it (and the list still holds them)
+  // The mark plane of steps 6 and 7 (plane() below), when plane_on_: one bit per pixel of the
+  // skeleton box widened by plane_margin on every side, rows of plane_row_bits_ bits (one spare
+  // word, for the windows), in the edges pool, which is free until step 9 writes the first
+  // edge. Off when there is no complete list to fill it from or it does not fit; the steps then
+  // read the cells' flags (same output). The floods of step 6 and the contours of step 7 read 3
+  // or 5 rows around a pixel: in the plane a row is an eighth of a grid row of 6-byte cells (on
+  // large grids those rows miss every cache level). Packed beside the flags above: the builder
+  // lives in build_graph's frame, the deepest stack of the module on the targets (tests/rules).
+  bool plane_on_ = false;
+  // A second plane of the same shape after it, when the pool holds both: the vertex pixels step
+  // 7 found, so that step 8 collects them without reading every kept pixel's cell again.
+  bool vertex_plane_on_ = false;
+  uint32_t plane_row_bits_ = 0;
+  static constexpr int32_t plane_margin = 2;  // step 7's contour reaches 2 px
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -247,18 +261,58 @@ class builder {
     if (n > res_.queue_used) res_.queue_used = n;
   }
 
+  // ---- the mark plane (components.cpp) ----
+  // The edges pool's storage taken as words (graph_edge's members are uint32_t: the same type).
+  uint32_t* plane() const { return reinterpret_cast<uint32_t*>(pools_.edges); }
+  uint32_t plane_words() const {
+    return (plane_row_bits_ >> 5) * static_cast<uint32_t>(skeleton_box_.height() + 2 * plane_margin);
+  }
+  uint32_t* vertex_plane() const { return plane() + plane_words(); }
+  uint32_t plane_bit(int32_t x, int32_t y) const {
+    return static_cast<uint32_t>(y - skeleton_box_.y0 + plane_margin) * plane_row_bits_ +
+           static_cast<uint32_t>(x - skeleton_box_.x0 + plane_margin);
+  }
+  bool plane_has(uint32_t bit) const { return (plane()[bit >> 5] >> (bit & 31u)) & 1u; }
+  void plane_set(uint32_t bit) { plane()[bit >> 5] |= 1u << (bit & 31u); }
+  void plane_unset(uint32_t bit) { plane()[bit >> 5] &= ~(1u << (bit & 31u)); }
+  void plane_toggle(uint32_t bit) { plane()[bit >> 5] ^= 1u << (bit & 31u); }
+  // The plane's bits from `bit` on, in the low bits (at least 32 of them) of the row `w` points
+  // into (plane_row_bits_ is a multiple of 32, so every row's window shares `bit`'s shift).
+  static uint32_t plane_window(const uint32_t* w, uint32_t bit) {
+    const uint32_t s = bit & 31u;
+    return (w[0] >> s) | ((w[1] << 1) << (31u - s));
+  }
+  // The 8 neighbours of the pixel at `bit` whose bits are set, one bit each in n8 order.
+  uint32_t plane_neighbours(uint32_t bit) const {
+    const uint32_t b = bit - 1u, stride = plane_row_bits_ >> 5;
+    const uint32_t* w = plane() + (b >> 5);
+    const uint32_t top = plane_window(w - stride, b) & 7u;
+    const uint32_t mid = plane_window(w, b);
+    const uint32_t bottom = plane_window(w + stride, b) & 7u;
+    return top | (mid & 1u) << 3 | (mid & 4u) << 2 | bottom << 5;
+  }
+  bool make_plane();
+  // Clears the plane, then sets the bits of the listed pixels.
+  void load_plane();
+  // Flips the bits of the listed pixels.
+  void toggle_plane();
+
   // ---- step 6 (components.cpp) ----
   struct component {
     uint32_t pixels;
     uint32_t nearest2;
   };
 
+  template <typename Neighbours, typename Take>
+  component flood(int32_t sx, int32_t sy, Neighbours neighbours, Take take);
   template <uint8_t bit, bool clear>
   component fill(int32_t sx, int32_t sy);
+  component plane_fill(int32_t sx, int32_t sy);
   void keep_components();
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
+  void plane_around(int32_t x, int32_t y, uint32_t& ring, uint32_t& n8) const;
   static uint32_t popcount16(uint32_t v);
   void detect_vertices();
 

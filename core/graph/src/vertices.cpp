@@ -15,6 +15,10 @@ namespace {
 constexpr int8_t ring_dx[16] = {-2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1, -2, -2, -2, -2};
 constexpr int8_t ring_dy[16] = {-2, -2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1};
 
+// Five bits in reverse order.
+constexpr uint8_t reversed5[32] = {0, 16, 8, 24, 4, 20, 12, 28, 2, 18, 10, 26, 6, 22, 14, 30,
+                                   1, 17, 9, 25, 5, 21, 13, 29, 3, 19, 11, 27, 7, 23, 15, 31};
+
 }  // namespace
 
 // Skeleton bits of the 16 contour pixels (bit k = ring_dx/dy[k]) and of the 8 neighbours
@@ -50,6 +54,22 @@ void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& r
     if (skeleton(x + n8_dx[k], y + n8_dy[k])) n8 |= 1u << k;
 }
 
+// The same from the plane (bits of the kept pixels), five rows of five bits around the pixel.
+template <typename T>
+void builder<T>::plane_around(int32_t x, int32_t y, uint32_t& ring, uint32_t& n8) const {
+  const uint32_t b = plane_bit(x, y) - 2u, stride = plane_row_bits_ >> 5;
+  const uint32_t* w = plane() + (b >> 5);
+  const uint32_t r0 = plane_window(w - 2u * stride, b) & 31u;
+  const uint32_t r1 = plane_window(w - stride, b) & 31u;
+  const uint32_t r2 = plane_window(w, b) & 31u;
+  const uint32_t r3 = plane_window(w + stride, b) & 31u;
+  const uint32_t r4 = plane_window(w + 2u * stride, b) & 31u;
+  // Row y + 2 runs from x + 2 to x - 2 along the contour: its five bits reversed.
+  ring = r0 | (r1 >> 4) << 5 | (r2 >> 4) << 6 | (r3 >> 4) << 7 | uint32_t(reversed5[r4]) << 8 | (r3 & 1u) << 13 |
+         (r2 & 1u) << 14 | (r1 & 1u) << 15;
+  n8 = (r1 >> 1 & 7u) | (r2 >> 1 & 1u) << 3 | (r2 >> 3 & 1u) << 4 | (r3 >> 1 & 7u) << 5;
+}
+
 template <typename T>
 uint32_t builder<T>::popcount16(uint32_t v) {
   return uint32_t(bit_counts.n[v & 0xFFu]) + bit_counts.n[(v >> 8) & 0xFFu];
@@ -58,19 +78,49 @@ uint32_t builder<T>::popcount16(uint32_t v) {
 template <typename T>
 void builder<T>::detect_vertices() {
   constexpr flags_t both = flag::edge | flag::graph_keep;
-  // Clears step 6's marks on the way.
-  scan_skeleton(flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
-    uint32_t ring = 0, n8 = 0;
-    read_around(x, y, c, ring, n8);
+  // The vertex test of one kept pixel from its contour and neighbours; mark(x, y) sets
+  // graph_vertex on a pixel (the vertex plane too, when on).
+  auto detect = [&](int32_t x, int32_t y, uint32_t ring, uint32_t n8, auto mark) {
     // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.
     const uint32_t pred = ((ring << 1) | (ring >> 15)) & 0xFFFFu;
-    if (popcount16(ring & ~pred) != 2) c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+    if (popcount16(ring & ~pred) != 2) mark(x, y);
     if (popcount16(n8) >= 7) {  // an edge locally wider than two pixels
-      c.flags = static_cast<flags_t>(c.flags | flag::graph_vertex);
+      mark(x, y);
       for (int k = 0; k < 8; ++k)
-        if (n8 & (1u << k)) set(x + n8_dx[k], y + n8_dy[k], flag::graph_vertex);
+        if (n8 & (1u << k)) mark(x + n8_dx[k], y + n8_dy[k]);
     }
-  });
+  };
+  if (!plane_on_) {
+    // Clears step 6's marks on the way.
+    scan_skeleton(flag::graph_mark, both, both, [&](int32_t x, int32_t y, cell<T>& c) {
+      uint32_t ring = 0, n8 = 0;
+      read_around(x, y, c, ring, n8);
+      detect(x, y, ring, n8, [this](int32_t vx, int32_t vy) { set(vx, vy, flag::graph_vertex); });
+    });
+    return;
+  }
+  // The plane holds the kept pixels (step 6 left it so, and left their cells without the keep
+  // bit, which is set here; the floods on the plane set no mark in the cells). The vertex plane,
+  // when it fits beside it, records graph_vertex for step 8's collection.
+  uint32_t* const vertices = vertex_plane_on_ ? vertex_plane() : nullptr;
+  if (vertices != nullptr)
+    for (uint32_t i = 0, n = plane_words(); i < n; ++i) vertices[i] = 0;
+  auto mark = [&](int32_t x, int32_t y) {
+    set(x, y, flag::graph_vertex);
+    if (vertices != nullptr) {
+      const uint32_t b = plane_bit(x, y);
+      vertices[b >> 5] |= 1u << (b & 31u);
+    }
+  };
+  for (uint32_t i = 0; i < edge_list_count_; ++i) {
+    const int32_t x = list_[i].x, y = list_[i].y;
+    if (!plane_has(plane_bit(x, y))) continue;
+    set(x, y, flag::graph_keep);
+    uint32_t ring = 0, n8 = 0;
+    plane_around(x, y, ring, n8);
+    detect(x, y, ring, n8, mark);
+  }
+  plane_on_ = false;  // the vertex plane stays for step 8's collection
 }
 
 template void builder<int16_t>::detect_vertices();
