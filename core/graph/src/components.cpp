@@ -10,9 +10,10 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 
 }  // namespace
 
-// The breadth-first flood of fill and plane_fill from (sx, sy): neighbours(x, y) gives the 8
-// neighbours (n8 order) it takes from the pixel popped, take(x, y, k) marks one it pushes (k < 0:
-// the start, else the popped pixel's neighbour k). The queue is a ring: it only holds the front
+// The breadth-first flood of fill and plane_fill from (sx, sy): neighbours(item) gives the 8
+// neighbours (n8 order) it takes from the item popped, take(x, y, k) marks one it pushes (k < 0:
+// the start, else the popped pixel's neighbour k) and returns what the item keeps in `parent`
+// (unused by step 6's floods otherwise). The queue is a ring: it only holds the front
 // of the fill. If the ring is full, the pixels it cannot take stay unmarked (they will look like
 // another component) and the result is marked truncated. The ring wraps by a compare, not a
 // division (none in hardware on Cortex-M0+, and this loop runs twice per skeleton pixel).
@@ -29,8 +30,7 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
       res_.truncated = true;
       return;
     }
-    take(x, y, k);
-    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), take(x, y, k)};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
     if (size > peak) peak = size;
@@ -45,7 +45,7 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
     const int32_t oy = static_cast<int32_t>(it.y) - origin_y;
     const uint32_t d2 = static_cast<uint32_t>(ox * ox + oy * oy);
     if (d2 < comp.nearest2) comp.nearest2 = d2;
-    for (uint32_t m = neighbours(it.x, it.y); m != 0; m &= m - 1u) {
+    for (uint32_t m = neighbours(it); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       push(it.x + n8_dx[k], it.y + n8_dy[k], k);
     }
@@ -66,9 +66,9 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
   static_assert(shift < 4, "fill takes one of the graph module's bits (4-7)");
   bool inner = false;
   cell<T>* here = nullptr;  // the pixel popped, when inner
-  auto neighbours = [&](int32_t x, int32_t y) {
+  auto neighbours = [&](const graph_queue_item& it) {
     uint32_t lo = 0, hi = 0;
-    inner = neighbour_words(v, x, y, lo, hi, here);
+    inner = neighbour_words(v, it.x, it.y, lo, hi, here);
     // Edge pixels without `bit`, or with it when clearing.
     const uint32_t has_lo = lo << shift, has_hi = hi << shift;
     return clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
@@ -77,6 +77,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
   auto take = [&](int32_t x, int32_t y, int k) {
     cell<T>& c = k >= 0 && inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(y) * v.width + x];
     c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
+    return 0u;
   };
   return flood(sx, sy, neighbours, take);
 }
@@ -116,14 +117,18 @@ void builder<T>::toggle_plane() {
 // sets or clears the cell's), the same queue and truncation. The cells are not touched.
 template <typename T>
 typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
-  uint32_t here = 0;  // the bit of the pixel popped
-  auto neighbours = [&](int32_t x, int32_t y) {
-    here = plane_bit(x, y);
+  uint32_t offset[8];  // bit offset of neighbour k
+  for (int k = 0; k < 8; ++k)
+    offset[k] = static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(plane_row_bits_) + n8_dx[k]);
+  uint32_t here = 0;  // the bit of the pixel popped, kept in its item
+  auto neighbours = [&](const graph_queue_item& it) {
+    here = it.parent;
     return plane_neighbours(here);
   };
   auto take = [&](int32_t x, int32_t y, int k) {
-    plane_unset(k < 0 ? plane_bit(x, y)
-                      : here + static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(plane_row_bits_) + n8_dx[k]));
+    const uint32_t b = k < 0 ? plane_bit(x, y) : here + offset[k];
+    plane_unset(b);
+    return b;
   };
   return flood(sx, sy, neighbours, take);
 }

@@ -312,7 +312,7 @@ class builder {
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
-  void plane_around(int32_t x, int32_t y, uint32_t& ring, uint32_t& n8) const;
+  void plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const;
   static uint32_t popcount16(uint32_t v);
   void detect_vertices();
 

@@ -56,8 +56,8 @@ void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& r
 
 // The same from the plane (bits of the kept pixels), five rows of five bits around the pixel.
 template <typename T>
-void builder<T>::plane_around(int32_t x, int32_t y, uint32_t& ring, uint32_t& n8) const {
-  const uint32_t b = plane_bit(x, y) - 2u, stride = plane_row_bits_ >> 5;
+void builder<T>::plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const {
+  const uint32_t b = bit - 2u, stride = plane_row_bits_ >> 5;
   const uint32_t* w = plane() + (b >> 5);
   const uint32_t r0 = plane_window(w - 2u * stride, b) & 31u;
   const uint32_t r1 = plane_window(w - stride, b) & 31u;
@@ -114,10 +114,11 @@ void builder<T>::detect_vertices() {
   };
   for (uint32_t i = 0; i < edge_list_count_; ++i) {
     const int32_t x = list_[i].x, y = list_[i].y;
-    if (!plane_has(plane_bit(x, y))) continue;
+    const uint32_t b = plane_bit(x, y);
+    if (!plane_has(b)) continue;
     set(x, y, flag::graph_keep);
     uint32_t ring = 0, n8 = 0;
-    plane_around(x, y, ring, n8);
+    plane_around(b, ring, n8);
     detect(x, y, ring, n8, mark);
   }
   plane_on_ = false;  // the vertex plane stays for step 8's collection
