@@ -87,7 +87,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
 template <typename T>
 bool builder<T>::make_plane() {
   plane_on_ = vertex_plane_on_ = false;
-  if (!edge_list_complete_ || edge_list_count_ == 0 || pools_.edges == nullptr) return false;
+  if (!use_planes || !edge_list_complete_ || edge_list_count_ == 0 || pools_.edges == nullptr) return false;
   const uint32_t columns = static_cast<uint32_t>(skeleton_box_.width() + 2 * plane_margin);
   const uint32_t rows = static_cast<uint32_t>(skeleton_box_.height() + 2 * plane_margin);
   const uint32_t stride = (columns + 31u) / 32u + 1u;

@@ -112,6 +112,10 @@ class builder {
   bool vertex_plane_on_ = false;
   uint32_t plane_row_bits_ = 0;
   static constexpr int32_t plane_margin = 2;  // step 7's contour reaches 2 px
+  // Only where a miss costs: on 64-bit hosts, whose caches the planes are for. The 32-bit targets
+  // (Cortex-M, rv32) read their SRAM at one speed anywhere, so a plane would only add the
+  // instructions that clear and fill it.
+  static constexpr bool use_planes = sizeof(void*) >= 8;
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
