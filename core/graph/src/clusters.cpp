@@ -90,12 +90,23 @@ void builder<T>::cluster_vertices() {
     ++n;
   };
   if (vertex_plane_on_) {
-    // Step 7's record of its vertex pixels: the cells' flags read only for those.
+    // Step 7's record of its vertex pixels, word by word in raster order (most words are 0): the
+    // cells' flags read only for those.
     const uint32_t* const vertices = vertex_plane();
-    for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const int32_t x = list_[i].x, y = list_[i].y;
-      const uint32_t b = plane_bit(x, y);
-      if ((vertices[b >> 5] >> (b & 31u)) & 1u) collect(x, y, ws_.at(x, y));
+    const uint32_t stride = plane_row_bits_ >> 5;
+    const int32_t rows = skeleton_box_.height() + 2 * plane_margin;
+    for (int32_t r = 0; r < rows; ++r) {
+      const uint32_t* const row = vertices + static_cast<uint32_t>(r) * stride;
+      const int32_t y = skeleton_box_.y0 - plane_margin + r;
+      for (uint32_t i = 0; i < stride; ++i) {
+        for (uint32_t w = row[i]; w != 0; w &= w - 1u) {
+          uint32_t low = 0;  // the lowest set bit, a byte at a time (lowest_bit's table)
+          while (!((w >> low) & 0xFFu)) low += 8u;
+          const uint32_t bit = low + static_cast<uint32_t>(lowest_bit(w >> low));
+          const int32_t x = skeleton_box_.x0 - plane_margin + static_cast<int32_t>(32u * i + bit);
+          collect(x, y, ws_.at(x, y));
+        }
+      }
     }
     vertex_plane_on_ = false;  // the edges pool's storage is step 9's from here on
   } else {
