@@ -78,7 +78,7 @@ void builder<T>::cluster_vertices() {
   graph_vertex_pixel* e = pools_.vertex_pixels;
   uint32_t n = 0;
   // Collect in raster order, so the entries are sorted by key.
-  scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, [&](int32_t x, int32_t y, cell<T>& c) {
+  auto collect = [&](int32_t x, int32_t y, cell<T>& c) {
     ++res_.vertex_pixels;
     if (n == pools_.max_vertex_pixels) {
       // not clustered: it stays a plain skeleton pixel
@@ -88,7 +88,30 @@ void builder<T>::cluster_vertices() {
     }
     e[n] = graph_vertex_pixel{key(x, y), n};
     ++n;
-  });
+  };
+  if (vertex_plane_on_) {
+    // Step 7's record of its vertex pixels, word by word in raster order (most words are 0): the
+    // cells' flags read only for those.
+    const uint32_t* const vertices = vertex_plane();
+    const uint32_t stride = plane_row_bits_ >> 5;
+    const int32_t rows = skeleton_box_.height() + 2 * plane_margin;
+    for (int32_t r = 0; r < rows; ++r) {
+      const uint32_t* const row = vertices + static_cast<uint32_t>(r) * stride;
+      const int32_t y = skeleton_box_.y0 - plane_margin + r;
+      for (uint32_t i = 0; i < stride; ++i) {
+        for (uint32_t w = row[i]; w != 0; w &= w - 1u) {
+          uint32_t low = 0;  // the lowest set bit, a byte at a time (lowest_bit's table)
+          while (!((w >> low) & 0xFFu)) low += 8u;
+          const uint32_t bit = low + static_cast<uint32_t>(lowest_bit(w >> low));
+          const int32_t x = skeleton_box_.x0 - plane_margin + static_cast<int32_t>(32u * i + bit);
+          collect(x, y, ws_.at(x, y));
+        }
+      }
+    }
+    vertex_plane_on_ = false;  // the edges pool's storage is step 9's from here on
+  } else {
+    scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, collect);
+  }
   vertex_pixel_count_ = n;
   // Join each pixel with the earlier ones (in raster order) in its clustering window. The window's
   // vertex pixels of row y + dy are a run of the sorted entries, found from a cursor per row
