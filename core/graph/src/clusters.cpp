@@ -96,7 +96,7 @@ void builder<T>::cluster_vertices() {
     const uint32_t stride = plane_row_bits_ >> 5;
     const int32_t rows = skeleton_box_.height() + 2 * plane_margin;
     for (int32_t r = 0; r < rows; ++r) {
-      const uint32_t* const row = vertices + static_cast<uint32_t>(r) * stride;
+      const uint32_t* const row = vertices + static_cast<size_t>(r) * stride;
       const int32_t y = skeleton_box_.y0 - plane_margin + r;
       for (uint32_t i = 0; i < stride; ++i) {
         for (uint32_t w = row[i]; w != 0; w &= w - 1u) {

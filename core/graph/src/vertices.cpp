@@ -59,11 +59,11 @@ template <typename T>
 void builder<T>::plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const {
   const uint32_t b = bit - 2u, stride = plane_row_bits_ >> 5;
   const uint32_t* w = plane() + (b >> 5);
-  const uint32_t r0 = plane_window(w - 2u * stride, b) & 31u;
+  const uint32_t r0 = plane_window(w - 2 * static_cast<size_t>(stride), b) & 31u;
   const uint32_t r1 = plane_window(w - stride, b) & 31u;
   const uint32_t r2 = plane_window(w, b) & 31u;
   const uint32_t r3 = plane_window(w + stride, b) & 31u;
-  const uint32_t r4 = plane_window(w + 2u * stride, b) & 31u;
+  const uint32_t r4 = plane_window(w + 2 * static_cast<size_t>(stride), b) & 31u;
   // Row y + 2 runs from x + 2 to x - 2 along the contour: its five bits reversed.
   ring = r0 | (r1 >> 4) << 5 | (r2 >> 4) << 6 | (r3 >> 4) << 7 | uint32_t(reversed5[r4]) << 8 | (r3 & 1u) << 13 |
          (r2 & 1u) << 14 | (r1 & 1u) << 15;

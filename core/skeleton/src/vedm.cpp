@@ -455,6 +455,7 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
   chain.step = 0;
   uint32_t missing = 0;
   int32_t done = 0;
+  constexpr bool kept = !fresh && !has_other;  // a chain-only sweep: see chain_columns
   // Full runs, then the shorter last one in their own loop: a constant trip count, so the chain
   // unrolls without exit tests (with one call for both, GCC merged them and kept the tests).
   for (; last + 1 - done >= run_length; done += run_length) {
@@ -468,13 +469,13 @@ uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other
     {
       prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, run_length, run);
     }
-    missing += chain_columns<count, !fresh && !has_other, dir>(first, run_length, run, chain);
+    missing += chain_columns<count, kept, dir>(first, run_length, run, chain);
   }
   const int32_t n = last + 1 - done;
   if (n > 0) {
     const int32_t left = dir > 0 ? done : 0;
     prepare_sse2<fresh, has_other, dir, oy>(row + left, other + left, left, last, n, run);
-    missing += chain_columns<count, !fresh && !has_other, dir>(row + (dir > 0 ? left : n - 1), n, run, chain);
+    missing += chain_columns<count, kept, dir>(row + (dir > 0 ? left : n - 1), n, run, chain);
   }
   return missing;
 }
