@@ -265,17 +265,16 @@ class span_fill {
     fill_cells(row + l + 1, row + r + 1, filled);
     // Popping the span scans its rows above and below, which are rarely in cache by then on
     // a large grid: the fill follows corridors across it. Row y - dir, the one the span was
-    // found from, and ahead_rows rows on in the direction dir: along a corridor the depth first
-    // fill pops one row after the other, too soon for a prefetch of the next row only to
-    // arrive (step 3 on the 4000x4000 maze: rows y - 1, y + 1 only cost about a fifth less
-    // than no prefetch; two more rows ahead about 15 % less again).
+    // found from, row y + dir and row y + 3 dir: along a corridor the depth first fill pops one
+    // row after the other, too soon for a prefetch of the next row only to arrive, and row
+    // y + 2 dir was the previous span's y + 3 dir (step 3 on the 4000x4000 maze: rows y - 1,
+    // y + 1 only cost about a fifth less than no prefetch, these about a fifth less again).
     if (prefetch_rows) {
-      constexpr int32_t ahead_rows = 3;
       if (y - dir >= ws_.box.y0 && y - dir <= ws_.box.y1)
         prefetch_row(&ws_.at(0, y - dir), grid_row(y - dir), l, r);
-      for (int32_t k = 1, ny = y + dir; k <= ahead_rows && ny >= ws_.box.y0 && ny <= ws_.box.y1;
-           ++k, ny += dir)
-        prefetch_row(&ws_.at(0, ny), grid_row(ny), l, r);
+      const int32_t n1 = y + dir, n3 = y + 3 * dir;
+      if (n1 >= ws_.box.y0 && n1 <= ws_.box.y1) prefetch_row(&ws_.at(0, n1), grid_row(n1), l, r);
+      if (n3 >= ws_.box.y0 && n3 <= ws_.box.y1) prefetch_row(&ws_.at(0, n3), grid_row(n3), l, r);
     }
     has_top_ = true;
     top_x_ = l;
