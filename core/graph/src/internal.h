@@ -116,6 +116,19 @@ class builder {
   // (Cortex-M, rv32) read their SRAM at one speed anywhere, so a plane would only add the
   // instructions that clear and fill it.
   static constexpr bool use_planes = sizeof(void*) >= 8;
+  // Hosts prefetch the cells step 9's fill and the passes along the list will read (see
+  // prefetch_ahead and prefetch_listed): on large grids those cells miss every cache level, and
+  // a fill waits for each miss before it knows its next pixel. The targets' SRAM has no cache to
+  // fill (Cortex-M0+/M4, rv32), and there the calls compile to nothing.
+#if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
+  static constexpr bool prefetch_cells = true;
+#else
+  static constexpr bool prefetch_cells = false;
+#endif
+  // How far ahead: pixels along a fill's step, entries along the list (measured on maze-4000,
+  // docs/graph.md: 5 px and 16 entries were no better; one cell instead of three rows was worse).
+  static constexpr int32_t prefetch_step_px = 3;
+  static constexpr uint32_t prefetch_list_entries = 32;
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -251,10 +264,32 @@ class builder {
       return;
     }
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      prefetch_listed(i);
       const graph_pixel p = list_[i];
       cell<T>& c = ws_.at(p.x, p.y);
       if (clear_and_select(c, clear, mask, want)) f(int32_t(p.x), int32_t(p.y), c);
     }
+  }
+
+  // The cell of list entry i + prefetch_list_entries, for writing (the passes along the list
+  // set or clear its bits).
+  void prefetch_listed(uint32_t i) const {
+    if (prefetch_cells && i + prefetch_list_entries < edge_list_count_) {
+      const graph_pixel p = list_[i + prefetch_list_entries];
+      __builtin_prefetch(&ws_.at(p.x, p.y), 1);
+    }
+  }
+  // A fill that pushed (nx, ny) as neighbour k will, if the skeleton runs straight on, read the
+  // three rows around the pixel prefetch_step_px steps further in k's direction: their cells one
+  // column past it (the edge of the 3 x 3 window that is new when the step has an x part).
+  void prefetch_ahead(const grid_view& v, int32_t nx, int32_t ny, int k) const {
+    const int32_t px = nx + (prefetch_step_px + 1) * n8_dx[k], py = ny + prefetch_step_px * n8_dy[k];
+    const zone_box& b = ws_.box;
+    if (px < b.x0 || px > b.x1 || py <= b.y0 || py >= b.y1) return;
+    const cell<T>* p = v.cells + (ptrdiff_t(py) * v.width + px);
+    __builtin_prefetch(p - v.width);
+    __builtin_prefetch(p);
+    __builtin_prefetch(p + v.width);
   }
 
   void clear_bits(uint8_t bits) {

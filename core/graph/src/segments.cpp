@@ -98,6 +98,7 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
       cell<T>& c = inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx];
       c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+      if (prefetch_cells) prefetch_ahead(v, nx, ny, k);
     }
   }
   note_queue(tail);

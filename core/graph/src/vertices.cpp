@@ -113,6 +113,7 @@ void builder<T>::detect_vertices() {
     }
   };
   for (uint32_t i = 0; i < edge_list_count_; ++i) {
+    prefetch_listed(i);
     const int32_t x = list_[i].x, y = list_[i].y;
     const uint32_t b = plane_bit(x, y);
     if (!plane_has(b)) continue;
