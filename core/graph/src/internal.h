@@ -117,7 +117,7 @@ class builder {
   // instructions that clear and fill it.
   static constexpr bool use_planes = sizeof(void*) >= 8;
   // Hosts prefetch the cells step 9's fill and the passes along the list will read (see
-  // prefetch_ahead and prefetch_listed): on large grids those cells miss every cache level, and
+  // grow and prefetch_listed): on large grids those cells miss every cache level, and
   // a fill waits for each miss before it knows its next pixel. The targets' SRAM has no cache to
   // fill (Cortex-M0+/M4, rv32), and there the calls compile to nothing.
 #if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
@@ -279,19 +279,6 @@ class builder {
       __builtin_prefetch(&ws_.at(p.x, p.y), 1);
     }
   }
-  // A fill that pushed (nx, ny) as neighbour k will, if the skeleton runs straight on, read the
-  // three rows around the pixel prefetch_step_px steps further in k's direction: their cells one
-  // column past it (the edge of the 3 x 3 window that is new when the step has an x part).
-  void prefetch_ahead(const grid_view& v, int32_t nx, int32_t ny, int k) const {
-    const int32_t px = nx + (prefetch_step_px + 1) * n8_dx[k], py = ny + prefetch_step_px * n8_dy[k];
-    const zone_box& b = ws_.box;
-    if (px < b.x0 || px > b.x1 || py <= b.y0 || py >= b.y1) return;
-    const cell<T>* p = v.cells + (ptrdiff_t(py) * v.width + px);
-    __builtin_prefetch(p - v.width);
-    __builtin_prefetch(p);
-    __builtin_prefetch(p + v.width);
-  }
-
   void clear_bits(uint8_t bits) {
     scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
   }

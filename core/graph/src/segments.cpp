@@ -98,7 +98,19 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
       cell<T>& c = inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx];
       c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
-      if (prefetch_cells) prefetch_ahead(v, nx, ny, k);
+      // On hosts: if the skeleton runs straight on, the fill will read the three rows around the
+      // pixel prefetch_step_px further in k's direction, their cells one column past it (the
+      // edge of the 3 x 3 window that is new when the step has an x part).
+      if (prefetch_cells) {
+        const int32_t px = nx + (prefetch_step_px + 1) * n8_dx[k], py = ny + prefetch_step_px * n8_dy[k];
+        const zone_box& b = ws_.box;
+        if (px >= b.x0 && px <= b.x1 && py > b.y0 && py < b.y1) {
+          const cell<T>* p = v.cells + (ptrdiff_t(py) * v.width + px);
+          __builtin_prefetch(p - v.width);
+          __builtin_prefetch(p);
+          __builtin_prefetch(p + v.width);
+        }
+      }
     }
   }
   note_queue(tail);
