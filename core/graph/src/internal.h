@@ -116,6 +116,19 @@ class builder {
   // (Cortex-M, rv32) read their SRAM at one speed anywhere, so a plane would only add the
   // instructions that clear and fill it.
   static constexpr bool use_planes = sizeof(void*) >= 8;
+  // Hosts prefetch the cells step 9's fill and the passes along the list will read (see
+  // grow and prefetch_listed): on large grids those cells miss every cache level, and
+  // a fill waits for each miss before it knows its next pixel. The targets' SRAM has no cache to
+  // fill (Cortex-M0+/M4, rv32), and there the calls compile to nothing.
+#if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
+  static constexpr bool prefetch_cells = true;
+#else
+  static constexpr bool prefetch_cells = false;
+#endif
+  // How far ahead: pixels along a fill's step, entries along the list (measured on maze-4000,
+  // docs/graph.md: 5 px and 16 entries were no better; one cell instead of three rows was worse).
+  static constexpr int32_t prefetch_step_px = 3;
+  static constexpr uint32_t prefetch_list_entries = 32;
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -251,12 +264,21 @@ class builder {
       return;
     }
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
+      prefetch_listed(i);
       const graph_pixel p = list_[i];
       cell<T>& c = ws_.at(p.x, p.y);
       if (clear_and_select(c, clear, mask, want)) f(int32_t(p.x), int32_t(p.y), c);
     }
   }
 
+  // The cell of list entry i + prefetch_list_entries, for writing (the passes along the list
+  // set or clear its bits).
+  void prefetch_listed(uint32_t i) const {
+    if (prefetch_cells && i + prefetch_list_entries < edge_list_count_) {
+      const graph_pixel p = list_[i + prefetch_list_entries];
+      __builtin_prefetch(&ws_.at(p.x, p.y), 1);
+    }
+  }
   void clear_bits(uint8_t bits) {
     scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
   }
