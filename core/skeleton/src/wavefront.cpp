@@ -1,5 +1,6 @@
 // Step 3 (wavefront) and step 3' (every occupied pixel a seed).
 #include "topogrid/steps.h"
+#include "topogrid/vedm_kernel.h"  // TOPOGRID_ALWAYS_INLINE
 
 // x86 hosts find the end of a free run 16 int8 cells at a time with SSE2 (free_run_end); every
 // other target, and int16 grids, use the plain loop.
@@ -270,11 +271,9 @@ class span_fill {
     // y + 2 dir was the previous span's y + 3 dir (step 3 on the 4000x4000 maze: rows y - 1,
     // y + 1 only cost about a fifth less than no prefetch, these about a fifth less again).
     if (prefetch_rows) {
-      if (y - dir >= ws_.box.y0 && y - dir <= ws_.box.y1)
-        prefetch_row(&ws_.at(0, y - dir), grid_row(y - dir), l, r);
-      const int32_t n1 = y + dir, n3 = y + 3 * dir;
-      if (n1 >= ws_.box.y0 && n1 <= ws_.box.y1) prefetch_row(&ws_.at(0, n1), grid_row(n1), l, r);
-      if (n3 >= ws_.box.y0 && n3 <= ws_.box.y1) prefetch_row(&ws_.at(0, n3), grid_row(n3), l, r);
+      prefetch_row(y - dir, l, r);
+      prefetch_row(y + dir, l, r);
+      prefetch_row(y + 3 * dir, l, r);
     }
     has_top_ = true;
     top_x_ = l;
@@ -282,10 +281,13 @@ class span_fill {
     return r;
   }
 
-  // The first three 64-byte lines of cells of a span's neighbour row from column l - 1, and the
+  // The first three 64-byte lines of cells of row y (if in the box) from column l - 1, and the
   // grid's line at l: past them the hardware prefetcher follows the scan. It must stay inlined:
   // a called function of prefetches alone looks free of effects to GCC, which drops the call.
-  static void prefetch_row(const cell<T>* row, const V* cells, int32_t l, int32_t r) {
+  TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t l, int32_t r) {
+    if (y < ws_.box.y0 || y > ws_.box.y1) return;
+    const cell<T>* const row = &ws_.at(0, y);
+    const V* const cells = grid_row(y);
     constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
     const int32_t stop = min32(r + 1, l + 3 * line_cells);
     for (int32_t x = l > 0 ? l - 1 : l; x <= stop; x += line_cells) __builtin_prefetch(row + x);
