@@ -200,6 +200,24 @@ class builder {
     return high_bits(skeleton7(lo) & ~(vertex_or_zone7(lo) | mark7(lo)),
                      skeleton7(hi) & ~(vertex_or_zone7(hi) | mark7(hi)));
   }
+  // Both masks at once, as step 9's fill needs them for every pixel. On 64-bit hosts the eight
+  // bytes are one word: each shift and mask once, and one multiplication gathers the eight bits
+  // (bit 7 of byte k moves to bit 56 + k; as in high_bits, no partial products collide).
+  static void segment_masks(uint32_t lo, uint32_t hi, uint32_t& touch, uint32_t& free) {
+    if (sizeof(void*) >= 8) {
+      const uint64_t w = lo | uint64_t(hi) << 32;
+      const uint64_t skeleton = w & (w << 5), vertex_or_zone = (w << 3) | (w << 2), mark = w << 1;
+      auto gather = [](uint64_t b) {
+        constexpr uint64_t ones = 0x0101010101010101u, spread = 0x0102040810204080u;
+        return static_cast<uint32_t>((((b >> 7) & ones) * spread) >> 56);
+      };
+      touch = gather(skeleton & vertex_or_zone);
+      free = gather(skeleton & ~(vertex_or_zone | mark));
+      return;
+    }
+    touch = touch_mask(lo, hi);
+    free = free_segment_mask(lo, hi);
+  }
   // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
   // call, and the floods take one per pixel they push).
   static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }

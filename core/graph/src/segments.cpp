@@ -90,8 +90,10 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
     uint32_t lo = 0, hi = 0;
     cell<T>* here = nullptr;
     const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
-    visit(head, touch_mask(lo, hi));
-    for (uint32_t m = free_segment_mask(lo, hi); m != 0; m &= m - 1u) {
+    uint32_t touching = 0, free = 0;
+    segment_masks(lo, hi, touching, free);
+    visit(head, touching);
+    for (uint32_t m = free; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
       if (tail == cap) return none_id;
@@ -100,16 +102,16 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
       q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
       // On hosts: if the skeleton runs straight on, the fill will read the three rows around the
       // pixel prefetch_step_px further in k's direction, their cells one column past it (the
-      // edge of the 3 x 3 window that is new when the step has an x part).
+      // edge of the 3 x 3 window that is new when the step has an x part). The address is
+      // computed as an integer, with no test against the grid's bounds: a prefetch never faults,
+      // and the test cost more instructions than the prefetches.
       if (prefetch_cells) {
-        const int32_t px = nx + (prefetch_step_px + 1) * n8_dx[k], py = ny + prefetch_step_px * n8_dy[k];
-        const zone_box& b = ws_.box;
-        if (px >= b.x0 && px <= b.x1 && py > b.y0 && py < b.y1) {
-          const cell<T>* p = v.cells + (ptrdiff_t(py) * v.width + px);
-          __builtin_prefetch(p - v.width);
-          __builtin_prefetch(p);
-          __builtin_prefetch(p + v.width);
-        }
+        const ptrdiff_t ahead_cells = prefetch_step_px * n8_offset_[k] + n8_dx[k];
+        const uintptr_t row_bytes = static_cast<uintptr_t>(v.width) * sizeof(cell<T>);
+        const uintptr_t p = reinterpret_cast<uintptr_t>(&c) + static_cast<uintptr_t>(ahead_cells * ptrdiff_t(sizeof(cell<T>)));
+        __builtin_prefetch(reinterpret_cast<const void*>(p - row_bytes));
+        __builtin_prefetch(reinterpret_cast<const void*>(p));
+        __builtin_prefetch(reinterpret_cast<const void*>(p + row_bytes));
       }
     }
   }
