@@ -200,10 +200,11 @@ class builder {
     return high_bits(skeleton7(lo) & ~(vertex_or_zone7(lo) | mark7(lo)),
                      skeleton7(hi) & ~(vertex_or_zone7(hi) | mark7(hi)));
   }
-  // Both masks at once, as step 9's fill needs them for every pixel. On 64-bit hosts the eight
-  // bytes are one word: each shift and mask once, and one multiplication gathers the eight bits
-  // (bit 7 of byte k moves to bit 56 + k; as in high_bits, no partial products collide).
-  static void segment_masks(uint32_t lo, uint32_t hi, uint32_t& touch, uint32_t& free) {
+  // Both masks at once, as step 9's fill needs them for every pixel: touch_mask in bits 0-7,
+  // free_segment_mask in bits 8-15. On 64-bit hosts the eight bytes are one word: each shift and
+  // mask once, and one multiplication gathers the eight bits (bit 7 of byte k moves to bit
+  // 56 + k; as in high_bits, no partial products collide).
+  static uint32_t segment_masks(uint32_t lo, uint32_t hi) {
     if (sizeof(void*) >= 8) {
       const uint64_t w = lo | uint64_t(hi) << 32;
       const uint64_t skeleton = w & (w << 5), vertex_or_zone = (w << 3) | (w << 2), mark = w << 1;
@@ -211,12 +212,9 @@ class builder {
         constexpr uint64_t ones = 0x0101010101010101u, spread = 0x0102040810204080u;
         return static_cast<uint32_t>((((b >> 7) & ones) * spread) >> 56);
       };
-      touch = gather(skeleton & vertex_or_zone);
-      free = gather(skeleton & ~(vertex_or_zone | mark));
-      return;
+      return gather(skeleton & vertex_or_zone) | gather(skeleton & ~(vertex_or_zone | mark)) << 8;
     }
-    touch = touch_mask(lo, hi);
-    free = free_segment_mask(lo, hi);
+    return touch_mask(lo, hi) | free_segment_mask(lo, hi) << 8;
   }
   // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
   // call, and the floods take one per pixel they push).

@@ -90,10 +90,9 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
     uint32_t lo = 0, hi = 0;
     cell<T>* here = nullptr;
     const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
-    uint32_t touching = 0, free = 0;
-    segment_masks(lo, hi, touching, free);
-    visit(head, touching);
-    for (uint32_t m = free; m != 0; m &= m - 1u) {
+    const uint32_t masks = segment_masks(lo, hi);
+    visit(head, masks & 0xFFu);
+    for (uint32_t m = masks >> 8; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
       if (tail == cap) return none_id;
