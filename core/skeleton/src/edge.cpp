@@ -21,6 +21,17 @@
 #if TOPOGRID_EDGE_SSE2
 #include "sse2_cells.h"
 #endif
+// On x86-64 hosts with AVX2 the same rows run compiled for AVX2 (test_rows_avx2: the SSE2 code
+// in three-operand VEX form, with BMI's bit instructions), chosen at run time as step 4 chooses
+// (sse2::use_avx2); TOPOGRID_VEDM_BASELINE in the environment or -DTOPOGRID_EDGE_AVX2=0 keep
+// to the SSE2 code.
+#if !defined(TOPOGRID_EDGE_AVX2)
+#if TOPOGRID_EDGE_SSE2 && defined(__GNUC__) && defined(__x86_64__)
+#define TOPOGRID_EDGE_AVX2 1
+#else
+#define TOPOGRID_EDGE_AVX2 0
+#endif
+#endif
 
 namespace topogrid {
 namespace {
@@ -402,6 +413,20 @@ uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   return edges;
 }
 
+template <typename T>
+uint32_t test_rows(workspace<T>& ws, const edge_limits& lim) {
+  uint32_t edges = 0;
+  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row(ws, y, lim);
+  return edges;
+}
+
+#if TOPOGRID_EDGE_AVX2
+__attribute__((target("avx2,bmi,bmi2"), flatten)) uint32_t test_rows_avx2(workspace<int16_t>& ws,
+                                                                          const edge_limits& lim) {
+  return test_rows(ws, lim);
+}
+#endif
+
 }  // namespace
 
 template <typename T>
@@ -422,7 +447,11 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   lim.l2_floor =
       lim.egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row(ws, y, lim);
+#if TOPOGRID_EDGE_AVX2
+  if constexpr (sizeof(T) == 2) edges = sse2::use_avx2() ? test_rows_avx2(ws, lim) : test_rows(ws, lim);
+  else
+#endif
+    edges = test_rows(ws, lim);
   ws.edges = edges;
   ws.stage = 5;
   return status::ok;

@@ -5,12 +5,24 @@
 // only where a step's SSE2 path is selected (TOPOGRID_VEDM_SSE2 in vedm.cpp, TOPOGRID_EDGE_SSE2
 // in edge.cpp).
 #include <emmintrin.h>
+#include <stdlib.h>
 
 #include "topogrid/vedm_kernel.h"
 #include "topogrid/workspace.h"
 
 namespace topogrid {
 namespace sse2 {
+
+#if defined(__GNUC__) && defined(__x86_64__)
+// Whether this CPU runs AVX2 (and the OS keeps its registers: libgcc checks), and the
+// environment does not ask for the baseline (TOPOGRID_VEDM_BASELINE set: the tests cover both),
+// for the AVX2 builds of steps 4 and 5. __builtin_cpu_init first: a caller's static
+// constructor may run before libgcc's own.
+inline bool use_avx2() {
+  __builtin_cpu_init();
+  return __builtin_cpu_supports("avx2") && getenv("TOPOGRID_VEDM_BASELINE") == nullptr;
+}
+#endif
 
 // The lanes of `when` where mask, else those of `otherwise`.
 TOPOGRID_ALWAYS_INLINE __m128i select(__m128i mask, __m128i when, __m128i otherwise) {

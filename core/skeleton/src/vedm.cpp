@@ -611,13 +611,6 @@ __attribute__((target("avx2"), flatten)) void passes_avx2(workspace<int16_t>& ws
   passes<true>(ws);
 }
 
-// Whether this CPU runs AVX2 (and the OS keeps its registers: libgcc checks), and the
-// environment does not ask for the baseline (TOPOGRID_VEDM_BASELINE set: the tests cover both).
-// __builtin_cpu_init first: a caller's static constructor may run before libgcc's own.
-bool use_avx2() {
-  __builtin_cpu_init();
-  return __builtin_cpu_supports("avx2") && getenv("TOPOGRID_VEDM_BASELINE") == nullptr;
-}
 #endif
 
 }  // namespace
@@ -629,7 +622,7 @@ status vector_distance_map(workspace<T>& ws) {
   if (ws.stage < 3) return status::not_ready;
 #if TOPOGRID_VEDM_AVX2
   if constexpr (sizeof(T) == 2) {
-    if (use_avx2()) {
+    if (sse2::use_avx2()) {
       passes_avx2(ws);
       ws.stage = 4;
       return status::ok;
