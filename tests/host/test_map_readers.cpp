@@ -184,3 +184,35 @@ TEST(MapReaders, RawLogOddsInt8AndInt16LittleEndian) {
   CHECK(b.ok());
   CHECK((b.value.cells == std::vector<int16_t>{-32768, 32767, 0x1234}));
 }
+
+// The grey 8-bit path (16 samples at a time by compares on x86 when the table is a few runs)
+// against the general per-sample path, for every sample value, at several row offsets (the
+// 16-sample blocks and the tail), in each mode and with negate.
+TEST(MapReaders, Grey8PathEqualsTheGeneralPathForEverySample) {
+  struct setting {
+    map_mode mode;
+    bool negate;
+    double occupied, free;
+  };
+  const setting settings[] = {{map_mode::trinary, false, 0.65, 0.196}, {map_mode::trinary, true, 0.65, 0.196},
+                              {map_mode::trinary, false, 0.9, 0.1},    {map_mode::trinary, false, 1.0, 0.0},
+                              {map_mode::scale, false, 0.65, 0.196},   {map_mode::raw, false, 0.65, 0.196}};
+  for (const setting& s : settings) {
+    map_interpretation how;
+    how.mode = s.mode;
+    how.negate = s.negate;
+    how.occupied_thresh = s.occupied;
+    how.free_thresh = s.free;
+    const occupancy_table table(1, 255, how);
+    for (int shift = 0; shift < 17; ++shift) {
+      const int width = 256 + shift;
+      std::vector<uint8_t> grey(static_cast<size_t>(width));
+      std::vector<uint16_t> wide(static_cast<size_t>(width));
+      for (int x = 0; x < width; ++x) wide[static_cast<size_t>(x)] = grey[static_cast<size_t>(x)] = static_cast<uint8_t>(x + 7 * shift);
+      std::vector<int8_t> fast(static_cast<size_t>(width), 55), general(static_cast<size_t>(width), 66);
+      CHECK(table.convert_grey8(grey.data(), width, fast.data()));
+      table.convert_row(wide.data(), width, general.data());
+      CHECK(fast == general);
+    }
+  }
+}

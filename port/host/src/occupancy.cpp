@@ -1,5 +1,8 @@
 // Image pixels -> OccupancyGrid values, Nav2 map_io semantics (see map.h for the rule).
 #include <math.h>
+#if defined(__SSE2__)
+#include <emmintrin.h>
+#endif
 
 #include "topogrid/grid.h"
 #include "topogrid_host/map.h"
@@ -63,6 +66,16 @@ occupancy_table::occupancy_table(int32_t channels, uint32_t maxval, const map_in
   if (channels == 1 && maxval <= 255) {
     by_grey8_.assign(256, 0);  // samples above maxval are refused before conversion
     for (uint32_t v = 0; v <= maxval; ++v) by_grey8_[v] = by_sum_[3u * v];
+    int runs = 0;
+    for (uint32_t v = 0; v <= maxval && runs <= max_runs; ++v) {
+      if (v > 0 && by_grey8_[v] == by_grey8_[v - 1]) continue;
+      if (runs < max_runs) {
+        run_first_[runs] = static_cast<uint8_t>(v);
+        run_value_[runs] = by_grey8_[v];
+      }
+      ++runs;
+    }
+    run_count_ = runs <= max_runs ? runs : 0;
   }
 }
 
@@ -70,6 +83,28 @@ bool occupancy_table::convert_grey8(const uint8_t* px, int32_t width, int8_t* ce
   if (by_grey8_.empty()) return false;
   const int8_t* table = by_grey8_.data();
   int32_t x = 0;
+#if defined(__SSE2__)
+  if (run_count_ > 0) {
+    // A sample is in run r when it is at least run r's first value: compared as signed bytes
+    // after flipping the top bit (SSE2 has no unsigned byte compare). Samples above maxval were
+    // refused before, so the last run reaches 255.
+    const __m128i top_bit = _mm_set1_epi8(static_cast<char>(0x80));
+    __m128i last_before[max_runs], value[max_runs];
+    for (int r = 0; r < run_count_; ++r) {
+      last_before[r] = _mm_set1_epi8(static_cast<char>((run_first_[r] - 1) ^ 0x80));
+      value[r] = _mm_set1_epi8(run_value_[r]);
+    }
+    for (; x + 16 <= width; x += 16) {
+      const __m128i v = _mm_xor_si128(_mm_loadu_si128(reinterpret_cast<const __m128i*>(px + x)), top_bit);
+      __m128i out = value[0];
+      for (int r = 1; r < run_count_; ++r) {
+        const __m128i in_run = _mm_cmpgt_epi8(v, last_before[r]);
+        out = _mm_or_si128(_mm_and_si128(in_run, value[r]), _mm_andnot_si128(in_run, out));
+      }
+      _mm_storeu_si128(reinterpret_cast<__m128i*>(cells + x), out);
+    }
+  }
+#endif
   // Eight look-ups an iteration: the loop's own counting was as much work as the look-ups.
   for (; x + 8 <= width; x += 8)
     for (int32_t k = 0; k < 8; ++k) cells[x + k] = table[px[x + k]];

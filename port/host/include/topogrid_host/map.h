@@ -93,6 +93,13 @@ class occupancy_table {
   bool fold_alpha_, scale_needs_opaque_;
   std::vector<int8_t> by_sum_;
   std::vector<int8_t> by_grey8_;  // a grey 8-bit image: by_sum_[3 * sample], for 0 .. maxval
+  // by_grey8_ as up to max_runs runs of equal values over 0 .. maxval (trinary maps have three:
+  // occupied, unknown, free), which x86 hosts convert 16 samples at a time by compares; run_count_
+  // 0 when it has more (scale and raw modes).
+  static constexpr int max_runs = 4;
+  int run_count_ = 0;
+  uint8_t run_first_[max_runs] = {};  // the run's first sample value
+  int8_t run_value_[max_runs] = {};
 };
 
 // Limits of the YAML reader: a map_server YAML is a few lines; numbers a map can mean.
