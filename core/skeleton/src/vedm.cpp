@@ -187,7 +187,7 @@ using sse2::u32x4;
 // four pixels of one field at a time), in column order from the run's leftmost column. With
 // the key and the vector, the chain's state when the pixel keeps that value (chain_state).
 struct pending_columns {
-  int32_t x[run_length], y[run_length];
+  uint32_t xy[run_length];  // the vector as chain_state::xy
   uint32_t key[run_length];
   uint32_t next[run_length], next_step[run_length];  // chain_state::candidate, step
 };
@@ -201,10 +201,16 @@ struct pending_columns {
 // serial path is a compare and selects. Without a vector the candidate is UINT32_MAX, which
 // beats no key (the plain path's n2 == UINT32_MAX test): that state lasts one pixel, since the
 // chain then loses and takes the next pixel's prepared state.
+// xy: the vector as one word, the cell's (dx, dy) word with the top bit of dx flipped (dx +
+// 32768 in the low half, dy in the high half). Moving it along the row is then one add to the
+// word: the low half neither carries nor borrows, as dx + 32768 is 1 .. 65534 for every real
+// vector (|dx| <= 32766) and only (none, none), 0 there, never moves (it never wins). Back in
+// the cell it is one flip and one 32-bit store.
 struct chain_state {
-  int32_t x, y;
+  uint32_t xy;
   uint32_t candidate, step;
 };
+constexpr uint32_t dx_top_bit = 0x8000u;
 
 // The n2 of each lane, or INT32_MAX where none_mask: the compares are signed (SSE2 has no
 // unsigned ones), and every real n2 is below INT32_MAX, so they order as the plain path's
@@ -310,8 +316,7 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
     // key = 2 n2 + 1 where from_other (2 n2 is even), all ones without a vector, 0 if fixed
     const __m128i key = _mm_or_si128(_mm_or_si128(twice, _mm_srli_epi32(from_other, 31)), lacks);
     const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
-    store4(out.x + j, x);
-    store4(out.y + j, _mm_srai_epi32(w, 16));
+    store4(out.xy + j, _mm_xor_si128(w, _mm_set1_epi32(dx_top_bit)));
     store4(out.key + j, _mm_and_si128(key, reached));
     // without a vector the candidate is all ones
     store4(out.next + j, _mm_or_si128((__m128i)((u32x4)twice + (u32x4)chain_steps(x, -dir, 0)), lacks));
@@ -406,8 +411,7 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
     // 2 + 4 ox x and 6 + 4 ox x, ox = -dir (chain_steps)
     const u32x8 x4 = (u32x8)_mm256_slli_epi32(x, 2);
     const u32x8 step = dir < 0 ? two + x4 : two - x4, next_step = dir < 0 ? six + x4 : six - x4;
-    store8(out.x + j, x);
-    store8(out.y + j, _mm256_srai_epi32(w, 16));
+    store8(out.xy + j, _mm256_xor_si256(w, _mm256_set1_epi32(dx_top_bit)));
     store8(out.key + j, _mm256_and_si256(key, reached));
     store8(out.next + j, _mm256_or_si256((__m256i)((u32x8)twice + step), lacks));
     store8(out.next_step + j, (__m256i)next_step);
@@ -434,11 +438,10 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
     const uint32_t candidate = s.candidate + s.step;
     s.candidate = wins ? candidate : in.next[j];
     s.step = wins ? s.step + 4u : in.next_step[j];
-    s.x = wins ? s.x - dir : in.x[j];
-    s.y = wins ? s.y : in.y[j];
+    s.xy = wins ? s.xy - static_cast<uint32_t>(dir) : in.xy[j];
     if (!kept || wins) {
-      c[static_cast<ptrdiff_t>(k) * dir].dx = static_cast<int16_t>(s.x);
-      c[static_cast<ptrdiff_t>(k) * dir].dy = static_cast<int16_t>(s.y);
+      const uint32_t word = s.xy ^ dx_top_bit;
+      __builtin_memcpy(&c[static_cast<ptrdiff_t>(k) * dir], &word, sizeof word);  // dx, dy
     }
   }
   state = s;
@@ -449,8 +452,8 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
 template <bool fresh, bool has_other, bool count, int32_t dir, int32_t oy, bool wide>
 uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
   pending_columns run;
-  chain_state chain;  // no vector
-  chain.x = chain.y = coord_traits<int16_t>::none;
+  chain_state chain;  // no vector: (none, none), dx's top bit flipped
+  chain.xy = 0x80000000u;
   chain.candidate = UINT32_MAX;
   chain.step = 0;
   uint32_t missing = 0;
