@@ -22,6 +22,9 @@ namespace topogrid {
 namespace graph_detail {
 namespace {
 
+// Pass 1's mark in a queue item's parent: the pixel touches a cluster.
+constexpr uint32_t near_bit = 0x80000000u;
+
 // A pixel of step 9's segments has edge and graph_keep and none of the others.
 constexpr uint8_t segment_bits =
     flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
@@ -129,15 +132,17 @@ void builder<T>::extract_edges() {
     q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
     touched_set touched;
     touched.max_touched = static_cast<int>(params_.max_touched);
-    // A pixel touching no cluster cannot be a source of pass 2: its parent (unused in pass 1)
-    // remembers that, so pass 2 reads the neighbours of the few that touch one only.
+    // A pixel touching no cluster cannot be a source of pass 2: the top bit of its parent
+    // remembers that, so pass 2 reads the neighbours of the few that touch one only. The parent
+    // itself stays, for the shortcut below, when no queue index reaches that bit.
+    const bool parents_kept = pools_.max_queue <= near_bit;
     const uint32_t size = grow(1, [&](uint32_t i, uint32_t touching) {
       bool near = false;
       for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
         touched.add(c);
         near = true;
       });
-      q[i].parent = near ? 1u : 0u;
+      q[i].parent = (parents_kept ? q[i].parent : 0u) | (near ? near_bit : 0u);
     });
     if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
       res_.truncated = true;
@@ -161,7 +166,7 @@ void builder<T>::extract_edges() {
     // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
     // touches another cluster ends the shortest chain to it.
     const uint32_t a = touched.ids[0];
-    uint32_t sources = 0;
+    uint32_t sources = 0, first_source = none_id;
     cell<T>* const cells = &ws_.at(0, 0);  // not reloaded after each store to the queue
     const ptrdiff_t width = ws_.width;
     auto mark = [cells, width](const graph_queue_item& it) -> flags_t& {
@@ -169,21 +174,38 @@ void builder<T>::extract_edges() {
     };
     for (uint32_t i = 0; i < size; ++i) {
       mark(q[i]) = static_cast<flags_t>(mark(q[i]) & static_cast<flags_t>(~flag::graph_mark));
-      if (q[i].parent != 0 && touches(q[i].x, q[i].y, a)) q[sources++] = q[i];
+      if ((q[i].parent & near_bit) != 0 && touches(q[i].x, q[i].y, a)) {
+        if (sources == 0) first_source = i;
+        q[sources++] = q[i];
+      }
+    }
+    bool done[graph_max_touched] = {};
+    auto reach = [&](uint32_t i, uint32_t c) {
+      for (int t = 1; t < touched.count; ++t) {
+        if (done[t] || touched.ids[t] != c) continue;
+        done[t] = true;
+        add_edge(a, c, i);
+      }
+    };
+    if (parents_kept && sources == 1 && first_source == 0) {
+      // Pass 1's start is the only source: pass 2's fill would repeat pass 1 item for item (the
+      // same start, marks and neighbour order), so pass 1's order and tree are its result, and
+      // only the pixels that touch a cluster are visited again, in that order. (Most segments:
+      // their first pixel in raster order is an end.) The marks go back as pass 2 leaves them.
+      for (uint32_t i = 0; i < size; ++i) {
+        mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
+        const bool near = (q[i].parent & near_bit) != 0;
+        q[i].parent &= ~near_bit;  // the chains walk the parents of items before i
+        if (near) for_touched(q[i].x, q[i].y, [&](uint32_t c) { reach(i, c); });
+      }
+      return;
     }
     for (uint32_t i = 0; i < sources; ++i) {
       q[i].parent = i;
       mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
     }
-    bool done[graph_max_touched] = {};
     grow(sources, [&](uint32_t i, uint32_t touching) {
-      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
-        for (int t = 1; t < touched.count; ++t) {
-          if (done[t] || touched.ids[t] != c) continue;
-          done[t] = true;
-          add_edge(a, c, i);
-        }
-      });
+      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) { reach(i, c); });
     });
   });
 }
