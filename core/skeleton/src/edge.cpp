@@ -21,9 +21,9 @@
 #if TOPOGRID_EDGE_SSE2
 #include "sse2_cells.h"
 #endif
-// On x86-64 hosts with AVX2 the same rows run compiled for AVX2 (test_rows_avx2: the SSE2 code
-// in three-operand VEX form, with BMI's bit instructions), chosen at run time as step 4 chooses
-// (sse2::use_avx2); TOPOGRID_VEDM_BASELINE in the environment or -DTOPOGRID_EDGE_AVX2=0 keep
+// On x86-64 hosts with AVX2 the rows run compiled for AVX2 (test_rows_avx2: eight pixels at a
+// time, avx2_interior_row, and the rest of the SSE2 code in three-operand VEX form), chosen at
+// run time as step 4 chooses (sse2::use_avx2); TOPOGRID_VEDM_BASELINE in the environment or -DTOPOGRID_EDGE_AVX2=0 keep
 // to the SSE2 code.
 #if !defined(TOPOGRID_EDGE_AVX2)
 #if TOPOGRID_EDGE_SSE2 && defined(__GNUC__) && defined(__x86_64__)
@@ -31,6 +31,9 @@
 #else
 #define TOPOGRID_EDGE_AVX2 0
 #endif
+#endif
+#if TOPOGRID_EDGE_AVX2
+#include "avx2_cells.h"
 #endif
 
 namespace topogrid {
@@ -324,30 +327,36 @@ TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int1
 // wraps to a negative number; a seed's (0, 0) is within one pixel of a reached neighbour's
 // vector, below M; and a reached pixel with a vector is next to one without only at the edge of
 // step 3's range disk.
+sse2_row make_sse2_row(const workspace<int16_t>& ws, int32_t y, const edge_limits& lim) {
+  sse2_row r;
+  const uint32_t m_min2_less1 = lim.m_min2 - 1u;  // INT32_MAX: no jump reaches M
+  r.threshold = _mm_set1_epi32(m_min2_less1 < INT32_MAX ? static_cast<int32_t>(m_min2_less1) : INT32_MAX);
+  const uint32_t line = static_cast<uint32_t>(y - ws.box.y0) << 16;
+  r.place = _mm_setr_epi32(static_cast<int32_t>(line), static_cast<int32_t>(line | 1u),
+                           static_cast<int32_t>(line | 2u), static_cast<int32_t>(line | 3u));
+  r.box_limits = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.box.height() - 1) << 16 |
+                                                     static_cast<uint32_t>(ws.box.width() - 1)));
+  r.cells_per_row = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.width) << 16 | 1u));
+  r.mp_min2 = lim.mp_min2;
+  return r;
+}
+
+// From column `first` of the row on (avx2_interior_row does the columns before it).
 uint32_t sse2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
-                           const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
+                           const cell<int16_t>* below, int32_t first, int32_t last, const edge_limits& lim) {
   uint32_t edges = 0;
-  int32_t i = 0;
-  if (last >= 7) {
-    sse2_row r;
-    const uint32_t m_min2_less1 = lim.m_min2 - 1u;  // INT32_MAX: no jump reaches M
-    r.threshold = _mm_set1_epi32(m_min2_less1 < INT32_MAX ? static_cast<int32_t>(m_min2_less1) : INT32_MAX);
-    const uint32_t line = static_cast<uint32_t>(y - ws.box.y0) << 16;
-    r.place = _mm_setr_epi32(static_cast<int32_t>(line), static_cast<int32_t>(line | 1u),
-                             static_cast<int32_t>(line | 2u), static_cast<int32_t>(line | 3u));
-    r.box_limits = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.box.height() - 1) << 16 |
-                                                       static_cast<uint32_t>(ws.box.width() - 1)));
-    r.cells_per_row = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.width) << 16 | 1u));
-    r.mp_min2 = lim.mp_min2;
+  int32_t i = first;
+  if (last - first >= 7) {
+    const sse2_row r = make_sse2_row(ws, y, lim);
     // flag::edge in the flags words of cells 0 and 1 read from byte 4 of cell 0 as one 64-bit
     // word (bytes 0-1 and 6-7), and of cells 2 and 3 from byte 16
     constexpr uint64_t edge_bits = static_cast<uint64_t>(flag::edge) * ((uint64_t{1} << 48) | 1u);
     const ptrdiff_t stride = below - row;
-    __m128i own = sse2::cell_words<false>(row, nullptr);
+    __m128i own = sse2::cell_words<false>(row + first, nullptr);
     // The four pixels from c, and the four after them for their right neighbours' words.
-    cell<int16_t>* c = row;
-    const int32_t groups = (last - 3) / 4;  // the last group's next four end at column last at most
-    for (cell<int16_t>* const end = row + static_cast<ptrdiff_t>(groups) * 4; c != end; c += 4) {
+    cell<int16_t>* c = row + first;
+    const int32_t groups = (last - first - 3) / 4;  // the last group's next four end at column last at most
+    for (cell<int16_t>* const end = c + static_cast<ptrdiff_t>(groups) * 4; c != end; c += 4) {
       const __m128i next = sse2::cell_words_reaching_past(c + 4);  // the next row follows
       const __m128i ends = _mm_castps_si128(_mm_shuffle_ps(_mm_castsi128_ps(own), _mm_castsi128_ps(next),
                                                            _MM_SHUFFLE(0, 0, 3, 3)));  // own 3, 3, next 0, 0
@@ -378,21 +387,67 @@ uint32_t sse2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t
 }
 #endif
 
-template <typename T>
+#if TOPOGRID_EDGE_AVX2
+// sse2_interior_row's test eight pixels at a time in 256-bit lanes: their words, their right
+// neighbours' and their lower ones' gathered straight from the cells (avx2::cell_words8), the
+// same jump norms against M^2 and edge bits; each half of eight that holds doubtful or edge
+// pixels goes to test_doubtful as before. The columns left go to sse2_interior_row.
+TOPOGRID_AVX2 uint32_t avx2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
+                                         const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
+  uint32_t edges = 0;
+  int32_t i = 0;
+  if (last >= 15) {
+    const sse2_row r = make_sse2_row(ws, y, lim);
+    const __m256i threshold = _mm256_broadcastsi128_si256(r.threshold);
+    const __m256i edge_bit = _mm256_set1_epi32(flag::edge);
+    const ptrdiff_t stride = below - row;
+    // c[8], the last right neighbour, is at most column last
+    for (; i + 8 <= last; i += 8) {
+      cell<int16_t>* const c = row + i;
+      __m256i flags;
+      const __m256i own = avx2::cell_words8<true>(c, &flags);
+      const __m256i right = avx2::cell_words8<false>(c + 1, nullptr);
+      const __m256i lower = avx2::cell_words8<false>(c + stride, nullptr);
+      const __m256i jr = (__m256i)((avx2::u16x16)right - (avx2::u16x16)own);
+      const __m256i jd = (__m256i)((avx2::u16x16)lower - (avx2::u16x16)own);
+      const __m256i passes = _mm256_or_si256(_mm256_cmpgt_epi32(_mm256_madd_epi16(jr, jr), threshold),
+                                             _mm256_cmpgt_epi32(_mm256_madd_epi16(jd, jd), threshold));
+      const __m256i with_edge = _mm256_cmpeq_epi32(_mm256_and_si256(flags, edge_bit), edge_bit);
+      // bits 1 + 4 k of each half (as sse2_interior_row's)
+      const uint32_t doubtful = static_cast<uint32_t>(_mm256_movemask_epi8(passes)) & 0x22222222u;
+      const uint32_t edged = static_cast<uint32_t>(_mm256_movemask_epi8(with_edge)) & 0x22222222u;
+      const uint32_t low = (doubtful | edged) & 0xFFFFu, high = (doubtful | edged) >> 16;
+      if (low != 0)
+        edges += test_doubtful(r, i, c, _mm256_castsi256_si128(own), _mm256_castsi256_si128(right),
+                               _mm256_castsi256_si128(lower), low);
+      if (high != 0)
+        edges += test_doubtful(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
+                               _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
+    }
+  }
+  return edges + sse2_interior_row(ws, y, row, below, i, last, lim);
+}
+#endif
+
+// wide: in test_rows_avx2 (the AVX2 build of the rows).
+template <bool wide, typename T>
 uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below, int32_t last,
                       const edge_limits& lim) {
 #if TOPOGRID_USE_ARM_SIMD32
   return packed_interior_row(ws, y, row, below, last, lim);
 #else
+#if TOPOGRID_EDGE_AVX2
+  if constexpr (wide && sizeof(T) == 2) return avx2_interior_row(ws, y, row, below, last, lim);
+#endif
 #if TOPOGRID_EDGE_SSE2
-  if constexpr (sizeof(T) == 2) return sse2_interior_row(ws, y, row, below, last, lim);
+  if constexpr (sizeof(T) == 2) return sse2_interior_row(ws, y, row, below, 0, last, lim);
 #endif
   return plain_interior_row(ws, y, row, below, 0, last, lim);
 #endif
 }
 
 // One row of the box; `below` is null on its last row.
-template <typename T>
+template <bool wide, typename T>
 uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   cell<T>* row = &ws.at(ws.box.x0, y);
   const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
@@ -400,7 +455,7 @@ uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   uint32_t edges = 0;
   int32_t i = 0;
   if (below && !lim.egvg) {
-    edges = interior_row(ws, y, row, below, last, lim);
+    edges = interior_row<wide>(ws, y, row, below, last, lim);
     i = last;
   }
   for (; i <= last; ++i) {
@@ -413,17 +468,17 @@ uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   return edges;
 }
 
-template <typename T>
+template <bool wide, typename T>
 uint32_t test_rows(workspace<T>& ws, const edge_limits& lim) {
   uint32_t edges = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row(ws, y, lim);
+  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row<wide>(ws, y, lim);
   return edges;
 }
 
 #if TOPOGRID_EDGE_AVX2
 __attribute__((target("avx2,bmi,bmi2"), flatten)) uint32_t test_rows_avx2(workspace<int16_t>& ws,
                                                                           const edge_limits& lim) {
-  return test_rows(ws, lim);
+  return test_rows<true>(ws, lim);
 }
 #endif
 
@@ -448,10 +503,10 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
       lim.egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
 #if TOPOGRID_EDGE_AVX2
-  if constexpr (sizeof(T) == 2) edges = sse2::use_avx2() ? test_rows_avx2(ws, lim) : test_rows(ws, lim);
+  if constexpr (sizeof(T) == 2) edges = sse2::use_avx2() ? test_rows_avx2(ws, lim) : test_rows<false>(ws, lim);
   else
 #endif
-    edges = test_rows(ws, lim);
+    edges = test_rows<false>(ws, lim);
   ws.edges = edges;
   ws.stage = 5;
   return status::ok;
