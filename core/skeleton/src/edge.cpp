@@ -271,8 +271,8 @@ struct sse2_row {
 // neighbours': the jumps, the direction, the average pixel (passage_fits) and whether it lies in
 // the box in vector lanes, the rest pixel by pixel. Sets or clears their flag::edge; returns
 // the edges found.
-TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int16_t>* c, __m128i own,
-                                         __m128i right, __m128i lower, uint32_t doubtful) {
+TOPOGRID_ALWAYS_INLINE uint32_t doubtful_pixels(const sse2_row& r, int32_t i, cell<int16_t>* c, __m128i own,
+                                                __m128i right, __m128i lower, uint32_t doubtful) {
   // jump2: 0 to a neighbour without a vector (dx none, in the high half after the shift)
   const __m128i none_dx = _mm_set1_epi32(INT32_MIN);
   const __m128i mr2 =
@@ -314,6 +314,12 @@ TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int1
     edges += edge ? 1u : 0u;
   }
   return edges;
+}
+
+// Out of line, so that the row loops keep their registers for the pixels that fail (most).
+TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int16_t>* c, __m128i own,
+                                         __m128i right, __m128i lower, uint32_t doubtful) {
+  return doubtful_pixels(r, i, c, own, right, lower, doubtful);
 }
 
 // plain_interior_row in int16 mode on SSE2 hosts, four pixels c[0..3] at a time: their words
@@ -388,6 +394,15 @@ uint32_t sse2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t
 #endif
 
 #if TOPOGRID_EDGE_AVX2
+// test_doubtful compiled for AVX2 (VEX forms). The row loop below leaves the upper halves of the
+// 256-bit registers in use, and legacy SSE code run in that state pays for every instruction
+// (measured: step 5 on maze-4000 took 3.3 times as long calling the SSE2 test_doubtful).
+TOPOGRID_AVX2 TOPOGRID_NOINLINE uint32_t test_doubtful_avx2(const sse2_row& r, int32_t i, cell<int16_t>* c,
+                                                            __m128i own, __m128i right, __m128i lower,
+                                                            uint32_t doubtful) {
+  return doubtful_pixels(r, i, c, own, right, lower, doubtful);
+}
+
 // sse2_interior_row's test eight pixels at a time in 256-bit lanes: their words, their right
 // neighbours' and their lower ones' gathered straight from the cells (avx2::cell_words8), the
 // same jump norms against M^2 and edge bits; each half of eight that holds doubtful or edge
@@ -418,11 +433,11 @@ TOPOGRID_AVX2 uint32_t avx2_interior_row(const workspace<int16_t>& ws, int32_t y
       const uint32_t edged = static_cast<uint32_t>(_mm256_movemask_epi8(with_edge)) & 0x22222222u;
       const uint32_t low = (doubtful | edged) & 0xFFFFu, high = (doubtful | edged) >> 16;
       if (low != 0)
-        edges += test_doubtful(r, i, c, _mm256_castsi256_si128(own), _mm256_castsi256_si128(right),
-                               _mm256_castsi256_si128(lower), low);
+        edges += test_doubtful_avx2(r, i, c, _mm256_castsi256_si128(own), _mm256_castsi256_si128(right),
+                                    _mm256_castsi256_si128(lower), low);
       if (high != 0)
-        edges += test_doubtful(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
-                               _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
+        edges += test_doubtful_avx2(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
+                                    _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
     }
   }
   return edges + sse2_interior_row(ws, y, row, below, i, last, lim);
