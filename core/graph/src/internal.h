@@ -302,11 +302,20 @@ class builder {
   void plane_set(uint32_t bit) { plane()[bit >> 5] |= 1u << (bit & 31u); }
   void plane_unset(uint32_t bit) { plane()[bit >> 5] &= ~(1u << (bit & 31u)); }
   void plane_toggle(uint32_t bit) { plane()[bit >> 5] ^= 1u << (bit & 31u); }
-  // The plane's bits from `bit` on, in the low bits (at least 32 of them) of the row `w` points
-  // into (plane_row_bits_ is a multiple of 32, so every row's window shares `bit`'s shift).
+  // The plane's bits from `bit` on, in the low bits (at least 25 of them) of the row `w` points
+  // into (plane_row_bits_ is a multiple of 32, so every row's window shares `bit`'s shift). On a
+  // little-endian host the plane's bit i is bit i % 8 of byte i / 8, so one unaligned load from
+  // that byte replaces two words and three shifts (the floods and the contours take 8 windows
+  // per skeleton pixel); its 4 bytes end inside w[1], which the row's spare word guarantees.
   static uint32_t plane_window(const uint32_t* w, uint32_t bit) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    uint32_t v;
+    __builtin_memcpy(&v, reinterpret_cast<const unsigned char*>(w) + ((bit >> 3) & 3u), sizeof v);
+    return v >> (bit & 7u);
+#else
     const uint32_t s = bit & 31u;
     return (w[0] >> s) | ((w[1] << 1) << (31u - s));
+#endif
   }
   // The 8 neighbours of the pixel at `bit` whose bits are set, one bit each in n8 order.
   uint32_t plane_neighbours(uint32_t bit) const {
