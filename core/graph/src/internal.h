@@ -302,28 +302,44 @@ class builder {
   void plane_set(uint32_t bit) { plane()[bit >> 5] |= 1u << (bit & 31u); }
   void plane_unset(uint32_t bit) { plane()[bit >> 5] &= ~(1u << (bit & 31u)); }
   void plane_toggle(uint32_t bit) { plane()[bit >> 5] ^= 1u << (bit & 31u); }
-  // The plane's bits from `bit` on, in the low bits (at least 25 of them) of the row `w` points
-  // into (plane_row_bits_ is a multiple of 32, so every row's window shares `bit`'s shift). On a
-  // little-endian host the plane's bit i is bit i % 8 of byte i / 8, so one unaligned load from
-  // that byte replaces two words and three shifts (the floods and the contours take 8 windows
-  // per skeleton pixel); its 4 bytes end inside w[1], which the row's spare word guarantees.
+  // The plane's bits from `bit` on, in the low bits (at least 32 of them) of the row `w` points
+  // into (plane_row_bits_ is a multiple of 32, so every row's window shares `bit`'s shift).
   static uint32_t plane_window(const uint32_t* w, uint32_t bit) {
-#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
-    uint32_t v;
-    __builtin_memcpy(&v, reinterpret_cast<const unsigned char*>(w) + ((bit >> 3) & 3u), sizeof v);
-    return v >> (bit & 7u);
-#else
     const uint32_t s = bit & 31u;
     return (w[0] >> s) | ((w[1] << 1) << (31u - s));
+  }
+  // The bits from `bit` on, in the low bits (at least 25 of them), of the plane row `words`
+  // words after bit's own (a multiple of the row's stride). On a little-endian host the plane's
+  // bit i is bit i % 8 of byte i / 8, so a row takes one unaligned load from that byte (its 4
+  // bytes end inside the word after the bit's, the row's spare word at the last) instead of
+  // plane_window's two words and three shifts: the floods and the contours take 8 rows per
+  // skeleton pixel.
+  static uint32_t plane_row(const uint32_t* plane, ptrdiff_t words, uint32_t bit) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    uint32_t v;
+    __builtin_memcpy(&v, reinterpret_cast<const unsigned char*>(plane + words) + (bit >> 3), sizeof v);
+    return v >> (bit & 7u);
+#else
+    return plane_window(plane + words + (bit >> 5), bit);
 #endif
+  }
+  // `width` bits from `bit` on of each of `rows` rows from `first_row` rows below bit's own (rows
+  // of `stride` words), row first_row + r in byte r.
+  template <int first_row, int rows, uint32_t width>
+  static uint64_t plane_rows(const uint32_t* plane, ptrdiff_t stride, uint32_t bit) {
+    static_assert(width <= 8u && rows <= 8, "a row's bits fill at most its byte");
+    uint64_t out = 0;
+    for (int r = 0; r < rows; ++r)
+      out |= uint64_t(plane_row(plane, (first_row + r) * stride, bit) & ((1u << width) - 1u)) << (8 * r);
+    return out;
   }
   // The 8 neighbours of the pixel at `bit` whose bits are set, one bit each in n8 order.
   uint32_t plane_neighbours(uint32_t bit) const {
-    const uint32_t b = bit - 1u, stride = plane_row_bits_ >> 5;
-    const uint32_t* w = plane() + (b >> 5);
-    const uint32_t top = plane_window(w - stride, b) & 7u;
-    const uint32_t mid = plane_window(w, b);
-    const uint32_t bottom = plane_window(w + stride, b) & 7u;
+    const uint32_t b = bit - 1u;
+    const ptrdiff_t stride = ptrdiff_t(plane_row_bits_ >> 5);
+    const uint32_t top = plane_row(plane(), -stride, b) & 7u;
+    const uint32_t mid = plane_row(plane(), 0, b);
+    const uint32_t bottom = plane_row(plane(), stride, b) & 7u;
     return top | (mid & 1u) << 3 | (mid & 4u) << 2 | bottom << 5;
   }
   bool make_plane();
@@ -347,7 +363,8 @@ class builder {
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
-  void plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const;
+  static uint64_t plane_block(const uint32_t* plane, ptrdiff_t stride, uint32_t bit);
+  static bool block_vertex(uint64_t block, bool& wide);
   static uint32_t popcount16(uint32_t v);
   void detect_vertices();
 

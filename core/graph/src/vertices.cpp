@@ -15,10 +15,6 @@ namespace {
 constexpr int8_t ring_dx[16] = {-2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1, -2, -2, -2, -2};
 constexpr int8_t ring_dy[16] = {-2, -2, -2, -2, -2, -1, 0, 1, 2, 2, 2, 2, 2, 1, 0, -1};
 
-// Five bits in reverse order.
-constexpr uint8_t reversed5[32] = {0, 16, 8, 24, 4, 20, 12, 28, 2, 18, 10, 26, 6, 22, 14, 30,
-                                   1, 17, 9, 25, 5, 21, 13, 29, 3, 19, 11, 27, 7, 23, 15, 31};
-
 }  // namespace
 
 // Skeleton bits of the 16 contour pixels (bit k = ring_dx/dy[k]) and of the 8 neighbours
@@ -54,20 +50,30 @@ void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& r
     if (skeleton(x + n8_dx[k], y + n8_dy[k])) n8 |= 1u << k;
 }
 
-// The same from the plane (bits of the kept pixels), five rows of five bits around the pixel.
+// The 5x5 block around the pixel at `bit` from the plane (bits of the kept pixels): row y - 2 + r
+// in byte r, column x - 2 + c at bit c of it.
 template <typename T>
-void builder<T>::plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const {
-  const uint32_t b = bit - 2u, stride = plane_row_bits_ >> 5;
-  const uint32_t* w = plane() + (b >> 5);
-  const uint32_t r0 = plane_window(w - 2 * static_cast<size_t>(stride), b) & 31u;
-  const uint32_t r1 = plane_window(w - stride, b) & 31u;
-  const uint32_t r2 = plane_window(w, b) & 31u;
-  const uint32_t r3 = plane_window(w + stride, b) & 31u;
-  const uint32_t r4 = plane_window(w + 2 * static_cast<size_t>(stride), b) & 31u;
-  // Row y + 2 runs from x + 2 to x - 2 along the contour: its five bits reversed.
-  ring = r0 | (r1 >> 4) << 5 | (r2 >> 4) << 6 | (r3 >> 4) << 7 | uint32_t(reversed5[r4]) << 8 | (r3 & 1u) << 13 |
-         (r2 & 1u) << 14 | (r1 & 1u) << 15;
-  n8 = (r1 >> 1 & 7u) | (r2 >> 1 & 1u) << 3 | (r2 >> 3 & 1u) << 4 | (r3 >> 1 & 7u) << 5;
+uint64_t builder<T>::plane_block(const uint32_t* plane, ptrdiff_t stride, uint32_t bit) {
+  return plane_rows<-2, 5, 5>(plane, stride, bit - 2u);
+}
+
+// Step 7's test on such a block: true when the pixel is a vertex by its contour (not exactly two
+// runs), and `wide` when it and its kept neighbours are (7 or 8 of them kept). The runs are
+// counted by their ends, without ordering the 16 bits around the pixel: along a closed contour
+// every run has two ends, so there are two runs exactly when 4 of its 16 steps join a kept and a
+// free pixel. The steps are those along rows 0 and 4 (bits 0-3 of bytes 0 and 4 after the xor
+// with the block shifted by a column) and down columns 0 and 4 (bits 0 and 4 of bytes 0-3 after
+// the xor with the block shifted by a row; one multiplication sums those eight bits into bits
+// 28-31, every partial sum staying below 16).
+template <typename T>
+bool builder<T>::block_vertex(uint64_t block, bool& wide) {
+  const uint64_t across = block ^ (block >> 1);
+  const uint32_t down = static_cast<uint32_t>(block ^ (block >> 8)) & 0x11111111u;
+  const uint32_t steps = uint32_t(bit_counts.n[(across & 0x0Fu) | ((across >> 28) & 0xF0u)]) + ((down * 0x11111111u) >> 28);
+  // The 8 neighbours: bits 1-3 of bytes 1 and 3, bits 1 and 3 of byte 2. At most one of them free.
+  const uint32_t free_neighbours = ~static_cast<uint32_t>(block) & 0x0E0A0E00u;
+  wide = (free_neighbours & (free_neighbours - 1u)) == 0;
+  return steps != 4u;
 }
 
 template <typename T>
@@ -112,15 +118,33 @@ void builder<T>::detect_vertices() {
       vertices[b >> 5] |= 1u << (b & 31u);
     }
   };
-  for (uint32_t i = 0; i < edge_list_count_; ++i) {
-    prefetch_listed(i);
-    const int32_t x = list_[i].x, y = list_[i].y;
-    const uint32_t b = plane_bit(x, y);
-    if (!plane_has(b)) continue;
-    set(x, y, flag::graph_keep);
-    uint32_t ring = 0, n8 = 0;
-    plane_around(b, ring, n8);
-    detect(x, y, ring, n8, mark);
+  // The fields the loop reads, in locals: its stores to the cells could alias them, and the
+  // compiler reloaded them for every pixel.
+  const graph_pixel* const list = list_;
+  const uint32_t count = edge_list_count_;
+  const uint32_t* const kept = plane();
+  const uint32_t row_bits = plane_row_bits_;
+  const ptrdiff_t stride = ptrdiff_t(row_bits >> 5);
+  const uint32_t origin_bit = plane_bit(0, 0);  // (x, y)'s bit is origin_bit + y row_bits + x (mod 2^32)
+  const grid_view v = view();
+  for (uint32_t i = 0; i < count; ++i) {
+    if (prefetch_cells && i + prefetch_list_entries < count) {  // as prefetch_listed
+      const graph_pixel p = list[i + prefetch_list_entries];
+      __builtin_prefetch(v.cells + (ptrdiff_t(p.y) * v.width + p.x), 1);
+    }
+    const int32_t x = list[i].x, y = list[i].y;
+    const uint32_t b = origin_bit + static_cast<uint32_t>(y) * row_bits + static_cast<uint32_t>(x);
+    if (!((kept[b >> 5] >> (b & 31u)) & 1u)) continue;
+    cell<T>& c = v.cells[ptrdiff_t(y) * v.width + x];
+    c.flags = static_cast<flags_t>(c.flags | flag::graph_keep);
+    const uint64_t block = plane_block(kept, stride, b);
+    bool wide = false;
+    if (block_vertex(block, wide)) mark(x, y);
+    if (wide) {
+      mark(x, y);
+      for (int k = 0; k < 8; ++k)
+        if ((block >> (8 * (2 + n8_dy[k]) + 2 + n8_dx[k])) & 1u) mark(x + n8_dx[k], y + n8_dy[k]);
+    }
   }
   plane_on_ = false;  // the vertex plane stays for step 8's collection
 }
