@@ -103,13 +103,41 @@ bool builder<T>::make_plane() {
 template <typename T>
 void builder<T>::load_plane() {
   uint32_t* const w = plane();
-  for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] = 0;
+  const uint32_t n = plane_words();
+  for (uint32_t i = 0; i < n; ++i) w[i] = 0;
   toggle_plane();
+  if (vertex_plane_on_) {
+    uint32_t* const saved = vertex_plane();
+    for (uint32_t i = 0; i < n; ++i) saved[i] = w[i];
+  }
+}
+
+// The floods of keep_components leave the plane clear (each listed pixel's bit went with the
+// flood that took it or started from it), so the listed pixels' bits come back from the copy
+// load_plane kept in the vertex plane's room (free until step 7), one pass of words, or else by
+// toggling them.
+template <typename T>
+void builder<T>::reload_plane() {
+  if (!vertex_plane_on_) {
+    toggle_plane();
+    return;
+  }
+  uint32_t* const w = plane();
+  const uint32_t* const saved = vertex_plane();
+  for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] = saved[i];
 }
 
 template <typename T>
 void builder<T>::toggle_plane() {
-  for (uint32_t i = 0; i < edge_list_count_; ++i) plane_toggle(plane_bit(list_[i].x, list_[i].y));
+  // In locals: the stores to the plane's words could alias the builder's fields.
+  uint32_t* const w = plane();
+  const graph_pixel* const list = list_;
+  const uint32_t count = edge_list_count_, row_bits = plane_row_bits_;
+  const uint32_t origin_bit = plane_bit(0, 0);  // (x, y)'s bit is origin_bit + y row_bits + x (mod 2^32)
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint32_t b = origin_bit + static_cast<uint32_t>(list[i].y) * row_bits + list[i].x;
+    w[b >> 5] ^= 1u << (b & 31u);
+  }
 }
 
 // fill over the plane's set bits, clearing them: the same pixels in the same order (the plane's
@@ -195,7 +223,7 @@ void builder<T>::keep_components() {
     scan(ws_.box, 0, flag::edge | flag::graph_mark, flag::edge,
          [&](int32_t x, int32_t y, cell<T>&) { component_at(x, y, fill<flag::graph_mark, false>(x, y)); });
   }
-  if (all && plane_on_) load_plane();
+  if (all && plane_on_) reload_plane();
   if (all || best_x < 0) return;
   // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
   // takes the keep bit, and fills clear it again from the other components, which are smaller
@@ -205,7 +233,7 @@ void builder<T>::keep_components() {
   const uint32_t others = edge_list_count_ - best.pixels;
   if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
     if (plane_on_)
-      load_plane();
+      reload_plane();
     else
       for (uint32_t i = 0; i < edge_list_count_; ++i) set(list_[i].x, list_[i].y, flag::graph_keep);
     const uint32_t best_key = key(best_x, best_y);
@@ -221,9 +249,16 @@ void builder<T>::keep_components() {
     return;
   }
   if (plane_on_) {
-    load_plane();
+    reload_plane();
     res_.kept_pixels = plane_fill(best_x, best_y).pixels;
-    toggle_plane();  // set: the pixels the flood took
+    // Set: the pixels the flood took, the ones the copy has and the plane lost.
+    if (vertex_plane_on_) {
+      uint32_t* const w = plane();
+      const uint32_t* const saved = vertex_plane();
+      for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] ^= saved[i];
+    } else {
+      toggle_plane();
+    }
     return;
   }
   res_.kept_pixels = fill<flag::graph_keep, false>(best_x, best_y).pixels;

@@ -343,8 +343,10 @@ class builder {
     return top | (mid & 1u) << 3 | (mid & 4u) << 2 | bottom << 5;
   }
   bool make_plane();
-  // Clears the plane, then sets the bits of the listed pixels.
+  // Clears the plane, then sets the bits of the listed pixels (and copies it to the vertex
+  // plane's room, when there is one); reload_plane sets them again in the clear plane.
   void load_plane();
+  void reload_plane();
   // Flips the bits of the listed pixels.
   void toggle_plane();
 
