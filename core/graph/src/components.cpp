@@ -11,8 +11,9 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 }  // namespace
 
 // The breadth-first flood of fill and plane_fill from (sx, sy): neighbours(item) gives the 8
-// neighbours (n8 order) it takes from the item popped, take(x, y, k) marks one it pushes (k < 0:
-// the start, else the popped pixel's neighbour k) and returns what the item keeps in `parent`
+// neighbours (n8 order) it takes from the item popped, take(x, y, k, from) marks one it pushes
+// (k < 0: the start, else neighbour k of the item `from` popped) and returns what the item keeps
+// in `parent`
 // (unused by step 6's floods otherwise). The queue is a ring: it only holds the front
 // of the fill. If the ring is full, the pixels it cannot take stay unmarked (they will look like
 // another component) and the result is marked truncated. The ring wraps by a compare, not a
@@ -25,17 +26,17 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
   const uint32_t cap = pools_.max_queue;
   const int32_t origin_x = ws_.origin_x, origin_y = ws_.origin_y;
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
-  auto push = [&](int32_t x, int32_t y, int k) {
+  auto push = [&](int32_t x, int32_t y, int k, const graph_queue_item& from) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
-    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), take(x, y, k)};
+    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), take(x, y, k, from)};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
     if (size > peak) peak = size;
   };
-  push(sx, sy, -1);
+  push(sx, sy, -1, graph_queue_item{0, 0, 0});
   while (size != 0) {
     const graph_queue_item it = q[head];
     head = head + 1u == cap ? 0u : head + 1u;
@@ -47,7 +48,7 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
     if (d2 < comp.nearest2) comp.nearest2 = d2;
     for (uint32_t m = neighbours(it); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
-      push(it.x + n8_dx[k], it.y + n8_dy[k], k);
+      push(it.x + n8_dx[k], it.y + n8_dy[k], k, it);
     }
   }
   note_queue(peak);
@@ -74,7 +75,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
     return clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
                  : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
   };
-  auto take = [&](int32_t x, int32_t y, int k) {
+  auto take = [&](int32_t x, int32_t y, int k, const graph_queue_item&) {
     cell<T>& c = k >= 0 && inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(y) * v.width + x];
     c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
     return 0u;
@@ -145,17 +146,19 @@ void builder<T>::toggle_plane() {
 // sets or clears the cell's), the same queue and truncation. The cells are not touched.
 template <typename T>
 typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
-  uint32_t offset[8];  // bit offset of neighbour k
-  for (int k = 0; k < 8; ++k)
-    offset[k] = static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(plane_row_bits_) + n8_dx[k]);
-  uint32_t here = 0;  // the bit of the pixel popped, kept in its item
-  auto neighbours = [&](const graph_queue_item& it) {
-    here = it.parent;
-    return plane_neighbours(here);
-  };
-  auto take = [&](int32_t x, int32_t y, int k) {
-    const uint32_t b = k < 0 ? plane_bit(x, y) : here + offset[k];
-    plane_unset(b);
+  // The plane and its geometry copied into the lambdas: read through the builder, they were
+  // reloaded after every store of the flood (which could alias the builder's fields), and the
+  // popped pixel's bit passed through memory.
+  uint32_t* const words = plane();
+  const uint32_t row_bits = plane_row_bits_;
+  const ptrdiff_t stride = ptrdiff_t(row_bits >> 5);
+  const uint32_t start = plane_bit(sx, sy);
+  // The bit of the pixel popped is kept in its item.
+  auto neighbours = [words, stride](const graph_queue_item& it) { return plane_neighbours(words, stride, it.parent); };
+  auto take = [words, row_bits, start](int32_t, int32_t, int k, const graph_queue_item& from) {
+    const uint32_t b =
+        k < 0 ? start : from.parent + static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(row_bits) + n8_dx[k]);
+    words[b >> 5] &= ~(1u << (b & 31u));
     return b;
   };
   return flood(sx, sy, neighbours, take);

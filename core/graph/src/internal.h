@@ -334,12 +334,11 @@ class builder {
     return out;
   }
   // The 8 neighbours of the pixel at `bit` whose bits are set, one bit each in n8 order.
-  uint32_t plane_neighbours(uint32_t bit) const {
+  static uint32_t plane_neighbours(const uint32_t* plane, ptrdiff_t stride, uint32_t bit) {
     const uint32_t b = bit - 1u;
-    const ptrdiff_t stride = ptrdiff_t(plane_row_bits_ >> 5);
-    const uint32_t top = plane_row(plane(), -stride, b) & 7u;
-    const uint32_t mid = plane_row(plane(), 0, b);
-    const uint32_t bottom = plane_row(plane(), stride, b) & 7u;
+    const uint32_t top = plane_row(plane, -stride, b) & 7u;
+    const uint32_t mid = plane_row(plane, 0, b);
+    const uint32_t bottom = plane_row(plane, stride, b) & 7u;
     return top | (mid & 1u) << 3 | (mid & 4u) << 2 | bottom << 5;
   }
   bool make_plane();
