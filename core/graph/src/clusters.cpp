@@ -175,6 +175,8 @@ void builder<T>::cluster_vertices() {
     ++pools_.vertices[e[i].link].pixel_count;
   }
   uint32_t total = n;
+  // Whether a centre lies on another cluster's vertex pixel or on another centre (see sort_lookup).
+  bool shared_key = false;
   for (uint32_t c = 0; c < clusters; ++c) {
     graph_vertex& v = pools_.vertices[c];
     const graph_cluster_work& w = pools_.clusters[c];
@@ -185,6 +187,10 @@ void builder<T>::cluster_vertices() {
     const int32_t cy = static_cast<int32_t>(round_div_u64(sy, v.pixel_count));
     // The centre belongs to its cluster (paper): a vertex pixel with a zone, findable by key.
     if (total < pools_.max_vertex_pixels) {
+      if (flags(cx, cy) & flag::graph_vertex) {  // a vertex pixel or an earlier centre
+        const uint32_t i = find_key(key(cx, cy), n);
+        if (i == none_id || e[i].link != c) shared_key = true;
+      }
       e[total++] = graph_vertex_pixel{key(cx, cy), c};
       set(cx, cy, flag::graph_vertex);
       mark_zone(cx, cy);
@@ -216,8 +222,39 @@ void builder<T>::cluster_vertices() {
     w.spare = 0;
   }
   lookup_count_ = total;
-  sort_by_key(e, total);
+  sort_lookup(n, total, shared_key);
   res_.vertex_pixels_used = total;
+}
+
+// Sorts cluster_at's entries by key: the first n (the vertex pixels) are in raster order already,
+// so only the centres after them are sorted, then merged in from the back, held in the edges pool
+// (free in step 8; an edge's a and b take an entry's key and link). Equal keys are then entries
+// alike (a centre on one of its own cluster's pixels), in whatever order. When a key is shared by
+// two clusters (shared_key), the order sort_by_key gives them decides which one cluster_at finds
+// first, so that sort runs on all of them, as it does when the edges pool cannot hold the centres.
+template <typename T>
+void builder<T>::sort_lookup(uint32_t n, uint32_t total, bool shared_key) {
+  graph_vertex_pixel* const e = pools_.vertex_pixels;
+  const uint32_t m = total - n;
+  if (shared_key || m > pools_.max_edges) {
+    sort_by_key(e, total);
+    return;
+  }
+  sort_by_key(e + n, m);
+  graph_edge* const held = pools_.edges;
+  for (uint32_t j = 0; j < m; ++j) {
+    held[j].a = e[n + j].key;
+    held[j].b = e[n + j].link;
+  }
+  uint32_t i = n, j = m, k = total;
+  while (j > 0) {
+    if (i > 0 && e[i - 1u].key > held[j - 1u].a) {
+      e[--k] = e[--i];
+    } else {
+      --j;
+      e[--k] = graph_vertex_pixel{held[j].a, held[j].b};
+    }
+  }
 }
 
 // Cluster of a vertex or zone pixel (zone pixels lie at L1 1 from a vertex pixel or centre).

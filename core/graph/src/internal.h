@@ -373,6 +373,7 @@ class builder {
   uint32_t find_key(uint32_t k, uint32_t n) const;
   void mark_zone(int32_t x, int32_t y);
   void cluster_vertices();
+  void sort_lookup(uint32_t n, uint32_t total, bool shared_key);
   // Cluster of a vertex or zone pixel (used by step 9).
   uint32_t cluster_at(int32_t x, int32_t y) const;
 
