@@ -12,6 +12,20 @@
 
 #include "topogrid/graph.h"
 
+// x86-64 hosts skip the cells without the bits a scan looks for eight at a time in int16 mode with
+// SSE2, their baseline (sse2_scan_row); -DTOPOGRID_GRAPH_SSE2=0 selects the plain loop, which
+// every other target and mode uses.
+#if !defined(TOPOGRID_GRAPH_SSE2)
+#if defined(__SSE2__)
+#define TOPOGRID_GRAPH_SSE2 1
+#else
+#define TOPOGRID_GRAPH_SSE2 0
+#endif
+#endif
+#if TOPOGRID_GRAPH_SSE2
+#include <emmintrin.h>
+#endif
+
 namespace topogrid {
 namespace graph_detail {
 
@@ -61,6 +75,50 @@ inline uint32_t isqrt64(uint64_t v) {
 
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
+
+#if TOPOGRID_GRAPH_SSE2
+// The cells (bit k: cell k of eight) whose bytes of sse2_scan_row's or-ed vector are nonzero, for
+// v = those even bytes folded into 8 bits: bit j of v is byte j for even j, byte 7 + j for odd j.
+struct sse2_scan_table {
+  uint8_t cells[256];
+  constexpr sse2_scan_table() : cells() {
+    constexpr uint8_t cell_at_even[8] = {2, 5, 0, 3, 6, 1, 4, 7};  // byte 2i holds cell cell_at_even[i]
+    for (uint32_t v = 0; v < 256; ++v) {
+      uint32_t m = 0;
+      for (uint32_t j = 0; j < 8; ++j)
+        if ((v >> j) & 1u) m |= 1u << cell_at_even[(j % 2u == 0u ? j : 7u + j) / 2u];
+      cells[v] = static_cast<uint8_t>(m);
+    }
+  }
+};
+inline constexpr sse2_scan_table sse2_scan_cells{};
+
+// From column x of an int16 row on, eight cells at a time while eight remain up to x1: calls
+// visit(column) in order for the cells whose flags have one of `bits` (in their low byte), and
+// returns the first column left. Cell k of 48 bytes keeps its flags' low byte at byte 6k + 4:
+// bytes 4 and 10 of the first 16, 0, 6 and 12 of the next, 2, 8 and 14 of the last, so the three
+// masked there and or-ed hold the eight at distinct even bytes.
+template <typename Visit>
+inline int32_t sse2_scan_row(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, Visit visit) {
+  static_assert(sizeof(cell<int16_t>) == 6 && offsetof(cell<int16_t>, flags) == 4, "int16 cell layout");
+  const char b = static_cast<char>(bits);
+  const __m128i m0 = _mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0);
+  const __m128i m1 = _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0);
+  const __m128i m2 = _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0);
+  const __m128i zero = _mm_setzero_si128();
+  for (; x + 7 <= x1; x += 8) {
+    const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
+    const __m128i any = _mm_or_si128(_mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0),
+                                                  _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
+                                     _mm_and_si128(_mm_loadu_si128(p + 2), m2));
+    const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
+    if (hits == 0) continue;
+    for (uint32_t m = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu]; m != 0; m &= m - 1u)
+      visit(x + static_cast<int32_t>(lowest_bits.k[m]));
+  }
+  return x;
+}
+#endif
 
 template <typename T>
 class builder {
@@ -246,6 +304,10 @@ class builder {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
+#if TOPOGRID_GRAPH_SSE2
+      if constexpr (sizeof(T) == 2)
+        x = sse2_scan_row(row, x, x1, static_cast<uint8_t>(any), [&](int32_t cx) { visit(row[cx], cx, y); });
+#endif
       for (; x + 3 <= x1; x += 4) {
         if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
         for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
