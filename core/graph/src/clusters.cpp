@@ -100,9 +100,7 @@ void builder<T>::cluster_vertices() {
       const int32_t y = skeleton_box_.y0 - plane_margin + r;
       for (uint32_t i = 0; i < stride; ++i) {
         for (uint32_t w = row[i]; w != 0; w &= w - 1u) {
-          uint32_t low = 0;  // the lowest set bit, a byte at a time (lowest_bit's table)
-          while (!((w >> low) & 0xFFu)) low += 8u;
-          const uint32_t bit = low + static_cast<uint32_t>(lowest_bit(w >> low));
+          const uint32_t bit = lowest_set(w);
           const int32_t x = skeleton_box_.x0 - plane_margin + static_cast<int32_t>(32u * i + bit);
           collect(x, y, ws_.at(x, y));
         }

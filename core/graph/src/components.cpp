@@ -213,9 +213,17 @@ void builder<T>::keep_components() {
   // sets their keep bits in the cells as it visits them (one pass over those cells, not two).
   if (make_plane()) {
     load_plane();
-    for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const int32_t x = list_[i].x, y = list_[i].y;
-      if (plane_has(plane_bit(x, y))) component_at(x, y, plane_fill(x, y));
+    // The plane's bits lie in raster order, and the floods clear those they take, so each next
+    // component starts at the plane's first set bit: the words are read, not the list.
+    const uint32_t* const w = plane();
+    const int32_t x0 = skeleton_box_.x0 - plane_margin, y0 = skeleton_box_.y0 - plane_margin;
+    for (uint32_t i = 0, n = plane_words(); i < n; ++i) {
+      while (w[i] != 0) {
+        const uint32_t bit = 32u * i + lowest_set(w[i]);
+        const int32_t x = x0 + static_cast<int32_t>(bit % plane_row_bits_);
+        const int32_t y = y0 + static_cast<int32_t>(bit / plane_row_bits_);
+        component_at(x, y, plane_fill(x, y));
+      }
     }
   } else if (edge_list_complete_) {
     for (uint32_t i = 0; i < edge_list_count_; ++i) {

@@ -261,6 +261,12 @@ class builder {
   // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
   // call, and the floods take one per pixel they push).
   static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
+  // ... of a nonzero word, a byte at a time.
+  static uint32_t lowest_set(uint32_t w) {
+    uint32_t low = 0;
+    while (!((w >> low) & 0xFFu)) low += 8u;
+    return low + static_cast<uint32_t>(lowest_bit(w >> low));
+  }
 
   uint32_t clearance2(int32_t x, int32_t y) const { return clearance2_of(ws_.at(x, y)); }
   static uint32_t clearance2_of(const cell<T>& c) {
