@@ -195,20 +195,25 @@ void builder<T>::keep_components() {
       best_y = y;
     }
   };
+  // The list's count and the box in locals while the scan runs: as the builder's fields they were
+  // loaded and stored again for every edge pixel.
+  graph_pixel* const list = list_;
+  const uint32_t capacity = list != nullptr ? list_capacity_ : 0u;
+  uint32_t edges = 0;
+  zone_box box = skeleton_box_;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
-    if (list_ != nullptr && edge_list_count_ < list_capacity_)
-      list_[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
-    else
-      edge_list_complete_ = false;
-    if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
-    if (x > skeleton_box_.x1) skeleton_box_.x1 = x;
-    if (y < skeleton_box_.y0) skeleton_box_.y0 = y;
-    skeleton_box_.y1 = y;
-    if (all) {
-      cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
-      ++res_.kept_pixels;
-    }
+    if (edges < capacity) list[edges] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
+    ++edges;
+    box.x0 = x < box.x0 ? x : box.x0;
+    box.x1 = x > box.x1 ? x : box.x1;
+    if (y < box.y0) box.y0 = y;
+    box.y1 = y;
+    if (all) cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
   });
+  skeleton_box_ = box;
+  edge_list_count_ = edges < capacity ? edges : capacity;
+  edge_list_complete_ = list != nullptr && edges <= capacity;
+  if (all) res_.kept_pixels = edges;
   // With the plane, the floods below leave its bits set exactly on the kept pixels, and step 7
   // sets their keep bits in the cells as it visits them (one pass over those cells, not two).
   if (make_plane()) {
