@@ -154,7 +154,9 @@ typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
   const ptrdiff_t stride = ptrdiff_t(row_bits >> 5);
   const uint32_t start = plane_bit(sx, sy);
   // The bit of the pixel popped is kept in its item.
-  auto neighbours = [words, stride](const graph_queue_item& it) { return plane_neighbours(words, stride, it.parent); };
+  auto neighbours = [words, stride](const graph_queue_item& it) {
+    return plane_neighbours(words, stride, it.parent);
+  };
   auto take = [words, row_bits, start](int32_t, int32_t, int k, const graph_queue_item& from) {
     const uint32_t b =
         k < 0 ? start : from.parent + static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(row_bits) + n8_dx[k]);

@@ -108,9 +108,9 @@ inline int32_t sse2_scan_row(const cell<int16_t>* row, int32_t x, int32_t x1, ui
   const __m128i zero = _mm_setzero_si128();
   for (; x + 7 <= x1; x += 8) {
     const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
-    const __m128i any = _mm_or_si128(_mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0),
-                                                  _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
-                                     _mm_and_si128(_mm_loadu_si128(p + 2), m2));
+    const __m128i any = _mm_or_si128(
+        _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0), _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
+        _mm_and_si128(_mm_loadu_si128(p + 2), m2));
     const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
     if (hits == 0) continue;
     for (uint32_t m = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu]; m != 0; m &= m - 1u)

@@ -69,7 +69,8 @@ template <typename T>
 bool builder<T>::block_vertex(uint64_t block, bool& wide) {
   const uint64_t across = block ^ (block >> 1);
   const uint32_t down = static_cast<uint32_t>(block ^ (block >> 8)) & 0x11111111u;
-  const uint32_t steps = uint32_t(bit_counts.n[(across & 0x0Fu) | ((across >> 28) & 0xF0u)]) + ((down * 0x11111111u) >> 28);
+  const uint32_t steps =
+      uint32_t(bit_counts.n[(across & 0x0Fu) | ((across >> 28) & 0xF0u)]) + ((down * 0x11111111u) >> 28);
   // The 8 neighbours: bits 1-3 of bytes 1 and 3, bits 1 and 3 of byte 2. At most one of them free.
   const uint32_t free_neighbours = ~static_cast<uint32_t>(block) & 0x0E0A0E00u;
   wide = (free_neighbours & (free_neighbours - 1u)) == 0;
