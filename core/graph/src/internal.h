@@ -348,7 +348,26 @@ class builder {
     }
   }
   void clear_bits(uint8_t bits) {
-    scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+    if (!edge_list_complete_) {
+      scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+      return;
+    }
+    // scan_skeleton's pass, its prefetch test out of the loop (the run's last pass over the list).
+    const graph_pixel* const list = list_;
+    const uint32_t count = edge_list_count_;
+    const grid_view v = view();
+    auto clear = [&](const graph_pixel& p) {
+      cell<T>& c = v.cells[ptrdiff_t(p.y) * v.width + p.x];
+      clear_and_select(c, bits, 0, 1);
+    };
+    uint32_t i = 0;
+    if (prefetch_cells)
+      for (; i + prefetch_list_entries < count; ++i) {
+        const graph_pixel p = list[i + prefetch_list_entries];
+        __builtin_prefetch(v.cells + (ptrdiff_t(p.y) * v.width + p.x), 1);
+        clear(list[i]);
+      }
+    for (; i < count; ++i) clear(list[i]);
   }
 
   void note_queue(uint32_t n) {
