@@ -347,27 +347,32 @@ class builder {
       __builtin_prefetch(&ws_.at(p.x, p.y), 1);
     }
   }
-  void clear_bits(uint8_t bits) {
-    if (!edge_list_complete_) {
-      scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
-      return;
-    }
-    // scan_skeleton's pass, its prefetch test out of the loop (the run's last pass over the list).
+  // f(entry) for each entry of step 6's list in order, the cell prefetch_list_entries entries
+  // ahead prefetched as prefetch_listed does, its bound test out of the loop, and the list in
+  // locals (f's stores to the cells could alias the builder's fields).
+  template <typename F>
+  void for_listed(F f) const {
     const graph_pixel* const list = list_;
     const uint32_t count = edge_list_count_;
     const grid_view v = view();
-    auto clear = [&](const graph_pixel& p) {
-      cell<T>& c = v.cells[ptrdiff_t(p.y) * v.width + p.x];
-      clear_and_select(c, bits, 0, 1);
-    };
     uint32_t i = 0;
     if (prefetch_cells)
       for (; i + prefetch_list_entries < count; ++i) {
         const graph_pixel p = list[i + prefetch_list_entries];
         __builtin_prefetch(v.cells + (ptrdiff_t(p.y) * v.width + p.x), 1);
-        clear(list[i]);
+        f(list[i]);
       }
-    for (; i < count; ++i) clear(list[i]);
+    for (; i < count; ++i) f(list[i]);
+  }
+  void clear_bits(uint8_t bits) {
+    if (!edge_list_complete_) {
+      scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+      return;
+    }
+    const grid_view v = view();
+    for_listed([&](const graph_pixel& p) {
+      clear_and_select(v.cells[ptrdiff_t(p.y) * v.width + p.x], bits, 0, 1);  // selects no cell
+    });
   }
 
   void note_queue(uint32_t n) {

@@ -121,21 +121,15 @@ void builder<T>::detect_vertices() {
   };
   // The fields the loop reads, in locals: its stores to the cells could alias them, and the
   // compiler reloaded them for every pixel.
-  const graph_pixel* const list = list_;
-  const uint32_t count = edge_list_count_;
   const uint32_t* const kept = plane();
   const uint32_t row_bits = plane_row_bits_;
   const ptrdiff_t stride = ptrdiff_t(row_bits >> 5);
   const uint32_t origin_bit = plane_bit(0, 0);  // (x, y)'s bit is origin_bit + y row_bits + x (mod 2^32)
   const grid_view v = view();
-  for (uint32_t i = 0; i < count; ++i) {
-    if (prefetch_cells && i + prefetch_list_entries < count) {  // as prefetch_listed
-      const graph_pixel p = list[i + prefetch_list_entries];
-      __builtin_prefetch(v.cells + (ptrdiff_t(p.y) * v.width + p.x), 1);
-    }
-    const int32_t x = list[i].x, y = list[i].y;
+  auto visit = [&](const graph_pixel& p) {
+    const int32_t x = p.x, y = p.y;
     const uint32_t b = origin_bit + static_cast<uint32_t>(y) * row_bits + static_cast<uint32_t>(x);
-    if (!((kept[b >> 5] >> (b & 31u)) & 1u)) continue;
+    if (!((kept[b >> 5] >> (b & 31u)) & 1u)) return;
     cell<T>& c = v.cells[ptrdiff_t(y) * v.width + x];
     c.flags = static_cast<flags_t>(c.flags | flag::graph_keep);
     const uint64_t block = plane_block(kept, stride, b);
@@ -146,7 +140,8 @@ void builder<T>::detect_vertices() {
       for (int k = 0; k < 8; ++k)
         if ((block >> (8 * (2 + n8_dy[k]) + 2 + n8_dx[k])) & 1u) mark(x + n8_dx[k], y + n8_dy[k]);
     }
-  }
+  };
+  for_listed(visit);
   plane_on_ = false;  // the vertex plane stays for step 8's collection
 }
 
