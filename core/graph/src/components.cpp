@@ -11,8 +11,9 @@ constexpr uint8_t graph_bits = flag::graph_vertex | flag::graph_zone | flag::gra
 }  // namespace
 
 // The breadth-first flood of fill and plane_fill from (sx, sy): neighbours(item) gives the 8
-// neighbours (n8 order) it takes from the item popped, take(x, y, k) marks one it pushes (k < 0:
-// the start, else the popped pixel's neighbour k) and returns what the item keeps in `parent`
+// neighbours (n8 order) it takes from the item popped, take(x, y, k, from) marks one it pushes
+// (k < 0: the start, else neighbour k of the item `from` popped) and returns what the item keeps
+// in `parent`
 // (unused by step 6's floods otherwise). The queue is a ring: it only holds the front
 // of the fill. If the ring is full, the pixels it cannot take stay unmarked (they will look like
 // another component) and the result is marked truncated. The ring wraps by a compare, not a
@@ -25,17 +26,17 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
   const uint32_t cap = pools_.max_queue;
   const int32_t origin_x = ws_.origin_x, origin_y = ws_.origin_y;
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
-  auto push = [&](int32_t x, int32_t y, int k) {
+  auto push = [&](int32_t x, int32_t y, int k, const graph_queue_item& from) {
     if (size == cap) {
       res_.truncated = true;
       return;
     }
-    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), take(x, y, k)};
+    q[tail] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), take(x, y, k, from)};
     tail = tail + 1u == cap ? 0u : tail + 1u;
     ++size;
     if (size > peak) peak = size;
   };
-  push(sx, sy, -1);
+  push(sx, sy, -1, graph_queue_item{0, 0, 0});
   while (size != 0) {
     const graph_queue_item it = q[head];
     head = head + 1u == cap ? 0u : head + 1u;
@@ -47,7 +48,7 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
     if (d2 < comp.nearest2) comp.nearest2 = d2;
     for (uint32_t m = neighbours(it); m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
-      push(it.x + n8_dx[k], it.y + n8_dy[k], k);
+      push(it.x + n8_dx[k], it.y + n8_dy[k], k, it);
     }
   }
   note_queue(peak);
@@ -74,7 +75,7 @@ typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
     return clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
                  : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
   };
-  auto take = [&](int32_t x, int32_t y, int k) {
+  auto take = [&](int32_t x, int32_t y, int k, const graph_queue_item&) {
     cell<T>& c = k >= 0 && inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(y) * v.width + x];
     c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
     return 0u;
@@ -103,13 +104,41 @@ bool builder<T>::make_plane() {
 template <typename T>
 void builder<T>::load_plane() {
   uint32_t* const w = plane();
-  for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] = 0;
+  const uint32_t n = plane_words();
+  for (uint32_t i = 0; i < n; ++i) w[i] = 0;
   toggle_plane();
+  if (vertex_plane_on_) {
+    uint32_t* const saved = vertex_plane();
+    for (uint32_t i = 0; i < n; ++i) saved[i] = w[i];
+  }
+}
+
+// The floods of keep_components leave the plane clear (each listed pixel's bit went with the
+// flood that took it or started from it), so the listed pixels' bits come back from the copy
+// load_plane kept in the vertex plane's room (free until step 7), one pass of words, or else by
+// toggling them.
+template <typename T>
+void builder<T>::reload_plane() {
+  if (!vertex_plane_on_) {
+    toggle_plane();
+    return;
+  }
+  uint32_t* const w = plane();
+  const uint32_t* const saved = vertex_plane();
+  for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] = saved[i];
 }
 
 template <typename T>
 void builder<T>::toggle_plane() {
-  for (uint32_t i = 0; i < edge_list_count_; ++i) plane_toggle(plane_bit(list_[i].x, list_[i].y));
+  // In locals: the stores to the plane's words could alias the builder's fields.
+  uint32_t* const w = plane();
+  const graph_pixel* const list = list_;
+  const uint32_t count = edge_list_count_, row_bits = plane_row_bits_;
+  const uint32_t origin_bit = plane_bit(0, 0);  // (x, y)'s bit is origin_bit + y row_bits + x (mod 2^32)
+  for (uint32_t i = 0; i < count; ++i) {
+    const uint32_t b = origin_bit + static_cast<uint32_t>(list[i].y) * row_bits + list[i].x;
+    w[b >> 5] ^= 1u << (b & 31u);
+  }
 }
 
 // fill over the plane's set bits, clearing them: the same pixels in the same order (the plane's
@@ -117,17 +146,21 @@ void builder<T>::toggle_plane() {
 // sets or clears the cell's), the same queue and truncation. The cells are not touched.
 template <typename T>
 typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
-  uint32_t offset[8];  // bit offset of neighbour k
-  for (int k = 0; k < 8; ++k)
-    offset[k] = static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(plane_row_bits_) + n8_dx[k]);
-  uint32_t here = 0;  // the bit of the pixel popped, kept in its item
-  auto neighbours = [&](const graph_queue_item& it) {
-    here = it.parent;
-    return plane_neighbours(here);
+  // The plane and its geometry copied into the lambdas: read through the builder, they were
+  // reloaded after every store of the flood (which could alias the builder's fields), and the
+  // popped pixel's bit passed through memory.
+  uint32_t* const words = plane();
+  const uint32_t row_bits = plane_row_bits_;
+  const ptrdiff_t stride = ptrdiff_t(row_bits >> 5);
+  const uint32_t start = plane_bit(sx, sy);
+  // The bit of the pixel popped is kept in its item.
+  auto neighbours = [words, stride](const graph_queue_item& it) {
+    return plane_neighbours(words, stride, it.parent);
   };
-  auto take = [&](int32_t x, int32_t y, int k) {
-    const uint32_t b = k < 0 ? plane_bit(x, y) : here + offset[k];
-    plane_unset(b);
+  auto take = [words, row_bits, start](int32_t, int32_t, int k, const graph_queue_item& from) {
+    const uint32_t b =
+        k < 0 ? start : from.parent + static_cast<uint32_t>(int32_t(n8_dy[k]) * int32_t(row_bits) + n8_dx[k]);
+    words[b >> 5] &= ~(1u << (b & 31u));
     return b;
   };
   return flood(sx, sy, neighbours, take);
@@ -164,27 +197,40 @@ void builder<T>::keep_components() {
       best_y = y;
     }
   };
+  // The list's count and the box in locals while the scan runs: as the builder's fields they were
+  // loaded and stored again for every edge pixel.
+  graph_pixel* const list = list_;
+  const uint32_t capacity = list != nullptr ? list_capacity_ : 0u;
+  uint32_t edges = 0;
+  zone_box box = skeleton_box_;
   scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
-    if (list_ != nullptr && edge_list_count_ < list_capacity_)
-      list_[edge_list_count_++] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
-    else
-      edge_list_complete_ = false;
-    if (x < skeleton_box_.x0) skeleton_box_.x0 = x;
-    if (x > skeleton_box_.x1) skeleton_box_.x1 = x;
-    if (y < skeleton_box_.y0) skeleton_box_.y0 = y;
-    skeleton_box_.y1 = y;
-    if (all) {
-      cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
-      ++res_.kept_pixels;
-    }
+    if (edges < capacity) list[edges] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
+    ++edges;
+    box.x0 = x < box.x0 ? x : box.x0;
+    box.x1 = x > box.x1 ? x : box.x1;
+    if (y < box.y0) box.y0 = y;
+    box.y1 = y;
+    if (all) cl.flags = static_cast<flags_t>(cl.flags | flag::graph_keep);
   });
+  skeleton_box_ = box;
+  edge_list_count_ = edges < capacity ? edges : capacity;
+  edge_list_complete_ = list != nullptr && edges <= capacity;
+  if (all) res_.kept_pixels = edges;
   // With the plane, the floods below leave its bits set exactly on the kept pixels, and step 7
   // sets their keep bits in the cells as it visits them (one pass over those cells, not two).
   if (make_plane()) {
     load_plane();
-    for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const int32_t x = list_[i].x, y = list_[i].y;
-      if (plane_has(plane_bit(x, y))) component_at(x, y, plane_fill(x, y));
+    // The plane's bits lie in raster order, and the floods clear those they take, so each next
+    // component starts at the plane's first set bit: the words are read, not the list.
+    const uint32_t* const w = plane();
+    const int32_t x0 = skeleton_box_.x0 - plane_margin, y0 = skeleton_box_.y0 - plane_margin;
+    for (uint32_t i = 0, n = plane_words(); i < n; ++i) {
+      while (w[i] != 0) {
+        const uint32_t bit = 32u * i + lowest_set(w[i]);
+        const int32_t x = x0 + static_cast<int32_t>(bit % plane_row_bits_);
+        const int32_t y = y0 + static_cast<int32_t>(bit / plane_row_bits_);
+        component_at(x, y, plane_fill(x, y));
+      }
     }
   } else if (edge_list_complete_) {
     for (uint32_t i = 0; i < edge_list_count_; ++i) {
@@ -195,7 +241,7 @@ void builder<T>::keep_components() {
     scan(ws_.box, 0, flag::edge | flag::graph_mark, flag::edge,
          [&](int32_t x, int32_t y, cell<T>&) { component_at(x, y, fill<flag::graph_mark, false>(x, y)); });
   }
-  if (all && plane_on_) load_plane();
+  if (all && plane_on_) reload_plane();
   if (all || best_x < 0) return;
   // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
   // takes the keep bit, and fills clear it again from the other components, which are smaller
@@ -205,7 +251,7 @@ void builder<T>::keep_components() {
   const uint32_t others = edge_list_count_ - best.pixels;
   if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
     if (plane_on_)
-      load_plane();
+      reload_plane();
     else
       for (uint32_t i = 0; i < edge_list_count_; ++i) set(list_[i].x, list_[i].y, flag::graph_keep);
     const uint32_t best_key = key(best_x, best_y);
@@ -221,9 +267,16 @@ void builder<T>::keep_components() {
     return;
   }
   if (plane_on_) {
-    load_plane();
+    reload_plane();
     res_.kept_pixels = plane_fill(best_x, best_y).pixels;
-    toggle_plane();  // set: the pixels the flood took
+    // Set: the pixels the flood took, the ones the copy has and the plane lost.
+    if (vertex_plane_on_) {
+      uint32_t* const w = plane();
+      const uint32_t* const saved = vertex_plane();
+      for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] ^= saved[i];
+    } else {
+      toggle_plane();
+    }
     return;
   }
   res_.kept_pixels = fill<flag::graph_keep, false>(best_x, best_y).pixels;

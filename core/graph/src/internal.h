@@ -12,6 +12,20 @@
 
 #include "topogrid/graph.h"
 
+// x86-64 hosts skip the cells without the bits a scan looks for eight at a time in int16 mode with
+// SSE2, their baseline (sse2_scan_row); -DTOPOGRID_GRAPH_SSE2=0 selects the plain loop, which
+// every other target and mode uses.
+#if !defined(TOPOGRID_GRAPH_SSE2)
+#if defined(__SSE2__)
+#define TOPOGRID_GRAPH_SSE2 1
+#else
+#define TOPOGRID_GRAPH_SSE2 0
+#endif
+#endif
+#if TOPOGRID_GRAPH_SSE2
+#include <emmintrin.h>
+#endif
+
 namespace topogrid {
 namespace graph_detail {
 
@@ -61,6 +75,50 @@ inline uint32_t isqrt64(uint64_t v) {
 
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
+
+#if TOPOGRID_GRAPH_SSE2
+// The cells (bit k: cell k of eight) whose bytes of sse2_scan_row's or-ed vector are nonzero, for
+// v = those even bytes folded into 8 bits: bit j of v is byte j for even j, byte 7 + j for odd j.
+struct sse2_scan_table {
+  uint8_t cells[256];
+  constexpr sse2_scan_table() : cells() {
+    constexpr uint8_t cell_at_even[8] = {2, 5, 0, 3, 6, 1, 4, 7};  // byte 2i holds cell cell_at_even[i]
+    for (uint32_t v = 0; v < 256; ++v) {
+      uint32_t m = 0;
+      for (uint32_t j = 0; j < 8; ++j)
+        if ((v >> j) & 1u) m |= 1u << cell_at_even[(j % 2u == 0u ? j : 7u + j) / 2u];
+      cells[v] = static_cast<uint8_t>(m);
+    }
+  }
+};
+inline constexpr sse2_scan_table sse2_scan_cells{};
+
+// From column x of an int16 row on, eight cells at a time while eight remain up to x1: calls
+// visit(column) in order for the cells whose flags have one of `bits` (in their low byte), and
+// returns the first column left. Cell k of 48 bytes keeps its flags' low byte at byte 6k + 4:
+// bytes 4 and 10 of the first 16, 0, 6 and 12 of the next, 2, 8 and 14 of the last, so the three
+// masked there and or-ed hold the eight at distinct even bytes.
+template <typename Visit>
+inline int32_t sse2_scan_row(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, Visit visit) {
+  static_assert(sizeof(cell<int16_t>) == 6 && offsetof(cell<int16_t>, flags) == 4, "int16 cell layout");
+  const char b = static_cast<char>(bits);
+  const __m128i m0 = _mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0);
+  const __m128i m1 = _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0);
+  const __m128i m2 = _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0);
+  const __m128i zero = _mm_setzero_si128();
+  for (; x + 7 <= x1; x += 8) {
+    const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
+    const __m128i any = _mm_or_si128(
+        _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0), _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
+        _mm_and_si128(_mm_loadu_si128(p + 2), m2));
+    const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
+    if (hits == 0) continue;
+    for (uint32_t m = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu]; m != 0; m &= m - 1u)
+      visit(x + static_cast<int32_t>(lowest_bits.k[m]));
+  }
+  return x;
+}
+#endif
 
 template <typename T>
 class builder {
@@ -219,6 +277,12 @@ class builder {
   // Index of the lowest set bit of a nonzero 8-bit mask (a table: some targets' ctz is a library
   // call, and the floods take one per pixel they push).
   static int lowest_bit(uint32_t m) { return lowest_bits.k[m & 0xFFu]; }
+  // ... of a nonzero word, a byte at a time.
+  static uint32_t lowest_set(uint32_t w) {
+    uint32_t low = 0;
+    while (!((w >> low) & 0xFFu)) low += 8u;
+    return low + static_cast<uint32_t>(lowest_bit(w >> low));
+  }
 
   uint32_t clearance2(int32_t x, int32_t y) const { return clearance2_of(ws_.at(x, y)); }
   static uint32_t clearance2_of(const cell<T>& c) {
@@ -262,6 +326,10 @@ class builder {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
+#if TOPOGRID_GRAPH_SSE2
+      if constexpr (sizeof(T) == 2)
+        x = sse2_scan_row(row, x, x1, static_cast<uint8_t>(any), [&](int32_t cx) { visit(row[cx], cx, y); });
+#endif
       for (; x + 3 <= x1; x += 4) {
         if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
         for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
@@ -295,8 +363,32 @@ class builder {
       __builtin_prefetch(&ws_.at(p.x, p.y), 1);
     }
   }
+  // f(entry) for each entry of step 6's list in order, the cell prefetch_list_entries entries
+  // ahead prefetched as prefetch_listed does, its bound test out of the loop, and the list in
+  // locals (f's stores to the cells could alias the builder's fields).
+  template <typename F>
+  void for_listed(F f) const {
+    const graph_pixel* const list = list_;
+    const uint32_t count = edge_list_count_;
+    const grid_view v = view();
+    uint32_t i = 0;
+    if (prefetch_cells)
+      for (; i + prefetch_list_entries < count; ++i) {
+        const graph_pixel p = list[i + prefetch_list_entries];
+        __builtin_prefetch(v.cells + (ptrdiff_t(p.y) * v.width + p.x), 1);
+        f(list[i]);
+      }
+    for (; i < count; ++i) f(list[i]);
+  }
   void clear_bits(uint8_t bits) {
-    scan_skeleton(bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+    if (!edge_list_complete_) {
+      scan(skeleton_box_, bits, 0, 1, [](int32_t, int32_t, cell<T>&) {});  // selects no cell
+      return;
+    }
+    const grid_view v = view();
+    for_listed([&](const graph_pixel& p) {
+      clear_and_select(v.cells[ptrdiff_t(p.y) * v.width + p.x], bits, 0, 1);  // selects no cell
+    });
   }
 
   void note_queue(uint32_t n) {
@@ -324,18 +416,44 @@ class builder {
     const uint32_t s = bit & 31u;
     return (w[0] >> s) | ((w[1] << 1) << (31u - s));
   }
+  // The bits from `bit` on, in the low bits (at least 25 of them), of the plane row `words`
+  // words after bit's own (a multiple of the row's stride). On a little-endian host the plane's
+  // bit i is bit i % 8 of byte i / 8, so a row takes one unaligned load from that byte (its 4
+  // bytes end inside the word after the bit's, the row's spare word at the last) instead of
+  // plane_window's two words and three shifts: the floods and the contours take 8 rows per
+  // skeleton pixel.
+  static uint32_t plane_row(const uint32_t* plane, ptrdiff_t words, uint32_t bit) {
+#if defined(__BYTE_ORDER__) && __BYTE_ORDER__ == __ORDER_LITTLE_ENDIAN__
+    uint32_t v;
+    __builtin_memcpy(&v, reinterpret_cast<const unsigned char*>(plane + words) + (bit >> 3), sizeof v);
+    return v >> (bit & 7u);
+#else
+    return plane_window(plane + words + (bit >> 5), bit);
+#endif
+  }
+  // `width` bits from `bit` on of each of `rows` rows from `first_row` rows below bit's own (rows
+  // of `stride` words), row first_row + r in byte r.
+  template <int first_row, int rows, uint32_t width>
+  static uint64_t plane_rows(const uint32_t* plane, ptrdiff_t stride, uint32_t bit) {
+    static_assert(width <= 8u && rows <= 8, "a row's bits fill at most its byte");
+    uint64_t out = 0;
+    for (int r = 0; r < rows; ++r)
+      out |= uint64_t(plane_row(plane, (first_row + r) * stride, bit) & ((1u << width) - 1u)) << (8 * r);
+    return out;
+  }
   // The 8 neighbours of the pixel at `bit` whose bits are set, one bit each in n8 order.
-  uint32_t plane_neighbours(uint32_t bit) const {
-    const uint32_t b = bit - 1u, stride = plane_row_bits_ >> 5;
-    const uint32_t* w = plane() + (b >> 5);
-    const uint32_t top = plane_window(w - stride, b) & 7u;
-    const uint32_t mid = plane_window(w, b);
-    const uint32_t bottom = plane_window(w + stride, b) & 7u;
+  static uint32_t plane_neighbours(const uint32_t* plane, ptrdiff_t stride, uint32_t bit) {
+    const uint32_t b = bit - 1u;
+    const uint32_t top = plane_row(plane, -stride, b) & 7u;
+    const uint32_t mid = plane_row(plane, 0, b);
+    const uint32_t bottom = plane_row(plane, stride, b) & 7u;
     return top | (mid & 1u) << 3 | (mid & 4u) << 2 | bottom << 5;
   }
   bool make_plane();
-  // Clears the plane, then sets the bits of the listed pixels.
+  // Clears the plane, then sets the bits of the listed pixels (and copies it to the vertex
+  // plane's room, when there is one); reload_plane sets them again in the clear plane.
   void load_plane();
+  void reload_plane();
   // Flips the bits of the listed pixels.
   void toggle_plane();
 
@@ -354,7 +472,8 @@ class builder {
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
-  void plane_around(uint32_t bit, uint32_t& ring, uint32_t& n8) const;
+  static uint64_t plane_block(const uint32_t* plane, ptrdiff_t stride, uint32_t bit);
+  static bool block_vertex(uint64_t block, bool& wide);
   static uint32_t popcount16(uint32_t v);
   void detect_vertices();
 
@@ -362,6 +481,7 @@ class builder {
   uint32_t find_key(uint32_t k, uint32_t n) const;
   void mark_zone(int32_t x, int32_t y);
   void cluster_vertices();
+  void sort_lookup(uint32_t n, uint32_t total, bool shared_key);
   // Cluster of a vertex or zone pixel (used by step 9).
   uint32_t cluster_at(int32_t x, int32_t y) const;
 
