@@ -26,7 +26,7 @@ option(TOPOGRID_BUILD_EXAMPLES "Build the examples in examples/" ${topogrid_is_t
 option(TOPOGRID_BUILD_PYTHON "Build the Python package's extension (python/, needs pybind11)" OFF)
 # OFF: steps 4 and 5 take their plain loops on every target (no SSE2 on x86-64, no DSP
 # instructions on the Cortex-M4/M7), as the other targets do; preset host-plain tests them so.
-option(TOPOGRID_SIMD "Steps 4 and 5 use the SIMD paths the target has" ON)
+option(TOPOGRID_SIMD "Steps 4 and 5 and the graph's scans use the SIMD paths the target has" ON)
 
 if(CMAKE_CROSSCOMPILING)
   set(TOPOGRID_BUILD_HOST OFF)

@@ -16,4 +16,7 @@ target_compile_options(topogrid_graph PRIVATE $<TARGET_PROPERTY:topogrid_rules,I
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_graph PRIVATE -ffreestanding)
 endif()
+if(NOT TOPOGRID_SIMD)
+  target_compile_definitions(topogrid_graph PRIVATE TOPOGRID_GRAPH_SSE2=0)
+endif()
 set_target_properties(topogrid_graph PROPERTIES OUTPUT_NAME topogrid_graph)
