@@ -298,8 +298,10 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
       // both components at least 32767 in size, so its PMADDWD is at least 2 * 32767^2 (and below
       // 2^31); a real one, from the pixel to a seed in the box, at most 2 * 32766^2. So those
       // candidates lose to every real one and need no mask; without a real one the best is none.
-      __m128i best = w, best_n2 = int32_max;
-      for (int32_t ox = -1; ox <= 1; ++ox) {
+      // Every such norm is below INT32_MAX, so the first candidate is the first best as it is.
+      __m128i best = moved(u[0], -1, oy);
+      __m128i best_n2 = _mm_madd_epi16(best, best);
+      for (int32_t ox = 0; ox <= 1; ++ox) {
         const __m128i v = moved(u[ox + 1], ox, oy);
         const __m128i v_n2 = _mm_madd_epi16(v, v);
         const __m128i better = _mm_cmpgt_epi32(best_n2, v_n2);
@@ -355,8 +357,10 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
       u[2] = cell_words8<false>(other + j + 1, nullptr);
       u[1] = _mm256_castps_si256(
           _mm256_shuffle_ps(_mm256_castsi256_ps(u[0]), _mm256_castsi256_ps(u[2]), _MM_SHUFFLE(2, 1, 2, 1)));
-      __m256i best = w, best_n2 = int32_max;
-      for (int32_t ox = -1; ox <= 1; ++ox) {  // as in prepare_sse2
+      const uint32_t left_offset = (static_cast<uint32_t>(oy) << 16) | 0xFFFFu;  // (-1, oy)
+      __m256i best = (__m256i)((u16x16)u[0] + (u16x16)_mm256_set1_epi32(static_cast<int32_t>(left_offset)));
+      __m256i best_n2 = _mm256_madd_epi16(best, best);
+      for (int32_t ox = 0; ox <= 1; ++ox) {  // as in prepare_sse2
         const uint32_t offset = (static_cast<uint32_t>(oy) << 16) | (static_cast<uint32_t>(ox) & 0xFFFFu);
         const __m256i v =
             (__m256i)((u16x16)u[ox + 1] + (u16x16)_mm256_set1_epi32(static_cast<int32_t>(offset)));
