@@ -224,9 +224,9 @@ TOPOGRID_ALWAYS_INLINE __m128i moved(__m128i words, int32_t ox, int32_t oy) {
   return (__m128i)((u16x8)words + (u16x8)_mm_set1_epi32(static_cast<int32_t>(offset)));
 }
 
-// 2 + 4 ox x for each lane's x (the candidate's increment over the pixel's key), plus `plus`.
-TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i x, int32_t ox, uint32_t plus) {
-  const u32x4 base = {2u + plus, 2u + plus, 2u + plus, 2u + plus}, x4 = (u32x4)_mm_slli_epi32(x, 2);
+// 2 + 4 ox x for each lane's 4 x (the candidate's increment over the pixel's key), plus `plus`.
+TOPOGRID_ALWAYS_INLINE __m128i chain_steps(__m128i four_x, int32_t ox, uint32_t plus) {
+  const u32x4 base = {2u + plus, 2u + plus, 2u + plus, 2u + plus}, x4 = (u32x4)four_x;
   return (__m128i)(ox > 0 ? base + x4 : base - x4);
 }
 
@@ -316,12 +316,13 @@ TOPOGRID_ALWAYS_INLINE void prepare_sse2(const cell<int16_t>* c, const cell<int1
     const __m128i lacks = _mm_cmpeq_epi32(n2, int32_max), twice = _mm_slli_epi32(n2, 1);
     // key = 2 n2 + 1 where from_other (2 n2 is even), all ones without a vector, 0 if fixed
     const __m128i key = _mm_or_si128(_mm_or_si128(twice, _mm_srli_epi32(from_other, 31)), lacks);
-    const __m128i x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 16);
+    // 4 dx, sign-extended: dx moved to the high half, then down by 14 (the low bits shift in 0)
+    const __m128i four_x = _mm_srai_epi32(_mm_slli_epi32(w, 16), 14);
     store4(out.xy + j, _mm_xor_si128(w, _mm_set1_epi32(dx_top_bit)));
     store4(out.key + j, _mm_and_si128(key, reached));
     // without a vector the candidate is all ones
-    store4(out.next + j, _mm_or_si128((__m128i)((u32x4)twice + (u32x4)chain_steps(x, -dir, 0)), lacks));
-    store4(out.next_step + j, chain_steps(x, -dir, 4));
+    store4(out.next + j, _mm_or_si128((__m128i)((u32x4)twice + (u32x4)chain_steps(four_x, -dir, 0)), lacks));
+    store4(out.next_step + j, chain_steps(four_x, -dir, 4));
   }
 }
 
@@ -376,9 +377,9 @@ TOPOGRID_AVX2 inline void prepare_avx2(const cell<int16_t>* c, const cell<int16_
     }
     const __m256i lacks = _mm256_cmpeq_epi32(n2, int32_max), twice = _mm256_slli_epi32(n2, 1);
     const __m256i key = _mm256_or_si256(_mm256_or_si256(twice, _mm256_srli_epi32(from_other, 31)), lacks);
-    const __m256i x = _mm256_srai_epi32(_mm256_slli_epi32(w, 16), 16);
+    // 4 dx, sign-extended: dx moved to the high half, then down by 14 (the low bits shift in 0)
     // 2 + 4 ox x and 6 + 4 ox x, ox = -dir (chain_steps)
-    const u32x8 x4 = (u32x8)_mm256_slli_epi32(x, 2);
+    const u32x8 x4 = (u32x8)_mm256_srai_epi32(_mm256_slli_epi32(w, 16), 14);
     const u32x8 step = dir < 0 ? two + x4 : two - x4, next_step = dir < 0 ? six + x4 : six - x4;
     store8(out.xy + j, _mm256_xor_si256(w, _mm256_set1_epi32(dx_top_bit)));
     store8(out.key + j, _mm256_and_si256(key, reached));
