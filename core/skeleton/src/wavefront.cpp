@@ -65,6 +65,50 @@ void fill_cells(cell<T>* c, cell<T>* const stop, const cell<T>& pattern) {
   while (c != stop) *c++ = pattern;
 }
 
+#if TOPOGRID_WAVEFRONT_SSE2
+// The rest of a filled span in int16 mode (see span_fill::fill_span): n cells (dx, none,
+// reached) from c on. The span fill calls this once per span, a few dozen cells on the
+// maze-like maps, so the pattern is built in registers (fill_cells goes through the stack)
+// and the last 48 or 24 bytes overlap the ones before instead of a loop for the rest.
+inline void fill_span_cells(cell<int16_t>* c, int32_t n, int16_t dx) {
+  constexpr int16_t z = 0, no = coord_traits<int16_t>::none, re = flag::reached, m = -1;
+  // Eight cells as 24 16-bit lanes: dx in lanes 0, 3, 6, .. (the masks), none and reached between.
+  const __m128i d = _mm_set1_epi16(dx);
+  const __m128i v0 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(m, z, z, m, z, z, m, z)),
+                                  _mm_setr_epi16(z, no, re, z, no, re, z, no));
+  const __m128i v1 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, m, z, z, m, z, z, m)),
+                                  _mm_setr_epi16(re, z, no, re, z, no, re, z));
+  const __m128i v2 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, z, m, z, z, m, z, z)),
+                                  _mm_setr_epi16(no, re, z, no, re, z, no, re));
+  if (n >= 8) {
+    cell<int16_t>* const last = c + (n - 8);
+    for (; c < last; c += 8) {
+      __m128i* const out = reinterpret_cast<__m128i*>(c);
+      _mm_storeu_si128(out, v0);
+      _mm_storeu_si128(out + 1, v1);
+      _mm_storeu_si128(out + 2, v2);
+    }
+    __m128i* const out = reinterpret_cast<__m128i*>(last);
+    _mm_storeu_si128(out, v0);
+    _mm_storeu_si128(out + 1, v1);
+    _mm_storeu_si128(out + 2, v2);
+  } else if (n >= 4) {  // four cells, 24 bytes, at c and at c + n - 4
+    __m128i* const first = reinterpret_cast<__m128i*>(c);
+    __m128i* const last = reinterpret_cast<__m128i*>(c + (n - 4));
+    _mm_storeu_si128(first, v0);
+    _mm_storel_epi64(first + 1, v1);
+    _mm_storeu_si128(last, v0);
+    _mm_storel_epi64(last + 1, v1);
+  } else {
+    for (int32_t k = 0; k < n; ++k) {
+      c[k].dx = dx;
+      c[k].dy = no;
+      c[k].flags = re;
+    }
+  }
+}
+#endif
+
 template <typename T>
 void clear_box(workspace<T>& ws) {
   cell<T> cleared;
@@ -99,11 +143,11 @@ inline int32_t free_run_end(const V* cells, int32_t x, int32_t hi, int32_t thres
 }
 
 template <typename T>
-inline void mark_seed(cell<T>& c, workspace<T>& ws) {
+inline void mark_seed(cell<T>& c, uint32_t& seeds) {
   c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags | flag::seed);
   c.dx = 0;
   c.dy = 0;
-  ++ws.seeds;
+  ++seeds;
 }
 
 // floor(sqrt(v)) for v >= 0, bit by bit (no float in the core).
@@ -203,21 +247,24 @@ template <typename T, typename V>
 class span_fill {
  public:
   span_fill(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws)
-      : grid_(grid),
-        p_(p),
+      : p_(p),
         ws_(ws),
         free_(p.binarize),
         disk_(p, ws.box),
-        stride_(grid.stride ? grid.stride : grid.width) {}
+        box_(ws.box),
+        grid_cells_(grid.cells),
+        stride_(grid.stride ? grid.stride : grid.width),
+        cells_(ws.data()),
+        width_(static_cast<size_t>(ws.width)) {}
 
   void run() {
     int32_t lo = 0, hi = 0;
     disk_.columns(p_.origin_y, lo, hi);
     fill_span(p_.origin_x, p_.origin_y, lo, hi, -1);
-    const int32_t x0 = ws_.box.x0, y0 = ws_.box.y0;
+    const int32_t x0 = box_.x0, y0 = box_.y0;
     while (has_top_) {
       const int32_t y = top_y_, a = top_x_;
-      cell<T>* row = &ws_.at(0, y);
+      cell<T>* row = row_at(y);
       const int32_t link_x = row[a].dx, link_y = row[a].dy;
       const int32_t b = link_y < 0 ? a : x0 + row[a + 1].dx;
       has_top_ = link_x != coord_traits<T>::none;
@@ -225,24 +272,27 @@ class span_fill {
       top_y_ = y0 + (link_y < 0 ? -1 - link_y : link_y);
       const V* cells = grid_row(y);
       if (a > x0) seed_if_occupied(row[a - 1], cells[a - 1]);
-      if (b < ws_.box.x1) seed_if_occupied(row[b + 1], cells[b + 1]);
+      if (b < box_.x1) seed_if_occupied(row[b + 1], cells[b + 1]);
       if (y > y0) scan_neighbour_row(y - 1, a, b, -1);
-      if (y < ws_.box.y1) scan_neighbour_row(y + 1, a, b, 1);
+      if (y < box_.y1) scan_neighbour_row(y + 1, a, b, 1);
     }
+    ws_.reached += reached_;
+    ws_.seeds += seeds_;
   }
 
  private:
-  const V* grid_row(int32_t y) const { return grid_.cells + y * stride_; }
+  const V* grid_row(int32_t y) const { return grid_cells_ + y * stride_; }
+  cell<T>* row_at(int32_t y) const { return cells_ + static_cast<size_t>(y) * width_; }
 
   void seed_if_occupied(cell<T>& c, V v) {
-    if (!(c.flags & (flag::reached | flag::seed)) && !free_(v)) mark_seed(c, ws_);
+    if (!(c.flags & (flag::reached | flag::seed)) && !free_(v)) mark_seed(c, seeds_);
   }
 
   // Fills the span of row y through the free, unreached pixel x (lo <= x <= hi) and pushes it.
   // Returns its last column. dir (-1 or 1): the span was found from row y - dir (the origin's: -1).
   int32_t fill_span(int32_t x, int32_t y, int32_t lo, int32_t hi, int32_t dir) {
     const V* cells = grid_row(y);
-    cell<T>* row = &ws_.at(0, y);
+    cell<T>* row = row_at(y);
     int32_t l = x;
     while (l > lo && free_(cells[l - 1])) --l;
     int32_t r = x;
@@ -251,19 +301,26 @@ class span_fill {
     } else {
       r = free_run_end(cells, x, hi, free_.threshold());  // the common case: one compare per pixel
     }
-    ws_.reached += static_cast<uint32_t>(r - l + 1);
+    reached_ += static_cast<uint32_t>(r - l + 1);
     // The link to the span below it on the stack (none: the bottom), relative to the box.
-    const int32_t link_y = has_top_ ? top_y_ - ws_.box.y0 : 0;
+    const int32_t link_y = has_top_ ? top_y_ - box_.y0 : 0;
     row[l].flags = flag::reached;
-    row[l].dx = has_top_ ? static_cast<T>(top_x_ - ws_.box.x0) : coord_traits<T>::none;
+    row[l].dx = has_top_ ? static_cast<T>(top_x_ - box_.x0) : coord_traits<T>::none;
     row[l].dy = static_cast<T>(r > l ? link_y : -1 - link_y);
     // The rest of the span: reached, its last column in dx, dy as clear_box left it (nothing
     // writes a free pixel before its span is filled).
-    cell<T> filled;
-    filled.dx = static_cast<T>(r - ws_.box.x0);
-    filled.dy = coord_traits<T>::none;
-    filled.flags = flag::reached;
-    fill_cells(row + l + 1, row + r + 1, filled);
+#if TOPOGRID_WAVEFRONT_SSE2
+    if constexpr (sizeof(T) == 2) {
+      fill_span_cells(row + l + 1, r - l, static_cast<int16_t>(r - box_.x0));
+    } else
+#endif
+    {
+      cell<T> filled;
+      filled.dx = static_cast<T>(r - box_.x0);
+      filled.dy = coord_traits<T>::none;
+      filled.flags = flag::reached;
+      fill_cells(row + l + 1, row + r + 1, filled);
+    }
     // Popping the span scans its rows above and below, which are rarely in cache by then on
     // a large grid: the fill follows corridors across it. Row y - dir, the one the span was
     // found from, row y + dir and row y + 3 dir: along a corridor the depth first fill pops one
@@ -285,8 +342,8 @@ class span_fill {
   // grid's line at l: past them the hardware prefetcher follows the scan. It must stay inlined:
   // a called function of prefetches alone looks free of effects to GCC, which drops the call.
   TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t l, int32_t r) {
-    if (y < ws_.box.y0 || y > ws_.box.y1) return;
-    const cell<T>* const row = &ws_.at(0, y);
+    if (y < box_.y0 || y > box_.y1) return;
+    const cell<T>* const row = row_at(y);
     const V* const cells = grid_row(y);
     constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
     const int32_t stop = min32(r + 1, l + 3 * line_cells);
@@ -296,9 +353,9 @@ class span_fill {
 
   // The last column of the filled span that holds pixel x of `row`.
   int32_t span_end(const cell<T>* row, int32_t x) const {
-    const bool leftmost = x == ws_.box.x0 || !(row[x - 1].flags & flag::reached);
-    if (!leftmost) return ws_.box.x0 + row[x].dx;
-    return row[x].dy < 0 ? x : ws_.box.x0 + row[x + 1].dx;
+    const bool leftmost = x == box_.x0 || !(row[x - 1].flags & flag::reached);
+    if (!leftmost) return box_.x0 + row[x].dx;
+    return row[x].dy < 0 ? x : box_.x0 + row[x + 1].dx;
   }
 
   // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
@@ -308,8 +365,8 @@ class span_fill {
     int32_t lo = 0, hi = 0;
     disk_.columns(ny, lo, hi);
     const V* cells = grid_row(ny);
-    cell<T>* row = &ws_.at(0, ny);
-    const int32_t x0 = a > ws_.box.x0 ? a - 1 : a, x1 = b < ws_.box.x1 ? b + 1 : b;
+    cell<T>* row = row_at(ny);
+    const int32_t x0 = a > box_.x0 ? a - 1 : a, x1 = b < box_.x1 ? b + 1 : b;
     const int32_t fill_lo = max32(a, lo), fill_hi = min32(b, hi);  // where a free pixel starts a span
     for (int32_t x = x0; x <= x1; ++x) {
       const uint32_t f = row[x].flags;
@@ -318,19 +375,25 @@ class span_fill {
       } else if (f & flag::seed) {
         continue;
       } else if (!free_(cells[x])) {
-        mark_seed(row[x], ws_);
+        mark_seed(row[x], seeds_);
       } else if (x >= fill_lo && x <= fill_hi) {
         x = fill_span(x, ny, lo, hi, dir);
       }
     }
   }
 
-  const grid_view<V>& grid_;
   const skeleton_params& p_;
   workspace<T>& ws_;
   const free_test free_;
   range_disk disk_;
+  // Copies of the workspace's box, rows and counts: the counts' stores would otherwise make
+  // the compiler reload the others (same integer type) after every seed.
+  const zone_box box_;
+  const V* const grid_cells_;
   const int32_t stride_;
+  cell<T>* const cells_;
+  const size_t width_;
+  uint32_t reached_ = 0, seeds_ = 0;
   bool has_top_ = false;
   int32_t top_x_ = 0, top_y_ = 0;
 };
