@@ -2,8 +2,9 @@
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"  // TOPOGRID_ALWAYS_INLINE
 
-// x86 hosts find the end of a free run 16 int8 cells at a time with SSE2 (free_run_end); every
-// other target, and int16 grids, use the plain loop.
+// x86 hosts find the end of a run of free or occupied cells 16 int8 cells at a time with SSE2
+// (run_end), and write and count int16 cells eight at a time (store_cells, count_seeds); every
+// other target, int16 grids and int8 cells use the plain loops.
 #if defined(__SSE2__)
 #include <emmintrin.h>
 #define TOPOGRID_WAVEFRONT_SSE2 1
@@ -66,46 +67,81 @@ void fill_cells(cell<T>* c, cell<T>* const stop, const cell<T>& pattern) {
 }
 
 #if TOPOGRID_WAVEFRONT_SSE2
-// The rest of a filled span in int16 mode (see span_fill::fill_span): n cells (dx, none,
-// reached) from c on. The span fill calls this once per span, a few dozen cells on the
-// maze-like maps, so the pattern is built in registers (fill_cells goes through the stack)
-// and the last 48 or 24 bytes overlap the ones before instead of a loop for the rest.
-inline void fill_span_cells(cell<int16_t>* c, int32_t n, int16_t dx) {
+// Eight int16 cells, 48 bytes, as three 16-byte registers (store_cells).
+struct eight_cells {
+  __m128i lo, mid, hi;
+};
+
+// Cells (dx, none, reached), the rest of a filled span (span_fill::fill_span): dx in the 16-bit
+// lanes 0, 3, 6, .. of the 24 (the masks), none and reached between them.
+inline eight_cells filled_cells(int16_t dx) {
   constexpr int16_t z = 0, no = coord_traits<int16_t>::none, re = flag::reached, m = -1;
-  // Eight cells as 24 16-bit lanes: dx in lanes 0, 3, 6, .. (the masks), none and reached between.
   const __m128i d = _mm_set1_epi16(dx);
-  const __m128i v0 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(m, z, z, m, z, z, m, z)),
-                                  _mm_setr_epi16(z, no, re, z, no, re, z, no));
-  const __m128i v1 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, m, z, z, m, z, z, m)),
-                                  _mm_setr_epi16(re, z, no, re, z, no, re, z));
-  const __m128i v2 = _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, z, m, z, z, m, z, z)),
-                                  _mm_setr_epi16(no, re, z, no, re, z, no, re));
+  return {_mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(m, z, z, m, z, z, m, z)),
+                       _mm_setr_epi16(z, no, re, z, no, re, z, no)),
+          _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, m, z, z, m, z, z, m)),
+                       _mm_setr_epi16(re, z, no, re, z, no, re, z)),
+          _mm_or_si128(_mm_and_si128(d, _mm_setr_epi16(z, z, m, z, z, m, z, z)),
+                       _mm_setr_epi16(no, re, z, no, re, z, no, re))};
+}
+
+// Seeds (0, 0, seed).
+inline eight_cells seed_cells() {
+  constexpr int16_t z = 0, se = flag::seed;
+  return {_mm_setr_epi16(z, z, se, z, z, se, z, z), _mm_setr_epi16(se, z, z, se, z, z, se, z),
+          _mm_setr_epi16(z, se, z, z, se, z, z, se)};
+}
+
+// Writes n cells from c on, each `one`, whose eight copies are `eight`. The span fill writes
+// runs of a few dozen cells, once per span and per run of seeds, so the pattern is built in
+// registers (fill_cells goes through the stack) and the last 48 or 24 bytes overlap the ones
+// before them instead of a loop for the rest.
+inline void store_cells(cell<int16_t>* c, int32_t n, const eight_cells& eight, const cell<int16_t>& one) {
   if (n >= 8) {
     cell<int16_t>* const last = c + (n - 8);
     for (; c < last; c += 8) {
       __m128i* const out = reinterpret_cast<__m128i*>(c);
-      _mm_storeu_si128(out, v0);
-      _mm_storeu_si128(out + 1, v1);
-      _mm_storeu_si128(out + 2, v2);
+      _mm_storeu_si128(out, eight.lo);
+      _mm_storeu_si128(out + 1, eight.mid);
+      _mm_storeu_si128(out + 2, eight.hi);
     }
     __m128i* const out = reinterpret_cast<__m128i*>(last);
-    _mm_storeu_si128(out, v0);
-    _mm_storeu_si128(out + 1, v1);
-    _mm_storeu_si128(out + 2, v2);
+    _mm_storeu_si128(out, eight.lo);
+    _mm_storeu_si128(out + 1, eight.mid);
+    _mm_storeu_si128(out + 2, eight.hi);
   } else if (n >= 4) {  // four cells, 24 bytes, at c and at c + n - 4
     __m128i* const first = reinterpret_cast<__m128i*>(c);
     __m128i* const last = reinterpret_cast<__m128i*>(c + (n - 4));
-    _mm_storeu_si128(first, v0);
-    _mm_storel_epi64(first + 1, v1);
-    _mm_storeu_si128(last, v0);
-    _mm_storel_epi64(last + 1, v1);
+    _mm_storeu_si128(first, eight.lo);
+    _mm_storel_epi64(first + 1, eight.mid);
+    _mm_storeu_si128(last, eight.lo);
+    _mm_storel_epi64(last + 1, eight.mid);
   } else {
-    for (int32_t k = 0; k < n; ++k) {
-      c[k].dx = dx;
-      c[k].dy = no;
-      c[k].flags = re;
-    }
+    for (int32_t k = 0; k < n; ++k) c[k] = one;
   }
+}
+
+typedef uint16_t u16x8 __attribute__((vector_size(16)));  // lane adds (see sse2_cells.h)
+
+// How many of the n cells from c on are seeds, where every flags word is 0 or seed: their seed
+// bits summed eight cells a time in 16-bit lanes (a lane gains at most 3 seeds per group, and a
+// run is at most a row of a box, under 32768 cells).
+inline int32_t count_seeds(const cell<int16_t>* c, int32_t n) {
+  constexpr int16_t z = 0, se = flag::seed;
+  const __m128i m0 = _mm_setr_epi16(z, z, se, z, z, se, z, z), m1 = _mm_setr_epi16(se, z, z, se, z, z, se, z);
+  const __m128i m2 = _mm_setr_epi16(z, se, z, z, se, z, z, se);
+  u16x8 sum = {0, 0, 0, 0, 0, 0, 0, 0};
+  int32_t k = 0;
+  for (; k + 8 <= n; k += 8) {
+    const __m128i* const in = reinterpret_cast<const __m128i*>(c + k);
+    sum += reinterpret_cast<u16x8>(_mm_and_si128(_mm_loadu_si128(in), m0));
+    sum += reinterpret_cast<u16x8>(_mm_and_si128(_mm_loadu_si128(in + 1), m1));
+    sum += reinterpret_cast<u16x8>(_mm_and_si128(_mm_loadu_si128(in + 2), m2));
+  }
+  int32_t seeds = 0;
+  for (int lane = 0; lane < 8; ++lane) seeds += sum[lane];
+  for (; k < n; ++k) seeds += c[k].flags;
+  return seeds / flag::seed;
 }
 #endif
 
@@ -121,10 +157,10 @@ void clear_box(workspace<T>& ws) {
   }
 }
 
-// The last column of the run of free cells from column x (free) on, up to hi, where free means
-// <= threshold (free_test without a flip).
-template <typename V>
-inline int32_t free_run_end(const V* cells, int32_t x, int32_t hi, int32_t threshold) {
+// The last column of the run of cells like the one at column x, up to hi: free ones (<= threshold)
+// when `occupied` is false, else occupied ones (free_test without a flip).
+template <bool occupied, typename V>
+inline int32_t run_end(const V* cells, int32_t x, int32_t hi, int32_t threshold) {
   int32_t j = x + 1;
 #if TOPOGRID_WAVEFRONT_SSE2
   if constexpr (sizeof(V) == 1) {
@@ -132,13 +168,14 @@ inline int32_t free_run_end(const V* cells, int32_t x, int32_t hi, int32_t thres
       const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
       for (; j + 16 <= hi + 1; j += 16) {
         const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + j));
-        const int occupied = _mm_movemask_epi8(_mm_cmpgt_epi8(v, limit));  // one bit a cell
-        if (occupied != 0) return j + __builtin_ctz(static_cast<unsigned>(occupied)) - 1;
+        const unsigned above = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, limit)));  // one bit a cell
+        const unsigned unlike = occupied ? ~above & 0xFFFFu : above;
+        if (unlike != 0) return j + __builtin_ctz(unlike) - 1;
       }
     }
   }
 #endif
-  while (j <= hi && cells[j] <= threshold) ++j;
+  while (j <= hi && (cells[j] > threshold) == occupied) ++j;
   return j - 1;
 }
 
@@ -255,7 +292,9 @@ class span_fill {
         grid_cells_(grid.cells),
         stride_(grid.stride ? grid.stride : grid.width),
         cells_(ws.data()),
-        width_(static_cast<size_t>(ws.width)) {}
+        width_(static_cast<size_t>(ws.width)),
+        row_bytes_(width_ * sizeof(cell<T>)),
+        grid_row_bytes_(static_cast<uintptr_t>(stride_) * sizeof(V)) {}
 
   void run() {
     int32_t lo = 0, hi = 0;
@@ -299,7 +338,7 @@ class span_fill {
     if (free_.flips()) {
       while (r < hi && free_(cells[r + 1])) ++r;
     } else {
-      r = free_run_end(cells, x, hi, free_.threshold());  // the common case: one compare per pixel
+      r = run_end<false>(cells, x, hi, free_.threshold());  // the common case: one compare per pixel
     }
     reached_ += static_cast<uint32_t>(r - l + 1);
     // The link to the span below it on the stack (none: the bottom), relative to the box.
@@ -309,16 +348,16 @@ class span_fill {
     row[l].dy = static_cast<T>(r > l ? link_y : -1 - link_y);
     // The rest of the span: reached, its last column in dx, dy as clear_box left it (nothing
     // writes a free pixel before its span is filled).
+    cell<T> filled;
+    filled.dx = static_cast<T>(r - box_.x0);
+    filled.dy = coord_traits<T>::none;
+    filled.flags = flag::reached;
 #if TOPOGRID_WAVEFRONT_SSE2
     if constexpr (sizeof(T) == 2) {
-      fill_span_cells(row + l + 1, r - l, static_cast<int16_t>(r - box_.x0));
+      store_cells(row + l + 1, r - l, filled_cells(filled.dx), filled);
     } else
 #endif
     {
-      cell<T> filled;
-      filled.dx = static_cast<T>(r - box_.x0);
-      filled.dy = coord_traits<T>::none;
-      filled.flags = flag::reached;
       fill_cells(row + l + 1, row + r + 1, filled);
     }
     // Popping the span scans its rows above and below, which are rarely in cache by then on
@@ -328,9 +367,18 @@ class span_fill {
     // y + 2 dir was the previous span's y + 3 dir (step 3 on the 4000x4000 maze: rows y - 1,
     // y + 1 only cost about a fifth less than no prefetch, these about a fifth less again).
     if (prefetch_rows) {
-      prefetch_row(y - dir, l, r);
-      prefetch_row(y + dir, l, r);
-      prefetch_row(y + 3 * dir, l, r);
+      // The first three 64-byte lines of cells from column l - 1 (past them the hardware
+      // prefetcher follows the scan), the same columns in each row.
+      constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
+      const int32_t from = l > 0 ? l - 1 : l;
+      const int32_t more_lines = (min32(r + 1, l + 3 * line_cells) - from) / line_cells;  // 0 .. 3
+      // The lines' offsets; a short span prefetches its last line more than once instead of
+      // a loop with a branch per line.
+      const line_offsets lines{line_offset(1, more_lines), line_offset(2, more_lines), line_offset(3, more_lines)};
+      const uintptr_t at = reinterpret_cast<uintptr_t>(row + from), grid_at = reinterpret_cast<uintptr_t>(cells + l);
+      prefetch_row(y - dir, -dir, at, grid_at, lines);
+      prefetch_row(y + dir, dir, at, grid_at, lines);
+      prefetch_row(y + 3 * dir, 3 * dir, at, grid_at, lines);
     }
     has_top_ = true;
     top_x_ = l;
@@ -338,17 +386,29 @@ class span_fill {
     return r;
   }
 
-  // The first three 64-byte lines of cells of row y (if in the box) from column l - 1, and the
-  // grid's line at l: past them the hardware prefetcher follows the scan. It must stay inlined:
-  // a called function of prefetches alone looks free of effects to GCC, which drops the call.
-  TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t l, int32_t r) {
+  // Bytes from a span's first prefetched line to its second, third and fourth (fill_span).
+  struct line_offsets {
+    uintptr_t second, third, fourth;
+  };
+  static uintptr_t line_offset(int32_t line, int32_t more_lines) {
+    constexpr uintptr_t line_bytes = 64 / sizeof(cell<T>) * sizeof(cell<T>);
+    return static_cast<uintptr_t>(min32(line, more_lines)) * line_bytes;
+  }
+
+  // Row y (if in the box), `rows` rows from the span's: four lines of cells from address `at`
+  // moved by that many rows, and the grid's line at grid_at moved likewise. The addresses are
+  // integers (unsigned, so a move up wraps as it should): computing a pointer outside the rows
+  // would be undefined even where the row test stops its use. It must stay inlined: a called
+  // function of prefetches alone looks free of effects to GCC, which drops the call.
+  TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t rows, uintptr_t at, uintptr_t grid_at,
+                                           const line_offsets& lines) const {
     if (y < box_.y0 || y > box_.y1) return;
-    const cell<T>* const row = row_at(y);
-    const V* const cells = grid_row(y);
-    constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
-    const int32_t stop = min32(r + 1, l + 3 * line_cells);
-    for (int32_t x = l > 0 ? l - 1 : l; x <= stop; x += line_cells) __builtin_prefetch(row + x);
-    __builtin_prefetch(cells + l);
+    const uintptr_t first = at + static_cast<uintptr_t>(rows) * row_bytes_;
+    __builtin_prefetch(reinterpret_cast<const void*>(first));
+    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.second));
+    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.third));
+    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.fourth));
+    __builtin_prefetch(reinterpret_cast<const void*>(grid_at + static_cast<uintptr_t>(rows) * grid_row_bytes_));
   }
 
   // The last column of the filled span that holds pixel x of `row`.
@@ -358,10 +418,45 @@ class span_fill {
     return row[x].dy < 0 ? x : box_.x0 + row[x + 1].dx;
   }
 
+  // Marks the run of occupied pixels of a row from column x (occupied, not a seed) on, up to x1,
+  // as seeds and returns its last column. Occupied pixels are never reached, so their flags are
+  // 0 or seed (found from another row already: not counted again), and a seed holds (0, 0).
+  int32_t seed_run(cell<T>* row, const V* cells, int32_t x, int32_t x1) {
+    int32_t e = x;
+    if (x == x1 || free_(cells[x + 1])) {
+      // e == x
+    } else if (free_.flips()) {
+      while (e < x1 && !free_(cells[e + 1])) ++e;
+    } else {
+      e = run_end<true>(cells, x, x1, free_.threshold());
+    }
+    if (e == x) {  // the most common run: the pixel next to a span's end
+      mark_seed(row[x], seeds_);
+      return x;
+    }
+    cell<T> seed;
+    seed.dx = 0;
+    seed.dy = 0;
+    seed.flags = flag::seed;
+#if TOPOGRID_WAVEFRONT_SSE2
+    if constexpr (sizeof(T) == 2) {
+      seeds_ += static_cast<uint32_t>(e - x + 1 - count_seeds(row + x, e - x + 1));
+      store_cells(row + x, e - x + 1, seed_cells(), seed);
+    } else
+#endif
+    {
+      uint32_t fresh = 0;
+      for (int32_t k = x; k <= e; ++k) fresh += row[k].flags == 0 ? 1u : 0u;
+      seeds_ += fresh;
+      fill_cells(row + x, row + e + 1, seed);
+    }
+    return e;
+  }
+
   // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
   // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds. A span met there
   // that is filled already (the one this span was found from, often) is skipped whole.
-  void scan_neighbour_row(int32_t ny, int32_t a, int32_t b, int32_t dir) {
+  TOPOGRID_ALWAYS_INLINE void scan_neighbour_row(int32_t ny, int32_t a, int32_t b, int32_t dir) {
     int32_t lo = 0, hi = 0;
     disk_.columns(ny, lo, hi);
     const V* cells = grid_row(ny);
@@ -375,7 +470,7 @@ class span_fill {
       } else if (f & flag::seed) {
         continue;
       } else if (!free_(cells[x])) {
-        mark_seed(row[x], seeds_);
+        x = seed_run(row, cells, x, x1);
       } else if (x >= fill_lo && x <= fill_hi) {
         x = fill_span(x, ny, lo, hi, dir);
       }
@@ -393,6 +488,7 @@ class span_fill {
   const int32_t stride_;
   cell<T>* const cells_;
   const size_t width_;
+  const uintptr_t row_bytes_, grid_row_bytes_;  // from one row to the next (prefetch_row)
   uint32_t reached_ = 0, seeds_ = 0;
   bool has_top_ = false;
   int32_t top_x_ = 0, top_y_ = 0;
