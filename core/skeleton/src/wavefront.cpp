@@ -42,6 +42,11 @@ constexpr bool prefetch_rows = true;
 constexpr bool prefetch_rows = false;
 #endif
 
+// Hosts compile the span fill twice, with the free test of grids where the unknown value flips
+// it and with the single compare of all others (span_fill's `flips`); the microcontrollers keep
+// one copy of the code, the general one.
+constexpr bool specialize_free_test = prefetch_rows;
+
 // Writes `pattern` into every cell of [c, stop): 12 bytes at a time as three words held in
 // registers (see above).
 template <typename T>
@@ -280,7 +285,10 @@ class free_test {
 // rows above and below it (one column wider on each side, for the diagonal neighbours) once: it fills the
 // spans it finds there and marks the occupied pixels as seeds, which are thereby exactly the occupied
 // 8-neighbours of reached pixels.
-template <typename T, typename V>
+//
+// `flips`: whether the grid's unknown value may flip the free test (free_test::flips); without
+// it, a pixel is free when its value is <= the threshold, one compare.
+template <typename T, typename V, bool flips>
 class span_fill {
  public:
   span_fill(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws)
@@ -320,11 +328,12 @@ class span_fill {
   }
 
  private:
+  bool is_free(int32_t v) const { return flips ? free_(v) : v <= free_.threshold(); }
   const V* grid_row(int32_t y) const { return grid_cells_ + y * stride_; }
   cell<T>* row_at(int32_t y) const { return cells_ + static_cast<size_t>(y) * width_; }
 
   void seed_if_occupied(cell<T>& c, V v) {
-    if (!(c.flags & (flag::reached | flag::seed)) && !free_(v)) mark_seed(c, seeds_);
+    if (!(c.flags & (flag::reached | flag::seed)) && !is_free(v)) mark_seed(c, seeds_);
   }
 
   // Fills the span of row y through the free, unreached pixel x (lo <= x <= hi) and pushes it.
@@ -333,10 +342,10 @@ class span_fill {
     const V* cells = grid_row(y);
     cell<T>* row = row_at(y);
     int32_t l = x;
-    while (l > lo && free_(cells[l - 1])) --l;
+    while (l > lo && is_free(cells[l - 1])) --l;
     int32_t r = x;
-    if (free_.flips()) {
-      while (r < hi && free_(cells[r + 1])) ++r;
+    if (flips && free_.flips()) {
+      while (r < hi && is_free(cells[r + 1])) ++r;
     } else {
       r = run_end<false>(cells, x, hi, free_.threshold());  // the common case: one compare per pixel
     }
@@ -374,7 +383,9 @@ class span_fill {
       const int32_t more_lines = (min32(r + 1, l + 3 * line_cells) - from) / line_cells;  // 0 .. 3
       // The lines' offsets; a short span prefetches its last line more than once instead of
       // a loop with a branch per line.
-      const line_offsets lines{line_offset(1, more_lines), line_offset(2, more_lines), line_offset(3, more_lines)};
+      const uintptr_t last = static_cast<uintptr_t>(more_lines) * line_bytes;
+      const line_offsets lines{last < line_bytes ? last : line_bytes, last < 2 * line_bytes ? last : 2 * line_bytes,
+                               last};
       const uintptr_t at = reinterpret_cast<uintptr_t>(row + from), grid_at = reinterpret_cast<uintptr_t>(cells + l);
       prefetch_row(y - dir, -dir, at, grid_at, lines);
       prefetch_row(y + dir, dir, at, grid_at, lines);
@@ -390,10 +401,7 @@ class span_fill {
   struct line_offsets {
     uintptr_t second, third, fourth;
   };
-  static uintptr_t line_offset(int32_t line, int32_t more_lines) {
-    constexpr uintptr_t line_bytes = 64 / sizeof(cell<T>) * sizeof(cell<T>);
-    return static_cast<uintptr_t>(min32(line, more_lines)) * line_bytes;
-  }
+  static constexpr uintptr_t line_bytes = 64 / sizeof(cell<T>) * sizeof(cell<T>);
 
   // Row y (if in the box), `rows` rows from the span's: four lines of cells from address `at`
   // moved by that many rows, and the grid's line at grid_at moved likewise. The addresses are
@@ -402,7 +410,7 @@ class span_fill {
   // function of prefetches alone looks free of effects to GCC, which drops the call.
   TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t rows, uintptr_t at, uintptr_t grid_at,
                                            const line_offsets& lines) const {
-    if (y < box_.y0 || y > box_.y1) return;
+    if (static_cast<uint32_t>(y - box_.y0) > static_cast<uint32_t>(box_.y1 - box_.y0)) return;  // one compare
     const uintptr_t first = at + static_cast<uintptr_t>(rows) * row_bytes_;
     __builtin_prefetch(reinterpret_cast<const void*>(first));
     __builtin_prefetch(reinterpret_cast<const void*>(first + lines.second));
@@ -423,10 +431,10 @@ class span_fill {
   // 0 or seed (found from another row already: not counted again), and a seed holds (0, 0).
   int32_t seed_run(cell<T>* row, const V* cells, int32_t x, int32_t x1) {
     int32_t e = x;
-    if (x == x1 || free_(cells[x + 1])) {
+    if (x == x1 || is_free(cells[x + 1])) {
       // e == x
-    } else if (free_.flips()) {
-      while (e < x1 && !free_(cells[e + 1])) ++e;
+    } else if (flips && free_.flips()) {
+      while (e < x1 && !is_free(cells[e + 1])) ++e;
     } else {
       e = run_end<true>(cells, x, x1, free_.threshold());
     }
@@ -469,7 +477,7 @@ class span_fill {
         x = span_end(row, x);
       } else if (f & flag::seed) {
         continue;
-      } else if (!free_(cells[x])) {
+      } else if (!is_free(cells[x])) {
         x = seed_run(row, cells, x, x1);
       } else if (x >= fill_lo && x <= fill_hi) {
         x = fill_span(x, ny, lo, hi, dir);
@@ -562,7 +570,11 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
     mark_all_occupied(grid, p, ws);
   } else {
     if (is_occupied(grid.at(p.origin_x, p.origin_y), p.binarize)) return status::origin_occupied;
-    span_fill<T, V>(grid, p, ws).run();
+    if (!specialize_free_test || free_test(p.binarize).flips()) {
+      span_fill<T, V, true>(grid, p, ws).run();
+    } else if constexpr (specialize_free_test) {
+      span_fill<T, V, false>(grid, p, ws).run();
+    }
   }
   ws.stage = 3;
   return status::ok;
