@@ -281,10 +281,13 @@ class free_test {
 // queue beyond the three integers per pixel. Every other pixel of the span holds its last
 // column (relative to the box) in dx, so that neither popping a span nor meeting a filled one
 // in a neighbour row scans for its end; a span of one pixel stores its link's y as -1 - y
-// instead (the bottom of the stack has dx none and its dy carries only that sign). Popping a span scans the
-// rows above and below it (one column wider on each side, for the diagonal neighbours) once: it fills the
-// spans it finds there and marks the occupied pixels as seeds, which are thereby exactly the occupied
-// 8-neighbours of reached pixels.
+// instead (the bottom of the stack has dx none and its dy carries only that sign). Popping a span marks
+// the pixels just before and after it as seeds (if occupied) and scans the rows above and below it (one
+// column wider on each side, for the diagonal neighbours) once: it fills the spans it finds there and
+// marks the occupied pixels as seeds, which are thereby exactly the occupied 8-neighbours of reached
+// pixels. Every filled span is popped, so a scan leaves the pixels just before and after a filled span
+// to that span's pop; marking a seed sooner or later changes neither it nor the count, and the order of
+// the fills, which sets the links, stays that of the free pixels met.
 //
 // `flips`: whether the grid's unknown value may flip the free test (free_test::flips); without
 // it, a pixel is free when its value is <= the threshold, one compare.
@@ -463,24 +466,34 @@ class span_fill {
 
   // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
   // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds. A span met there
-  // that is filled already (the one this span was found from, often) is skipped whole.
+  // that is filled already (the one this span was found from, often) is skipped whole, with
+  // the pixels next to it (see above).
   TOPOGRID_ALWAYS_INLINE void scan_neighbour_row(int32_t ny, int32_t a, int32_t b, int32_t dir) {
+    cell<T>* row = row_at(ny);
+    const int32_t x1 = b < box_.x1 ? b + 1 : b;
+    int32_t x0 = a;
+    if (row[a].flags & flag::reached) {
+      // Pixel a - 1 is then in that span or next to it, its pop's (run), as is the pixel after
+      // it. The common case along a corridor: the span reaches past b, nothing to scan.
+      x0 = span_end(row, a) + 2;
+      if (x0 > x1) return;
+    }
     int32_t lo = 0, hi = 0;
     disk_.columns(ny, lo, hi);
     const V* cells = grid_row(ny);
-    cell<T>* row = row_at(ny);
-    const int32_t x0 = a > box_.x0 ? a - 1 : a, x1 = b < box_.x1 ? b + 1 : b;
+    // Pixel a - 1 likewise when pixel a starts a span; else it is scanned.
+    if (x0 == a && a > box_.x0 && !(a >= lo && a <= hi && is_free(cells[a]))) x0 = a - 1;
     const int32_t fill_lo = max32(a, lo), fill_hi = min32(b, hi);  // where a free pixel starts a span
     for (int32_t x = x0; x <= x1; ++x) {
       const uint32_t f = row[x].flags;
       if (f & flag::reached) {
-        x = span_end(row, x);
+        x = span_end(row, x) + 1;  // the pixel after a span is its own pop's (run)
       } else if (f & flag::seed) {
         continue;
       } else if (!is_free(cells[x])) {
         x = seed_run(row, cells, x, x1);
       } else if (x >= fill_lo && x <= fill_hi) {
-        x = fill_span(x, ny, lo, hi, dir);
+        x = fill_span(x, ny, lo, hi, dir) + 1;
       }
     }
   }
