@@ -310,7 +310,7 @@ class span_fill {
   void run() {
     int32_t lo = 0, hi = 0;
     disk_.columns(p_.origin_y, lo, hi);
-    fill_span(p_.origin_x, p_.origin_y, lo, hi, -1);
+    fill_span(p_.origin_x, p_.origin_y, row_at(p_.origin_y), grid_row(p_.origin_y), lo, hi, -1);
     const int32_t x0 = box_.x0, y0 = box_.y0;
     while (has_top_) {
       const int32_t y = top_y_, a = top_x_;
@@ -323,8 +323,8 @@ class span_fill {
       const V* cells = grid_row(y);
       if (a > x0) seed_if_occupied(row[a - 1], cells[a - 1]);
       if (b < box_.x1) seed_if_occupied(row[b + 1], cells[b + 1]);
-      if (y > y0) scan_neighbour_row(y - 1, a, b, -1);
-      if (y < box_.y1) scan_neighbour_row(y + 1, a, b, 1);
+      if (y > y0) scan_neighbour_row(y - 1, row - width_, cells - stride_, a, b, -1);
+      if (y < box_.y1) scan_neighbour_row(y + 1, row + width_, cells + stride_, a, b, 1);
     }
     ws_.reached += reached_;
     ws_.seeds += seeds_;
@@ -339,11 +339,10 @@ class span_fill {
     if (!(c.flags & (flag::reached | flag::seed)) && !is_free(v)) mark_seed(c, seeds_);
   }
 
-  // Fills the span of row y through the free, unreached pixel x (lo <= x <= hi) and pushes it.
-  // Returns its last column. dir (-1 or 1): the span was found from row y - dir (the origin's: -1).
-  int32_t fill_span(int32_t x, int32_t y, int32_t lo, int32_t hi, int32_t dir) {
-    const V* cells = grid_row(y);
-    cell<T>* row = row_at(y);
+  // Fills the span of row y (its cells `row`, its grid values `cells`) through the free, unreached
+  // pixel x (lo <= x <= hi) and pushes it. Returns its last column. dir (-1 or 1): the span was
+  // found from row y - dir (the origin's: -1).
+  int32_t fill_span(int32_t x, int32_t y, cell<T>* row, const V* cells, int32_t lo, int32_t hi, int32_t dir) {
     int32_t l = x;
     while (l > lo && is_free(cells[l - 1])) --l;
     int32_t r = x;
@@ -464,12 +463,12 @@ class span_fill {
     return e;
   }
 
-  // Row ny next to the span [a, b]: fills the spans that touch it from above or below and
-  // marks the occupied pixels next to it (columns a - 1 .. b + 1) as seeds. A span met there
-  // that is filled already (the one this span was found from, often) is skipped whole, with
-  // the pixels next to it (see above).
-  TOPOGRID_ALWAYS_INLINE void scan_neighbour_row(int32_t ny, int32_t a, int32_t b, int32_t dir) {
-    cell<T>* row = row_at(ny);
+  // Row ny (its cells `row`, its grid values `cells`) next to the span [a, b]: fills the spans
+  // that touch it from above or below and marks the occupied pixels next to it (columns a - 1
+  // .. b + 1) as seeds. A span met there that is filled already (the one this span was found
+  // from, often) is skipped whole, with the pixels next to it (see above).
+  TOPOGRID_ALWAYS_INLINE void scan_neighbour_row(int32_t ny, cell<T>* row, const V* cells, int32_t a, int32_t b,
+                                                 int32_t dir) {
     const int32_t x1 = b < box_.x1 ? b + 1 : b;
     int32_t x0 = a;
     if (row[a].flags & flag::reached) {
@@ -480,7 +479,6 @@ class span_fill {
     }
     int32_t lo = 0, hi = 0;
     disk_.columns(ny, lo, hi);
-    const V* cells = grid_row(ny);
     // Pixel a - 1 likewise when pixel a starts a span; else it is scanned.
     if (x0 == a && a > box_.x0 && !(a >= lo && a <= hi && is_free(cells[a]))) x0 = a - 1;
     const int32_t fill_lo = max32(a, lo), fill_hi = min32(b, hi);  // where a free pixel starts a span
@@ -493,7 +491,7 @@ class span_fill {
       } else if (!is_free(cells[x])) {
         x = seed_run(row, cells, x, x1);
       } else if (x >= fill_lo && x <= fill_hi) {
-        x = fill_span(x, ny, lo, hi, dir) + 1;
+        x = fill_span(x, ny, row, cells, lo, hi, dir) + 1;
       }
     }
   }
