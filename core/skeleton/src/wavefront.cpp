@@ -184,6 +184,27 @@ inline int32_t run_end(const V* cells, int32_t x, int32_t hi, int32_t threshold)
   return j - 1;
 }
 
+// The first column of the run of free cells (<= threshold) that holds column x (free), down to lo:
+// run_end<false> to the left.
+template <typename V>
+inline int32_t free_run_start(const V* cells, int32_t x, int32_t lo, int32_t threshold) {
+  int32_t j = x - 1;
+#if TOPOGRID_WAVEFRONT_SSE2
+  if constexpr (sizeof(V) == 1) {
+    if (threshold >= -128 && threshold <= 127) {  // else one answer for every int8 value: the loop
+      const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
+      for (; j - 15 >= lo; j -= 16) {  // cells j - 15 .. j, bit k for cell j - 15 + k
+        const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + j - 15));
+        const unsigned occupied = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, limit)));
+        if (occupied != 0) return j - 15 + (31 - __builtin_clz(occupied)) + 1;
+      }
+    }
+  }
+#endif
+  while (j >= lo && cells[j] <= threshold) --j;
+  return j + 1;
+}
+
 template <typename T>
 inline void mark_seed(cell<T>& c, uint32_t& seeds) {
   c.flags = static_cast<typename coord_traits<T>::flags_type>(c.flags | flag::seed);
@@ -344,7 +365,11 @@ class span_fill {
   // found from row y - dir (the origin's: -1).
   int32_t fill_span(int32_t x, int32_t y, cell<T>* row, const V* cells, int32_t lo, int32_t hi, int32_t dir) {
     int32_t l = x;
-    while (l > lo && is_free(cells[l - 1])) --l;
+    if (flips && free_.flips()) {
+      while (l > lo && free_(cells[l - 1])) --l;
+    } else if (l > lo && cells[l - 1] <= free_.threshold()) {  // rare on the maze, long on open maps
+      l = free_run_start(cells, l - 1, lo, free_.threshold());
+    }
     int32_t r = x;
     if (flips && free_.flips()) {
       while (r < hi && is_free(cells[r + 1])) ++r;
