@@ -414,9 +414,9 @@ class span_fill {
       const line_offsets lines{last < line_bytes ? last : line_bytes, last < 2 * line_bytes ? last : 2 * line_bytes,
                                last};
       const uintptr_t at = reinterpret_cast<uintptr_t>(row + from), grid_at = reinterpret_cast<uintptr_t>(cells + l);
-      prefetch_row(y - dir, -dir, at, grid_at, lines);
-      prefetch_row(y + dir, dir, at, grid_at, lines);
-      prefetch_row(y + 3 * dir, 3 * dir, at, grid_at, lines);
+      prefetch_row(-dir, at, grid_at, lines);
+      prefetch_row(dir, at, grid_at, lines);
+      prefetch_row(3 * dir, at, grid_at, lines);
     }
     has_top_ = true;
     top_x_ = l;
@@ -430,14 +430,14 @@ class span_fill {
   };
   static constexpr uintptr_t line_bytes = 64 / sizeof(cell<T>) * sizeof(cell<T>);
 
-  // Row y (if in the box), `rows` rows from the span's: four lines of cells from address `at`
-  // moved by that many rows, and the grid's line at grid_at moved likewise. The addresses are
-  // integers (unsigned, so a move up wraps as it should): computing a pointer outside the rows
-  // would be undefined even where the row test stops its use. It must stay inlined: a called
-  // function of prefetches alone looks free of effects to GCC, which drops the call.
-  TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t y, int32_t rows, uintptr_t at, uintptr_t grid_at,
+  // The row `rows` rows from the span's: four lines of cells from address `at` moved by that
+  // many rows, and the grid's line at grid_at moved likewise. That row may lie outside the box,
+  // or the grid: a prefetch never faults, and the addresses are integers (unsigned, so a move up
+  // wraps as it should), where a pointer outside the rows would be undefined. No row test: one
+  // prefetch of a row outside the box costs less than the test in every span. It must stay
+  // inlined: a called function of prefetches alone looks free of effects to GCC, which drops the call.
+  TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t rows, uintptr_t at, uintptr_t grid_at,
                                            const line_offsets& lines) const {
-    if (static_cast<uint32_t>(y - box_.y0) > static_cast<uint32_t>(box_.y1 - box_.y0)) return;  // one compare
     const uintptr_t first = at + static_cast<uintptr_t>(rows) * row_bytes_;
     __builtin_prefetch(reinterpret_cast<const void*>(first));
     __builtin_prefetch(reinterpret_cast<const void*>(first + lines.second));
