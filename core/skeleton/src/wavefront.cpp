@@ -504,8 +504,16 @@ class span_fill {
     }
     int32_t lo = 0, hi = 0;
     disk_.columns(ny, lo, hi);
-    // Pixel a - 1 likewise when pixel a starts a span; else it is scanned.
-    if (x0 == a && a > box_.x0 && !(a >= lo && a <= hi && is_free(cells[a]))) x0 = a - 1;
+    if (x0 == a) {
+      if (a >= lo && a <= hi && is_free(cells[a])) {
+        // Pixel a starts a span: a - 1 is then likewise that span's. The other common case along
+        // a corridor: the span filled reaches past b.
+        x0 = fill_span(a, ny, row, cells, lo, hi, dir) + 2;
+        if (x0 > x1) return;
+      } else if (a > box_.x0) {
+        x0 = a - 1;
+      }
+    }
     const int32_t fill_lo = max32(a, lo), fill_hi = min32(b, hi);  // where a free pixel starts a span
     for (int32_t x = x0; x <= x1; ++x) {
       const uint32_t f = row[x].flags;
