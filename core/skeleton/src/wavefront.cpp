@@ -97,6 +97,13 @@ inline eight_cells seed_cells() {
           _mm_setr_epi16(z, se, z, z, se, z, z, se)};
 }
 
+// Cleared cells (none, none, 0), as clear_box leaves the box.
+inline eight_cells cleared_cells() {
+  constexpr int16_t no = coord_traits<int16_t>::none, z = 0;
+  return {_mm_setr_epi16(no, no, z, no, no, z, no, no), _mm_setr_epi16(z, no, no, z, no, no, z, no),
+          _mm_setr_epi16(no, z, no, no, z, no, no, z)};
+}
+
 // Writes n cells from c on, each `one`, whose eight copies are `eight`. The span fill writes
 // runs of a few dozen cells, once per span and per run of seeds, so the pattern is built in
 // registers (fill_cells goes through the stack) and the last 48 or 24 bytes overlap the ones
@@ -104,7 +111,16 @@ inline eight_cells seed_cells() {
 inline void store_cells(cell<int16_t>* c, int32_t n, const eight_cells& eight, const cell<int16_t>& one) {
   if (n >= 8) {
     cell<int16_t>* const last = c + (n - 8);
-    for (; c < last; c += 8) {
+    for (; c + 8 < last; c += 16) {  // two groups a round: fewer loop instructions per store
+      __m128i* const out = reinterpret_cast<__m128i*>(c);
+      _mm_storeu_si128(out, eight.lo);
+      _mm_storeu_si128(out + 1, eight.mid);
+      _mm_storeu_si128(out + 2, eight.hi);
+      _mm_storeu_si128(out + 3, eight.lo);
+      _mm_storeu_si128(out + 4, eight.mid);
+      _mm_storeu_si128(out + 5, eight.hi);
+    }
+    if (c < last) {
       __m128i* const out = reinterpret_cast<__m128i*>(c);
       _mm_storeu_si128(out, eight.lo);
       _mm_storeu_si128(out + 1, eight.mid);
@@ -158,7 +174,14 @@ void clear_box(workspace<T>& ws) {
   cleared.flags = 0;
   for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
     cell<T>* c = &ws.at(ws.box.x0, y);
-    fill_cells(c, c + ws.box.width(), cleared);
+#if TOPOGRID_WAVEFRONT_SSE2
+    if constexpr (sizeof(T) == 2) {
+      store_cells(c, ws.box.width(), cleared_cells(), cleared);
+    } else
+#endif
+    {
+      fill_cells(c, c + ws.box.width(), cleared);
+    }
   }
 }
 
