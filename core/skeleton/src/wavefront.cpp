@@ -453,6 +453,13 @@ class span_fill {
   };
   static constexpr uintptr_t line_bytes = 64 / sizeof(cell<T>) * sizeof(cell<T>);
 
+  // A prefetch of address `at`, an integer (see prefetch_row). clang-tidy's concern about an
+  // integer made a pointer, what the compiler may assume it points to, means nothing to a
+  // prefetch, which reads and writes nothing.
+  static TOPOGRID_ALWAYS_INLINE void prefetch_at(uintptr_t at) {
+    __builtin_prefetch(reinterpret_cast<const void*>(at));  // NOLINT(performance-no-int-to-ptr)
+  }
+
   // The row `rows` rows from the span's: four lines of cells from address `at` moved by that
   // many rows, and the grid's line at grid_at moved likewise. That row may lie outside the box,
   // or the grid: a prefetch never faults, and the addresses are integers (unsigned, so a move up
@@ -462,11 +469,11 @@ class span_fill {
   TOPOGRID_ALWAYS_INLINE void prefetch_row(int32_t rows, uintptr_t at, uintptr_t grid_at,
                                            const line_offsets& lines) const {
     const uintptr_t first = at + static_cast<uintptr_t>(rows) * row_bytes_;
-    __builtin_prefetch(reinterpret_cast<const void*>(first));
-    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.second));
-    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.third));
-    __builtin_prefetch(reinterpret_cast<const void*>(first + lines.fourth));
-    __builtin_prefetch(reinterpret_cast<const void*>(grid_at + static_cast<uintptr_t>(rows) * grid_row_bytes_));
+    prefetch_at(first);
+    prefetch_at(first + lines.second);
+    prefetch_at(first + lines.third);
+    prefetch_at(first + lines.fourth);
+    prefetch_at(grid_at + static_cast<uintptr_t>(rows) * grid_row_bytes_);
   }
 
   // The last column of the filled span that holds pixel x of `row`.
