@@ -37,9 +37,19 @@ constexpr bool unaligned_words = false;
 // the caches. The microcontrollers' zones fit in their memory, which has no cache to fill
 // (Cortex-M0+/M4, RV32) or a small one; a prefetch there is an instruction for nothing.
 #if defined(__x86_64__) || defined(__i386__) || defined(__aarch64__)
-constexpr bool prefetch_rows = true;
+#define TOPOGRID_WAVEFRONT_HOST 1
 #else
-constexpr bool prefetch_rows = false;
+#define TOPOGRID_WAVEFRONT_HOST 0
+#endif
+constexpr bool prefetch_rows = TOPOGRID_WAVEFRONT_HOST;
+
+// Hosts inline a neighbour row's scan at both its calls (span_fill::run): as one function it
+// costs the maze about 7% more instructions in step 3, for the registers saved around each call.
+// The microcontrollers keep one copy, which halves the code of step 3.
+#if TOPOGRID_WAVEFRONT_HOST
+#define TOPOGRID_WAVEFRONT_SCAN_INLINE TOPOGRID_ALWAYS_INLINE
+#else
+#define TOPOGRID_WAVEFRONT_SCAN_INLINE
 #endif
 
 // Hosts compile the span fill twice, with the free test of grids where the unknown value flips
@@ -196,7 +206,8 @@ inline int32_t run_end(const V* cells, int32_t x, int32_t hi, int32_t threshold)
       const __m128i limit = _mm_set1_epi8(static_cast<char>(threshold));
       for (; j + 16 <= hi + 1; j += 16) {
         const __m128i v = _mm_loadu_si128(reinterpret_cast<const __m128i*>(cells + j));
-        const unsigned above = static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, limit)));  // one bit a cell
+        const unsigned above =
+            static_cast<unsigned>(_mm_movemask_epi8(_mm_cmpgt_epi8(v, limit)));  // one bit a cell
         const unsigned unlike = occupied ? ~above & 0xFFFFu : above;
         if (unlike != 0) return j + __builtin_ctz(unlike) - 1;
       }
@@ -434,9 +445,10 @@ class span_fill {
       // The lines' offsets; a short span prefetches its last line more than once instead of
       // a loop with a branch per line.
       const uintptr_t last = static_cast<uintptr_t>(more_lines) * line_bytes;
-      const line_offsets lines{last < line_bytes ? last : line_bytes, last < 2 * line_bytes ? last : 2 * line_bytes,
-                               last};
-      const uintptr_t at = reinterpret_cast<uintptr_t>(row + from), grid_at = reinterpret_cast<uintptr_t>(cells + l);
+      const line_offsets lines{last < line_bytes ? last : line_bytes,
+                               last < 2 * line_bytes ? last : 2 * line_bytes, last};
+      const uintptr_t at = reinterpret_cast<uintptr_t>(row + from),
+                      grid_at = reinterpret_cast<uintptr_t>(cells + l);
       prefetch_row(-dir, at, grid_at, lines);
       prefetch_row(dir, at, grid_at, lines);
       prefetch_row(3 * dir, at, grid_at, lines);
@@ -522,8 +534,8 @@ class span_fill {
   // that touch it from above or below and marks the occupied pixels next to it (columns a - 1
   // .. b + 1) as seeds. A span met there that is filled already (the one this span was found
   // from, often) is skipped whole, with the pixels next to it (see above).
-  TOPOGRID_ALWAYS_INLINE void scan_neighbour_row(int32_t ny, cell<T>* row, const V* cells, int32_t a, int32_t b,
-                                                 int32_t dir) {
+  TOPOGRID_WAVEFRONT_SCAN_INLINE void scan_neighbour_row(int32_t ny, cell<T>* row, const V* cells, int32_t a,
+                                                         int32_t b, int32_t dir) {
     const int32_t x1 = b < box_.x1 ? b + 1 : b;
     int32_t x0 = a;
     if (row[a].flags & flag::reached) {
