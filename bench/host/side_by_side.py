@@ -10,12 +10,16 @@
 Grids: a real map resampled to SIZE x SIZE (bench_steps' scaled:MAP:SIZE) and the synthetic
 rooms (synthetic:SIZE), for each SIZE, then each --grid given (such as file:PATH for the maps of
 bench/host/make-big-maps.py). All runs use the same cells, origin (the free pixel
-nearest the centre), range (the longer side) and D = 5 px. Each figure is the median of ROUNDS
-runs. Writes a CSV and, with --docs, the side-by-side block of DOCS/benchmarks.md.
+nearest the centre), range (the longer side) and D = 5 px. The three measurements of a grid
+are interleaved INTERLEAVE times (steps, whole, OpenCV, steps, whole, OpenCV, ...), as the speed
+of a shared machine drifts within a minute: each time is the median over the interleaved
+rounds (the whole process: ROUNDS runs after a warm-up in each round), each ratio the median of
+the rounds' own ratios. Writes a CSV and, with --docs, the side-by-side block of
+DOCS/benchmarks.md.
 
   side_by_side.py --bench-steps BIN --topogrid BIN --peers PEERS.PY --csv OUT.CSV
                   [--docs DIR] [--sizes 300,1000,4000] [--map willow_garage] [--rounds 5]
-                  [--grid SPEC]...
+                  [--interleave 3] [--grid SPEC]...
 """
 import argparse
 import os
@@ -94,6 +98,7 @@ def main():
     ap.add_argument("--sizes", default="300,1000,4000")
     ap.add_argument("--map", default="willow_garage")
     ap.add_argument("--rounds", type=int, default=5)
+    ap.add_argument("--interleave", type=int, default=3)
     ap.add_argument("--commit", default="unknown")
     ap.add_argument("--grid", action="append", default=[], help="a further bench_steps grid spec")
     a = ap.parse_args()
@@ -104,31 +109,45 @@ def main():
         for grid in grids + a.grid:
             print("side-by-side: %s" % grid, file=sys.stderr, flush=True)
             budget_ms = 1000 if grid.split(":")[-1].isdigit() and int(grid.split(":")[-1]) < 4000 else 3000
-            w, h, steps_ns, reached = bench_steps(a.bench_steps, grid, raw, budget_ms)
-            cells = np.fromfile(raw, dtype=np.int8).reshape(h, w)
-            write_pgm(cells, pgm)
-            whole_ns = whole_process(a.topogrid, pgm, central_free_pixel(cells), max(w, h), tmp, a.rounds)
-            cv1_ns, (threads, cvn_ns) = opencv(a.peers, raw, w, h, grid, budget_ms / 1000.0)
-            rows.append((grid, w, h, reached, whole_ns, steps_ns, cv1_ns, cvn_ns, threads))
+            rounds = []
+            for _ in range(a.interleave):
+                w, h, steps_ns, reached = bench_steps(a.bench_steps, grid, raw, budget_ms)
+                cells = np.fromfile(raw, dtype=np.int8).reshape(h, w)
+                write_pgm(cells, pgm)
+                whole_ns = whole_process(a.topogrid, pgm, central_free_pixel(cells), max(w, h), tmp, a.rounds)
+                cv1_ns, (threads, cvn_ns) = opencv(a.peers, raw, w, h, grid, budget_ms / 1000.0)
+                rounds.append((whole_ns, steps_ns, cv1_ns, cvn_ns))
+
+            def med(f):
+                return statistics.median(f(r) for r in rounds)
+            whole_ns, steps_ns = med(lambda r: r[0]), med(lambda r: r[1])
+            cv1_ns, cvn_ns = med(lambda r: r[2]), med(lambda r: r[3])
+            ratios = (med(lambda r: r[0] / r[3]), med(lambda r: r[1] / r[2]), med(lambda r: r[1] / r[3]))
+            spread = (min(r[1] / r[2] for r in rounds), max(r[1] / r[2] for r in rounds))
+            rows.append((grid, w, h, reached, whole_ns, steps_ns, cv1_ns, cvn_ns, threads) + ratios + spread)
     with open(a.csv, "w") as f:
-        f.write("grid,width,height,reached,whole_ns,steps3_10_ns,opencv_1t_ns,opencv_mt_ns,opencv_threads\n")
+        f.write("grid,width,height,reached,whole_ns,steps3_10_ns,opencv_1t_ns,opencv_mt_ns,opencv_threads,"
+                "whole_per_opencv_mt,steps_per_opencv_1t,steps_per_opencv_mt,steps_per_opencv_1t_min,"
+                "steps_per_opencv_1t_max\n")
         for r in rows:
-            f.write("%s,%d,%d,%d,%.0f,%.0f,%.0f,%.0f,%d\n" % r)
+            f.write("%s,%d,%d,%d,%.0f,%.0f,%.0f,%.0f,%d,%.3f,%.3f,%.3f,%.3f,%.3f\n" % r)
     table = [
-        "Measured at commit %s, %s; wall-time medians (the whole process: %d runs after a warm-up)."
-        % (a.commit, time.strftime("%Y-%m-%d", time.gmtime()), a.rounds),
-        "Ratios are topogrid's time over OpenCV's: below 1, topogrid is faster.",
+        "Measured at commit %s, %s; wall-time medians of %d interleaved rounds (the whole process: %d "
+        "runs after a warm-up in each)." % (a.commit, time.strftime("%Y-%m-%d", time.gmtime()), a.interleave,
+                                            a.rounds),
+        "Ratios are topogrid's time over OpenCV's, medians of the rounds' ratios (steps 3-10 over one "
+        "thread: lowest and highest round in brackets); below 1, topogrid is faster.",
         "",
         "| grid | pixels | reached | whole process ms | steps 3-10 ms | OpenCV 1 thread ms | OpenCV default ms (threads) "
         "| whole / OpenCV default | steps 3-10 / OpenCV 1 thread | steps 3-10 / OpenCV default |",
         "|---|---:|---:|---:|---:|---:|---:|---:|---:|---:|",
     ]
-    for grid, w, h, reached, whole, steps, cv1, cvn, threads in rows:
+    for grid, w, h, reached, whole, steps, cv1, cvn, threads, r_whole, r_cv1, r_cvn, lo, hi in rows:
         if grid.startswith("file:"):
             grid = "file:" + os.path.basename(grid)
-        table.append("| %s | %dx%d | %.0f%% | %.1f | %.1f | %.1f | %.1f (%d) | %.2f | %.2f | %.2f |" % (
+        table.append("| %s | %dx%d | %.0f%% | %.1f | %.1f | %.1f | %.1f (%d) | %.2f | %.2f (%.2f-%.2f) | %.2f |" % (
             grid, w, h, 100.0 * reached / (w * h), whole / 1e6, steps / 1e6, cv1 / 1e6, cvn / 1e6, threads,
-            whole / cvn, steps / cv1, steps / cvn))
+            r_whole, r_cv1, lo, hi, r_cvn))
     print("\n".join(table))
     if a.docs:
         path = os.path.join(a.docs, "benchmarks.md")
