@@ -110,7 +110,8 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
       if (prefetch_cells) {
         const ptrdiff_t ahead_cells = prefetch_step_px * n8_offset_[k] + n8_dx[k];
         const uintptr_t row_bytes = static_cast<uintptr_t>(v.width) * sizeof(cell<T>);
-        const uintptr_t p = reinterpret_cast<uintptr_t>(&c) + static_cast<uintptr_t>(ahead_cells * ptrdiff_t(sizeof(cell<T>)));
+        const uintptr_t p = reinterpret_cast<uintptr_t>(&c) +
+                            static_cast<uintptr_t>(ahead_cells * ptrdiff_t(sizeof(cell<T>)));
         // The casts are clang-tidy's performance-no-int-to-ptr: these addresses are only prefetched.
         // NOLINTBEGIN(performance-no-int-to-ptr)
         __builtin_prefetch(reinterpret_cast<const void*>(p - row_bytes));

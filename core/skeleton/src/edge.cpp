@@ -23,8 +23,8 @@
 #endif
 // On x86-64 hosts with AVX2 the rows run compiled for AVX2 (test_rows_avx2: eight pixels at a
 // time, avx2_interior_row, and the rest of the SSE2 code in three-operand VEX form), chosen at
-// run time as step 4 chooses (sse2::use_avx2); TOPOGRID_VEDM_BASELINE in the environment or -DTOPOGRID_EDGE_AVX2=0 keep
-// to the SSE2 code.
+// run time as step 4 chooses (sse2::use_avx2); TOPOGRID_VEDM_BASELINE in the environment or
+// -DTOPOGRID_EDGE_AVX2=0 keep to the SSE2 code.
 #if !defined(TOPOGRID_EDGE_AVX2)
 #if TOPOGRID_EDGE_SSE2 && defined(__GNUC__) && defined(__x86_64__)
 #define TOPOGRID_EDGE_AVX2 1
@@ -406,7 +406,8 @@ TOPOGRID_AVX2 TOPOGRID_NOINLINE uint32_t test_doubtful_avx2(const sse2_row& r, i
 // sse2_interior_row's test eight pixels at a time in 256-bit lanes: their words, their right
 // neighbours' and their lower ones' gathered straight from the cells (avx2::cell_words8), the
 // same jump norms against M^2 and edge bits; each half of eight that holds doubtful or edge
-// pixels goes to test_doubtful as before. The columns left go to sse2_interior_row.
+// pixels goes to test_doubtful_avx2 (test_doubtful's body). The columns left go to
+// sse2_interior_row.
 TOPOGRID_AVX2 uint32_t avx2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
                                          const cell<int16_t>* below, int32_t last, const edge_limits& lim) {
   uint32_t edges = 0;
@@ -436,8 +437,9 @@ TOPOGRID_AVX2 uint32_t avx2_interior_row(const workspace<int16_t>& ws, int32_t y
         edges += test_doubtful_avx2(r, i, c, _mm256_castsi256_si128(own), _mm256_castsi256_si128(right),
                                     _mm256_castsi256_si128(lower), low);
       if (high != 0)
-        edges += test_doubtful_avx2(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
-                                    _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
+        edges +=
+            test_doubtful_avx2(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
+                               _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
     }
   }
   return edges + sse2_interior_row(ws, y, row, below, i, last, lim);
@@ -518,7 +520,8 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
       lim.egvg ? (p.egvg_distance_half_px * p.egvg_distance_half_px) / 4u : 0u;  // |V| > L <=> |V|^2 > this
   uint32_t edges = 0;
 #if TOPOGRID_EDGE_AVX2
-  if constexpr (sizeof(T) == 2) edges = sse2::use_avx2() ? test_rows_avx2(ws, lim) : test_rows<false>(ws, lim);
+  if constexpr (sizeof(T) == 2)
+    edges = sse2::use_avx2() ? test_rows_avx2(ws, lim) : test_rows<false>(ws, lim);
   else
 #endif
     edges = test_rows<false>(ws, lim);

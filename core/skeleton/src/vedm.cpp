@@ -215,7 +215,8 @@ constexpr uint32_t dx_top_bit = 0x8000u;
 // unsigned ones), and every real n2 is below INT32_MAX, so they order as the plain path's
 // uint32 norms with UINT32_MAX for none.
 TOPOGRID_ALWAYS_INLINE __m128i norm2_or_max(__m128i words, __m128i none_mask) {
-  return _mm_or_si128(_mm_andnot_si128(none_mask, _mm_madd_epi16(words, words)), _mm_srli_epi32(none_mask, 1));
+  return _mm_or_si128(_mm_andnot_si128(none_mask, _mm_madd_epi16(words, words)),
+                      _mm_srli_epi32(none_mask, 1));
 }
 
 // The lanes moved by (ox, oy): dx + ox in the low half, dy + oy in the high half.
@@ -422,8 +423,8 @@ TOPOGRID_ALWAYS_INLINE uint32_t chain_columns(cell<int16_t>* c, int32_t n, const
 template <bool fresh, bool has_other, bool count, int32_t dir, int32_t oy, bool wide>
 uint32_t sweep_sse2(cell<int16_t>* row, int32_t last, const cell<int16_t>* other) {
   pending_columns run;
-  chain_state chain;  // no vector: (none, none), dx's top bit flipped
-  chain.xy = 0x80000000u;
+  chain_state chain;  // no vector: the word of (none, none), dx's top bit flipped
+  chain.xy = 0x80008000u ^ dx_top_bit;
   chain.candidate = UINT32_MAX;
   chain.step = 0;
   uint32_t missing = 0;
