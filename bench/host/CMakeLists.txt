@@ -4,7 +4,7 @@
 add_executable(bench_steps bench_steps.cpp bench_grids.cpp)
 target_include_directories(bench_steps PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 target_compile_definitions(bench_steps PRIVATE TOPOGRID_TEST_DATA_DIR="${PROJECT_SOURCE_DIR}/tests/data")
-target_link_libraries(bench_steps PRIVATE topogrid_core topogrid_host)
+target_link_libraries(bench_steps PRIVATE topogrid_core topogrid_core_internal topogrid_host)
 if(TARGET topogrid_graph)
   target_link_libraries(bench_steps PRIVATE topogrid_graph)
   target_compile_definitions(bench_steps PRIVATE TOPOGRID_BENCH_GRAPH=1)

@@ -156,7 +156,7 @@ struct pipeline {
 
   void size_pools() {
 #ifdef TOPOGRID_BENCH_GRAPH
-    pools.size_for(w.ws.edges);
+    pools.size_for(w.ws.edges());
 #endif
   }
 };
@@ -223,8 +223,8 @@ int main(int argc, char** argv) {
     const double min_tk = *std::min_element(ticks[k].begin(), ticks[k].end());
     printf("%s,%d,%d,%.0f,%s,%s,%d,%.0f,%.0f,%.0f,%.0f,%.0f,%.4f,%.4f,%u,%u,%u,%u,%u,%d\n", o.grid.c_str(),
            g.width, g.height, px, o.all_occupied ? "all_occupied" : "wavefront", step_names[k], repeats, mns,
-           min_ns, median(cpu[k]), mtk, min_tk, mns / px, mtk / px, pl.w.ws.reached, pl.w.ws.seeds,
-           pl.w.ws.edges, pl.vertices, pl.graph_edges, pl.graph_truncated ? 1 : 0);
+           min_ns, median(cpu[k]), mtk, min_tk, mns / px, mtk / px, pl.w.ws.reached(), pl.w.ws.seeds(),
+           pl.w.ws.edges(), pl.vertices, pl.graph_edges, pl.graph_truncated ? 1 : 0);
   }
   return 0;
 }

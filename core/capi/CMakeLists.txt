@@ -6,6 +6,7 @@ target_include_directories(topogrid_c PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
 target_link_libraries(topogrid_c PUBLIC topogrid_graph topogrid_core)
+target_include_directories(topogrid_c PRIVATE ${PROJECT_SOURCE_DIR}/core/skeleton/internal)
 target_compile_options(topogrid_c PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_c PRIVATE -ffreestanding)

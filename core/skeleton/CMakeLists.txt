@@ -10,6 +10,13 @@ add_library(topogrid::core ALIAS topogrid_core)
 target_include_directories(topogrid_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
+# Headers shared inside this tree but not installed (internal/topogrid): the stages' write access
+# to a workspace and the vEDM's per-pixel update, which the C API, the HLS kernel and the tests
+# use too. Linking topogrid::core_internal gives their include path.
+add_library(topogrid_core_internal INTERFACE)
+add_library(topogrid::core_internal ALIAS topogrid_core_internal)
+target_include_directories(topogrid_core_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
+target_include_directories(topogrid_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
 target_compile_options(topogrid_core PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)

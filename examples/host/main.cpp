@@ -56,7 +56,7 @@ int main(int argc, char** argv) {
   }
 
   // Pools no skeleton of this size can fill, carved from one buffer.
-  const topogrid::graph_pool_sizes sizes = topogrid::graph_pool_sizes_for_skeleton(ws.edges);
+  const topogrid::graph_pool_sizes sizes = topogrid::graph_pool_sizes_for_skeleton(ws.edges());
   std::vector<uint64_t> pool_buffer((topogrid::graph_pool_bytes(sizes) + 7u) / 8u);
   topogrid::graph_pools pools;
   s = topogrid::carve_graph_pools(pool_buffer.data(), pool_buffer.size() * 8u, sizes, pools);

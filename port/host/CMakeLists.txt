@@ -29,7 +29,7 @@ add_library(topogrid_cli STATIC
   src/pictures.cpp)
 find_package(Threads REQUIRED)  # pipeline.h's workspace_ahead
 target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph Threads::Threads
-  PRIVATE CLI11::CLI11 PkgConfig::CAIRO)
+  PRIVATE CLI11::CLI11 PkgConfig::CAIRO topogrid_core_internal)
 target_compile_definitions(topogrid_cli PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
 target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)
 

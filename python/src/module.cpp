@@ -206,11 +206,11 @@ py::dict edges(const run_state& s) {
 py::array_t<int16_t> vedm_field(const run_state& s) {
   const topogrid::workspace<int16_t>& ws = s.out.ws;
   py::array_t<int16_t> a(
-      {static_cast<py::ssize_t>(ws.height), static_cast<py::ssize_t>(ws.width), py::ssize_t(2)});
+      {static_cast<py::ssize_t>(ws.height()), static_cast<py::ssize_t>(ws.width()), py::ssize_t(2)});
   int16_t* p = a.mutable_data();
   const int16_t none = topogrid::coord_traits<int16_t>::none;
-  for (int32_t y = 0; y < ws.height; ++y) {
-    for (int32_t x = 0; x < ws.width; ++x) {
+  for (int32_t y = 0; y < ws.height(); ++y) {
+    for (int32_t x = 0; x < ws.width(); ++x) {
       const bool has = ws.has_vector(x, y);
       *p++ = has ? ws.at(x, y).dx : none;
       *p++ = has ? ws.at(x, y).dy : none;
@@ -221,19 +221,19 @@ py::array_t<int16_t> vedm_field(const run_state& s) {
 
 py::array_t<uint8_t> flags(const run_state& s) {
   const topogrid::workspace<int16_t>& ws = s.out.ws;
-  py::array_t<uint8_t> a({static_cast<py::ssize_t>(ws.height), static_cast<py::ssize_t>(ws.width)});
+  py::array_t<uint8_t> a({static_cast<py::ssize_t>(ws.height()), static_cast<py::ssize_t>(ws.width())});
   uint8_t* p = a.mutable_data();
-  for (int32_t y = 0; y < ws.height; ++y)
-    for (int32_t x = 0; x < ws.width; ++x) *p++ = ws.flags_at(x, y);
+  for (int32_t y = 0; y < ws.height(); ++y)
+    for (int32_t x = 0; x < ws.width(); ++x) *p++ = ws.flags_at(x, y);
   return a;
 }
 
 py::dict counts(const run_state& s) {
   const topogrid::graph_result& g = s.out.graph;
   py::dict d;
-  d["reached"] = s.out.ws.reached;
-  d["seeds"] = s.out.ws.seeds;
-  d["edge_pixels"] = s.out.ws.edges;
+  d["reached"] = s.out.ws.reached();
+  d["seeds"] = s.out.ws.seeds();
+  d["edge_pixels"] = s.out.ws.edges();
   d["skeleton_components"] = g.skeleton_components;
   d["kept_pixels"] = g.kept_pixels;
   d["vertex_pixels"] = g.vertex_pixels;

@@ -40,8 +40,8 @@ struct edge_pixels {
 edge_pixels edges_of(const workspace<int16_t>& ws, int32_t x0 = 0, int32_t y0 = 0, int32_t x1 = 1 << 30,
                      int32_t y1 = 1 << 30) {
   edge_pixels e;
-  for (int32_t y = y0; y <= y1 && y < ws.height; ++y)
-    for (int32_t x = x0; x <= x1 && x < ws.width; ++x)
+  for (int32_t y = y0; y <= y1 && y < ws.height(); ++y)
+    for (int32_t x = x0; x <= x1 && x < ws.width(); ++x)
       if (ws.flags_at(x, y) & flag::edge) e.xy.push_back({x, y});
   return e;
 }
@@ -67,7 +67,7 @@ TEST(EdgeTest, CorridorNarrowerThanTwoDHasNoEdge) {
     owned_workspace<int16_t> w(g.width, g.height);
     skeleton_of(g, params_at(70, 1 + width / 2, 200, kD5), w);
     LONGS_EQUAL(0, static_cast<long>(edges_of(w.ws).xy.size()));
-    LONGS_EQUAL(0, static_cast<long>(w.ws.edges));
+    LONGS_EQUAL(0, static_cast<long>(w.ws.edges()));
   }
 }
 
@@ -149,10 +149,10 @@ TEST(EdgeTest, RecomputesForAnotherRobotSizeWithoutStepsThreeAndFour) {
   owned_workspace<int16_t> w(g.width, g.height);
   skeleton_params p = params_at(70, 6, 200, kD5);
   skeleton_of(g, p, w);
-  CHECK_TRUE(w.ws.edges > 0);
+  CHECK_TRUE(w.ws.edges() > 0);
   p.robot_radius_half_px = 13;  // D = 6.5 px: 2D = 13 > 12
   STATUS_EQUAL(status::ok, edge_test(w.ws, p));
-  LONGS_EQUAL(0, static_cast<long>(w.ws.edges));
+  LONGS_EQUAL(0, static_cast<long>(w.ws.edges()));
   LONGS_EQUAL(0, static_cast<long>(edges_of(w.ws).xy.size()));
 }
 
@@ -181,8 +181,6 @@ TEST_GROUP(AveragePixel) {
   owned_workspace<int16_t>* w = nullptr;
   void setup() override {
     w = new owned_workspace<int16_t>(40, 40);
-    topogrid::workspace<int16_t>& ws = w->ws;
-    ws.box = {0, 0, 39, 39};
     for (auto& c : w->storage) {
       c.dx = c.dy = coord_traits<int16_t>::none;
       c.flags = 0;
@@ -191,7 +189,7 @@ TEST_GROUP(AveragePixel) {
     // (15, 26): their midpoint (14.5, 20) rounds half up to pixel (15, 20).
     set(20, 20, -6, -6, flag::reached);
     set(21, 20, -6, 6, flag::reached);
-    ws.stage = 4;
+    w->assume_done(topogrid::zone_box{0, 0, 39, 39}, 4);
   }
   void teardown() override {
     delete w;

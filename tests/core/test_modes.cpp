@@ -15,9 +15,9 @@ void check_same(const drawn_grid& g, const skeleton_params& p) {
   owned_workspace<int8_t> narrow(g.width, g.height);
   STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, wide.ws));
   STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, narrow.ws));
-  LONGS_EQUAL(wide.ws.reached, narrow.ws.reached);
-  LONGS_EQUAL(wide.ws.seeds, narrow.ws.seeds);
-  LONGS_EQUAL(wide.ws.edges, narrow.ws.edges);
+  LONGS_EQUAL(wide.ws.reached(), narrow.ws.reached());
+  LONGS_EQUAL(wide.ws.seeds(), narrow.ws.seeds());
+  LONGS_EQUAL(wide.ws.edges(), narrow.ws.edges());
   for (int32_t y = 0; y < g.height; ++y)
     for (int32_t x = 0; x < g.width; ++x) {
       LONGS_EQUAL(wide.ws.flags_at(x, y), narrow.ws.flags_at(x, y));

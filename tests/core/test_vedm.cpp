@@ -23,7 +23,7 @@ namespace {
 
 // Exact squared EDT to the seeds (Felzenszwalb-Huttenlocher lower envelope, two 1-D passes).
 std::vector<double> exact_edt2(const workspace<int16_t>& ws) {
-  const int32_t w = ws.width, h = ws.height;
+  const int32_t w = ws.width(), h = ws.height();
   const double inf = 1e20;
   std::vector<double> f(static_cast<size_t>(w) * h), out(f.size());
   for (int32_t y = 0; y < h; ++y)
@@ -66,7 +66,7 @@ std::vector<double> exact_edt2(const workspace<int16_t>& ws) {
 // True when some seed at the exact distance of (px, py) reaches it by an 8-connected path
 // inside its own Voronoi cell (the pixels for which that seed is at their exact distance).
 bool cell_path_exists(const workspace<int16_t>& ws, const std::vector<double>& d2, int32_t px, int32_t py) {
-  const int32_t w = ws.width, h = ws.height;
+  const int32_t w = ws.width(), h = ws.height();
   const double target = d2[static_cast<size_t>(py) * w + px];
   const int32_t reach = static_cast<int32_t>(sqrt(target)) + 1;
   for (int32_t sy = std::max(0, py - reach); sy <= std::min(h - 1, py + reach); ++sy)
@@ -103,12 +103,12 @@ constexpr double kPaperBound = 0.076;
 
 void measure(const workspace<int16_t>& ws, accuracy& acc) {
   const std::vector<double> d2 = exact_edt2(ws);
-  for (int32_t y = 0; y < ws.height; ++y)
-    for (int32_t x = 0; x < ws.width; ++x) {
+  for (int32_t y = 0; y < ws.height(); ++y)
+    for (int32_t x = 0; x < ws.width(); ++x) {
       if (!(ws.flags_at(x, y) & flag::reached)) continue;
       const cell<int16_t>& c = ws.at(x, y);
       const double got2 = static_cast<double>(c.dx) * c.dx + static_cast<double>(c.dy) * c.dy;
-      const double want2 = d2[static_cast<size_t>(y) * ws.width + x];
+      const double want2 = d2[static_cast<size_t>(y) * ws.width() + x];
       ++acc.pixels;
       if (got2 == want2) {
         ++acc.exact;
@@ -173,7 +173,7 @@ TEST(Vedm, EveryVectorPointsToASeed) {
       for (int32_t x = 0; x < g.width; ++x) {
         if (!(w.ws.flags_at(x, y) & flag::reached)) continue;
         const cell<int16_t>& c = w.ws.at(x, y);
-        if (w.ws.seeds == 0) {
+        if (w.ws.seeds() == 0) {
           LONGS_EQUAL(coord_traits<int16_t>::none, c.dx);
           continue;
         }
@@ -254,7 +254,7 @@ TEST(Vedm, EveryReachedPixelGetsAVectorOnLocalGrids) {
       const long left = pairs_needed(classes, side, side).left_by_one_pair;
       LONGS_EQUAL(0, static_cast<int>(vector_distance_map(w.ws)));
       ++runs;
-      if (w.ws.seeds == 0) continue;
+      if (w.ws.seeds() == 0) continue;
       runs_needing_repeat += left > 0;
       pixels_repeat_gave += left;
       for (int32_t y = 0; y < side; ++y)

@@ -33,9 +33,9 @@ TEST(Wavefront, StopsAtAClosedWall) {
   CHECK_TRUE(reached(w.ws, 29, 29));
   CHECK_FALSE(reached(w.ws, 9, 20));
   CHECK_FALSE(reached(w.ws, 45, 20));
-  LONGS_EQUAL(19 * 19, static_cast<long>(w.ws.reached));
+  LONGS_EQUAL(19 * 19, static_cast<long>(w.ws.reached()));
   // Every wall pixel is a seed, and nothing outside it (the corners come in as 8-neighbours).
-  LONGS_EQUAL(4 * 20, static_cast<long>(w.ws.seeds));
+  LONGS_EQUAL(4 * 20, static_cast<long>(w.ws.seeds()));
   CHECK_TRUE(seeded(w.ws, 10, 10));
 }
 
@@ -79,8 +79,8 @@ TEST(Wavefront, RespectsTheEuclideanRange) {
       CHECK_EQUAL(d2 <= r * r, reached(w.ws, x, y));
       inside += d2 <= r * r;
     }
-  LONGS_EQUAL(inside, static_cast<long>(w.ws.reached));
-  LONGS_EQUAL(0, static_cast<long>(w.ws.seeds));  // open space: no seed at all
+  LONGS_EQUAL(inside, static_cast<long>(w.ws.reached()));
+  LONGS_EQUAL(0, static_cast<long>(w.ws.seeds()));  // open space: no seed at all
   CHECK_TRUE(reached(w.ws, 80, 50));              // exactly on the circle: included
   CHECK_FALSE(reached(w.ws, 81, 50));
 }
@@ -93,8 +93,8 @@ TEST(Wavefront, WorksFromCornerAndBorderOrigins) {
     owned_workspace<int16_t> w(g.width, g.height);
     STATUS_EQUAL(status::ok, run_wavefront(g, params_at(o[0], o[1], 100, 4), w));
     // The wall leaves a gap at the bottom: everything free is reachable from everywhere.
-    LONGS_EQUAL(30 * 20 - 15, static_cast<long>(w.ws.reached));
-    LONGS_EQUAL(15, static_cast<long>(w.ws.seeds));
+    LONGS_EQUAL(30 * 20 - 15, static_cast<long>(w.ws.reached()));
+    LONGS_EQUAL(15, static_cast<long>(w.ws.seeds()));
     CHECK_TRUE(reached(w.ws, o[0], o[1]));
   }
 }
@@ -144,7 +144,7 @@ TEST(Wavefront, ReachedZoneIsTheFourConnectedComponentInsideTheDisk) {
         CHECK_EQUAL(seed, seeded(w.ws, x, y));
         seeds += seed;
       }
-    LONGS_EQUAL(seeds, static_cast<long>(w.ws.seeds));
+    LONGS_EQUAL(seeds, static_cast<long>(w.ws.seeds()));
   }
 }
 

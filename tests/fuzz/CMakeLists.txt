@@ -24,7 +24,7 @@ endfunction()
 
 topogrid_fuzz_replay(core topogrid_core)
 if(TARGET topogrid_graph)
-  topogrid_fuzz_replay(graph topogrid_graph)
+  topogrid_fuzz_replay(graph topogrid_graph topogrid_core_internal)
   target_include_directories(fuzz_replay_graph PRIVATE ${PROJECT_SOURCE_DIR}/tests/graph ${PROJECT_SOURCE_DIR}/tests/support)
 endif()
 if(TARGET topogrid_host)

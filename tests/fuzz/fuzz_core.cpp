@@ -115,7 +115,7 @@ bool has_vector_value(const cell<T>& c) {
 template <typename T>
 void check_run(const fuzz_case& c, const run_result<T>& r, const std::vector<uint8_t>& model) {
   const workspace<T>& ws = r.ws;
-  FUZZ_CHECK(ws.stage == 5);
+  FUZZ_CHECK(ws.stage() == 5);
   uint32_t reached = 0, seeds = 0, edges = 0;
   for (int32_t y = 0; y < c.height; ++y)
     for (int32_t x = 0; x < c.width; ++x) {
@@ -128,9 +128,9 @@ void check_run(const fuzz_case& c, const run_result<T>& r, const std::vector<uin
       seeds += (f & flag::seed) ? 1u : 0u;
       edges += (f & flag::edge) ? 1u : 0u;
     }
-  FUZZ_CHECK(reached == ws.reached && seeds == ws.seeds && edges == ws.edges);
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+  FUZZ_CHECK(reached == ws.reached() && seeds == ws.seeds() && edges == ws.edges());
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
       const cell<T>& cl = ws.at(x, y);
       if (cl.flags & flag::seed) FUZZ_CHECK(cl.dx == 0 && cl.dy == 0);
       if (!(cl.flags & flag::reached)) continue;
@@ -149,11 +149,11 @@ void check_run(const fuzz_case& c, const run_result<T>& r, const std::vector<uin
 
 template <typename A, typename B>
 void check_same(const run_result<A>& a, const run_result<B>& b) {
-  FUZZ_CHECK(a.ws.box.x0 == b.ws.box.x0 && a.ws.box.x1 == b.ws.box.x1);
-  FUZZ_CHECK(a.ws.box.y0 == b.ws.box.y0 && a.ws.box.y1 == b.ws.box.y1);
-  FUZZ_CHECK(a.ws.reached == b.ws.reached && a.ws.seeds == b.ws.seeds && a.ws.edges == b.ws.edges);
-  for (int32_t y = a.ws.box.y0; y <= a.ws.box.y1; ++y)
-    for (int32_t x = a.ws.box.x0; x <= a.ws.box.x1; ++x) {
+  FUZZ_CHECK(a.ws.box().x0 == b.ws.box().x0 && a.ws.box().x1 == b.ws.box().x1);
+  FUZZ_CHECK(a.ws.box().y0 == b.ws.box().y0 && a.ws.box().y1 == b.ws.box().y1);
+  FUZZ_CHECK(a.ws.reached() == b.ws.reached() && a.ws.seeds() == b.ws.seeds() && a.ws.edges() == b.ws.edges());
+  for (int32_t y = a.ws.box().y0; y <= a.ws.box().y1; ++y)
+    for (int32_t x = a.ws.box().x0; x <= a.ws.box().x1; ++x) {
       const auto& ca = a.ws.at(x, y);
       const auto& cb = b.ws.at(x, y);
       FUZZ_CHECK(uint32_t(ca.flags) == uint32_t(cb.flags));

@@ -52,7 +52,7 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
   FUZZ_CHECK(r.vertex_count <= pools.max_vertices && r.edge_count <= pools.max_edges);
   FUZZ_CHECK(r.pixel_count <= pools.max_pixels);
   FUZZ_CHECK(r.vertex_pixels_used <= pools.max_vertex_pixels && r.queue_used <= pools.max_queue);
-  FUZZ_CHECK(r.kept_pixels <= ws.edges);
+  FUZZ_CHECK(r.kept_pixels <= ws.edges());
   if (!gp.merge_degree2) FUZZ_CHECK(r.merged_vertices == 0);
   std::vector<uint32_t> degree(r.vertex_count, 0);
   for (uint32_t i = 0; i < r.edge_count; ++i) {
@@ -71,7 +71,7 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
     };
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
       const graph_pixel& q = pools.pixels[e.first_pixel + k];
-      FUZZ_CHECK(q.x < ws.width && q.y < ws.height);
+      FUZZ_CHECK(q.x < ws.width() && q.y < ws.height());
       if (!r.merged_vertices)
         FUZZ_CHECK((ws.flags_at(q.x, q.y) & flag::edge) || on_join(q, e.a, k) ||
                    on_join(q, e.b, e.pixel_count - 1u - k));
@@ -87,8 +87,8 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
     const graph_vertex& gv = pools.vertices[v];
     FUZZ_CHECK(gv.degree == degree[v]);
     FUZZ_CHECK(gv.pixel_count > 0);
-    FUZZ_CHECK(gv.x_q4 >= 0 && gv.x_q4 <= int32_t(graph_q4_one) * (ws.width - 1));
-    FUZZ_CHECK(gv.y_q4 >= 0 && gv.y_q4 <= int32_t(graph_q4_one) * (ws.height - 1));
+    FUZZ_CHECK(gv.x_q4 >= 0 && gv.x_q4 <= int32_t(graph_q4_one) * (ws.width() - 1));
+    FUZZ_CHECK(gv.y_q4 >= 0 && gv.y_q4 <= int32_t(graph_q4_one) * (ws.height() - 1));
   }
   FUZZ_CHECK(r.components <= r.vertex_count);
   FUZZ_CHECK(uint64_t(r.cycles) + r.vertex_count == uint64_t(r.edge_count) + r.components);
@@ -137,15 +137,15 @@ void check_equal(const graph_copy& a, const graph_copy& b) {
 // build_graph twice on one workspace: checks both, the core's state, and returns the graph.
 template <typename T>
 graph_copy build_checked(workspace<T>& ws, const graph_params& gp, const graph_pools& pools) {
-  std::vector<cell<T>> before(ws.data(), ws.data() + size_t(ws.width) * size_t(ws.height));
+  std::vector<cell<T>> before(ws.data(), ws.data() + size_t(ws.width()) * size_t(ws.height()));
   graph_result r;
   const status s = build_graph(ws, gp, pools, r);
   check_graph(ws, pools, gp, s, r);
   const graph_copy first = copy_of(s, r, pools);
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
       const cell<T>& now = ws.at(x, y);
-      const cell<T>& was = before[size_t(y) * size_t(ws.width) + size_t(x)];
+      const cell<T>& was = before[size_t(y) * size_t(ws.width()) + size_t(x)];
       FUZZ_CHECK(now.dx == was.dx && now.dy == was.dy);
       FUZZ_CHECK((now.flags & flag::core_mask) == (was.flags & flag::core_mask));
     }

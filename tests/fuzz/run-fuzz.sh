@@ -25,7 +25,7 @@ cxx=${FUZZ_CXX:-clang++}
 mkdir -p "$out"
 
 flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recover=undefined
-       -fno-omit-frame-pointer -I"$root/core/skeleton/include" -I"$root/core/graph/include")
+       -fno-omit-frame-pointer -I"$root/core/skeleton/include" -I"$root/core/skeleton/internal" -I"$root/core/graph/include")
 core_src=("$root"/core/skeleton/src/*.cpp)
 graph_src=("$root"/core/graph/src/*.cpp)
 host_src=("$root"/port/host/src/{file_bytes,numbers,atomic_file,pgm,png,occupancy,map_files,big_buffer}.cpp)

@@ -6,5 +6,5 @@ add_executable(graph_tests
   test_graph_leaves.cpp)
 target_include_directories(graph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(graph_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
-target_link_libraries(graph_tests PRIVATE topogrid_graph topogrid_core topogrid_host PkgConfig::CPPUTEST)
+target_link_libraries(graph_tests PRIVATE topogrid_graph topogrid_core topogrid_core_internal topogrid_host PkgConfig::CPPUTEST)
 add_test(NAME graph_tests COMMAND graph_tests -v)

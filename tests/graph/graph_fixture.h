@@ -63,8 +63,8 @@ struct built_graph {
 template <typename T>
 std::string picture_of(const topogrid::workspace<T>& ws) {
   std::string s;
-  for (int32_t y = 0; y < ws.height; ++y) {
-    for (int32_t x = 0; x < ws.width; ++x) {
+  for (int32_t y = 0; y < ws.height(); ++y) {
+    for (int32_t x = 0; x < ws.width(); ++x) {
       const uint8_t f = ws.flags_at(x, y);
       char c = ' ';
       if (f & topogrid::flag::seed)

@@ -16,8 +16,7 @@ namespace {
 struct drawn_skeleton {
   owned_workspace<int16_t> w;
   drawn_skeleton(int32_t width, int32_t height) : w(width, height) {
-    w.ws.box = topogrid::zone_box{0, 0, width - 1, height - 1};
-    w.ws.stage = 5;
+    w.assume_done(topogrid::zone_box{0, 0, width - 1, height - 1}, 5);
     for (auto& c : w.storage) c = topogrid::cell<int16_t>{3, 0, topogrid::flag::reached};
   }
   void edge_rect(int32_t x0, int32_t y0, int32_t x1, int32_t y1) {

@@ -1,7 +1,7 @@
 # Checks of hls/ against the core, bit for bit: the C simulation of the HLS kernel, and (when
 # verilator is installed) the RTL streamed through a Verilator testbench.
 add_library(hls_frame_cases STATIC frame_cases.cpp)
-target_link_libraries(hls_frame_cases PUBLIC topogrid_core topogrid_host)
+target_link_libraries(hls_frame_cases PUBLIC topogrid_core topogrid_core_internal topogrid_host)
 target_include_directories(hls_frame_cases PUBLIC ${CMAKE_CURRENT_SOURCE_DIR} PRIVATE ${PROJECT_SOURCE_DIR}/tests/support)
 
 add_executable(test_vedm_hls test_vedm_hls.cpp)

@@ -27,10 +27,10 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
     return c;  // w == 0: the caller reports it
   }
   // The kernel's input is what step 3 leaves; step 4 then overwrites dx, dy in place.
-  c.w = ws.box.width();
-  c.h = ws.box.height();
-  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int x = ws.box.x0; x <= ws.box.x1; ++x)
+  c.w = ws.box().width();
+  c.h = ws.box().height();
+  for (int y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int x = ws.box().x0; x <= ws.box().x1; ++x)
       c.classes.push_back(
           static_cast<uint8_t>(ws.at(x, y).flags & (topogrid::flag::reached | topogrid::flag::seed)));
   c.pairs = topogrid_test::pairs_needed(c.classes, c.w, c.h).pairs;
@@ -38,8 +38,8 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
     c.w = 0;
     return c;
   }
-  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int x = ws.box.x0; x <= ws.box.x1; ++x) {
+  for (int y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int x = ws.box().x0; x <= ws.box().x1; ++x) {
       c.dx.push_back(ws.at(x, y).dx);
       c.dy.push_back(ws.at(x, y).dy);
     }

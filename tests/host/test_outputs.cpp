@@ -341,7 +341,7 @@ TEST(MemoryBudget, PoolsGrowToTheGraph) {
   const result<pipeline_output> r = run_pipeline(m.value, o.value);
   CHECK_TRUE_TEXT(r.ok(), r.error.c_str());
   CHECK_FALSE(r.value.truncated);
-  const uint32_t first_capacity = 2 * (r.value.ws.edges / 8 + 1024);
+  const uint32_t first_capacity = 2 * (r.value.ws.edges() / 8 + 1024);
   CHECK_TRUE_TEXT(
       r.value.graph.vertex_pixels_used > first_capacity,
       (std::to_string(r.value.graph.vertex_pixels_used) + " vs " + std::to_string(first_capacity)).c_str());

@@ -16,7 +16,7 @@ endif()
 
 add_executable(capi_tests ../graph/main.cpp test_capi.cpp layout_c.c)
 target_include_directories(capi_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support ${CMAKE_CURRENT_SOURCE_DIR}/../graph)
-target_link_libraries(capi_tests PRIVATE topogrid::c PkgConfig::CPPUTEST)
+target_link_libraries(capi_tests PRIVATE topogrid::c topogrid_core_internal PkgConfig::CPPUTEST)
 add_test(NAME integration.capi COMMAND capi_tests -v)
 
 set(consumer ${CMAKE_CURRENT_SOURCE_DIR}/consumer)

@@ -166,9 +166,9 @@ std::vector<uint8_t> same_skeleton(const topogrid_grid& grid, const topogrid::gr
   STATUS_EQUAL(TOPOGRID_OK, c.status);
   topogrid_test::owned_workspace<int16_t> ref(grid.width, grid.height);
   STATUS_EQUAL(status::ok, topogrid::extract_skeleton(view, cpp_params(p), ref.ws));
-  LONGS_EQUAL(ref.ws.reached, c.ws.reached);
-  LONGS_EQUAL(ref.ws.seeds, c.ws.seeds);
-  LONGS_EQUAL(ref.ws.edges, c.ws.edge_pixels);
+  LONGS_EQUAL(ref.ws.reached(), c.ws.reached);
+  LONGS_EQUAL(ref.ws.seeds(), c.ws.seeds);
+  LONGS_EQUAL(ref.ws.edges(), c.ws.edge_pixels);
   std::vector<uint8_t> flags;
   for (int32_t y = 0; y < grid.height; ++y)
     for (int32_t x = 0; x < grid.width; ++x) {
@@ -382,11 +382,11 @@ TEST(capi, one_call_gives_the_cpp_graph_bit_for_bit) {
   const cpp_run ref(g, topogrid_pool_sizes_for_bytes(80, 50, st.pool_bytes()));
   STATUS_EQUAL(status::ok, ref.status);
   CHECK(ref.result.cycles >= 1);
-  CHECK_EQUAL(ref.ws.ws.reached, ws.reached);
-  CHECK_EQUAL(ref.ws.ws.seeds, ws.seeds);
-  CHECK_EQUAL(ref.ws.ws.edges, ws.edge_pixels);
-  CHECK_EQUAL(ref.ws.ws.box.x0, ws.box_x0);
-  CHECK_EQUAL(ref.ws.ws.box.y1, ws.box_y1);
+  CHECK_EQUAL(ref.ws.ws.reached(), ws.reached);
+  CHECK_EQUAL(ref.ws.ws.seeds(), ws.seeds);
+  CHECK_EQUAL(ref.ws.ws.edges(), ws.edge_pixels);
+  CHECK_EQUAL(ref.ws.ws.box().x0, ws.box_x0);
+  CHECK_EQUAL(ref.ws.ws.box().y1, ws.box_y1);
   same_counts(ref.result, graph);
   LONGS_EQUAL(0, graph.truncated);
   MEMCMP_EQUAL(ref.pools.vertices.data(), graph.vertices, graph.vertex_count * sizeof(topogrid_vertex));

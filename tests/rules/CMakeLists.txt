@@ -3,7 +3,7 @@
 # is missing).
 add_executable(rules_tests main.cpp test_limits.cpp)
 target_include_directories(rules_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
-target_link_libraries(rules_tests PRIVATE topogrid_core PkgConfig::CPPUTEST)
+target_link_libraries(rules_tests PRIVATE topogrid_core topogrid_core_internal PkgConfig::CPPUTEST)
 add_test(NAME rules_tests COMMAND rules_tests -v)
 
 # Builds the core and the graph module for Cortex-M4 in its own directory (a nested CMake

@@ -8,6 +8,7 @@
 
 #include "drawn_grid.h"
 #include "status_equal.h"
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
 
 using namespace topogrid;
@@ -63,9 +64,9 @@ TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
   owned_workspace<int16_t> w(max_side, 2);
   const skeleton_params p = params_at(1, 1, max_side, 65535);
   STATUS_EQUAL(status::ok, run_steps(g, p, w));
-  LONGS_EQUAL(max_side, w.ws.box.width());
-  LONGS_EQUAL(2, w.ws.seeds);
-  LONGS_EQUAL(2 * max_side - 2, w.ws.reached);
+  LONGS_EQUAL(max_side, w.ws.box().width());
+  LONGS_EQUAL(2, w.ws.seeds());
+  LONGS_EQUAL(2 * max_side - 2, w.ws.reached());
   // The far pixel of the bottom row, x = 32766: its nearest seed is the right wall, (0, -1).
   const cell<int16_t>& far = w.ws.at(max_side - 1, 1);
   LONGS_EQUAL(0, far.dx);
@@ -76,11 +77,11 @@ TEST(GridSide, WholePipelineAtTheLargestSideGivesExactVectors) {
   CHECK((mid.dx == -16383 || mid.dx == 16383) && mid.dy == -1);
   // Where the two walls' vectors meet, their difference is about 32766 px: its square must
   // not overflow (M^2 ~ 1.07e9 against 2D^2 = 65535^2 ~ 4.29e9: not an edge for the largest D).
-  LONGS_EQUAL(0, w.ws.edges);
+  LONGS_EQUAL(0, w.ws.edges());
   skeleton_params small = p;
   small.robot_radius_half_px = 2;
   STATUS_EQUAL(status::ok, edge_test(w.ws, small));
-  CHECK(w.ws.edges > 0);
+  CHECK(w.ws.edges() > 0);
 }
 
 TEST_GROUP(ZoneBox){};
@@ -110,8 +111,8 @@ TEST(ZoneBox, Int8At128MatchesInt16) {
   owned_workspace<int16_t> w16(128, 2);
   STATUS_EQUAL(status::ok, run_steps(g, p, w8));
   STATUS_EQUAL(status::ok, run_steps(g, p, w16));
-  LONGS_EQUAL(w16.ws.reached, w8.ws.reached);
-  LONGS_EQUAL(w16.ws.edges, w8.ws.edges);
+  LONGS_EQUAL(w16.ws.reached(), w8.ws.reached());
+  LONGS_EQUAL(w16.ws.edges(), w8.ws.edges());
   for (int32_t x = 0; x < 128; ++x) {
     LONGS_EQUAL(w16.ws.at(x, 1).dx, w8.ws.at(x, 1).dx);
     LONGS_EQUAL(w16.ws.at(x, 1).dy, w8.ws.at(x, 1).dy);
@@ -128,7 +129,7 @@ TEST(ZoneBox, Int8RefusalTouchesNoPixel) {
   for (auto& c : w.storage) c.flags = 0x55;
   STATUS_EQUAL(status::zone_too_large, run_steps(g, params_at(0, 0, 128, 2), w));
   for (const auto& c : w.storage) LONGS_EQUAL(0x55, c.flags);
-  LONGS_EQUAL(0, w.ws.stage);
+  LONGS_EQUAL(0, w.ws.stage());
 }
 
 TEST_GROUP(RobotSize){};
@@ -155,7 +156,7 @@ TEST(RobotSize, EdgeTestAloneChecksTheRange) {
   STATUS_EQUAL(status::bad_robot_radius, edge_test(w.ws, p));
   p.robot_radius_half_px = 65535;
   STATUS_EQUAL(status::ok, edge_test(w.ws, p));
-  LONGS_EQUAL(0, w.ws.edges);  // nothing is 32767 px wide here
+  LONGS_EQUAL(0, w.ws.edges());  // nothing is 32767 px wide here
 }
 
 TEST_GROUP(Range){};
@@ -177,8 +178,8 @@ TEST(Range, RangeOneReachesTheFourNeighbours) {
   drawn_grid g(5, 5);
   owned_workspace<int16_t> w(5, 5);
   STATUS_EQUAL(status::ok, run_steps(g, params_at(2, 2, 1, 2), w));
-  LONGS_EQUAL(5, w.ws.reached);
-  LONGS_EQUAL(0, w.ws.seeds);
+  LONGS_EQUAL(5, w.ws.reached());
+  LONGS_EQUAL(0, w.ws.seeds());
 }
 
 TEST(Range, OriginOutsideOnEverySide) {
@@ -189,8 +190,10 @@ TEST(Range, OriginOutsideOnEverySide) {
   STATUS_EQUAL(status::ok, check_params<int16_t>(10, 10, params_at(9, 9, 5, 2)));
 }
 
-// The workspace keeps its storage and capacity private; the grid size and the box are
-// public, so every stage checks them against what the storage was bound for. Under the
+// The workspace keeps everything private, but a state can still come from outside: the C API
+// restores one from its struct, which its caller may write (written here as it does, through
+// topogrid/detail/workspace_access.h). So every stage checks the size and the box against what
+// the storage was bound for. Under the
 // host-debug preset (ASan) a missing check is an overflow report, not only a wrong status.
 TEST_GROUP(WorkspaceBounds){};
 
@@ -203,24 +206,24 @@ TEST(WorkspaceBounds, AChangedSizeIsRefusedByEveryStage) {
   LONGS_EQUAL(400, ws.capacity());
   const skeleton_params p = params_at(10, 10, 30, 2);
   drawn_grid taller(20, 40);
-  ws.height = 40;
+  detail::workspace_access<int16_t>::set_size(ws, 20, 40);
   STATUS_EQUAL(status::bad_size, wavefront(taller.view(), p, ws));
-  ws.height = 20;
+  detail::workspace_access<int16_t>::set_size(ws, 20, 20);
   STATUS_EQUAL(status::ok, wavefront(g.view(), p, ws));
-  ws.width = 30;
+  detail::workspace_access<int16_t>::set_size(ws, 30, 20);
   STATUS_EQUAL(status::bad_size, vector_distance_map(ws));
-  ws.width = 10;  // smaller is refused too: the box was made for 20 columns
+  detail::workspace_access<int16_t>::set_size(ws, 10, 20);  // smaller is refused too: the box was made for 20 columns
   STATUS_EQUAL(status::bad_size, vector_distance_map(ws));
-  ws.width = 20;
+  detail::workspace_access<int16_t>::set_size(ws, 20, 20);
   STATUS_EQUAL(status::ok, vector_distance_map(ws));
-  ws.box.y1 = 25;
+  detail::state_of(ws).box.y1 = 25;
   STATUS_EQUAL(status::bad_size, edge_test(ws, p));
-  ws.box.y1 = 19;
-  ws.box.x0 = -1;
+  detail::state_of(ws).box.y1 = 19;
+  detail::state_of(ws).box.x0 = -1;
   STATUS_EQUAL(status::bad_size, edge_test(ws, p));
-  ws.box.x0 = 0;
+  detail::state_of(ws).box.x0 = 0;
   STATUS_EQUAL(status::ok, edge_test(ws, p));
-  CHECK(ws.edges > 0);
+  CHECK(ws.edges() > 0);
 }
 
 TEST(WorkspaceBounds, AFailedInitLeavesNothingToRunOn) {
@@ -229,9 +232,8 @@ TEST(WorkspaceBounds, AFailedInitLeavesNothingToRunOn) {
   STATUS_EQUAL(status::buffer_too_small, workspace_init(ws, storage.data(), storage.size(), 4, 3));
   LONGS_EQUAL(0, ws.capacity());
   CHECK(ws.data() == nullptr);
-  ws.width = 2;  // a caller ignoring the status and shrinking the grid to fit
-  ws.height = 2;
-  ws.stage = 4;
+  detail::workspace_access<int16_t>::set_size(ws, 2, 2);  // a caller ignoring the status, shrinking the grid
+  detail::state_of(ws).stage = 4;
   STATUS_EQUAL(status::bad_argument, vector_distance_map(ws));
   STATUS_EQUAL(status::bad_argument, edge_test(ws, params_at(0, 0, 5, 2)));
 }
@@ -239,18 +241,18 @@ TEST(WorkspaceBounds, AFailedInitLeavesNothingToRunOn) {
 TEST(WorkspaceBounds, StaticWorkspaceIsTheWorkspace) {
   static static_workspace<int8_t, 24, 16> sws;
   LONGS_EQUAL(24 * 16, sws.capacity());
-  LONGS_EQUAL(24, sws.width);
-  LONGS_EQUAL(16, sws.height);
+  LONGS_EQUAL(24, sws.width());
+  LONGS_EQUAL(16, sws.height());
   drawn_grid g(24, 16);
   g.box(0, 0, 23, 15);
   const skeleton_params p = params_at(12, 8, 30, 2);
   STATUS_EQUAL(status::ok, wavefront(g.view(), p, sws));  // no view: the state stays in sws
   STATUS_EQUAL(status::ok, vector_distance_map(sws));
   STATUS_EQUAL(status::ok, edge_test(sws, p));
-  LONGS_EQUAL(5, sws.stage);
+  LONGS_EQUAL(5, sws.stage());
   workspace<int8_t>& as_base = sws;
-  CHECK(as_base.edges > 0);
-  LONGS_EQUAL(as_base.edges, topogrid_test::count_flag(sws, flag::edge));
+  CHECK(as_base.edges() > 0);
+  LONGS_EQUAL(as_base.edges(), topogrid_test::count_flag(sws, flag::edge));
 }
 
 TEST(WorkspaceBounds, SizesSaturateInsteadOfWrapping) {
@@ -303,8 +305,8 @@ namespace {
 template <typename T>
 int reached_without_vector(const owned_workspace<T>& w) {
   int k = 0;
-  for (int32_t y = 0; y < w.ws.height; ++y)
-    for (int32_t x = 0; x < w.ws.width; ++x)
+  for (int32_t y = 0; y < w.ws.height(); ++y)
+    for (int32_t x = 0; x < w.ws.width(); ++x)
       k += (w.ws.flags_at(x, y) & flag::reached) && !w.ws.has_vector(x, y);
   return k;
 }
@@ -315,8 +317,8 @@ void check_smallest_finding() {
   g.at(0, 2) = kWall;
   owned_workspace<T> w(5, 3);
   STATUS_EQUAL(status::ok, run_steps(g, params_at(2, 0, 2, 2), w));
-  LONGS_EQUAL(1, w.ws.seeds);
-  LONGS_EQUAL(9, w.ws.reached);
+  LONGS_EQUAL(1, w.ws.seeds());
+  LONGS_EQUAL(9, w.ws.reached());
   LONGS_EQUAL(0, reached_without_vector(w));
   // Through (1, 1), whose vector (-1, 1) the backward pass gives after (2, 2) was done.
   LONGS_EQUAL(-2, w.ws.at(2, 2).dx);
@@ -338,6 +340,6 @@ TEST(FuzzFinding, ZoneWithoutSeedsKeepsNoVectors) {
   drawn_grid g(9, 7);
   owned_workspace<int16_t> w(9, 7);
   STATUS_EQUAL(status::ok, run_steps(g, params_at(4, 3, 3, 2), w));
-  LONGS_EQUAL(0, w.ws.seeds);
-  LONGS_EQUAL(static_cast<long>(w.ws.reached), reached_without_vector(w));
+  LONGS_EQUAL(0, w.ws.seeds());
+  LONGS_EQUAL(static_cast<long>(w.ws.reached()), reached_without_vector(w));
 }

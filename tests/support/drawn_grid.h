@@ -6,6 +6,7 @@
 
 #include <vector>
 
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
 
 namespace topogrid_test {
@@ -61,6 +62,13 @@ struct owned_workspace {
   owned_workspace(int32_t w, int32_t h) : storage(static_cast<size_t>(w) * static_cast<size_t>(h)) {
     topogrid::workspace_init(ws, storage.data(), storage.size(), w, h);
   }
+  // For a vector field or skeleton drawn by hand instead of the steps that make it: the state
+  // those steps would leave (their box and the last step done).
+  void assume_done(const topogrid::zone_box& box, uint8_t stage) {
+    topogrid::workspace_state& s = topogrid::detail::state_of(ws);
+    s.box = box;
+    s.stage = stage;
+  }
 };
 
 inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range,
@@ -77,8 +85,8 @@ inline topogrid::skeleton_params params_at(int32_t ox, int32_t oy, int32_t range
 template <typename T>
 int count_flag(const topogrid::workspace<T>& ws, uint8_t f) {
   int n = 0;
-  for (int32_t y = 0; y < ws.height; ++y)
-    for (int32_t x = 0; x < ws.width; ++x)
+  for (int32_t y = 0; y < ws.height(); ++y)
+    for (int32_t x = 0; x < ws.width(); ++x)
       if (ws.flags_at(x, y) & f) ++n;
   return n;
 }

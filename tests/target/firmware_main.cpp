@@ -91,8 +91,8 @@ struct fnv1a {
 // uint16, each little-endian. Cells outside the box are stale by contract and not hashed.
 uint32_t hash_zone(const topogrid::workspace<coord>& ws) {
   fnv1a f;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
+    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
       const topogrid::cell<coord>& c = ws.at(x, y);
       f.u16le(static_cast<uint16_t>(static_cast<int16_t>(c.dx)));
       f.u16le(static_cast<uint16_t>(static_cast<int16_t>(c.dy)));
@@ -233,17 +233,17 @@ bool run_case(const firmware_case& fc) {
   put(" status=");
   put(topogrid::status_name(s));
   if (s == topogrid::status::ok) {
-    put_field("reached", ws.reached);
-    put_field("seeds", ws.seeds);
-    put_field("edges", ws.edges);
+    put_field("reached", ws.reached());
+    put_field("seeds", ws.seeds());
+    put_field("edges", ws.edges());
     put(" box=");
-    put_i32(ws.box.x0);
+    put_i32(ws.box().x0);
     put(",");
-    put_i32(ws.box.y0);
+    put_i32(ws.box().y0);
     put(",");
-    put_i32(ws.box.x1);
+    put_i32(ws.box().x1);
     put(",");
-    put_i32(ws.box.y1);
+    put_i32(ws.box().y1);
     put(" hash=");
     put_hex32(hash_zone(ws));
   }
@@ -257,7 +257,7 @@ bool run_case(const firmware_case& fc) {
   put_field("vedm_ticks", t.vedm);
   put_field("edge_ticks", t.edge);
   put_field("cycles", t.cycles);  // 0: no cycle counter (QEMU does not model DWT CYCCNT)
-  put_field("box_pixels", static_cast<uint32_t>(ws.box.width() * ws.box.height()));
+  put_field("box_pixels", static_cast<uint32_t>(ws.box().width() * ws.box().height()));
   put("\n");
   if (s != topogrid::status::ok) return false;
 #if defined(TOPOGRID_FW_GRAPH)

@@ -7,6 +7,7 @@
 // copying per call and keeps C from depending on C++ layouts, except for the graph records,
 // which C reads straight from the pools: their layouts are checked below, field by field.
 #include "topogrid.h"
+#include "topogrid/detail/workspace_access.h"
 
 #include <stddef.h>
 #include <stdint.h>
@@ -48,10 +49,10 @@ TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, vertex_pixe
 TOPOGRID_SAME_FIELD(topogrid_pool_sizes, topogrid::graph_pool_sizes, queue, queue);
 #undef TOPOGRID_SAME_FIELD
 // The per-call copies below: every field the C++ state has, the C struct holds as wide.
-static_assert(sizeof(topogrid_workspace::reached) == sizeof(topogrid::workspace<int16_t>::reached) &&
-                  sizeof(topogrid_workspace::seeds) == sizeof(topogrid::workspace<int16_t>::seeds) &&
-                  sizeof(topogrid_workspace::edge_pixels) == sizeof(topogrid::workspace<int16_t>::edges) &&
-                  sizeof(topogrid_workspace::stage_) == sizeof(topogrid::workspace<int16_t>::stage),
+static_assert(sizeof(topogrid_workspace::reached) == sizeof(topogrid::workspace_state::reached) &&
+                  sizeof(topogrid_workspace::seeds) == sizeof(topogrid::workspace_state::seeds) &&
+                  sizeof(topogrid_workspace::edge_pixels) == sizeof(topogrid::workspace_state::edges) &&
+                  sizeof(topogrid_workspace::stage_) == sizeof(topogrid::workspace_state::stage),
               "workspace copy");
 // The storage C code may declare with the sizing macros is what the library asks for.
 static_assert(TOPOGRID_GRAPH_POOL_BYTES(1, 0, 0, 0, 0) == topogrid::graph_pool_bytes(1, 0, 0, 0, 0),
@@ -127,34 +128,34 @@ topogrid::workspace<T> cpp_workspace(const topogrid_workspace& c) {
   topogrid::workspace<T> ws;
   topogrid::workspace_init(ws, static_cast<topogrid::cell<T>*>(c.storage_), c.capacity_cells_, c.bound_width_,
                            c.bound_height_);
-  ws.width = c.width;
-  ws.height = c.height;
-  ws.box = {c.box_x0, c.box_y0, c.box_x1, c.box_y1};
-  ws.origin_x = c.origin_x_;
-  ws.origin_y = c.origin_y_;
-  ws.reached = c.reached;
-  ws.seeds = c.seeds;
-  ws.edges = c.edge_pixels;
-  ws.robot_radius_half_px = c.robot_radius_half_px_;
-  ws.stage = c.stage_;
+  topogrid::detail::workspace_access<T>::set_size(ws, c.width, c.height);
+  topogrid::workspace_state& s = topogrid::detail::state_of(ws);
+  s.box = {c.box_x0, c.box_y0, c.box_x1, c.box_y1};
+  s.origin_x = c.origin_x_;
+  s.origin_y = c.origin_y_;
+  s.reached = c.reached;
+  s.seeds = c.seeds;
+  s.edges = c.edge_pixels;
+  s.robot_radius_half_px = c.robot_radius_half_px_;
+  s.stage = c.stage_;
   return ws;
 }
 
 template <typename T>
 void store_workspace(const topogrid::workspace<T>& ws, topogrid_workspace& c) {
-  c.width = ws.width;
-  c.height = ws.height;
-  c.reached = ws.reached;
-  c.seeds = ws.seeds;
-  c.edge_pixels = ws.edges;
-  c.box_x0 = ws.box.x0;
-  c.box_y0 = ws.box.y0;
-  c.box_x1 = ws.box.x1;
-  c.box_y1 = ws.box.y1;
-  c.origin_x_ = ws.origin_x;
-  c.origin_y_ = ws.origin_y;
-  c.robot_radius_half_px_ = ws.robot_radius_half_px;
-  c.stage_ = ws.stage;
+  c.width = ws.width();
+  c.height = ws.height();
+  c.reached = ws.reached();
+  c.seeds = ws.seeds();
+  c.edge_pixels = ws.edges();
+  c.box_x0 = ws.box().x0;
+  c.box_y0 = ws.box().y0;
+  c.box_x1 = ws.box().x1;
+  c.box_y1 = ws.box().y1;
+  c.origin_x_ = ws.origin_x();
+  c.origin_y_ = ws.origin_y();
+  c.robot_radius_half_px_ = ws.robot_radius_half_px();
+  c.stage_ = ws.stage();
 }
 
 bool valid_mode(uint8_t mode) {

@@ -70,7 +70,7 @@ uint32_t builder<T>::find_key(uint32_t k, uint32_t n) const {
 template <typename T>
 void builder<T>::mark_zone(int32_t x, int32_t y) {
   for (int k = 0; k < 5; ++k)
-    if (ws_.box.contains(x + l1_dx[k], y + l1_dy[k])) set(x + l1_dx[k], y + l1_dy[k], flag::graph_zone);
+    if (ws_.box().contains(x + l1_dx[k], y + l1_dy[k])) set(x + l1_dx[k], y + l1_dy[k], flag::graph_zone);
 }
 
 template <typename T>
@@ -117,7 +117,7 @@ void builder<T>::cluster_vertices() {
   // flag reads and a binary search per hit before; the entries are the pixels with graph_vertex).
   const int32_t on_axis = static_cast<int32_t>(params_.cluster_l1);
   const int32_t window = static_cast<int32_t>(params_.cluster_l1_off_axis);
-  const int32_t last_x = ws_.width - 1;
+  const int32_t last_x = ws_.width() - 1;
   uint32_t cursor[graph_max_cluster_l1 + 1] = {};
   for (uint32_t i = 0; i < n; ++i) {
     const int32_t x = key_x(e[i].key), y = key_y(e[i].key);

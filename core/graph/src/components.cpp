@@ -24,7 +24,7 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
   component comp = {0, 0xFFFFFFFFu};
   graph_queue_item* const q = pools_.queue;
   const uint32_t cap = pools_.max_queue;
-  const int32_t origin_x = ws_.origin_x, origin_y = ws_.origin_y;
+  const int32_t origin_x = ws_.origin_x(), origin_y = ws_.origin_y();
   uint32_t head = 0, tail = 0, size = 0, peak = 0;
   auto push = [&](int32_t x, int32_t y, int k, const graph_queue_item& from) {
     if (size == cap) {
@@ -173,7 +173,7 @@ void builder<T>::keep_components() {
   const bool all = params_.keep == keep_mode::all;
   // Clears the previous run's vertices, zones and keep bits on the way.
   constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
-  skeleton_box_ = zone_box{ws_.box.x1 + 1, ws_.box.y1 + 1, ws_.box.x0 - 1, ws_.box.y0 - 1};
+  skeleton_box_ = zone_box{ws_.box().x1 + 1, ws_.box().y1 + 1, ws_.box().x0 - 1, ws_.box().y0 - 1};
   edge_list_count_ = 0;
   list_in_pixel_pool_ = pools_.edge_list == nullptr;
   list_ = list_in_pixel_pool_ ? pools_.pixels : pools_.edge_list;
@@ -203,7 +203,7 @@ void builder<T>::keep_components() {
   const uint32_t capacity = list != nullptr ? list_capacity_ : 0u;
   uint32_t edges = 0;
   zone_box box = skeleton_box_;
-  scan(ws_.box, stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
+  scan(ws_.box(), stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {
     if (edges < capacity) list[edges] = graph_pixel{static_cast<uint16_t>(x), static_cast<uint16_t>(y)};
     ++edges;
     box.x0 = x < box.x0 ? x : box.x0;
@@ -238,7 +238,7 @@ void builder<T>::keep_components() {
       if (!(flags(x, y) & flag::graph_mark)) component_at(x, y, fill<flag::graph_mark, false>(x, y));
     }
   } else {
-    scan(ws_.box, 0, flag::edge | flag::graph_mark, flag::edge,
+    scan(ws_.box(), 0, flag::edge | flag::graph_mark, flag::edge,
          [&](int32_t x, int32_t y, cell<T>&) { component_at(x, y, fill<flag::graph_mark, false>(x, y)); });
   }
   if (all && plane_on_) reload_plane();

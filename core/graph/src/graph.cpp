@@ -108,7 +108,7 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
     return uint64_t(isqrt64(uint64_t(c2) * graph_q4_one * graph_q4_one));
   };
   // 2D in 1/16 px: D is robot_radius_half_px / 2 px.
-  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px) * graph_q4_one;
+  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
   const uint64_t out = distance_q4 + clearance_q4(t.clearance2), junction = clearance_q4(jv.clearance2);
   if (out < junction + two_d_q4) return true;  // sticks out by less than 2D
   return 2u * (out - junction) < junction;     // ... or by less than half the junction's clearance
@@ -116,7 +116,7 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
 
 template <typename T>
 void builder<T>::prune_leaves() {
-  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px == 0) return;
+  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return;
   for (;;) {
     count_degrees();
     uint32_t dropped = 0;
@@ -150,9 +150,9 @@ uint32_t builder<T>::component_root(uint32_t v) {
 
 template <typename T>
 void builder<T>::drop_fragments() {
-  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px == 0) return;
+  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return;
   graph_cluster_work* w = pools_.clusters;
-  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px) * graph_q4_one;
+  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
   // sum_x: parent, then root; sum_y: the root's total edge length (q4); spare: drop the root.
   for (uint32_t v = 0; v < res_.vertex_count; ++v)
     w[v] = graph_cluster_work{v, 0, none_id, none_id, w[v].link, 0};
@@ -191,18 +191,18 @@ void builder<T>::drop_fragments() {
 template <typename T>
 bool builder<T>::reaches_longer_component(uint32_t p) {
   const graph_cluster_work* w = pools_.clusters;
-  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px) * graph_q4_one;
+  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
   auto longer = [&](uint32_t v) { return uint64_t(w[w[v].sum_x].sum_y) >= two_d_q4; };
   const graph_pixel c = centre_pixel(p);
   // D^2 <= clearance2, in half pixels: half_px^2 <= 4 clearance2.
-  const uint64_t half2 = uint64_t(ws_.robot_radius_half_px) * ws_.robot_radius_half_px;
+  const uint64_t half2 = uint64_t(ws_.robot_radius_half_px()) * ws_.robot_radius_half_px();
   auto occupiable = [&](int32_t x, int32_t y) {
-    return ws_.box.contains(x, y) && (flags(x, y) & flag::reached) &&
+    return ws_.box().contains(x, y) && (flags(x, y) & flag::reached) &&
            half2 <= 4u * uint64_t(clearance2(x, y));
   };
   if (!occupiable(c.x, c.y)) return false;
   const int32_t radius =
-      static_cast<int32_t>(isqrt64(pools_.vertices[p].clearance2) + 4u * ws_.robot_radius_half_px + 1u);
+      static_cast<int32_t>(isqrt64(pools_.vertices[p].clearance2) + 4u * ws_.robot_radius_half_px() + 1u);
   const int32_t side = 2 * radius + 1;
   const uint32_t bits = static_cast<uint32_t>(side) * static_cast<uint32_t>(side);
   const uint32_t words = (bits + 31u) / 32u;
@@ -430,8 +430,8 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
       params.max_touched < 2 || params.max_touched > graph_max_touched ||
       params.cluster_l1 > params.cluster_l1_off_axis || params.cluster_l1_off_axis > graph_max_cluster_l1)
     return status::bad_argument;  // loops shorter than 6 pixels could not be split into three edges
-  if (ws.stage < 5) return status::not_ready;
-  if (ws.robot_radius_half_px > max_half_px) return status::bad_robot_radius;  // a caller wrote it
+  if (ws.stage() < 5) return status::not_ready;
+  if (ws.robot_radius_half_px() > max_half_px) return status::bad_robot_radius;  // a caller wrote it
   graph_detail::builder<T>(ws, params, pools, result).run();
   return result.truncated ? status::truncated : status::ok;
 }

@@ -125,7 +125,7 @@ class builder {
  public:
   builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
       : ws_(ws), params_(params), pools_(pools), res_(res) {
-    for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width + n8_dx[k];
+    for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width() + n8_dx[k];
   }
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
@@ -209,7 +209,7 @@ class builder {
     cell<T>* cells;
     ptrdiff_t width;
   };
-  grid_view view() const { return grid_view{&ws_.at(0, 0), ptrdiff_t(ws_.width)}; }
+  grid_view view() const { return grid_view{&ws_.at(0, 0), ptrdiff_t(ws_.width())}; }
 
   // The low bytes of the flags of the 8 neighbours of (x, y), 0 outside the box, packed four to
   // a word: byte k of `lo` is neighbour k (n8 order), byte k of `hi` neighbour 4 + k. Away from
@@ -218,7 +218,7 @@ class builder {
   // all eight lie inside the box (then n8_offset_ reaches them from `here`, the cell (x, y)).
   bool neighbour_words(const grid_view& v, int32_t x, int32_t y, uint32_t& lo, uint32_t& hi,
                        cell<T>*& here) const {
-    const zone_box& b = ws_.box;
+    const zone_box& b = ws_.box();
     auto f = [](const cell<T>& c) { return static_cast<uint32_t>(static_cast<uint8_t>(c.flags)); };
     here = v.cells + (ptrdiff_t(y) * v.width + x);
     if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
@@ -292,10 +292,10 @@ class builder {
     return static_cast<uint32_t>(dx * dx + dy * dy);
   }
   uint32_t key(int32_t x, int32_t y) const {
-    return static_cast<uint32_t>(y) * static_cast<uint32_t>(ws_.width) + static_cast<uint32_t>(x);
+    return static_cast<uint32_t>(y) * static_cast<uint32_t>(ws_.width()) + static_cast<uint32_t>(x);
   }
-  int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width)); }
-  int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width)); }
+  int32_t key_x(uint32_t k) const { return static_cast<int32_t>(k % static_cast<uint32_t>(ws_.width())); }
+  int32_t key_y(uint32_t k) const { return static_cast<int32_t>(k / static_cast<uint32_t>(ws_.width())); }
 
   // One pass over the zone box, row by row: clears the bits `clear` of every cell, then calls
   // f(x, y, cell) for the cells whose flags masked by `mask` equal `want`. The whole-box passes

@@ -172,7 +172,7 @@ void builder<T>::extract_edges() {
     const uint32_t a = touched.ids[0];
     uint32_t sources = 0, first_source = none_id;
     cell<T>* const cells = &ws_.at(0, 0);  // not reloaded after each store to the queue
-    const ptrdiff_t width = ws_.width;
+    const ptrdiff_t width = ws_.width();
     auto mark = [cells, width](const graph_queue_item& it) -> flags_t& {
       return cells[ptrdiff_t(it.y) * width + it.x].flags;
     };
@@ -383,7 +383,7 @@ void builder<T>::add_stored_edge(uint32_t a, uint32_t b, uint32_t first, uint32_
   // In locals: a store to the edge (32 bits) could alias the workspace's fields, which the
   // clearance reads would then reload for every pixel.
   const cell<T>* const cells = &ws_.at(0, 0);
-  const ptrdiff_t width = ws_.width;
+  const ptrdiff_t width = ws_.width();
   const graph_pixel* const px = pools_.pixels;
   auto clearance2_at = [cells, width](const graph_pixel& p) {
     return clearance2_of(cells[ptrdiff_t(p.y) * width + p.x]);

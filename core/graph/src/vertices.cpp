@@ -23,12 +23,12 @@ template <typename T>
 void builder<T>::read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const {
   ring = 0;
   n8 = 0;
-  const zone_box& b = ws_.box;
+  const zone_box& b = ws_.box();
   if (x - 2 >= b.x0 && x + 2 <= b.x1 && y - 2 >= b.y0 && y + 2 <= b.y1) {
     // Packed four flag bytes to a word in ring_dx/dy and n8_dx/dy order, then tested four at a
     // time (skeleton7 and high_bits of internal.h): 24 tests per skeleton pixel are the whole of
     // step 7.
-    const ptrdiff_t w = ws_.width;
+    const ptrdiff_t w = ws_.width();
     const cell<T>* r0 = &c - 2 * w;  // row y - 2, then y - 1 .. y + 2
     const cell<T>* r1 = r0 + w;
     const cell<T>* r2 = r1 + w;

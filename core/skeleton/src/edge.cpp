@@ -1,4 +1,5 @@
 // Step 5: which reached pixels lie on an edge a robot of size D can traverse.
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
@@ -52,7 +53,7 @@ inline vector_at vector_of(const cell<T>& c) {
 
 template <typename T>
 inline vector_at get(const workspace<T>& ws, int32_t x, int32_t y) {
-  if (!ws.box.contains(x, y)) return vector_at{false, 0, 0};
+  if (!ws.box().contains(x, y)) return vector_at{false, 0, 0};
   return vector_of(ws.at(x, y));
 }
 
@@ -149,7 +150,7 @@ TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y, const
                                         const cell<T>* below, uint32_t mp_min2) {
   const uint32_t mr2 = jump2(*c, c[1]), md2 = jump2(*c, *below);
   const bool along_x = mr2 >= md2;
-  const int32_t x = ws.box.x0 + static_cast<int32_t>(c - row);
+  const int32_t x = ws.box().x0 + static_cast<int32_t>(c - row);
   const bool edge = passage_fits(ws, x, y, *c, along_x ? c[1] : *below, along_x, mp_min2);
   c->flags = with_edge<T>(c->flags, edge);
   return edge ? 1u : 0u;
@@ -261,7 +262,7 @@ struct sse2_row {
   __m128i threshold;      // M^2 - 1 in each lane (jumps' norms are below 2^31)
   __m128i place;          // lane k: (k, y - box.y0)
   __m128i box_limits;     // (box width - 1, box height - 1)
-  __m128i cells_per_row;  // (1, ws.width): PMADDWD of (ox, oy) with it is the offset in cells
+  __m128i cells_per_row;  // (1, ws.width()): PMADDWD of (ox, oy) with it is the offset in cells
   uint32_t mp_min2;
 };
 
@@ -337,12 +338,12 @@ sse2_row make_sse2_row(const workspace<int16_t>& ws, int32_t y, const edge_limit
   sse2_row r;
   const uint32_t m_min2_less1 = lim.m_min2 - 1u;  // INT32_MAX: no jump reaches M
   r.threshold = _mm_set1_epi32(m_min2_less1 < INT32_MAX ? static_cast<int32_t>(m_min2_less1) : INT32_MAX);
-  const uint32_t line = static_cast<uint32_t>(y - ws.box.y0) << 16;
+  const uint32_t line = static_cast<uint32_t>(y - ws.box().y0) << 16;
   r.place = _mm_setr_epi32(static_cast<int32_t>(line), static_cast<int32_t>(line | 1u),
                            static_cast<int32_t>(line | 2u), static_cast<int32_t>(line | 3u));
-  r.box_limits = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.box.height() - 1) << 16 |
-                                                     static_cast<uint32_t>(ws.box.width() - 1)));
-  r.cells_per_row = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.width) << 16 | 1u));
+  r.box_limits = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.box().height() - 1) << 16 |
+                                                     static_cast<uint32_t>(ws.box().width() - 1)));
+  r.cells_per_row = _mm_set1_epi32(static_cast<int32_t>(static_cast<uint32_t>(ws.width()) << 16 | 1u));
   r.mp_min2 = lim.mp_min2;
   return r;
 }
@@ -466,9 +467,9 @@ uint32_t interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cel
 // One row of the box; `below` is null on its last row.
 template <bool wide, typename T>
 uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
-  cell<T>* row = &ws.at(ws.box.x0, y);
-  const cell<T>* below = y < ws.box.y1 ? row + ws.width : nullptr;
-  const int32_t last = ws.box.width() - 1;
+  cell<T>* row = &ws.at(ws.box().x0, y);
+  const cell<T>* below = y < ws.box().y1 ? row + ws.width() : nullptr;
+  const int32_t last = ws.box().width() - 1;
   uint32_t edges = 0;
   int32_t i = 0;
   if (below && !lim.egvg) {
@@ -478,7 +479,7 @@ uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
   for (; i <= last; ++i) {
     cell<T>& c = row[i];
     const bool edge =
-        edge_at(ws, ws.box.x0 + i, y, c, i < last ? row + i + 1 : nullptr, below ? below + i : nullptr, lim);
+        edge_at(ws, ws.box().x0 + i, y, c, i < last ? row + i + 1 : nullptr, below ? below + i : nullptr, lim);
     c.flags = with_edge<T>(c.flags, edge);
     edges += edge ? 1u : 0u;
   }
@@ -488,7 +489,7 @@ uint32_t test_row(workspace<T>& ws, int32_t y, const edge_limits& lim) {
 template <bool wide, typename T>
 uint32_t test_rows(workspace<T>& ws, const edge_limits& lim) {
   uint32_t edges = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) edges += test_row<wide>(ws, y, lim);
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) edges += test_row<wide>(ws, y, lim);
   return edges;
 }
 
@@ -505,13 +506,13 @@ template <typename T>
 status edge_test(workspace<T>& ws, const skeleton_params& p) {
   const status bound = ws.check();
   if (bound != status::ok) return bound;
-  if (ws.stage < 4) return status::not_ready;
+  if (ws.stage() < 4) return status::not_ready;
   if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
   if (p.egvg_distance_half_px > max_half_px) return status::bad_range;
   // robot_radius_half_px is D in half pixels, i.e. 2D in whole pixels, so
   // M >= 2D  <=>  M^2 >= diameter^2;  M' >= D  <=>  M'^2 >= ceil(diameter^2 / 4).
   const uint32_t robot_diameter_px = p.robot_radius_half_px;
-  ws.robot_radius_half_px = p.robot_radius_half_px;  // for build_graph's dead-end rule
+  detail::state_of(ws).robot_radius_half_px = p.robot_radius_half_px;  // for build_graph's dead-end rule
   edge_limits lim;
   lim.m_min2 = robot_diameter_px * robot_diameter_px;
   lim.mp_min2 = lim.m_min2 / 4u + ((lim.m_min2 % 4u) != 0u ? 1u : 0u);
@@ -525,8 +526,8 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   else
 #endif
     edges = test_rows<false>(ws, lim);
-  ws.edges = edges;
-  ws.stage = 5;
+  detail::state_of(ws).edges = edges;
+  detail::state_of(ws).stage = 5;
   return status::ok;
 }
 

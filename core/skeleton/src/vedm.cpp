@@ -20,6 +20,7 @@
 // Each row is swept twice. The neighbour along the sweep is the pixel just finished, so its
 // vector and squared norm stay in registers and the candidate's norm is updated, not
 // recomputed: this serial chain is what bounds the speed of the pass.
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"
 
@@ -544,20 +545,20 @@ void sweep(cell<T>* row, int32_t last, const cell<T>* other) {
 // The passes of step 4 over the checked workspace.
 template <bool wide, typename T>
 void passes(workspace<T>& ws) {
-  const zone_box& box = ws.box;
+  const zone_box& box = ws.box();
   const int32_t last = box.width() - 1;
-  // Bounded: every repeat gives at least one of the ws.reached pixels its first vector.
-  for (uint32_t missing_before = ws.reached, pair = 0;; ++pair) {
+  // Bounded: every repeat gives at least one of the ws.reached() pixels its first vector.
+  for (uint32_t missing_before = ws.reached(), pair = 0;; ++pair) {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws.at(box.x0, y);
       if (pair == 0) {
         if (y > box.y0) {
-          sweep<true, true, +1, -1, wide>(row, last, row - ws.width);
+          sweep<true, true, +1, -1, wide>(row, last, row - ws.width());
         } else {
           sweep<true, false, +1, -1, wide>(row, last, row);
         }
       } else if (y > box.y0) {
-        sweep<false, true, +1, -1, wide>(row, last, row - ws.width);
+        sweep<false, true, +1, -1, wide>(row, last, row - ws.width());
       } else {
         sweep<false, false, +1, -1, wide>(row, last, row);
       }
@@ -567,7 +568,7 @@ void passes(workspace<T>& ws) {
     for (int32_t y = box.y1; y >= box.y0; --y) {
       cell<T>* row = &ws.at(box.x0, y);
       if (y < box.y1) {
-        sweep<false, true, -1, 1, wide>(row, last, row + ws.width);
+        sweep<false, true, -1, 1, wide>(row, last, row + ws.width());
       } else {
         sweep<false, false, -1, 1, wide>(row, last, row);
       }
@@ -593,18 +594,18 @@ template <typename T>
 status vector_distance_map(workspace<T>& ws) {
   const status bound = ws.check();
   if (bound != status::ok) return bound;
-  if (ws.stage < 3) return status::not_ready;
+  if (ws.stage() < 3) return status::not_ready;
 #if TOPOGRID_VEDM_AVX2
   if constexpr (sizeof(T) == 2) {
     if (sse2::use_avx2()) {
       passes_avx2(ws);
-      ws.stage = 4;
+      detail::state_of(ws).stage = 4;
       return status::ok;
     }
   }
 #endif
   passes<false>(ws);
-  ws.stage = 4;
+  detail::state_of(ws).stage = 4;
   return status::ok;
 }
 

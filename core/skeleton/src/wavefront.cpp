@@ -1,4 +1,5 @@
 // Step 3 (wavefront) and step 3' (every occupied pixel a seed).
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
 #include "topogrid/vedm_kernel.h"  // TOPOGRID_ALWAYS_INLINE
 
@@ -182,15 +183,15 @@ void clear_box(workspace<T>& ws) {
   cleared.dx = coord_traits<T>::none;
   cleared.dy = coord_traits<T>::none;
   cleared.flags = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    cell<T>* c = &ws.at(ws.box.x0, y);
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
+    cell<T>* c = &ws.at(ws.box().x0, y);
 #if TOPOGRID_WAVEFRONT_SSE2
     if constexpr (sizeof(T) == 2) {
-      store_cells(c, ws.box.width(), cleared_cells(), cleared);
+      store_cells(c, ws.box().width(), cleared_cells(), cleared);
     } else
 #endif
     {
-      fill_cells(c, c + ws.box.width(), cleared);
+      fill_cells(c, c + ws.box().width(), cleared);
     }
   }
 }
@@ -353,12 +354,12 @@ class span_fill {
       : p_(p),
         ws_(ws),
         free_(p.binarize),
-        disk_(p, ws.box),
-        box_(ws.box),
+        disk_(p, ws.box()),
+        box_(ws.box()),
         grid_cells_(grid.cells),
         stride_(grid.stride ? grid.stride : grid.width),
         cells_(ws.data()),
-        width_(static_cast<size_t>(ws.width)),
+        width_(static_cast<size_t>(ws.width())),
         row_bytes_(width_ * sizeof(cell<T>)),
         grid_row_bytes_(static_cast<uintptr_t>(stride_) * sizeof(V)) {}
 
@@ -381,8 +382,8 @@ class span_fill {
       if (y > y0) scan_neighbour_row(y - 1, row - width_, cells - stride_, a, b, -1);
       if (y < box_.y1) scan_neighbour_row(y + 1, row + width_, cells + stride_, a, b, 1);
     }
-    ws_.reached += reached_;
-    ws_.seeds += seeds_;
+    detail::state_of(ws_).reached += reached_;
+    detail::state_of(ws_).seeds += seeds_;
   }
 
  private:
@@ -592,10 +593,10 @@ class span_fill {
 template <typename T, typename V>
 void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
   const free_test free_cell(p.binarize);
-  range_disk disk(p, ws.box);
+  range_disk disk(p, ws.box());
   const int32_t stride = grid.stride ? grid.stride : grid.width;
   uint32_t reached = 0, seeds = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
     int32_t lo = 0, hi = 0;
     disk.columns(y, lo, hi);
     const V* cells = grid.cells + y * stride;
@@ -612,8 +613,8 @@ void mark_all_occupied(const grid_view<V>& grid, const skeleton_params& p, works
       }
     }
   }
-  ws.reached = reached;
-  ws.seeds = seeds;
+  detail::state_of(ws).reached = reached;
+  detail::state_of(ws).seeds = seeds;
 }
 
 }  // namespace
@@ -635,22 +636,23 @@ status check_params(int32_t width, int32_t height, const skeleton_params& p) {
 
 template <typename T, typename V>
 status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws) {
-  ws.stage = 0;
-  ws.reached = ws.seeds = ws.edges = 0;
-  ws.box = zone_box{0, 0, -1, -1};  // step 3 sets the box: an old one is no reason to refuse
+  workspace_state& state = detail::state_of(ws);
+  state.stage = 0;
+  state.reached = state.seeds = state.edges = 0;
+  state.box = zone_box{0, 0, -1, -1};  // step 3 sets the box: an old one is no reason to refuse
   const status bound = ws.check();
   if (bound != status::ok) return bound;
   if (grid.cells == nullptr || !grid.stride_fits()) return status::bad_argument;
-  if (grid.width != ws.width || grid.height != ws.height) return status::bad_size;
-  const status s = check_params<T>(ws.width, ws.height, p);
+  if (grid.width != ws.width() || grid.height != ws.height()) return status::bad_size;
+  const status s = check_params<T>(ws.width(), ws.height(), p);
   if (s != status::ok) return s;
   const int32_t reach = p.range_px + 1;
-  ws.box.x0 = max32(0, p.origin_x - reach);
-  ws.box.y0 = max32(0, p.origin_y - reach);
-  ws.box.x1 = min32(ws.width - 1, p.origin_x + reach);
-  ws.box.y1 = min32(ws.height - 1, p.origin_y + reach);
-  ws.origin_x = p.origin_x;
-  ws.origin_y = p.origin_y;
+  state.box.x0 = max32(0, p.origin_x - reach);
+  state.box.y0 = max32(0, p.origin_y - reach);
+  state.box.x1 = min32(ws.width() - 1, p.origin_x + reach);
+  state.box.y1 = min32(ws.height() - 1, p.origin_y + reach);
+  state.origin_x = p.origin_x;
+  state.origin_y = p.origin_y;
   clear_box(ws);
   if (p.all_occupied) {
     mark_all_occupied(grid, p, ws);
@@ -662,7 +664,7 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
       span_fill<T, V, false>(grid, p, ws).run();
     }
   }
-  ws.stage = 3;
+  state.stage = 3;
   return status::ok;
 }
 

@@ -13,8 +13,8 @@ status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, 
     return status::buffer_too_small;
   ws.cells_ = storage;
   ws.capacity_ = storage_cells;
-  ws.width = width;
-  ws.height = height;
+  ws.width_ = width;
+  ws.height_ = height;
   ws.bound_width_ = width;
   ws.bound_height_ = height;
   return status::ok;

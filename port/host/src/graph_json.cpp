@@ -255,9 +255,9 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   out += "0.5";
   j.key("skeleton");
   j.open('{');
-  j.integer("reached", run.ws.reached);
-  j.integer("seeds", run.ws.seeds);
-  j.integer("edge_pixels", run.ws.edges);
+  j.integer("reached", run.ws.reached());
+  j.integer("seeds", run.ws.seeds());
+  j.integer("edge_pixels", run.ws.edges());
   j.integer("components", run.graph.skeleton_components);
   j.integer("kept_pixels", run.graph.kept_pixels);
   j.close('}');
@@ -335,9 +335,9 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
 
 std::string vedm_dump(const pipeline_output& run) {
   const topogrid::workspace<int16_t>& ws = run.ws;
-  std::string out = "TGVEDM1\n" + std::to_string(ws.width) + " " + std::to_string(ws.height) + "\n";
+  std::string out = "TGVEDM1\n" + std::to_string(ws.width()) + " " + std::to_string(ws.height()) + "\n";
   const size_t header = out.size();
-  out.resize(header + static_cast<size_t>(ws.width) * static_cast<size_t>(ws.height) * 4u);
+  out.resize(header + static_cast<size_t>(ws.width()) * static_cast<size_t>(ws.height()) * 4u);
   char* p = &out[header];
   auto put = [&p](int16_t v) {
     const uint16_t u = static_cast<uint16_t>(v);
@@ -345,8 +345,8 @@ std::string vedm_dump(const pipeline_output& run) {
     *p++ = static_cast<char>(u >> 8);
   };
   const int16_t none = topogrid::coord_traits<int16_t>::none;
-  for (int32_t y = 0; y < ws.height; ++y) {
-    for (int32_t x = 0; x < ws.width; ++x) {
+  for (int32_t y = 0; y < ws.height(); ++y) {
+    for (int32_t x = 0; x < ws.width(); ++x) {
       // Cells outside the zone box are stale: only pixels with a vector get one.
       const bool has = ws.has_vector(x, y);
       put(has ? ws.at(x, y).dx : none);

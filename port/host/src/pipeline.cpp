@@ -12,6 +12,7 @@
 #include <thread>
 #include <utility>
 
+#include "topogrid/detail/workspace_access.h"
 #include "topogrid/status.h"
 #include "topogrid/steps.h"
 #include "topogrid_host/numbers.h"
@@ -205,20 +206,13 @@ topogrid::status run_steps(const topogrid::grid_view<int8_t>& grid, pipeline_out
 // An int8 workspace as the int16 one every output reads: the same flags and vectors, "no
 // vector" mapped to its int16 value. Cells outside the zone box are stale in both.
 void widen(const topogrid::workspace<int8_t>& narrow, topogrid::workspace<int16_t>& wide) {
-  wide.box = narrow.box;
-  wide.origin_x = narrow.origin_x;
-  wide.origin_y = narrow.origin_y;
-  wide.reached = narrow.reached;
-  wide.seeds = narrow.seeds;
-  wide.edges = narrow.edges;
-  wide.robot_radius_half_px = narrow.robot_radius_half_px;
-  wide.stage = narrow.stage;
+  topogrid::detail::state_of(wide) = narrow.state();
   auto to16 = [](int8_t v) {
     return v == topogrid::coord_traits<int8_t>::none ? topogrid::coord_traits<int16_t>::none
                                                      : static_cast<int16_t>(v);
   };
-  for (int32_t y = narrow.box.y0; y <= narrow.box.y1; ++y) {
-    for (int32_t x = narrow.box.x0; x <= narrow.box.x1; ++x) {
+  for (int32_t y = narrow.box().y0; y <= narrow.box().y1; ++y) {
+    for (int32_t x = narrow.box().x0; x <= narrow.box().x1; ++x) {
       const topogrid::cell<int8_t>& c = narrow.at(x, y);
       wide.at(x, y) = {to16(c.dx), to16(c.dy), c.flags};
     }
@@ -269,7 +263,7 @@ void copy_huge(std::vector<T>& v, const T* from, uint32_t n) {
 // Steps 6-10 with pools that grow within `budget` bytes, carved from one uninitialised buffer
 // (build_graph writes before it reads). Returns the time of build_graph alone.
 int64_t run_graph(pipeline_output& out, uint64_t budget) {
-  topogrid::graph_pool_sizes sizes = first_pools(out.ws.edges);
+  topogrid::graph_pool_sizes sizes = first_pools(out.ws.edges());
   // Less room than the first guess: pools that fit (build_graph then says truncated).
   while (topogrid::graph_pool_bytes(sizes) > budget && sizes.vertices > 1) {
     uint32_t* const all[] = {&sizes.vertices, &sizes.edges, &sizes.pixels, &sizes.vertex_pixels,
@@ -280,7 +274,7 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
   // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
   // Both in huge pages (big_buffer.h): at 4000x4000 the pools are 8-22 MB, which in 4 KiB pages
   // cost a few thousand page faults while build_graph first writes them.
-  big_buffer<topogrid::graph_pixel> edge_list(out.ws.edges + 1u);
+  big_buffer<topogrid::graph_pixel> edge_list(out.ws.edges() + 1u);
   big_buffer<uint64_t> buffer;
   topogrid::graph_pools pools;
   int64_t build_us = 0;
@@ -294,14 +288,14 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
     if (carved != topogrid::status::ok)
       throw pipeline_problem{std::string("graph: ") + topogrid::status_name(carved), carved};
     pools.edge_list = edge_list.data();
-    pools.max_edge_list = out.ws.edges;
+    pools.max_edge_list = out.ws.edges();
     out.pool_bytes = bytes;
     const auto t = clock_type::now();
     s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);
     build_us += micros_since(t);
     if (s != topogrid::status::truncated) break;
     topogrid::graph_pool_sizes bigger = sizes;
-    if (!grow_pools(bigger, out.graph, out.ws.edges)) break;
+    if (!grow_pools(bigger, out.graph, out.ws.edges())) break;
     if (topogrid::graph_pool_bytes(bigger) > budget) {
       out.memory_full = true;
       break;

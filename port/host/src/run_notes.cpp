@@ -26,8 +26,8 @@ std::string length_text(double px, const occupancy_map& map) {
 double widest_clearance_px(const pipeline_output& run) {
   const topogrid::workspace<int16_t>& ws = run.ws;
   int64_t best2 = 0;
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
       if (!(ws.flags_at(x, y) & topogrid::flag::reached) || !ws.has_vector(x, y)) continue;
       const int64_t dx = ws.at(x, y).dx, dy = ws.at(x, y).dy;
       if (dx * dx + dy * dy > best2) best2 = dx * dx + dy * dy;

@@ -84,6 +84,25 @@ struct zone_box {
 template <typename T>
 class workspace;
 
+// What steps 3-5 leave in a workspace for the next step to read: the zone box, the origin, the
+// counts, D of the last edge test and the last completed step. The C API keeps a copy in its
+// struct between calls.
+struct workspace_state {
+  zone_box box = {0, 0, -1, -1};  // set by step 3; empty before it
+  int32_t origin_x = 0;           // the wavefront origin, set by step 3
+  int32_t origin_y = 0;
+  uint32_t reached = 0;  // counts left by steps 3 and 5
+  uint32_t seeds = 0;
+  uint32_t edges = 0;
+  uint32_t robot_radius_half_px = 0;  // D that step 5 ran with: build_graph's robot leaf rule reads it
+  uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
+};
+
+namespace detail {
+template <typename T>
+struct workspace_access;  // the stages' write access (core/skeleton/internal), not for callers
+}  // namespace detail
+
 // Binds caller-owned storage (storage_cells cells) to a width x height grid and resets every
 // count and the stage. Fails with bad_argument (null storage), bad_size or buffer_too_small
 // rather than overrun; a failed init leaves the workspace unbound, so every stage refuses it.
@@ -95,24 +114,26 @@ status workspace_init(workspace<T>& ws, cell<T>* storage, size_t storage_cells, 
 // leaves for the next one. Capacity-erased (the owning static_workspace<T, W, H> is one), so
 // the algorithms take no size templates.
 //
-// The storage and its capacity are private: only workspace_init binds them. The grid size,
-// the box and the counts are public to read; a caller who writes width, height or box
-// afterwards gets bad_size from the next stage (check()), never an access outside the storage.
+// Everything is private and read through accessors: only workspace_init binds the storage and
+// the size, and only the stages write the state. A stage still starts with check(), so a state
+// restored from outside (the C API's struct, which its caller can write) is refused with a
+// status, never followed outside the storage.
 template <typename T>
 class workspace {
  public:
-  int32_t width = 0;  // the grid, as bound by workspace_init
-  int32_t height = 0;
-  zone_box box = {0, 0, -1, -1};  // set by step 3; empty before it
-  int32_t origin_x = 0;           // the wavefront origin, set by step 3
-  int32_t origin_y = 0;
-  uint32_t reached = 0;  // counts left by steps 3 and 5
-  uint32_t seeds = 0;
-  uint32_t edges = 0;
-  uint32_t robot_radius_half_px = 0;  // D that step 5 ran with: build_graph's robot leaf rule reads it
-  uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
-
   workspace() = default;
+
+  int32_t width() const { return width_; }  // the grid, as bound by workspace_init
+  int32_t height() const { return height_; }
+  const zone_box& box() const { return state_.box; }
+  int32_t origin_x() const { return state_.origin_x; }
+  int32_t origin_y() const { return state_.origin_y; }
+  uint32_t reached() const { return state_.reached; }
+  uint32_t seeds() const { return state_.seeds; }
+  uint32_t edges() const { return state_.edges; }
+  uint32_t robot_radius_half_px() const { return state_.robot_radius_half_px; }
+  uint8_t stage() const { return state_.stage; }
+  const workspace_state& state() const { return state_; }
 
   // Cells the storage holds (at least width * height once bound).
   size_t capacity() const { return capacity_; }
@@ -120,39 +141,44 @@ class workspace {
   const cell<T>* data() const { return cells_; }
 
   // The first thing every stage does: bad_argument when no storage is bound, bad_size when
-  // width, height or box no longer match what the storage was bound for. ok otherwise: then
+  // the size or the box no longer match what the storage was bound for. ok otherwise: then
   // every pixel of the box lies inside the storage.
   status check() const {
     if (cells_ == nullptr) return status::bad_argument;
-    if (width != bound_width_ || height != bound_height_) return status::bad_size;
-    const bool empty = box.x1 < box.x0 && box.y1 < box.y0;
-    const bool inside = box.x0 >= 0 && box.y0 >= 0 && box.x0 <= box.x1 && box.y0 <= box.y1 &&
-                        box.x1 < width && box.y1 < height;
+    if (width_ != bound_width_ || height_ != bound_height_) return status::bad_size;
+    const zone_box& b = state_.box;
+    const bool empty = b.x1 < b.x0 && b.y1 < b.y0;
+    const bool inside =
+        b.x0 >= 0 && b.y0 >= 0 && b.x0 <= b.x1 && b.y0 <= b.y1 && b.x1 < width_ && b.y1 < height_;
     return empty || inside ? status::ok : status::bad_size;
   }
 
   cell<T>& at(int32_t x, int32_t y) {
-    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
   }
   const cell<T>& at(int32_t x, int32_t y) const {
-    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width) + static_cast<size_t>(x)];
+    return cells_[static_cast<size_t>(y) * static_cast<size_t>(width_) + static_cast<size_t>(x)];
   }
   // Flags of any pixel of the grid; 0 outside the zone box, whose cells hold stale data.
   uint8_t flags_at(int32_t x, int32_t y) const {
-    return box.contains(x, y) ? static_cast<uint8_t>(at(x, y).flags) : 0;
+    return state_.box.contains(x, y) ? static_cast<uint8_t>(at(x, y).flags) : 0;
   }
   // Whether the pixel holds a vector (from step 4 on: before it, dx and dy may hold the span stack's links).
   // Seeds hold (0, 0); a reached pixel may hold none (see the README: a zone without seeds).
   bool has_vector(int32_t x, int32_t y) const {
-    return stage >= 4 && box.contains(x, y) && at(x, y).dx != coord_traits<T>::none;
+    return state_.stage >= 4 && state_.box.contains(x, y) && at(x, y).dx != coord_traits<T>::none;
   }
 
  private:
   friend status workspace_init<T>(workspace<T>&, cell<T>*, size_t, int32_t, int32_t);
+  friend struct detail::workspace_access<T>;
   cell<T>* cells_ = nullptr;
   size_t capacity_ = 0;
+  int32_t width_ = 0;
+  int32_t height_ = 0;
   int32_t bound_width_ = 0;  // width and height at workspace_init: what capacity_ was checked for
   int32_t bound_height_ = 0;
+  workspace_state state_;
 };
 
 // A workspace that owns its storage, for firmware that knows its grid size at compile time. It
