@@ -24,9 +24,6 @@ option(TOPOGRID_SANITIZE "Build everything with ASan and UBSan" OFF)
 option(TOPOGRID_INSTALL "Install rules and package files (find_package, pkg-config)" ${topogrid_is_top})
 option(TOPOGRID_BUILD_EXAMPLES "Build the examples in examples/" ${topogrid_is_top})
 option(TOPOGRID_BUILD_PYTHON "Build the Python package's extension (python/, needs pybind11)" OFF)
-# OFF: steps 4 and 5 take their plain loops on every target (no SSE2 on x86-64, no DSP
-# instructions on the Cortex-M4/M7), as the other targets do; preset host-plain tests them so.
-option(TOPOGRID_SIMD "Steps 4 and 5 and the graph's scans use the SIMD paths the target has" ON)
 
 if(CMAKE_CROSSCOMPILING)
   set(TOPOGRID_BUILD_HOST OFF)

@@ -1,6 +1,7 @@
 # topogrid::core — steps 1-5. Freestanding: only <stdint.h> and <stddef.h>, no heap, no float.
 add_library(topogrid_core STATIC
   src/status.cpp
+  src/dispatch/simd_level.cpp
   src/workspace.cpp
   src/filter.cpp
   src/wavefront.cpp
@@ -21,6 +22,7 @@ target_compile_options(topogrid_core PRIVATE $<TARGET_PROPERTY:topogrid_rules,IN
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
+target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
 if(NOT TOPOGRID_SIMD)
   target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_EDGE_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)
 endif()

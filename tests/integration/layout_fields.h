@@ -27,6 +27,7 @@
   F(topogrid_params, max_touched) \
   F(topogrid_params, cluster_l1) \
   F(topogrid_params, cluster_l1_off_axis) \
+  F(topogrid_params, simd) \
   S(topogrid_params) \
   F(topogrid_workspace, width) \
   F(topogrid_workspace, height) \
@@ -37,6 +38,7 @@
   F(topogrid_workspace, box_y0) \
   F(topogrid_workspace, box_x1) \
   F(topogrid_workspace, box_y1) \
+  F(topogrid_workspace, simd_ran) \
   F(topogrid_workspace, storage_) \
   F(topogrid_workspace, capacity_cells_) \
   F(topogrid_workspace, bound_width_) \
@@ -46,6 +48,7 @@
   F(topogrid_workspace, robot_radius_half_px_) \
   F(topogrid_workspace, mode_) \
   F(topogrid_workspace, stage_) \
+  F(topogrid_workspace, simd_) \
   S(topogrid_workspace) \
   F(topogrid_vertex, x_q4) \
   F(topogrid_vertex, y_q4) \

@@ -48,6 +48,16 @@ const char* topogrid_status_name(topogrid_status s);
 typedef int32_t topogrid_mode;
 enum { TOPOGRID_INT16 = 16, TOPOGRID_INT8 = 8 };
 
+/* The variant level of the hot loops (topogrid::simd_level, topogrid/simd.h): TOPOGRID_SIMD_AUTO
+ * (0: the best this build and CPU run), _PLAIN (the specification), _PORTABLE, _ARM_DSP, _SSE2,
+ * _AVX2. Every level gives the same output bit for bit. */
+#define TOPOGRID_C_SIMD(name, NAME, value) TOPOGRID_SIMD_##NAME = (value),
+enum topogrid_simd_level { TOPOGRID_SIMD_LIST(TOPOGRID_C_SIMD) };
+#undef TOPOGRID_C_SIMD
+/* Whether this build and CPU run `level` (1) or not (0); and its name ("auto", "plain", ...). */
+int topogrid_simd_available(uint8_t level);
+const char* topogrid_simd_level_name(uint8_t level);
+
 /* The sizing macros compute in 64 bits on every target: on a 32-bit MCU a size past 4 GiB
  * makes `static uint64_t buf[TOPOGRID_WORDS(...)]` a compile error ("array too large")
  * instead of a wrapped, small buffer. The functions below saturate at SIZE_MAX instead. */
@@ -134,6 +144,9 @@ typedef struct topogrid_params {
   uint32_t cluster_l1;          /* step 8: vertex pixels join at L1 <= this on a row or column
                                  * (default 3, the paper's) */
   uint32_t cluster_l1_off_axis; /* ... and at L1 <= this otherwise (cluster_l1 .. 8; default 4) */
+  /* every step */
+  uint8_t simd; /* TOPOGRID_SIMD_*: the variant level (default 0, AUTO); a level this build or
+                 * CPU lacks is refused with TOPOGRID_BAD_ARGUMENT */
 } topogrid_params;
 
 /* nav_msgs/OccupancyGrid cells (-1 unknown, 0..100, occupied above 50), unknown = free,
@@ -153,6 +166,7 @@ typedef struct topogrid_workspace {
   uint32_t seeds;                         /* occupied pixels that became seeds */
   uint32_t edge_pixels;                   /* skeleton pixels (step 5) */
   int32_t box_x0, box_y0, box_x1, box_y1; /* the zone box (inclusive); outside it cells are stale */
+  uint8_t simd_ran[3];                    /* the variant level steps 3, 4 and 5 ran (TOPOGRID_SIMD_*) */
   /* Internal state: do not write. A changed width, height or box is refused by the next
    * stage with TOPOGRID_BAD_SIZE (they are checked against the bound size every time). */
   void* storage_;
@@ -162,6 +176,7 @@ typedef struct topogrid_workspace {
   uint32_t robot_radius_half_px_; /* the D step 5 ran with: the graph's dead-end rule reads it */
   uint8_t mode_;
   uint8_t stage_;
+  uint8_t simd_; /* the level step 3 resolved, which steps 4-10 run at */
 } topogrid_workspace;
 
 /* Binds `storage` (bytes long, 8-byte aligned) to a width x height grid. */

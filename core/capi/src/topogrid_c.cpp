@@ -117,6 +117,7 @@ topogrid::skeleton_params skeleton_params_of(const topogrid_params& p) {
   s.binarize.unknown_value = p.unknown_value;
   s.binarize.unknown = p.unknown_policy == TOPOGRID_UNKNOWN_OCCUPIED ? topogrid::unknown_policy::occupied
                                                                      : topogrid::unknown_policy::free;
+  s.simd = static_cast<topogrid::simd_level>(p.simd);
   return s;
 }
 
@@ -138,6 +139,8 @@ topogrid::workspace<T> cpp_workspace(const topogrid_workspace& c) {
   s.edges = c.edge_pixels;
   s.robot_radius_half_px = c.robot_radius_half_px_;
   s.stage = c.stage_;
+  s.simd = static_cast<topogrid::simd_level>(c.simd_);
+  for (int step = 0; step < 3; ++step) s.ran[step] = static_cast<topogrid::simd_level>(c.simd_ran[step]);
   return ws;
 }
 
@@ -156,6 +159,8 @@ void store_workspace(const topogrid::workspace<T>& ws, topogrid_workspace& c) {
   c.origin_y_ = ws.origin_y();
   c.robot_radius_half_px_ = ws.robot_radius_half_px();
   c.stage_ = ws.stage();
+  c.simd_ = static_cast<uint8_t>(ws.state().simd);
+  for (int step = 0; step < 3; ++step) c.simd_ran[step] = static_cast<uint8_t>(ws.state().ran[step]);
 }
 
 bool valid_mode(uint8_t mode) {
@@ -270,6 +275,14 @@ extern "C" {
 const char* topogrid_status_name(topogrid_status s) {
   if (s < -128 || s > 127) return "unknown_status";
   return topogrid::status_name(static_cast<status>(s));
+}
+
+int topogrid_simd_available(uint8_t level) {
+  return topogrid::simd_available(static_cast<topogrid::simd_level>(level)) ? 1 : 0;
+}
+
+const char* topogrid_simd_level_name(uint8_t level) {
+  return topogrid::simd_level_name(static_cast<topogrid::simd_level>(level));
 }
 
 size_t topogrid_workspace_bytes(topogrid_mode mode, int32_t width, int32_t height) {

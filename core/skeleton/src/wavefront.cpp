@@ -627,6 +627,7 @@ status check_params(int32_t width, int32_t height, const skeleton_params& p) {
   if (p.range_px < 1 || p.range_px > max_side) return status::bad_range;
   if (p.robot_radius_half_px < 2 || p.robot_radius_half_px > max_half_px) return status::bad_robot_radius;
   if (p.egvg_distance_half_px > max_half_px) return status::bad_range;
+  if (simd_resolve(p.simd) == simd_level::automatic) return status::bad_argument;
   const int32_t reach = p.range_px + 1;  // seeds lie one pixel beyond the range
   const int32_t bw = min32(width - 1, p.origin_x + reach) - max32(0, p.origin_x - reach) + 1;
   const int32_t bh = min32(height - 1, p.origin_y + reach) - max32(0, p.origin_y - reach) + 1;
@@ -653,6 +654,7 @@ status wavefront(const grid_view<V>& grid, const skeleton_params& p, workspace<T
   state.box.y1 = min32(ws.height() - 1, p.origin_y + reach);
   state.origin_x = p.origin_x;
   state.origin_y = p.origin_y;
+  state.simd = simd_resolve(p.simd);
   clear_box(ws);
   if (p.all_occupied) {
     mark_all_occupied(grid, p, ws);

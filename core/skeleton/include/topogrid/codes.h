@@ -23,6 +23,18 @@
   X(not_ready, NOT_READY, -10)              /* a stage was called before the one it depends on */
 /* -9 was `truncated` up to 0.1.x; it is not reused, so an old caller's -9 is never misread. */
 
+/* The variant levels of the hot loops (steps 3-5 and the graph module's scans; docs/design.md,
+ * "How the core is organised"). Every level gives the same output bit for bit. `automatic`
+ * asks for the best one the build and the CPU have; a step without a variant at a level runs
+ * its best variant below it, down to `plain`, the specification, which every build holds. */
+#define TOPOGRID_SIMD_LIST(X)                                                                   \
+  X(automatic, AUTO, 0)   /* the best level this build and this CPU run */                      \
+  X(plain, PLAIN, 1)      /* the specification: each step as the algorithm states it */         \
+  X(portable, PORTABLE, 2) /* plain C++ arranged for speed, no SIMD instructions */             \
+  X(arm_dsp, ARM_DSP, 3)  /* Cortex-M4/M7 DSP instructions (SADD16, SMUAD) */                   \
+  X(sse2, SSE2, 4)        /* x86-64 baseline */                                                 \
+  X(avx2, AVX2, 5)        /* x86-64 with AVX2, checked at run time */
+
 /* Bits of the per-pixel flags word. The core owns bits 0-3 (bit 3 is unused), the graph
  * module bits 4-7. graph_mark is the graph module's scratch bit: clear whenever a stage has
  * returned. */

@@ -5,6 +5,7 @@
 #include <stdint.h>
 
 #include "topogrid/grid.h"
+#include "topogrid/simd.h"
 
 namespace topogrid {
 
@@ -19,6 +20,9 @@ struct skeleton_params {
       0;                      // L, the Extended GVG distance, in half pixels; 0 = plain GVG (L = infinity)
   bool all_occupied = false;  // step 3' instead of the wavefront
   binarize_params binarize;
+  // The variant level steps 3-5 and the graph run at (topogrid/simd.h); every level gives the
+  // same output. A level this build or CPU lacks is refused (bad_argument).
+  simd_level simd = simd_level::automatic;
 };
 
 }  // namespace topogrid

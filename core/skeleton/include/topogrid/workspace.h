@@ -11,6 +11,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "topogrid/simd.h"
 #include "topogrid/status.h"
 
 namespace topogrid {
@@ -96,6 +97,9 @@ struct workspace_state {
   uint32_t edges = 0;
   uint32_t robot_radius_half_px = 0;  // D that step 5 ran with: build_graph's robot leaf rule reads it
   uint8_t stage = 0;  // last completed step (3, 4 or 5), so out-of-order calls are refused
+  simd_level simd = simd_level::automatic;  // the level step 3 resolved: steps 4-10 run at it
+  simd_level ran[3] = {simd_level::automatic, simd_level::automatic,
+                       simd_level::automatic};  // the level of the variant steps 3, 4 and 5 ran
 };
 
 namespace detail {
