@@ -17,7 +17,8 @@ target_include_directories(topogrid_core PUBLIC
 add_library(topogrid_core_internal INTERFACE)
 add_library(topogrid::core_internal ALIAS topogrid_core_internal)
 target_include_directories(topogrid_core_internal INTERFACE $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/internal>)
-target_include_directories(topogrid_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal)
+# src/ too: the variant files in src/<step>/ include the lane helpers as "simd/..."
+target_include_directories(topogrid_core PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/internal ${CMAKE_CURRENT_SOURCE_DIR}/src)
 target_compile_options(topogrid_core PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)

@@ -7,7 +7,7 @@
 // SSUB16 (int8: SSUB8) and its squared norm one SMUAD. The lanes cannot wrap: V(n) - V(c) is
 // the difference of two seeds in the box, minus the offset, so within +-32767 (int8: -128 ..
 // 126, the box being at most 128 wide). Same norms, so the same edges as the plain path.
-#include "arm_simd.h"
+#include "simd/arm_simd.h"
 
 // x86-64 hosts test the interior of a row in int16 mode four pixels at a time with SSE2, their
 // baseline (sse2_interior_row), as step 4 prepares its candidates (vedm.cpp);
@@ -20,7 +20,7 @@
 #endif
 #endif
 #if TOPOGRID_EDGE_SSE2
-#include "sse2_cells.h"
+#include "simd/sse2_cells.h"
 #endif
 // On x86-64 hosts with AVX2 the rows run compiled for AVX2 (test_rows_avx2: eight pixels at a
 // time, avx2_interior_row, and the rest of the SSE2 code in three-operand VEX form), chosen at
@@ -34,7 +34,7 @@
 #endif
 #endif
 #if TOPOGRID_EDGE_AVX2
-#include "avx2_cells.h"
+#include "simd/avx2_cells.h"
 #endif
 
 namespace topogrid {

@@ -28,7 +28,7 @@
 // a cell's (dx, dy) is one 32-bit word, a candidate is one SADD16 and its squared norm one
 // SMUAD. Same candidates, same order, same strict compare, so the same vectors as the plain
 // path, which stays for every other target and mode.
-#include "arm_simd.h"
+#include "simd/arm_simd.h"
 
 // x86-64 hosts prepare the other row's candidates in int16 mode four pixels at a time with
 // SSE2, their baseline (prepare_sse2), and the chain-only sweeps the same way (their own norms
@@ -53,10 +53,10 @@
 #endif
 #endif
 #if TOPOGRID_VEDM_SSE2
-#include "sse2_cells.h"
+#include "simd/sse2_cells.h"
 #endif
 #if TOPOGRID_VEDM_AVX2
-#include "avx2_cells.h"
+#include "simd/avx2_cells.h"
 #endif
 #if TOPOGRID_USE_ARM_SIMD32
 #include <string.h>

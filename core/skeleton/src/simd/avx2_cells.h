@@ -7,7 +7,7 @@
 // TOPOGRID_EDGE_AVX2 (edge.cpp) is set.
 #include <immintrin.h>
 
-#include "sse2_cells.h"
+#include "simd/sse2_cells.h"
 
 #define TOPOGRID_AVX2 __attribute__((target("avx2")))
 
