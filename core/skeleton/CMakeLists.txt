@@ -5,7 +5,8 @@ add_library(topogrid_core STATIC
   src/workspace.cpp
   src/filter.cpp
   src/wavefront.cpp
-  src/vedm.cpp
+  src/vedm/vedm.cpp
+  src/vedm/vedm_plain.cpp
   src/edge.cpp)
 add_library(topogrid::core ALIAS topogrid_core)
 target_include_directories(topogrid_core PUBLIC
@@ -24,6 +25,21 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
 target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
+# The variant files of each level this build holds (cmake/topogrid_variants.cmake), one per step.
+if(TOPOGRID_VARIANT_PORTABLE)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_portable.cpp)
+endif()
+if(TOPOGRID_VARIANT_ARM_DSP)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_arm_dsp.cpp)
+endif()
+if(TOPOGRID_VARIANT_SSE2)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_sse2.cpp)
+endif()
+if(TOPOGRID_VARIANT_AVX2)
+  set(topogrid_avx2_sources src/vedm/vedm_avx2.cpp)
+  target_sources(topogrid_core PRIVATE ${topogrid_avx2_sources})
+  set_source_files_properties(${topogrid_avx2_sources} PROPERTIES COMPILE_OPTIONS "${TOPOGRID_AVX2_FLAGS}")
+endif()
 if(NOT TOPOGRID_SIMD)
   target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_EDGE_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)
 endif()

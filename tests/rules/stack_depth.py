@@ -9,8 +9,15 @@ For every function whose demangled name starts with a ROOT_PREFIX ("topogrid::st
 topogrid::extract_skeleton"), the deepest chain is the frame plus the deepest callee chain.
 Fails (exit 1) when a chain exceeds BOUND bytes, a frame is not static, the graph has a cycle
 (recursion, forbidden in the core), or a call goes to a function that is neither defined in
-the files nor a known runtime routine (an indirect call would hide its depth).
+the files nor a known runtime routine.
+
+An indirect call is a step's dispatch (core/skeleton/internal/topogrid/detail/variants.h: a
+table of the variants of one step, each in its own file of the step's folder). It is counted as
+a call to every variant it can reach: every function defined in the caller's folder that no
+function calls directly and that makes no indirect call itself (the table's entries). An
+indirect call elsewhere, or in a folder without such functions, is unknown depth: a failure.
 """
+import os
 import re
 import sys
 
@@ -33,7 +40,7 @@ def symbol(title):
 def main():
     bound = int(sys.argv[1])
     roots = sys.argv[2].split(",")
-    frames, names, calls = {}, {}, {}
+    frames, names, calls, folders = {}, {}, {}, {}
     for path in sys.argv[3:]:
         text = open(path).read()
         for title, label in NODE.findall(text):
@@ -43,10 +50,19 @@ def main():
             key = title if symbol(title).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(title)
             frames[key] = (int(m.group(1)), m.group(2))
             names[key] = label.split("\\n")[0]
+            folders[key] = os.path.dirname(title.rsplit(":", 1)[0])
         for src, dst in EDGE.findall(text):
             s = src if symbol(src).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(src)
             d = dst if symbol(dst).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(dst)
             calls.setdefault(s, set()).add(d)
+
+    called = {d for targets in calls.values() for d in targets}
+    dispatchers = {s for s, targets in calls.items() if "__indirect_call" in targets}
+    for fn in dispatchers:
+        variants = {k for k in frames if folders[k] == folders.get(fn) and k not in called
+                    and k not in dispatchers}
+        if variants:
+            calls[fn] = (calls[fn] - {"__indirect_call"}) | variants
 
     problems = []
     for key, (size, kind) in frames.items():
