@@ -47,6 +47,9 @@ if(TOPOGRID_BUILD_PYTHON)
   set(CMAKE_POSITION_INDEPENDENT_CODE ON)
 endif()
 
+# The variant levels this build holds (options TOPOGRID_SIMD, TOPOGRID_PORTABLE), for the core
+# and the tests that hold the variants to the specifications.
+include(cmake/topogrid_variants.cmake)
 add_subdirectory(core)
 # The port API for this build (port/CMakeLists.txt: stdout on a host, the board when cross).
 add_subdirectory(port)

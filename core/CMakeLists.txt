@@ -1,4 +1,3 @@
-include(${PROJECT_SOURCE_DIR}/cmake/topogrid_variants.cmake)
 add_subdirectory(skeleton)
 if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/graph/CMakeLists.txt)
   add_subdirectory(graph)

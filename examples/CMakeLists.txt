@@ -53,9 +53,14 @@ elseif(COMMAND topogrid_add_firmware)
     # the QEMU runs must print line for line.
     find_program(TOPOGRID_HOST_CC NAMES cc gcc REQUIRED)
     find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
-    file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp
+    # The library's plain specification alone (no variant file), as the target tests' references.
+    file(GLOB_RECURSE library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp
          ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
-    set(includes -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
+    list(FILTER library_sources EXCLUDE REGEX "_(portable|arm_dsp|sse2|avx2)\\.cpp$")
+    set(includes -DTOPOGRID_VARIANT_PORTABLE=0 -DTOPOGRID_VARIANT_ARM_DSP=0 -DTOPOGRID_VARIANT_SSE2=0
+                 -DTOPOGRID_VARIANT_AVX2=0 -I${PROJECT_SOURCE_DIR}/core/skeleton/internal
+                 -I${PROJECT_SOURCE_DIR}/core/skeleton/src
+                 -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
                  -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include})
     set(host_c ${CMAKE_CURRENT_BINARY_DIR}/host_example_c)
     set(c_main ${CMAKE_CURRENT_SOURCE_DIR}/c/main.c)

@@ -16,7 +16,7 @@ if [[ ! -f $build/compile_commands.json ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >"$build.configure.log" 2>&1 ||
     { tail -n 20 "$build.configure.log"; exit 1; }
 fi
-mapfile -t sources < <(ls core/skeleton/src/*.cpp core/graph/src/*.cpp 2>/dev/null)
+mapfile -t sources < <(find core/skeleton/src core/graph/src -name '*.cpp' | sort)
 failed=0
 
 echo "=== cppcheck $(cppcheck --version | cut -d' ' -f2) on ${#sources[@]} files"
@@ -24,14 +24,18 @@ echo "=== cppcheck $(cppcheck --version | cut -d' ' -f2) on ${#sources[@]} files
 # in tests/cppcheck-suppressions.txt.
 if ! cppcheck --enable=warning,performance,portability --std=c++17 --language=c++ --inline-suppr \
      --suppressions-list=tests/cppcheck-suppressions.txt --error-exitcode=1 -q \
-     -I core/skeleton/include -I core/graph/include "${sources[@]}"; then
+     -DTOPOGRID_VARIANT_PORTABLE=1 -DTOPOGRID_VARIANT_ARM_DSP=0 -DTOPOGRID_VARIANT_SSE2=1 -DTOPOGRID_VARIANT_AVX2=1 \
+     -I core/skeleton/include -I core/skeleton/internal -I core/skeleton/src -I core/graph/include "${sources[@]}"; then
   echo "cppcheck: findings above"; failed=1
 else
   echo "cppcheck: no findings"
 fi
 
-echo "=== clang-tidy $(clang-tidy --version | sed -nE 's/.*version ([0-9.]+).*/\1/p' | head -n 1) on ${#sources[@]} files"
-out=$(clang-tidy -p "$build" --quiet "${sources[@]}" 2>&1)
+# clang-tidy needs each file's real flags: the files this build compiles (a variant for another
+# processor, such as the Cortex-M DSP one, is checked by the compiler of its target).
+mapfile -t compiled < <(for f in "${sources[@]}"; do grep -q "\"file\": \"$root/$f\"" "$build/compile_commands.json" && echo "$f"; done)
+echo "=== clang-tidy $(clang-tidy --version | sed -nE 's/.*version ([0-9.]+).*/\1/p' | head -n 1) on ${#compiled[@]} files"
+out=$(clang-tidy -p "$build" --quiet "${compiled[@]}" 2>&1)
 if grep -qE '(warning|error):' <<<"$out"; then
   grep -E -A3 '(warning|error):' <<<"$out"; echo "clang-tidy: findings above"; failed=1
 else
