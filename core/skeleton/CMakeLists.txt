@@ -4,10 +4,15 @@ add_library(topogrid_core STATIC
   src/dispatch/simd_level.cpp
   src/workspace.cpp
   src/filter.cpp
-  src/wavefront.cpp
+  src/wavefront/wavefront.cpp
+  src/wavefront/wavefront_plain.cpp
   src/vedm.cpp
   src/edge.cpp)
 add_library(topogrid::core ALIAS topogrid_core)
+# Step 3's variants beside its specification (src/wavefront/wavefront.cpp holds the table).
+if(TOPOGRID_VARIANT_SSE2)
+  target_sources(topogrid_core PRIVATE src/wavefront/wavefront_sse2.cpp)
+endif()
 target_include_directories(topogrid_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
   $<INSTALL_INTERFACE:include>)
