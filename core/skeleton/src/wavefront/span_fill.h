@@ -39,6 +39,11 @@ void clear_box_sse2(workspace<T>& ws);
 template <typename T, typename V>
 void fill_sse2(const grid_view<V>& grid, const skeleton_params& p, workspace<T>& ws);
 
+// What the variants share, in each file's own copy: a file compiled with other flags than the
+// specification's must not hand the linker its build of a shared inline function, and a fill
+// called once is inlined into it whole, as with a static function.
+namespace {
+
 inline int32_t max32(int32_t a, int32_t b) {
   return a > b ? a : b;
 }
@@ -91,10 +96,28 @@ cell<T> seed_cell() {
   return c;
 }
 
+// The specification's writes of runs of cells, which depend on the workspace type alone (one
+// function per type, also for the stack check: the compiler would fold copies per grid type).
+// `unaligned`: as fill_cells.
+template <typename T, bool unaligned = false>
+struct plain_cells {
+  // Writes `pattern` into the n cells from c on.
+  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) { fill_cells<unaligned>(c, c + n, pattern); }
+
+  // Makes the n cells from c on seeds, where every flags word is 0 or seed, and returns how many
+  // were not seeds yet.
+  static uint32_t seed_run(cell<T>* c, int32_t n) {
+    uint32_t fresh = 0;
+    for (int32_t k = 0; k < n; ++k) fresh += c[k].flags == 0 ? 1u : 0u;
+    store(c, n, seed_cell<T>());
+    return fresh;
+  }
+};
+
 // The lanes of the specification: one cell at a time, in the loops of the algorithm, and no
 // prefetch. A variant's lanes derive from these and replace what they speed up.
 template <typename T, typename V>
-struct plain_lanes {
+struct plain_lanes : plain_cells<T> {
   plain_lanes(uintptr_t /*row_bytes*/, uintptr_t /*grid_row_bytes*/) {}
 
   // The last column of the run of cells like the one at column x, up to hi: free ones (<=
@@ -114,18 +137,6 @@ struct plain_lanes {
     return j + 1;
   }
 
-  // Writes `pattern` into the n cells from c on.
-  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) { fill_cells<false>(c, c + n, pattern); }
-
-  // Makes the n cells from c on seeds, where every flags word is 0 or seed, and returns how many
-  // were not seeds yet.
-  static uint32_t seed_run(cell<T>* c, int32_t n) {
-    uint32_t fresh = 0;
-    for (int32_t k = 0; k < n; ++k) fresh += c[k].flags == 0 ? 1u : 0u;
-    store(c, n, seed_cell<T>());
-    return fresh;
-  }
-
   // Called after the span [l, r] of a row (its cells `row`, its grid values `cells`) is filled,
   // found from row y - dir: where a variant prefetches the rows the span's pop will scan.
   void filled(const cell<T>* /*row*/, const V* /*cells*/, int32_t /*l*/, int32_t /*r*/, int32_t /*dir*/) const {}
@@ -135,10 +146,11 @@ struct plain_lanes {
   static constexpr bool inline_scan = false;
 };
 
-template <typename T, typename Lanes>
+// Every cell of the box to (none, none, 0), a row at a time by Cells::store.
+template <typename T, typename Cells>
 void clear_rows(workspace<T>& ws) {
   for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
-    Lanes::store(&ws.at(ws.box().x0, y), ws.box().width(), cleared_cell<T>());
+    Cells::store(&ws.at(ws.box().x0, y), ws.box().width(), cleared_cell<T>());
   }
 }
 
@@ -430,6 +442,7 @@ class span_fill : private Lanes {
   int32_t top_x_ = 0, top_y_ = 0;
 };
 
+}  // namespace
 }  // namespace step3
 }  // namespace topogrid
 

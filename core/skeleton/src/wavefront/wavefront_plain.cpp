@@ -9,7 +9,7 @@ namespace step3 {
 // Every cell of the box to (none, none, 0): no flag, and no vector for step 4 to find.
 template <typename T>
 void clear_box(workspace<T>& ws) {
-  clear_rows<T, plain_lanes<T, int8_t>>(ws);  // any grid type: a store reads no grid
+  clear_rows<T, plain_cells<T>>(ws);
 }
 
 // Step 3: the span fill from the origin (free, checked by the entry) over the cleared box.

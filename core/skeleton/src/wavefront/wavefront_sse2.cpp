@@ -94,10 +94,36 @@ TOPOGRID_ALWAYS_INLINE void prefetch_at(uintptr_t at) {
   __builtin_prefetch(reinterpret_cast<const void*>(at));  // NOLINT(performance-no-int-to-ptr)
 }
 
+// Runs of cells: int16 cells eight at a time; int8 cells in words anywhere (x86 stores them
+// unaligned). Per workspace type only, as plain_cells.
+template <typename T>
+struct sse2_cells {
+  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) {
+    if constexpr (sizeof(T) == 2) {
+      store_cells(c, n, pattern);
+    } else {
+      plain_cells<T, true>::store(c, n, pattern);
+    }
+  }
+
+  static uint32_t seed_run(cell<T>* c, int32_t n) {
+    if constexpr (sizeof(T) == 2) {
+      const uint32_t fresh = static_cast<uint32_t>(n - count_seeds(c, n));
+      store_cells(c, n, seed_cell<T>());
+      return fresh;
+    } else {
+      return plain_cells<T, true>::seed_run(c, n);
+    }
+  }
+};
+
 template <typename T, typename V>
 struct sse2_lanes : plain_lanes<T, V> {
   sse2_lanes(uintptr_t row_bytes, uintptr_t grid_row_bytes)
       : plain_lanes<T, V>(row_bytes, grid_row_bytes), row_bytes_(row_bytes), grid_row_bytes_(grid_row_bytes) {}
+
+  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) { sse2_cells<T>::store(c, n, pattern); }
+  static uint32_t seed_run(cell<T>* c, int32_t n) { return sse2_cells<T>::seed_run(c, n); }
 
   // plain_lanes::run_end, 16 int8 cells at a time.
   template <bool occupied>
@@ -134,28 +160,6 @@ struct sse2_lanes : plain_lanes<T, V> {
     }
     while (j >= lo && cells[j] <= threshold) --j;
     return j + 1;
-  }
-
-  // int16 cells eight at a time; int8 cells in words anywhere (x86 stores them unaligned).
-  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) {
-    if constexpr (sizeof(T) == 2) {
-      store_cells(c, n, pattern);
-    } else {
-      fill_cells<true>(c, c + n, pattern);
-    }
-  }
-
-  static uint32_t seed_run(cell<T>* c, int32_t n) {
-    if constexpr (sizeof(T) == 2) {
-      const uint32_t fresh = static_cast<uint32_t>(n - count_seeds(c, n));
-      store_cells(c, n, seed_cell<T>());
-      return fresh;
-    } else {
-      uint32_t fresh = 0;
-      for (int32_t k = 0; k < n; ++k) fresh += c[k].flags == 0 ? 1u : 0u;
-      store(c, n, seed_cell<T>());
-      return fresh;
-    }
   }
 
   // Popping the span scans its rows above and below, which are rarely in cache by then on a
@@ -214,7 +218,7 @@ struct sse2_lanes : plain_lanes<T, V> {
 
 template <typename T>
 void clear_box_sse2(workspace<T>& ws) {
-  clear_rows<T, sse2_lanes<T, int8_t>>(ws);  // any grid type: a store reads no grid
+  clear_rows<T, sse2_cells<T>>(ws);
 }
 
 template <typename T, typename V>
