@@ -53,10 +53,12 @@ elseif(COMMAND topogrid_add_firmware)
     # the QEMU runs must print line for line.
     find_program(TOPOGRID_HOST_CC NAMES cc gcc REQUIRED)
     find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
-    file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp
-         ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
+    include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
+    file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp
+         ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
+    list(APPEND library_sources ${topogrid_reference_core_sources})
     set(includes -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
-                 -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include})
+                 -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include} ${topogrid_reference_core_flags})
     set(host_c ${CMAKE_CURRENT_BINARY_DIR}/host_example_c)
     set(c_main ${CMAKE_CURRENT_SOURCE_DIR}/c/main.c)
     add_custom_command(OUTPUT ${host_c} ${host_c}.expected

@@ -4,8 +4,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
 set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
-set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
-file(GLOB core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
+include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
+set(core_sources ${topogrid_reference_core_sources})
 set(robot_radius_half_px 10)  # D = 5 px
 
 set(firmware_libraries topogrid_core)
@@ -66,7 +66,7 @@ function(topogrid_target_image name)
   endforeach()
   add_custom_command(OUTPUT ${host}
     COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs}
-            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include
+            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include ${topogrid_reference_core_flags}
             -I${PROJECT_SOURCE_DIR}/port/include ${graph_include}
             ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp
             ${gen} ${core_sources} ${graph_sources} -o ${host}
