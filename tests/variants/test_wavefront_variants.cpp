@@ -46,7 +46,8 @@ template <typename T>
 struct stale_workspace {
   std::vector<cell<T>> storage;
   workspace<T> ws;
-  stale_workspace(int32_t w, int32_t h, uint32_t seed) : storage(static_cast<size_t>(w) * static_cast<size_t>(h)) {
+  stale_workspace(int32_t w, int32_t h, uint32_t seed)
+      : storage(static_cast<size_t>(w) * static_cast<size_t>(h)) {
     lcg rng{seed};
     for (cell<T>& c : storage) {
       c.dx = static_cast<T>(rng.next() >> 24);
@@ -58,8 +59,8 @@ struct stale_workspace {
 };
 
 std::string describe(const char* what, const skeleton_params& p, simd_level level) {
-  return std::string(what) + " origin " + std::to_string(p.origin_x) + "," + std::to_string(p.origin_y) + " range " +
-         std::to_string(p.range_px) + (p.all_occupied ? " step 3'" : " step 3") + " threshold " +
+  return std::string(what) + " origin " + std::to_string(p.origin_x) + "," + std::to_string(p.origin_y) +
+         " range " + std::to_string(p.range_px) + (p.all_occupied ? " step 3'" : " step 3") + " threshold " +
          std::to_string(p.binarize.threshold) + " unknown " +
          (p.binarize.has_unknown ? std::to_string(p.binarize.unknown_value) : std::string("none")) +
          (p.binarize.unknown == unknown_policy::occupied ? " occupied" : " free") + " level " +
@@ -99,8 +100,8 @@ void check_levels(const char* what, const grid_view<V>& grid, const skeleton_par
       const cell<T>&x = want.storage[i], &y = got.storage[i];
       if (x.dx != y.dx || x.dy != y.dy || x.flags != y.flags) {
         FAIL((name + ", first differing cell " + std::to_string(i % static_cast<size_t>(grid.width)) + "," +
-                   std::to_string(i / static_cast<size_t>(grid.width)))
-                      .c_str());
+              std::to_string(i / static_cast<size_t>(grid.width)))
+                 .c_str());
       }
     }
   }
@@ -111,7 +112,8 @@ void check_levels(const char* what, const grid_view<V>& grid, const skeleton_par
 template <typename V>
 V random_value(lcg& rng, uint32_t density) {
   const uint32_t r = rng.next() >> 24;
-  if (r < density) return static_cast<V>((rng.next() >> 28) < 13 ? 100 : rng.next() >> (sizeof(V) == 1 ? 24 : 16));
+  if (r < density)
+    return static_cast<V>((rng.next() >> 28) < 13 ? 100 : rng.next() >> (sizeof(V) == 1 ? 24 : 16));
   if (r < density + 8) return static_cast<V>(-1);
   return static_cast<V>((rng.next() >> 28) == 0 ? rng.next() >> 29 : 0);
 }
@@ -128,12 +130,14 @@ any_grid<V> random_grid(lcg& rng) {
   g.cells.assign(static_cast<size_t>(g.stride) * static_cast<size_t>(g.height), static_cast<V>(100));
   const uint32_t density = rng.next() >> 24;
   for (int32_t y = 0; y < g.height; ++y)
-    for (int32_t x = 0; x < g.width; ++x) g.cells[static_cast<size_t>(y * g.stride + x)] = random_value<V>(rng, density);
+    for (int32_t x = 0; x < g.width; ++x)
+      g.cells[static_cast<size_t>(y * g.stride + x)] = random_value<V>(rng, density);
   const int32_t shapes = static_cast<int32_t>((rng.next() >> 8) % 12u);
   for (int32_t k = 0; k < shapes; ++k) {
     const int32_t x0 = static_cast<int32_t>((rng.next() >> 8) % static_cast<uint32_t>(g.width));
     const int32_t y0 = static_cast<int32_t>((rng.next() >> 8) % static_cast<uint32_t>(g.height));
-    const int32_t w = 1 + static_cast<int32_t>((rng.next() >> 8) % 120u), h = 1 + static_cast<int32_t>((rng.next() >> 8) % 120u);
+    const int32_t w = 1 + static_cast<int32_t>((rng.next() >> 8) % 120u),
+                  h = 1 + static_cast<int32_t>((rng.next() >> 8) % 120u);
     const V v = static_cast<V>((rng.next() >> 30) == 0 ? 100 : 0);
     for (int32_t y = y0; y < y0 + h && y < g.height; ++y)
       for (int32_t x = x0; x < x0 + w && x < g.width; ++x) g.cells[static_cast<size_t>(y * g.stride + x)] = v;
@@ -202,8 +206,7 @@ void bundled_cases() {
     int32_t ox = 0, oy = 0;
     CHECK_TRUE(central_free_pixel(d, ox, oy));
     for (int policy = 0; policy < 2; ++policy) {
-      skeleton_params p =
-          params_at(ox, oy, g.width + g.height, 4);
+      skeleton_params p = params_at(ox, oy, g.width + g.height, 4);
       p.binarize = occupancy_grid_binarization(policy ? unknown_policy::occupied : unknown_policy::free);
       check_levels<int16_t, V>(name, g.view(), p, 1u);
       p.range_px = 90;

@@ -102,7 +102,9 @@ cell<T> seed_cell() {
 template <typename T, bool unaligned = false>
 struct plain_cells {
   // Writes `pattern` into the n cells from c on.
-  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) { fill_cells<unaligned>(c, c + n, pattern); }
+  static void store(cell<T>* c, int32_t n, const cell<T>& pattern) {
+    fill_cells<unaligned>(c, c + n, pattern);
+  }
 
   // Makes the n cells from c on seeds, where every flags word is 0 or seed, and returns how many
   // were not seeds yet.
@@ -139,7 +141,8 @@ struct plain_lanes : plain_cells<T> {
 
   // Called after the span [l, r] of a row (its cells `row`, its grid values `cells`) is filled,
   // found from row y - dir: where a variant prefetches the rows the span's pop will scan.
-  void filled(const cell<T>* /*row*/, const V* /*cells*/, int32_t /*l*/, int32_t /*r*/, int32_t /*dir*/) const {}
+  void filled(const cell<T>* /*row*/, const V* /*cells*/, int32_t /*l*/, int32_t /*r*/,
+              int32_t /*dir*/) const {}
 
   // Whether the fill inlines a neighbour row's scan at both its calls (span_fill::scan_row): the
   // specification keeps one copy, half the code of step 3 on the microcontrollers.

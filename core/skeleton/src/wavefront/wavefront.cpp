@@ -16,9 +16,9 @@ template <typename T, typename V>
 const detail::variant<step3::variant_fns<T, V>>& step3_variant(simd_level level) {
   static constexpr detail::variant<step3::variant_fns<T, V>> table[] = {
 #if TOPOGRID_VARIANT_SSE2
-      {simd_level::sse2, {step3::clear_box_sse2<T>, step3::fill_sse2<T, V>, step3::mark_all_occupied<T, V>}},
+    {simd_level::sse2, {step3::clear_box_sse2<T>, step3::fill_sse2<T, V>, step3::mark_all_occupied<T, V>}},
 #endif
-      {simd_level::plain, {step3::clear_box<T>, step3::fill<T, V>, step3::mark_all_occupied<T, V>}},
+    {simd_level::plain, {step3::clear_box<T>, step3::fill<T, V>, step3::mark_all_occupied<T, V>}},
   };
   return detail::variant_for(table, level);
 }

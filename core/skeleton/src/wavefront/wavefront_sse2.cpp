@@ -120,7 +120,9 @@ struct sse2_cells {
 template <typename T, typename V>
 struct sse2_lanes : plain_lanes<T, V> {
   sse2_lanes(uintptr_t row_bytes, uintptr_t grid_row_bytes)
-      : plain_lanes<T, V>(row_bytes, grid_row_bytes), row_bytes_(row_bytes), grid_row_bytes_(grid_row_bytes) {}
+      : plain_lanes<T, V>(row_bytes, grid_row_bytes),
+        row_bytes_(row_bytes),
+        grid_row_bytes_(grid_row_bytes) {}
 
   static void store(cell<T>* c, int32_t n, const cell<T>& pattern) { sse2_cells<T>::store(c, n, pattern); }
   static uint32_t seed_run(cell<T>* c, int32_t n) { return sse2_cells<T>::seed_run(c, n); }
@@ -167,7 +169,8 @@ struct sse2_lanes : plain_lanes<T, V> {
   // from, row y + dir and row y + 3 dir: along a corridor the depth first fill pops one row
   // after the other, too soon for a prefetch of the next row only to arrive, and row y + 2 dir
   // was the previous span's y + 3 dir (docs/benchmarks.md has the measurements).
-  TOPOGRID_ALWAYS_INLINE void filled(const cell<T>* row, const V* cells, int32_t l, int32_t r, int32_t dir) const {
+  TOPOGRID_ALWAYS_INLINE void filled(const cell<T>* row, const V* cells, int32_t l, int32_t r,
+                                     int32_t dir) const {
     // The first three 64-byte lines of cells from column l - 1 (past them the hardware
     // prefetcher follows the scan), the same columns in each row.
     constexpr int32_t line_cells = 64 / static_cast<int32_t>(sizeof(cell<T>));
@@ -176,9 +179,10 @@ struct sse2_lanes : plain_lanes<T, V> {
     // The lines' offsets; a short span prefetches its last line more than once instead of a
     // loop with a branch per line.
     const uintptr_t last = static_cast<uintptr_t>(more_lines) * line_bytes;
-    const line_offsets lines{last < line_bytes ? last : line_bytes, last < 2 * line_bytes ? last : 2 * line_bytes,
-                             last};
-    const uintptr_t at = reinterpret_cast<uintptr_t>(row + from), grid_at = reinterpret_cast<uintptr_t>(cells + l);
+    const line_offsets lines{last < line_bytes ? last : line_bytes,
+                             last < 2 * line_bytes ? last : 2 * line_bytes, last};
+    const uintptr_t at = reinterpret_cast<uintptr_t>(row + from),
+                    grid_at = reinterpret_cast<uintptr_t>(cells + l);
     prefetch_row(-dir, at, grid_at, lines);
     prefetch_row(dir, at, grid_at, lines);
     prefetch_row(3 * dir, at, grid_at, lines);
@@ -232,10 +236,13 @@ void fill_sse2(const grid_view<V>& grid, const skeleton_params& p, workspace<T>&
 
 template void clear_box_sse2<int16_t>(workspace<int16_t>&);
 template void clear_box_sse2<int8_t>(workspace<int8_t>&);
-template void fill_sse2<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int16_t>&);
-template void fill_sse2<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int16_t>&);
+template void fill_sse2<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
+                                         workspace<int16_t>&);
+template void fill_sse2<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                          workspace<int16_t>&);
 template void fill_sse2<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&, workspace<int8_t>&);
-template void fill_sse2<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&, workspace<int8_t>&);
+template void fill_sse2<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
+                                         workspace<int8_t>&);
 
 }  // namespace step3
 }  // namespace topogrid
