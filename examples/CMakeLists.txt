@@ -53,6 +53,7 @@ elseif(COMMAND topogrid_add_firmware)
     # the QEMU runs must print line for line.
     find_program(TOPOGRID_HOST_CC NAMES cc gcc REQUIRED)
     find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
+<<<<<<< HEAD
     # The library's plain specification alone (no variant file), as the target tests' references.
     file(GLOB_RECURSE library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp
          ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
@@ -62,6 +63,14 @@ elseif(COMMAND topogrid_add_firmware)
                  -I${PROJECT_SOURCE_DIR}/core/skeleton/src
                  -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
                  -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include})
+=======
+    include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
+    file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp
+         ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
+    list(APPEND library_sources ${topogrid_reference_core_sources})
+    set(includes -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
+                 -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include} ${topogrid_reference_core_flags})
+>>>>>>> dev-wave
     set(host_c ${CMAKE_CURRENT_BINARY_DIR}/host_example_c)
     set(c_main ${CMAKE_CURRENT_SOURCE_DIR}/c/main.c)
     add_custom_command(OUTPUT ${host_c} ${host_c}.expected

@@ -4,7 +4,8 @@ add_library(topogrid_core STATIC
   src/dispatch/simd_level.cpp
   src/workspace.cpp
   src/filter.cpp
-  src/wavefront.cpp
+  src/wavefront/wavefront.cpp
+  src/wavefront/wavefront_plain.cpp
   src/vedm/vedm.cpp
   src/vedm/vedm_plain.cpp
   src/edge.cpp)
@@ -33,7 +34,7 @@ if(TOPOGRID_VARIANT_ARM_DSP)
   target_sources(topogrid_core PRIVATE src/vedm/vedm_arm_dsp.cpp)
 endif()
 if(TOPOGRID_VARIANT_SSE2)
-  target_sources(topogrid_core PRIVATE src/vedm/vedm_sse2.cpp)
+  target_sources(topogrid_core PRIVATE src/wavefront/wavefront_sse2.cpp src/vedm/vedm_sse2.cpp)
 endif()
 if(TOPOGRID_VARIANT_AVX2)
   set(topogrid_avx2_sources src/vedm/vedm_avx2.cpp)
