@@ -4,20 +4,8 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
 set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
-<<<<<<< HEAD
-set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
-# The host reference holds only the plain specification of every step (no variant file, every
-# TOPOGRID_VARIANT_* 0): so each board's run, whatever variants its build holds (the Cortex-M4's
-# DSP ones, the portable ones), is compared with the specification.
-set(variant_file_regex "_(portable|arm_dsp|sse2|avx2)\\.cpp$")
-file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
-list(FILTER core_sources EXCLUDE REGEX "${variant_file_regex}")
-set(spec_only -DTOPOGRID_VARIANT_PORTABLE=0 -DTOPOGRID_VARIANT_ARM_DSP=0 -DTOPOGRID_VARIANT_SSE2=0
-    -DTOPOGRID_VARIANT_AVX2=0 -I${PROJECT_SOURCE_DIR}/core/skeleton/internal -I${core_src_dir})
-=======
 include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
 set(core_sources ${topogrid_reference_core_sources})
->>>>>>> dev-wave
 set(robot_radius_half_px 10)  # D = 5 px
 
 set(firmware_libraries topogrid_core)
@@ -25,8 +13,7 @@ set(graph_sources)
 set(graph_include)
 if(TARGET topogrid_graph)
   list(APPEND firmware_libraries topogrid_graph)
-  file(GLOB_RECURSE graph_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp)
-  list(FILTER graph_sources EXCLUDE REGEX "${variant_file_regex}")
+  set(graph_sources ${topogrid_reference_graph_sources})
   set(graph_include -I${PROJECT_SOURCE_DIR}/core/graph/include)
 endif()
 
@@ -78,13 +65,8 @@ function(topogrid_target_image name)
     list(APPEND host_defs -D${d})
   endforeach()
   add_custom_command(OUTPUT ${host}
-<<<<<<< HEAD
-    COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs} ${spec_only}
-            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include
-=======
     COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs}
             -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include ${topogrid_reference_core_flags}
->>>>>>> dev-wave
             -I${PROJECT_SOURCE_DIR}/port/include ${graph_include}
             ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp
             ${gen} ${core_sources} ${graph_sources} -o ${host}
