@@ -6,7 +6,8 @@ add_library(topogrid_core STATIC
   src/filter.cpp
   src/wavefront.cpp
   src/vedm.cpp
-  src/edge.cpp)
+  src/edge/edge.cpp
+  src/edge/edge_plain.cpp)
 add_library(topogrid::core ALIAS topogrid_core)
 target_include_directories(topogrid_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -24,7 +25,25 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
 target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
+# Step 5's variants, each level's file only when the build holds that level; edge_rows.cpp is
+# what the fast ones share.
+if(TOPOGRID_VARIANT_PORTABLE OR TOPOGRID_VARIANT_ARM_DSP OR TOPOGRID_VARIANT_SSE2)
+  target_sources(topogrid_core PRIVATE src/edge/edge_rows.cpp)
+endif()
+if(TOPOGRID_VARIANT_PORTABLE)
+  target_sources(topogrid_core PRIVATE src/edge/edge_portable.cpp)
+endif()
+if(TOPOGRID_VARIANT_ARM_DSP)
+  target_sources(topogrid_core PRIVATE src/edge/edge_arm_dsp.cpp)
+endif()
+if(TOPOGRID_VARIANT_SSE2)
+  target_sources(topogrid_core PRIVATE src/edge/edge_sse2.cpp)
+endif()
+if(TOPOGRID_VARIANT_AVX2)
+  target_sources(topogrid_core PRIVATE src/edge/edge_avx2.cpp)
+  set_source_files_properties(src/edge/edge_avx2.cpp PROPERTIES COMPILE_OPTIONS "${TOPOGRID_AVX2_FLAGS}")
+endif()
 if(NOT TOPOGRID_SIMD)
-  target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_EDGE_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)
+  target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)
 endif()
 set_target_properties(topogrid_core PROPERTIES OUTPUT_NAME topogrid_core)
