@@ -25,11 +25,7 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
 target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
-# Step 5's variants, each level's file only when the build holds that level; edge_rows.cpp is
-# what the fast ones share.
-if(TOPOGRID_VARIANT_PORTABLE OR TOPOGRID_VARIANT_ARM_DSP OR TOPOGRID_VARIANT_SSE2)
-  target_sources(topogrid_core PRIVATE src/edge/edge_rows.cpp)
-endif()
+# Step 5's variants, each level's file only when the build holds that level.
 if(TOPOGRID_VARIANT_PORTABLE)
   target_sources(topogrid_core PRIVATE src/edge/edge_portable.cpp)
 endif()

@@ -81,7 +81,7 @@ int main() {
   const topogrid_pool_sizes c_wrap = {v, 1, 1, 1, 1};
   check(topogrid_build_graph(&ws, &p, g_small, sizeof g_small, &c_wrap, &graph) == TOPOGRID_BUFFER_TOO_SMALL,
         "topogrid_build_graph refuses 48 bytes for 82595525 vertices");
-  ws.width() = 4000;  // changed after init: refused, never written
+  ws.width = 4000;  // changed after init: refused, never written
   check(topogrid_edge_test(&ws, &p) == TOPOGRID_BAD_SIZE, "a changed width is refused");
 
   topogrid_port_write(all_ok ? "sizes ok\n" : "sizes FAILED\n");

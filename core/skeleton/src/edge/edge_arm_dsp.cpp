@@ -53,8 +53,8 @@ struct arm_dsp_lanes<int8_t> {
 };
 
 template <typename T>
-uint32_t packed_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row, const cell<T>* below,
-                             int32_t last, const edge_limits& lim) {
+TOPOGRID_NOINLINE uint32_t packed_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row,
+                                               const cell<T>* below, int32_t last, const edge_limits& lim) {
   return interior_row<arm_dsp_lanes<T>>(ws, y, row, below, 0, last, lim);
 }
 

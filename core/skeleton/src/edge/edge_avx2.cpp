@@ -39,16 +39,14 @@ uint32_t interior(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row, c
       const uint32_t edged = static_cast<uint32_t>(_mm256_movemask_epi8(with_edge)) & 0x22222222u;
       const uint32_t low = (doubtful | edged) & 0xFFFFu, high = (doubtful | edged) >> 16;
       if (low != 0)
-        edges += test_doubtful<simd_level::avx2>(r, i, c, _mm256_castsi256_si128(own),
-                                                 _mm256_castsi256_si128(right), _mm256_castsi256_si128(lower),
-                                                 low);
+        edges += test_doubtful(r, i, c, _mm256_castsi256_si128(own), _mm256_castsi256_si128(right),
+                               _mm256_castsi256_si128(lower), low);
       if (high != 0)
-        edges += test_doubtful<simd_level::avx2>(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
-                                                 _mm256_extracti128_si256(right, 1),
-                                                 _mm256_extracti128_si256(lower, 1), high);
+        edges += test_doubtful(r, i + 4, c + 4, _mm256_extracti128_si256(own, 1),
+                               _mm256_extracti128_si256(right, 1), _mm256_extracti128_si256(lower, 1), high);
     }
   }
-  return edges + sse2_interior_row<simd_level::avx2>(ws, y, row, below, i, last, lim);
+  return edges + sse2_interior_row(ws, y, row, below, i, last, lim);
 }
 
 }  // namespace

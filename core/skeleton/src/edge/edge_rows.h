@@ -3,8 +3,8 @@
 // What the fast variants of step 5 share: the walk over the rows, which gives each row's
 // interior (every pixel but the last, on every row but the box's last) to the variant's loop
 // and the rest to the specification, and the interior loop of the portable and Cortex-M DSP
-// variants, which the SSE2 and AVX2 loops also end their rows with. Inlined into each variant's file (see
-// edge_cells.h).
+// variants, which the SSE2 and AVX2 loops also end their rows with. Inlined into each
+// variant's file (see edge_cells.h).
 #include "edge/edge_cells.h"
 #include "edge/edge_variants.h"
 
@@ -13,10 +13,19 @@ namespace edge {
 
 // The rest of the test for an interior pixel c of a row (below: the pixel under it) whose jump
 // passed, out of line so that the loops over a row keep their registers for the pixels that
-// fail (most of them): sets or clears flag::edge, returns 1 for an edge. In edge_rows.cpp.
+// fail (most of them): sets or clears flag::edge, returns 1 for an edge. Static: each variant
+// file has its own copy, which the compiler sees whole, so the loop keeps its values in the
+// registers the call leaves alone (and the AVX2 file's copy is compiled with its flags).
 template <typename T>
-uint32_t mark_passage(const workspace<T>& ws, int32_t y, const cell<T>* row, cell<T>* c, const cell<T>* below,
-                      uint32_t mp_min2);
+static TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y, const cell<T>* row,
+                                               cell<T>* c, const cell<T>* below, uint32_t mp_min2) {
+  const edge_vector v = vector_of(*c);
+  const bool along_x = jump_along_x(jump2(v, vector_of(c[1])), jump2(v, vector_of(*below)));
+  const int32_t x = ws.box().x0 + static_cast<int32_t>(c - row);
+  const bool edge = passage_fits(ws, x, y, *c, along_x ? c[1] : *below, along_x, mp_min2);
+  c->flags = with_edge<T>(c->flags, edge);
+  return edge ? 1u : 0u;
+}
 
 // The rows of the box. interior(ws, y, row, below, last, lim) tests the pixels row[0 .. last -
 // 1] of a row that has one below, row[i] being the pixel at column box.x0 + i, and returns the
@@ -64,6 +73,10 @@ TOPOGRID_ALWAYS_INLINE uint32_t interior_row(const workspace<T>& ws, int32_t y, 
   using flags_type = typename coord_traits<T>::flags_type;
   using word = typename Lanes::word;
   const uint32_t m_min2 = lim.m_min2, mp_min2 = lim.mp_min2;
+  // M^2 >= m_min2 >= 4 (D is at least 1 px, edge_test checks), so a pixel whose neighbours
+  // both lack a vector (both jumps 0) fails: told so, the compiler passes over such pixels (the
+  // unreached ones around the range disk) without the rest of the test.
+  if (m_min2 < 4u) __builtin_unreachable();
   uint32_t edges = 0;
   cell<T>* c = row + first;
   const cell<T>* d = below + first;

@@ -9,7 +9,7 @@ uint32_t rows_sse2(workspace<int16_t>& ws, const edge_limits& lim) {
   return rows_with(
       ws, lim,
       [](const workspace<int16_t>& w, int32_t y, cell<int16_t>* row, const cell<int16_t>* below, int32_t last,
-         const edge_limits& l) { return sse2_interior_row<simd_level::sse2>(w, y, row, below, 0, last, l); });
+         const edge_limits& l) { return sse2_interior_row(w, y, row, below, 0, last, l); });
 }
 
 }  // namespace edge

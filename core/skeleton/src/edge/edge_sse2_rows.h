@@ -77,12 +77,12 @@ TOPOGRID_ALWAYS_INLINE uint32_t doubtful_pixels(const sse2_row& r, int32_t i, ce
 }
 
 // doubtful_pixels out of line, so that the row loops keep their registers for the pixels that
-// fail (most): one copy per variant file (level), compiled with that file's flags. The AVX2
-// loops need theirs in VEX form: they leave the upper halves of the 256-bit registers in use,
-// and legacy SSE code run in that state pays for every instruction.
-template <simd_level level>
-TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int16_t>* c, __m128i own,
-                                         __m128i right, __m128i lower, uint32_t doubtful) {
+// fail (most). Static: each variant file has its own copy, compiled with its flags (the AVX2
+// loops need theirs in VEX form, as legacy SSE code run with the upper halves of the 256-bit
+// registers in use pays for every instruction), and the compiler, seeing the one definition,
+// keeps the caller's vector registers live across the call.
+static TOPOGRID_NOINLINE uint32_t test_doubtful(const sse2_row& r, int32_t i, cell<int16_t>* c, __m128i own,
+                                                __m128i right, __m128i lower, uint32_t doubtful) {
   return doubtful_pixels(r, i, c, own, right, lower, doubtful);
 }
 
@@ -112,7 +112,6 @@ TOPOGRID_ALWAYS_INLINE sse2_row make_sse2_row(const workspace<int16_t>& ws, int3
 // whose PMADDWD wraps to a negative number; a seed's (0, 0) is within one pixel of a reached
 // neighbour's vector, below M; and a reached pixel with a vector is next to one without only
 // at the edge of step 3's range disk. The columns left (fewer than four) go to interior_row.
-template <simd_level level>
 TOPOGRID_ALWAYS_INLINE uint32_t sse2_interior_row(const workspace<int16_t>& ws, int32_t y, cell<int16_t>* row,
                                                   const cell<int16_t>* below, int32_t first, int32_t last,
                                                   const edge_limits& lim) {
@@ -149,8 +148,7 @@ TOPOGRID_ALWAYS_INLINE uint32_t sse2_interior_row(const workspace<int16_t>& ws, 
         const uint32_t with_edges = has_edges ? static_cast<uint32_t>(((e01 >> 1) & 0x2u) | (e01 >> 45) |
                                                                       ((e23 << 7) & 0x200u) | (e23 >> 37))
                                               : 0u;
-        edges += test_doubtful<level>(r, static_cast<int32_t>(c - row), c, own, right, lower,
-                                      doubtful | with_edges);
+        edges += test_doubtful(r, static_cast<int32_t>(c - row), c, own, right, lower, doubtful | with_edges);
       }
       own = next;
     }
