@@ -40,26 +40,26 @@ bool edge_at(const workspace<T>& ws, int32_t x, int32_t y, const edge_limits& li
 }  // namespace
 
 template <typename T>
-uint32_t row_plain(workspace<T>& ws, int32_t y, int32_t x_first, const edge_limits& lim) {
+uint32_t part_plain(workspace<T>& ws, const zone_box& part, const edge_limits& lim) {
   uint32_t edges = 0;
-  for (int32_t x = x_first; x <= ws.box().x1; ++x) {
-    const bool edge = edge_at(ws, x, y, lim);
-    cell<T>& c = ws.at(x, y);
-    c.flags = with_edge<T>(c.flags, edge);
-    edges += edge ? 1u : 0u;
+  for (int32_t y = part.y0; y <= part.y1; ++y) {
+    for (int32_t x = part.x0; x <= part.x1; ++x) {
+      const bool edge = edge_at(ws, x, y, lim);
+      cell<T>& c = ws.at(x, y);
+      c.flags = with_edge<T>(c.flags, edge);
+      edges += edge ? 1u : 0u;
+    }
   }
   return edges;
 }
 
 template <typename T>
 uint32_t rows_plain(workspace<T>& ws, const edge_limits& lim) {
-  uint32_t edges = 0;
-  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) edges += row_plain(ws, y, ws.box().x0, lim);
-  return edges;
+  return part_plain(ws, ws.box(), lim);
 }
 
-template uint32_t row_plain<int16_t>(workspace<int16_t>&, int32_t, int32_t, const edge_limits&);
-template uint32_t row_plain<int8_t>(workspace<int8_t>&, int32_t, int32_t, const edge_limits&);
+template uint32_t part_plain<int16_t>(workspace<int16_t>&, const zone_box&, const edge_limits&);
+template uint32_t part_plain<int8_t>(workspace<int8_t>&, const zone_box&, const edge_limits&);
 template uint32_t rows_plain<int16_t>(workspace<int16_t>&, const edge_limits&);
 template uint32_t rows_plain<int8_t>(workspace<int8_t>&, const edge_limits&);
 

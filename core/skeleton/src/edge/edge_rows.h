@@ -29,21 +29,19 @@ static TOPOGRID_NOINLINE uint32_t mark_passage(const workspace<T>& ws, int32_t y
 
 // The rows of the box. interior(ws, y, row, below, last, lim) tests the pixels row[0 .. last -
 // 1] of a row that has one below, row[i] being the pixel at column box.x0 + i, and returns the
-// edges found. With the Extended GVG every pixel is left to the specification.
+// edges found; the specification then does the box's last column and last row (two calls, not
+// one a row). With the Extended GVG it does every pixel.
 template <typename T, typename Interior>
 TOPOGRID_ALWAYS_INLINE uint32_t rows_with(workspace<T>& ws, const edge_limits& lim, Interior interior) {
-  const int32_t last = ws.box().width() - 1;
+  const zone_box box = ws.box();
+  if (lim.egvg) return part_plain(ws, box, lim);
   uint32_t edges = 0;
-  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
-    int32_t x_first = ws.box().x0;
-    if (y < ws.box().y1 && !lim.egvg) {
-      cell<T>* row = &ws.at(ws.box().x0, y);
-      edges += interior(ws, y, row, row + ws.width(), last, lim);
-      x_first = ws.box().x1;
-    }
-    edges += row_plain(ws, y, x_first, lim);
+  for (int32_t y = box.y0; y < box.y1; ++y) {
+    cell<T>* row = &ws.at(box.x0, y);
+    edges += interior(ws, y, row, row + ws.width(), box.width() - 1, lim);
   }
-  return edges;
+  edges += part_plain(ws, zone_box{box.x1, box.y0, box.x1, box.y1 - 1}, lim);
+  return edges + part_plain(ws, zone_box{box.x0, box.y1, box.x1, box.y1}, lim);
 }
 
 // How the interior loop reads the cells, portably: a cell's vector as two int32.

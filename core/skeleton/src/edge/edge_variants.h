@@ -16,11 +16,12 @@ using rows_fn = uint32_t (*)(workspace<T>& ws, const edge_limits& lim);
 // The specification: each pixel by the rule, its neighbours looked up with the box checked.
 template <typename T>
 uint32_t rows_plain(workspace<T>& ws, const edge_limits& lim);
-// The pixels of row y from column x_first of the grid on, by the specification: what the other
-// variants leave of a row (its last pixel; every pixel of the box's last row, and of every row
-// with the Extended GVG).
+// The pixels of `part`, a rectangle inside the zone box, by the specification: what the other
+// variants leave (the box's last column and last row; the whole box with the Extended GVG).
+// A pixel's result depends on vectors only, never on another pixel's flags, so the order does
+// not matter.
 template <typename T>
-uint32_t row_plain(workspace<T>& ws, int32_t y, int32_t x_first, const edge_limits& lim);
+uint32_t part_plain(workspace<T>& ws, const zone_box& part, const edge_limits& lim);
 
 // Plain C++ arranged for speed: the interior of a row without bounds checks, with the jumps of
 // most pixels ruled out in registers.
