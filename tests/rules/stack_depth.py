@@ -9,7 +9,8 @@ For every function whose demangled name starts with a ROOT_PREFIX ("topogrid::st
 topogrid::extract_skeleton"), the deepest chain is the frame plus the deepest callee chain.
 Fails (exit 1) when a chain exceeds BOUND bytes, a frame is not static, the graph has a cycle
 (recursion, forbidden in the core), or a call goes to a function that is neither defined in
-the files nor a known runtime routine (an indirect call would hide its depth).
+the files nor a known runtime routine (an indirect call would hide its depth), except the
+calls through a step's variant table, whose targets DISPATCH names.
 """
 import re
 import sys
@@ -21,6 +22,12 @@ RUNTIME = {"memset": 16, "memcpy": 16, "memmove": 16, "__aeabi_memset": 16, "__a
            "__aeabi_uldivmod": 32, "__aeabi_ldivmod": 32, "__aeabi_uidivmod": 8, "__aeabi_idivmod": 8,
            "__aeabi_uidiv": 8, "__aeabi_idiv": 8, "__aeabi_lmul": 8}
 
+# The steps' variant tables (topogrid/detail/variants.h): the one indirect call of a step's
+# entry (name prefix) goes to one of the functions whose names start with the prefixes given.
+# Every variant of both modes counts: the bound holds for whichever the table picks.
+DISPATCH = {"topogrid::status topogrid::edge_test": ["uint32_t topogrid::edge::rows_"]}
+INDIRECT = "__indirect_call"
+
 NODE = re.compile(r'node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
 FRAME = re.compile(r"\\n(\d+) bytes \(([a-z,]+)\)")
@@ -28,6 +35,26 @@ FRAME = re.compile(r"\\n(\d+) bytes \(([a-z,]+)\)")
 
 def symbol(title):
     return title.rsplit(":", 1)[-1]
+
+
+def is_local(sym):
+    """Whether a mangled name has internal linkage (anonymous namespace or static), so that
+    functions of the same name in two files are two functions."""
+    if "_GLOBAL__N" in sym or sym.startswith("_ZL"):
+        return True
+    i = 3 if sym.startswith("_ZN") else len(sym)
+    while i < len(sym):  # the nested names: <length><name>..., an L before a local one
+        if sym[i] == "L":
+            return True
+        m = re.match(r"\d+", sym[i:])
+        if not m:
+            return False
+        i += len(m.group(0)) + int(m.group(0))
+    return False
+
+
+def key_of(title):
+    return title if is_local(symbol(title)) else symbol(title)
 
 
 def main():
@@ -40,13 +67,16 @@ def main():
             m = FRAME.search(label)
             if not m:
                 continue  # a declaration: the definition is in another file
-            key = title if symbol(title).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(title)
+            key = key_of(title)
             frames[key] = (int(m.group(1)), m.group(2))
             names[key] = label.split("\\n")[0]
         for src, dst in EDGE.findall(text):
-            s = src if symbol(src).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(src)
-            d = dst if symbol(dst).startswith("_ZN8topogrid12_GLOBAL__N") else symbol(dst)
-            calls.setdefault(s, set()).add(d)
+            calls.setdefault(key_of(src), set()).add(key_of(dst))
+    for key in list(calls):
+        prefixes = [t for entry, ts in DISPATCH.items() if names.get(key, "").startswith(entry) for t in ts]
+        if INDIRECT in calls[key] and prefixes:
+            calls[key].discard(INDIRECT)
+            calls[key].update(k for k in frames if any(names[k].startswith(t) for t in prefixes))
 
     problems = []
     for key, (size, kind) in frames.items():

@@ -52,6 +52,8 @@ struct arm_dsp_lanes<int8_t> {
   }
 };
 
+// Out of line, as portable_row (edge_portable.cpp): the row loop then has the registers to
+// itself.
 template <typename T>
 TOPOGRID_NOINLINE uint32_t packed_interior_row(const workspace<T>& ws, int32_t y, cell<T>* row,
                                                const cell<T>* below, int32_t last, const edge_limits& lim) {
