@@ -5,7 +5,8 @@
 add_executable(variant_tests
   main.cpp
   test_wavefront_variants.cpp
-  test_vedm_variants.cpp)
+  test_vedm_variants.cpp
+  test_edge_variants.cpp)
 target_include_directories(variant_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(variant_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   ${topogrid_variant_definitions})
