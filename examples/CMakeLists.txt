@@ -53,12 +53,18 @@ elseif(COMMAND topogrid_add_firmware)
     # the QEMU runs must print line for line.
     find_program(TOPOGRID_HOST_CC NAMES cc gcc REQUIRED)
     find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
-    include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
-    file(GLOB library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp
+    # The core at its plain and portable levels (the SIMD variants' files are for other
+    # instruction sets): every level gives the same output.
+    file(GLOB_RECURSE library_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp)
+    list(FILTER library_sources EXCLUDE REGEX "_(sse2|avx2|arm_dsp)\\.cpp$")
+    file(GLOB other_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp
          ${PROJECT_SOURCE_DIR}/core/capi/src/*.cpp)
-    list(APPEND library_sources ${topogrid_reference_core_sources})
+    list(APPEND library_sources ${other_sources})
     set(includes -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
-                 -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include} ${topogrid_reference_core_flags})
+                 -I${PROJECT_SOURCE_DIR}/core/capi/include -I${port_include}
+                 -I${PROJECT_SOURCE_DIR}/core/skeleton/internal -I${PROJECT_SOURCE_DIR}/core/skeleton/src
+                 -DTOPOGRID_VARIANT_PORTABLE=1 -DTOPOGRID_VARIANT_ARM_DSP=0 -DTOPOGRID_VARIANT_SSE2=0
+                 -DTOPOGRID_VARIANT_AVX2=0)
     set(host_c ${CMAKE_CURRENT_BINARY_DIR}/host_example_c)
     set(c_main ${CMAKE_CURRENT_SOURCE_DIR}/c/main.c)
     add_custom_command(OUTPUT ${host_c} ${host_c}.expected

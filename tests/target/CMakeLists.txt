@@ -4,8 +4,13 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
 set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
-include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
-set(core_sources ${topogrid_reference_core_sources})
+set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
+# The host reference holds the plain and portable levels of the core (the SIMD variants' files
+# are for other instruction sets); every level gives the same output.
+file(GLOB_RECURSE core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
+list(FILTER core_sources EXCLUDE REGEX "_(sse2|avx2|arm_dsp)\\.cpp$")
+set(core_host_flags -I${PROJECT_SOURCE_DIR}/core/skeleton/internal -I${core_src_dir} -DTOPOGRID_VARIANT_PORTABLE=1
+    -DTOPOGRID_VARIANT_ARM_DSP=0 -DTOPOGRID_VARIANT_SSE2=0 -DTOPOGRID_VARIANT_AVX2=0)
 set(robot_radius_half_px 10)  # D = 5 px
 
 set(firmware_libraries topogrid_core)
@@ -66,7 +71,7 @@ function(topogrid_target_image name)
   endforeach()
   add_custom_command(OUTPUT ${host}
     COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs}
-            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include ${topogrid_reference_core_flags}
+            -I${CMAKE_CURRENT_SOURCE_DIR} -I${PROJECT_SOURCE_DIR}/core/skeleton/include ${core_host_flags}
             -I${PROJECT_SOURCE_DIR}/port/include ${graph_include}
             ${CMAKE_CURRENT_SOURCE_DIR}/firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp
             ${gen} ${core_sources} ${graph_sources} -o ${host}

@@ -1,5 +1,5 @@
-# Every variant level this build holds against each step's plain specification, bit for bit
-# (topogrid/simd.h): one test file per step.
+# Every variant level of the hot loops this build holds, held to each step's plain
+# specification bit for bit (topogrid/simd.h): one test file per step.
 add_executable(variant_tests
   main.cpp
   test_wavefront_variants.cpp)
