@@ -7,6 +7,11 @@ add_library(topogrid_graph STATIC
   src/segments.cpp    # step 9: edges between clusters
   src/graph.cpp       # step 10 and build_graph
   src/pools.cpp)      # the pools carved from one buffer
+# The scans' variants (src/scans/variants.h): the plain specification is a header of the steps;
+# the SSE2 variant is its own file, in the builds that hold that level.
+if(TOPOGRID_VARIANT_SSE2)
+  target_sources(topogrid_graph PRIVATE src/scans/sse2.cpp)
+endif()
 add_library(topogrid::graph ALIAS topogrid_graph)
 target_include_directories(topogrid_graph PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -16,7 +21,7 @@ target_compile_options(topogrid_graph PRIVATE $<TARGET_PROPERTY:topogrid_rules,I
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_graph PRIVATE -ffreestanding)
 endif()
-if(NOT TOPOGRID_SIMD)
-  target_compile_definitions(topogrid_graph PRIVATE TOPOGRID_GRAPH_SSE2=0)
-endif()
+target_compile_definitions(topogrid_graph PRIVATE ${topogrid_variant_definitions})
+# core/skeleton/internal: the dispatch's variant tables (topogrid/detail/variants.h).
+target_include_directories(topogrid_graph PRIVATE ${PROJECT_SOURCE_DIR}/core/skeleton/internal)
 set_target_properties(topogrid_graph PROPERTIES OUTPUT_NAME topogrid_graph)

@@ -91,6 +91,7 @@
   F(topogrid_graph, vertex_pixels_used) \
   F(topogrid_graph, queue_used) \
   F(topogrid_graph, truncated) \
+  F(topogrid_graph, scans_ran) \
   S(topogrid_graph) \
   F(topogrid_pool_sizes, vertices) \
   F(topogrid_pool_sizes, edges) \

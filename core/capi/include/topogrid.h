@@ -249,6 +249,7 @@ typedef struct topogrid_graph {
   uint32_t vertex_pixels_used;  /* peak use of the vertex-pixel pool */
   uint32_t queue_used;          /* peak use of the queue (size the pools from these) */
   uint8_t truncated;            /* 1: a pool was full */
+  uint8_t scans_ran;            /* TOPOGRID_SIMD_*: the variant level steps 6-10's scans ran at */
 } topogrid_graph;
 
 /* Pool capacities carved out of one buffer. */

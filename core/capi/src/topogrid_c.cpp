@@ -88,10 +88,15 @@ static_assert(sizeof(topogrid_params::loop_min_chain) == sizeof(topogrid::graph_
                   sizeof(topogrid_params::cluster_l1_off_axis) ==
                       sizeof(topogrid::graph_params::cluster_l1_off_axis),
               "graph params copy");
-// fill_graph copies every graph_result count: 21 uint32_t and `truncated`. A field added to
-// graph_result changes its size and stops the build here until topogrid_graph has it too.
-static_assert(sizeof(topogrid::graph_result) == 21 * sizeof(uint32_t) + sizeof(uint32_t),
+// fill_graph copies every graph_result count: 21 uint32_t, `truncated` and `scans_ran` (one byte
+// each, in the last word). A field added to graph_result changes its size or the offsets below and
+// stops the build here until topogrid_graph has it too.
+static_assert(sizeof(topogrid::graph_result) == 21 * sizeof(uint32_t) + sizeof(uint32_t) &&
+                  offsetof(topogrid::graph_result, truncated) == 21 * sizeof(uint32_t) &&
+                  offsetof(topogrid::graph_result, scans_ran) == 21 * sizeof(uint32_t) + 1u,
               "graph_result gained a field: add it to topogrid_graph and fill_graph");
+static_assert(sizeof(topogrid::graph_result::scans_ran) == sizeof(topogrid_graph::scans_ran),
+              "the scans' level is one byte in both");
 static_assert(sizeof(topogrid_graph::pruned_leaves) == sizeof(topogrid::graph_result::pruned_leaves) &&
                   sizeof(topogrid_graph::vertices_used) == sizeof(topogrid::graph_result::vertices_used),
               "graph counts copy");
@@ -260,6 +265,7 @@ void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r,
   g.vertex_pixels_used = r.vertex_pixels_used;
   g.queue_used = r.queue_used;
   g.truncated = r.truncated ? 1u : 0u;
+  g.scans_ran = static_cast<uint8_t>(r.scans_ran);
 }
 
 template <typename T>

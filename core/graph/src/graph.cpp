@@ -432,7 +432,10 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
     return status::bad_argument;  // loops shorter than 6 pixels could not be split into three edges
   if (ws.stage() < 5) return status::not_ready;
   if (ws.robot_radius_half_px() > max_half_px) return status::bad_robot_radius;  // a caller wrote it
-  graph_detail::builder<T>(ws, params, pools, result).run();
+  // The one lookup of the scans' variant: at the level step 3 resolved for this workspace.
+  const detail::variant<graph_detail::block_scan_fn>& scans = graph_detail::scan_variant_for<T>(ws.state().simd);
+  result.scans_ran = scans.level;
+  graph_detail::builder<T>(ws, params, pools, result, scans).run();
   return result.truncated ? status::truncated : status::ok;
 }
 

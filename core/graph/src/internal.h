@@ -12,19 +12,8 @@
 
 #include "topogrid/graph.h"
 
-// x86-64 hosts skip the cells without the bits a scan looks for eight at a time in int16 mode with
-// SSE2, their baseline (sse2_scan_row); -DTOPOGRID_GRAPH_SSE2=0 selects the plain loop, which
-// every other target and mode uses.
-#if !defined(TOPOGRID_GRAPH_SSE2)
-#if defined(__SSE2__)
-#define TOPOGRID_GRAPH_SSE2 1
-#else
-#define TOPOGRID_GRAPH_SSE2 0
-#endif
-#endif
-#if TOPOGRID_GRAPH_SSE2
-#include <emmintrin.h>
-#endif
+#include "scans/plain.h"
+#include "scans/variants.h"
 
 namespace topogrid {
 namespace graph_detail {
@@ -76,56 +65,26 @@ inline uint32_t isqrt64(uint64_t v) {
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 
-#if TOPOGRID_GRAPH_SSE2
-// The cells (bit k: cell k of eight) whose bytes of sse2_scan_row's or-ed vector are nonzero, for
-// v = those even bytes folded into 8 bits: bit j of v is byte j for even j, byte 7 + j for odd j.
-struct sse2_scan_table {
-  uint8_t cells[256];
-  constexpr sse2_scan_table() : cells() {
-    constexpr uint8_t cell_at_even[8] = {2, 5, 0, 3, 6, 1, 4, 7};  // byte 2i holds cell cell_at_even[i]
-    for (uint32_t v = 0; v < 256; ++v) {
-      uint32_t m = 0;
-      for (uint32_t j = 0; j < 8; ++j)
-        if ((v >> j) & 1u) m |= 1u << cell_at_even[(j % 2u == 0u ? j : 7u + j) / 2u];
-      cells[v] = static_cast<uint8_t>(m);
-    }
-  }
+// The scans' variant, held by the builder only when the build has one besides the plain
+// specification (an empty base otherwise: the builder lives in build_graph's frame, the deepest
+// stack of the module on the targets, tests/rules).
+template <bool held>
+struct scan_variant_slot {
+  block_scan_fn next_block_ = nullptr;  // scans/variants.h; nullptr: the plain specification
 };
-inline constexpr sse2_scan_table sse2_scan_cells{};
-
-// From column x of an int16 row on, eight cells at a time while eight remain up to x1: calls
-// visit(column) in order for the cells whose flags have one of `bits` (in their low byte), and
-// returns the first column left. Cell k of 48 bytes keeps its flags' low byte at byte 6k + 4:
-// bytes 4 and 10 of the first 16, 0, 6 and 12 of the next, 2, 8 and 14 of the last, so the three
-// masked there and or-ed hold the eight at distinct even bytes.
-template <typename Visit>
-inline int32_t sse2_scan_row(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, Visit visit) {
-  static_assert(sizeof(cell<int16_t>) == 6 && offsetof(cell<int16_t>, flags) == 4, "int16 cell layout");
-  const char b = static_cast<char>(bits);
-  const __m128i m0 = _mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0);
-  const __m128i m1 = _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0);
-  const __m128i m2 = _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0);
-  const __m128i zero = _mm_setzero_si128();
-  for (; x + 7 <= x1; x += 8) {
-    const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
-    const __m128i any = _mm_or_si128(
-        _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0), _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
-        _mm_and_si128(_mm_loadu_si128(p + 2), m2));
-    const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
-    if (hits == 0) continue;
-    for (uint32_t m = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu]; m != 0; m &= m - 1u)
-      visit(x + static_cast<int32_t>(lowest_bits.k[m]));
-  }
-  return x;
-}
-#endif
+template <>
+struct scan_variant_slot<false> {};
 
 template <typename T>
-class builder {
+class builder : private scan_variant_slot<scan_has_variants> {
  public:
-  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
+  // `scans`: the variant build_graph looked up for the level the workspace runs at.
+  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res,
+          const detail::variant<block_scan_fn>& scans)
       : ws_(ws), params_(params), pools_(pools), res_(res) {
     for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width() + n8_dx[k];
+    if constexpr (scan_has_variants) this->next_block_ = scans.run;
+    static_cast<void>(scans);
   }
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
@@ -317,7 +276,7 @@ class builder {
   template <typename F>
   void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
     // Every caller selects cells with a bit set (want != 0, inside mask), so a cell with none of
-    // `mask | clear` needs nothing: most cells, skipped four at a time.
+    // `mask | clear` needs nothing: most cells, which the row scans skip (scans/plain.h).
     const flags_t any = static_cast<flags_t>(mask | clear);
     const int32_t x0 = box.x0, x1 = box.x1;
     auto visit = [&](cell<T>& c, int32_t x, int32_t y) {
@@ -326,15 +285,27 @@ class builder {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
-#if TOPOGRID_GRAPH_SSE2
-      if constexpr (sizeof(T) == 2)
-        x = sse2_scan_row(row, x, x1, static_cast<uint8_t>(any), [&](int32_t cx) { visit(row[cx], cx, y); });
-#endif
-      for (; x + 3 <= x1; x += 4) {
-        if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
-        for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
+      if constexpr (scan_has_variants && sizeof(T) == 2) {
+        if (this->next_block_ != nullptr)
+          x = scan_blocks(this->next_block_, row, y, x, x1, static_cast<uint8_t>(any), visit);
       }
-      for (; x <= x1; ++x) visit(row[x], x, y);
+      plain_scan_row(row, y, x, x1, any, visit);
+    }
+  }
+  // The columns of the blocks a variant finds (scans/variants.h), up to where it leaves the row
+  // to the plain specification; returns that column.
+  template <typename Visit>
+  static int32_t scan_blocks(block_scan_fn next_block, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
+                             uint8_t bits, Visit& visit) {
+    for (;;) {
+      uint32_t cells = 0;
+      x = next_block(row, x, x1, bits, cells);
+      if (cells == 0) return x;
+      for (; cells != 0; cells &= cells - 1u) {
+        const int32_t cx = x + static_cast<int32_t>(lowest_bits.k[cells]);
+        visit(row[cx], cx, y);
+      }
+      x += 8;
     }
   }
 

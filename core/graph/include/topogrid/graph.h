@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "topogrid/simd.h"
 #include "topogrid/status.h"
 #include "topogrid/workspace.h"
 
@@ -261,6 +262,10 @@ struct graph_result {
   uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
   uint32_t queue_used = 0;           // peak use of pools.queue
   bool truncated = false;            // a pool was full: the graph is valid but incomplete
+  // The variant level the scans of steps 6-10 ran at (topogrid/simd.h): the best the build holds
+  // at or below the level step 3 resolved (workspace_state::simd). Every level gives the same
+  // graph; int8 workspaces run the plain specification at every level.
+  simd_level scans_ran = simd_level::automatic;
 };
 
 // Steps 6-10 on a workspace that went through step 5 (otherwise status::not_ready). Uses the
