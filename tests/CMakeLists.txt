@@ -5,7 +5,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
 endif()
 
-foreach(area core graph host rules hls integration fuzz)
+foreach(area core graph variants host rules hls integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
     if(NOT CMAKE_CROSSCOMPILING OR area STREQUAL "integration")
       add_subdirectory(${area})
