@@ -70,7 +70,7 @@ void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 // stack of the module on the targets, tests/rules).
 template <bool held>
 struct scan_variant_slot {
-  block_scan_fn next_block_ = nullptr;  // scans/variants.h; nullptr: the plain specification
+  block_scan_fn chunk_hits_ = nullptr;  // scans/variants.h; nullptr: the plain specification
 };
 template <>
 struct scan_variant_slot<false> {};
@@ -83,7 +83,7 @@ class builder : private scan_variant_slot<scan_has_variants> {
           const detail::variant<block_scan_fn>& scans)
       : ws_(ws), params_(params), pools_(pools), res_(res) {
     for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width() + n8_dx[k];
-    if constexpr (scan_has_variants) this->next_block_ = scans.run;
+    if constexpr (scan_has_variants) this->chunk_hits_ = scans.run;
     static_cast<void>(scans);
   }
 
@@ -286,26 +286,29 @@ class builder : private scan_variant_slot<scan_has_variants> {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
       if constexpr (scan_has_variants && sizeof(T) == 2) {
-        if (this->next_block_ != nullptr)
-          x = scan_blocks(this->next_block_, row, y, x, x1, static_cast<uint8_t>(any), visit);
+        if (this->chunk_hits_ != nullptr)
+          x = scan_chunks(this->chunk_hits_, row, y, x, x1, static_cast<uint8_t>(any), visit);
       }
       plain_scan_row(row, y, x, x1, any, visit);
     }
   }
-  // The columns of the blocks a variant finds (scans/variants.h), up to where it leaves the row
-  // to the plain specification; returns that column.
+  // The row's chunks as a variant finds them (scans/variants.h), visited in order, up to where it
+  // leaves the row to the plain specification; returns that column.
   template <typename Visit>
-  static int32_t scan_blocks(block_scan_fn next_block, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
+  static int32_t scan_chunks(block_scan_fn chunk_hits, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
                              uint8_t bits, Visit& visit) {
+    uint32_t hits[scan_chunk_cells / 32];
     for (;;) {
-      uint32_t cells = 0;
-      x = next_block(row, x, x1, bits, cells);
-      if (cells == 0) return x;
-      for (; cells != 0; cells &= cells - 1u) {
-        const int32_t cx = x + static_cast<int32_t>(lowest_bits.k[cells]);
-        visit(row[cx], cx, y);
+      const int32_t n = chunk_hits(row, x, x1, bits, hits);
+      if (n == 0) return x;
+      for (int32_t w = 0; 32 * w < n; ++w) {
+        // __builtin_ctz: hosts only (the targets have no variant), one instruction there.
+        for (uint32_t m = hits[w]; m != 0; m &= m - 1u) {
+          const int32_t cx = x + 32 * w + __builtin_ctz(m);
+          visit(row[cx], cx, y);
+        }
       }
-      x += 8;
+      x += n;
     }
   }
 

@@ -33,25 +33,46 @@ constexpr sse2_scan_table sse2_scan_cells{};
 // Cell k of 48 bytes keeps its flags' low byte at byte 6k + 4: bytes 4 and 10 of the first 16,
 // 0, 6 and 12 of the next, 2, 8 and 14 of the last, so the three masked there and or-ed hold the
 // eight at distinct even bytes.
-int32_t sse2_next_block(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t& cells) {
+namespace {
+
+struct block_masks {
+  __m128i m0, m1, m2;
+};
+
+// The cells of the block at c that carry one of the bits (bit k: cell k).
+inline uint32_t block_hits(const cell<int16_t>* c, const block_masks& m) {
+  const __m128i* p = reinterpret_cast<const __m128i*>(c);
+  const __m128i any = _mm_or_si128(
+      _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m.m0), _mm_and_si128(_mm_loadu_si128(p + 1), m.m1)),
+      _mm_and_si128(_mm_loadu_si128(p + 2), m.m2));
+  const uint32_t zero_bytes = static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, _mm_setzero_si128())));
+  if (zero_bytes == 0xFFFFu) return 0;  // the odd bytes are masked to 0: all 16 are, no cell has a bit
+  const uint32_t found = ~zero_bytes & 0x5555u;
+  return sse2_scan_cells.cells[(found | found >> 7) & 0xFFu];
+}
+
+}  // namespace
+
+int32_t sse2_chunk_hits(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits) {
   static_assert(sizeof(cell<int16_t>) == 6 && offsetof(cell<int16_t>, flags) == 4, "int16 cell layout");
+  static_assert(scan_chunk_cells % 32 == 0, "a chunk fills whole words of hits");
+  const int32_t left = (x1 + 1 - x) / 8 * 8;
+  const int32_t n = left < scan_chunk_cells ? left : scan_chunk_cells;
   const char b = static_cast<char>(bits);
-  const __m128i m0 = _mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0);
-  const __m128i m1 = _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0);
-  const __m128i m2 = _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0);
-  const __m128i zero = _mm_setzero_si128();
-  for (; x + 7 <= x1; x += 8) {
-    const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
-    const __m128i any = _mm_or_si128(
-        _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0), _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
-        _mm_and_si128(_mm_loadu_si128(p + 2), m2));
-    const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
-    if (hits == 0) continue;
-    cells = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu];
-    return x;
+  const block_masks m = {_mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0),
+                         _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0),
+                         _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0)};
+  const cell<int16_t>* c = row + x;
+  // Four blocks to a word, the word built in a register and stored once.
+  int32_t w = 0;
+  for (; 32 * w + 32 <= n; ++w, c += 32)
+    hits[w] = block_hits(c, m) | block_hits(c + 8, m) << 8 | block_hits(c + 16, m) << 16 | block_hits(c + 24, m) << 24;
+  if (32 * w < n) {
+    uint32_t word = 0;
+    for (int32_t k = 0; 32 * w + 8 * k < n; ++k) word |= block_hits(c + 8 * k, m) << (8 * k);
+    hits[w] = word;
   }
-  cells = 0;
-  return x;
+  return n;
 }
 
 }  // namespace graph_detail

@@ -4,13 +4,18 @@
 // (scans/plain.h), and the one lookup of the level they run at (build_graph, by the level step 3
 // resolved: workspace_state::simd).
 //
-// A variant finds, along an int16 row, the next block of eight cells of which some carry one of
-// `bits`: it returns the block's first column and sets `cells` (bit k: cell k of the block, at
-// least the cells that carry a bit), or, once fewer than eight cells are left before x1, returns
-// the first column left with `cells` = 0; the plain specification takes the rest of the row.
-// The builder's scan calls it once per such block, so the variant runs over the empty cells,
-// most of a box, and the visits stay inline in the scan. int8 cells (3 bytes) have none: their
-// scans run the plain specification at every level.
+// A variant looks at a chunk of an int16 row: from column x on, whole blocks of eight cells up to
+// x1, at most scan_chunk_cells of them. It returns how many cells it covered, a multiple of eight
+// (0 when fewer than eight are left: the plain specification takes the rest of the row), and sets
+// bit i % 32 of hits[i / 32] for the cells x + i that carry one of `bits` (at least those; the
+// other bits of the words it covered are 0). The builder's scan (internal.h) then visits the set
+// bits in order, so the variant runs over the empty cells, most of a box, with one call per chunk,
+// and the visits stay inline in the scan. A chunk's bits are found before its cells are visited,
+// and that gives the plain specification's result too: no visit gives a cell of its row a bit
+// that would make the cell selected (every pass selects edge pixels, `edge` is among the bits it
+// scans for, and the bits the visits set go to edge pixels or, step 9's zones, to cells no pass
+// selects).
+// int8 cells (3 bytes) have no variant: their scans run the plain specification at every level.
 #include <stddef.h>
 #include <stdint.h>
 
@@ -20,15 +25,18 @@
 namespace topogrid {
 namespace graph_detail {
 
-using block_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t& cells);
+// Cells per chunk: a 64-byte array of hit bits in the scan's frame (hosts only: the targets have
+// no variant), one call per 512 cells.
+constexpr int32_t scan_chunk_cells = 512;
+using block_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits);
 
 // In scans/sse2.cpp: eight cells per 16-byte compare (SSE2, the x86-64 baseline).
-int32_t sse2_next_block(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t& cells);
+int32_t sse2_chunk_hits(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits);
 
 // run = nullptr: the plain specification, inline in the scan.
 inline constexpr detail::variant<block_scan_fn> scan_variants[] = {
 #if TOPOGRID_VARIANT_SSE2
-    {simd_level::sse2, sse2_next_block},
+    {simd_level::sse2, sse2_chunk_hits},
 #endif
     {simd_level::plain, nullptr},
 };
