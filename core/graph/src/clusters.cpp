@@ -162,14 +162,18 @@ void builder<T>::cluster_vertices() {
   res_.vertex_count = clusters;
   // Centres by mean.
   for (uint32_t c = 0; c < clusters; ++c) {
-    pools_.clusters[c] = graph_cluster_work{0, 0, none_id, none_id, c, 0xFFFFFFFFu};
+    cluster_work& w = work()[c];
+    w.sums = coordinate_sums{0, 0};
+    w.nearest = nearest_pixel{none_id, 0xFFFFFFFFu};
+    w.link = c;
+    w.verdict = 0;
     pools_.vertices[c] = graph_vertex{0, 0, 0, 0, 0};
   }
   for (uint32_t i = 0; i < n; ++i) {
     if (e[i].link == none_id) continue;
-    graph_cluster_work& w = pools_.clusters[e[i].link];
-    w.sum_x += key_x(e[i].key);
-    w.sum_y += key_y(e[i].key);
+    coordinate_sums& sums = work()[e[i].link].sums;
+    sums.x += key_x(e[i].key);
+    sums.y += key_y(e[i].key);
     ++pools_.vertices[e[i].link].pixel_count;
   }
   uint32_t total = n;
@@ -177,8 +181,8 @@ void builder<T>::cluster_vertices() {
   bool shared_key = false;
   for (uint32_t c = 0; c < clusters; ++c) {
     graph_vertex& v = pools_.vertices[c];
-    const graph_cluster_work& w = pools_.clusters[c];
-    const uint64_t sx = static_cast<uint64_t>(w.sum_x), sy = static_cast<uint64_t>(w.sum_y);
+    const coordinate_sums& sums = work()[c].sums;
+    const uint64_t sx = static_cast<uint64_t>(sums.x), sy = static_cast<uint64_t>(sums.y);
     v.x_q4 = static_cast<int32_t>(round_div_u64(sx * graph_q4_one, v.pixel_count));
     v.y_q4 = static_cast<int32_t>(round_div_u64(sy * graph_q4_one, v.pixel_count));
     const int32_t cx = static_cast<int32_t>(round_div_u64(sx, v.pixel_count));
@@ -206,18 +210,14 @@ void builder<T>::cluster_vertices() {
     const int32_t ddx = key_x(e[i].key) * int32_t(graph_q4_one) - pools_.vertices[c].x_q4;
     const int32_t ddy = key_y(e[i].key) * int32_t(graph_q4_one) - pools_.vertices[c].y_q4;
     const uint32_t d2 = static_cast<uint32_t>(ddx * ddx + ddy * ddy);
-    graph_cluster_work& w = pools_.clusters[c];
-    if (d2 < w.spare) {
-      w.spare = d2;
-      w.edge1 = e[i].key;  // edge0/edge1 are free until step 10
-    }
+    nearest_pixel& nearest = work()[c].nearest;
+    if (d2 < nearest.d2_q4) nearest = nearest_pixel{e[i].key, d2};
   }
   for (uint32_t c = 0; c < clusters; ++c) {
     graph_vertex& v = pools_.vertices[c];
-    graph_cluster_work& w = pools_.clusters[c];
-    if (v.clearance2 == none_id) v.clearance2 = clearance2(key_x(w.edge1), key_y(w.edge1));
-    w.edge1 = none_id;
-    w.spare = 0;
+    cluster_work& w = work()[c];
+    if (v.clearance2 == none_id) v.clearance2 = clearance2(key_x(w.nearest.key), key_y(w.nearest.key));
+    w.edges = first_edges{none_id, none_id};
   }
   lookup_count_ = total;
   sort_lookup(n, total, shared_key);

@@ -48,14 +48,14 @@ template <typename T>
 void builder<T>::count_degrees() {
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
     pools_.vertices[v].degree = 0;
-    pools_.clusters[v].edge0 = pools_.clusters[v].edge1 = none_id;
+    work()[v].edges = first_edges{none_id, none_id};
   }
   for (uint32_t i = 0; i < res_.edge_count; ++i) {
     const graph_edge& e = pools_.edges[i];
     if (e.a == none_id) continue;
     const uint32_t ends[2] = {e.a, e.b};
     for (uint32_t v : ends) {
-      graph_cluster_work& w = pools_.clusters[v];
+      first_edges& w = work()[v].edges;
       if (w.edge0 == none_id)
         w.edge0 = i;
       else if (w.edge1 == none_id)
@@ -72,18 +72,18 @@ void builder<T>::count_degrees() {
 template <typename T>
 uint32_t builder<T>::walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove) {
   uint64_t length = 0;
-  uint32_t v = tip, e = pools_.clusters[tip].edge0;
+  uint32_t v = tip, e = work()[tip].edges.edge0;
   for (uint32_t steps = 0; steps < res_.edge_count; ++steps) {
     length += pools_.edges[e].length_q4;
     const uint32_t next = other_end(e, v);
     if (remove) {
-      pools_.clusters[v].link = none_id;
+      work()[v].link = none_id;
       pools_.edges[e].a = pools_.edges[e].b = none_id;
       pools_.edges[e].pixel_count = 0;
     }
     v = next;
     if (pools_.vertices[v].degree != 2) break;
-    const graph_cluster_work& w = pools_.clusters[v];
+    const first_edges& w = work()[v].edges;
     e = w.edge0 == e ? w.edge1 : w.edge0;
   }
   length_q4 = length > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(length);
@@ -122,11 +122,11 @@ void builder<T>::prune_leaves() {
     uint32_t dropped = 0;
     for (uint32_t v = 0; v < res_.vertex_count; ++v) {
       const bool go = pools_.vertices[v].degree == 1 && judge_dead_end(v);
-      pools_.clusters[v].spare = go ? 1u : 0u;
+      work()[v].verdict = go ? 1u : 0u;
     }
     for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-      if (pools_.clusters[v].spare == 0) continue;
-      pools_.clusters[v].spare = 0;
+      if (work()[v].verdict == 0) continue;
+      work()[v].verdict = 0;
       uint32_t length_q4 = 0;
       walk_dead_end(v, length_q4, true);
       ++dropped;
@@ -137,13 +137,13 @@ void builder<T>::prune_leaves() {
   }
 }
 
-// Union-find root of v over the edges (sum_x holds the parent: free in step 10).
+// Union-find root of v over the edges (component.parent, set by drop_fragments).
 template <typename T>
 uint32_t builder<T>::component_root(uint32_t v) {
-  graph_cluster_work* w = pools_.clusters;
-  while (static_cast<uint32_t>(w[v].sum_x) != v) {
-    w[v].sum_x = w[static_cast<uint32_t>(w[v].sum_x)].sum_x;
-    v = static_cast<uint32_t>(w[v].sum_x);
+  cluster_work* w = work();
+  while (static_cast<uint32_t>(w[v].component.parent) != v) {
+    w[v].component.parent = w[static_cast<uint32_t>(w[v].component.parent)].component.parent;
+    v = static_cast<uint32_t>(w[v].component.parent);
   }
   return v;
 }
@@ -151,32 +151,35 @@ uint32_t builder<T>::component_root(uint32_t v) {
 template <typename T>
 void builder<T>::drop_fragments() {
   if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return;
-  graph_cluster_work* w = pools_.clusters;
+  cluster_work* w = work();
   const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
-  // sum_x: parent, then root; sum_y: the root's total edge length (q4); spare: drop the root.
-  for (uint32_t v = 0; v < res_.vertex_count; ++v)
-    w[v] = graph_cluster_work{v, 0, none_id, none_id, w[v].link, 0};
+  // component: parent, then root, and the root's total edge length (q4); verdict: drop the root.
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+    w[v].component = component_length{v, 0};
+    w[v].edges = first_edges{none_id, none_id};
+    w[v].verdict = 0;
+  }
   for (uint32_t i = 0; i < res_.edge_count; ++i) {
     const uint32_t ra = component_root(pools_.edges[i].a), rb = component_root(pools_.edges[i].b);
-    if (ra != rb) w[ra < rb ? rb : ra].sum_x = ra < rb ? ra : rb;
+    if (ra != rb) w[ra < rb ? rb : ra].component.parent = ra < rb ? ra : rb;
   }
-  for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].sum_x = component_root(v);
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].component.parent = component_root(v);
   for (uint32_t i = 0; i < res_.edge_count; ++i)
-    w[w[pools_.edges[i].a].sum_x].sum_y += pools_.edges[i].length_q4;
-  auto fragment = [&](uint32_t v) { return uint64_t(w[w[v].sum_x].sum_y) < two_d_q4; };
+    w[w[pools_.edges[i].a].component.parent].component.length_q4 += pools_.edges[i].length_q4;
+  auto fragment = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 < two_d_q4; };
   bool any = false;
   for (uint32_t p = 0; p < res_.vertex_count; ++p) {
-    const uint32_t root = static_cast<uint32_t>(w[p].sum_x);
-    if (!fragment(p) || w[root].spare != 0) continue;
+    const uint32_t root = static_cast<uint32_t>(w[p].component.parent);
+    if (!fragment(p) || w[root].verdict != 0) continue;
     if (reaches_longer_component(p)) {
-      w[root].spare = 1;
+      w[root].verdict = 1;
       ++res_.dropped_fragments;
       any = true;
     }
   }
   if (!any) return;
   for (uint32_t v = 0; v < res_.vertex_count; ++v)
-    if (w[static_cast<uint32_t>(w[v].sum_x)].spare != 0) w[v].link = none_id;
+    if (w[static_cast<uint32_t>(w[v].component.parent)].verdict != 0) w[v].link = none_id;
   for (uint32_t i = 0; i < res_.edge_count; ++i) {
     graph_edge& e = pools_.edges[i];
     if (w[e.a].link == none_id) {
@@ -187,12 +190,12 @@ void builder<T>::drop_fragments() {
   drop_removed();
 }
 
-// The flood of drop_fragments from vertex p (sum_x: roots, sum_y: their lengths, as set there).
+// The flood of drop_fragments from vertex p (component: roots and their lengths, as set there).
 template <typename T>
 bool builder<T>::reaches_longer_component(uint32_t p) {
-  const graph_cluster_work* w = pools_.clusters;
+  const cluster_work* w = work();
   const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
-  auto longer = [&](uint32_t v) { return uint64_t(w[w[v].sum_x].sum_y) >= two_d_q4; };
+  auto longer = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 >= two_d_q4; };
   const graph_pixel c = centre_pixel(p);
   // D^2 <= clearance2, in half pixels: half_px^2 <= 4 clearance2.
   const uint64_t half2 = uint64_t(ws_.robot_radius_half_px()) * ws_.robot_radius_half_px();
@@ -279,8 +282,8 @@ template <typename T>
 void builder<T>::drop_removed() {
   uint32_t nv = 0;
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-    if (pools_.clusters[v].link == none_id) continue;
-    pools_.clusters[v].link = nv;
+    if (work()[v].link == none_id) continue;
+    work()[v].link = nv;
     pools_.vertices[nv] = pools_.vertices[v];
     ++nv;
   }
@@ -288,11 +291,11 @@ void builder<T>::drop_removed() {
   for (uint32_t i = 0; i < res_.edge_count; ++i) {
     graph_edge e = pools_.edges[i];
     if (e.a == none_id) continue;
-    e.a = pools_.clusters[e.a].link;
-    e.b = pools_.clusters[e.b].link;
+    e.a = work()[e.a].link;
+    e.b = work()[e.b].link;
     pools_.edges[ne++] = e;
   }
-  for (uint32_t v = 0; v < nv; ++v) pools_.clusters[v].link = v;
+  for (uint32_t v = 0; v < nv; ++v) work()[v].link = v;
   res_.vertex_count = nv;
   res_.edge_count = ne;
 }
@@ -309,9 +312,9 @@ void builder<T>::append_chain(const graph_edge& e, uint32_t from) {
 // Replaces the two edges at degree-2 vertex v (u - v - w, u != w) by one edge u - w.
 template <typename T>
 bool builder<T>::merge_at(uint32_t v) {
-  graph_cluster_work& wv = pools_.clusters[v];
-  graph_edge& e1 = pools_.edges[wv.edge0];
-  graph_edge& e2 = pools_.edges[wv.edge1];
+  cluster_work& wv = work()[v];
+  graph_edge& e1 = pools_.edges[wv.edges.edge0];
+  graph_edge& e2 = pools_.edges[wv.edges.edge1];
   const uint32_t u = e1.a == v ? e1.b : e1.a;
   const uint32_t w = e2.a == v ? e2.b : e2.a;
   if (u == w) return false;  // would make a loop u - u: keep the cycle visible
@@ -332,12 +335,12 @@ bool builder<T>::merge_at(uint32_t v) {
   e1.pixel_count = need;
   e1.length_q4 = e1.length_q4 + e2.length_q4;
   if (e2.min_clearance2 < e1.min_clearance2) e1.min_clearance2 = e2.min_clearance2;
-  const uint32_t gone = wv.edge1;
+  const uint32_t gone = wv.edges.edge1;
   e2.a = e2.b = none_id;
   e2.pixel_count = 0;
-  graph_cluster_work& ww = pools_.clusters[w];
-  if (ww.edge0 == gone) ww.edge0 = wv.edge0;
-  if (ww.edge1 == gone) ww.edge1 = wv.edge0;
+  first_edges& ww = work()[w].edges;
+  if (ww.edge0 == gone) ww.edge0 = wv.edges.edge0;
+  if (ww.edge1 == gone) ww.edge1 = wv.edges.edge0;
   pools_.vertices[v].degree = 0;
   wv.link = none_id;  // removed
   return true;
@@ -346,8 +349,7 @@ bool builder<T>::merge_at(uint32_t v) {
 template <typename T>
 void builder<T>::merge_degree2() {
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-    const graph_cluster_work& w = pools_.clusters[v];
-    if (pools_.vertices[v].degree != 2 || w.edge1 == none_id) continue;
+    if (pools_.vertices[v].degree != 2 || work()[v].edges.edge1 == none_id) continue;
     if (merge_at(v)) ++res_.merged_vertices;
   }
   drop_removed();
@@ -376,7 +378,7 @@ void builder<T>::compact_pixels() {
 
 template <typename T>
 void builder<T>::count_components() {
-  graph_cluster_work* w = pools_.clusters;
+  cluster_work* w = work();
   for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].link = v;
   auto root = [w](uint32_t v) {
     while (w[v].link != v) {

@@ -10,6 +10,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cluster_work.h"
 #include "topogrid/graph.h"
 
 #include "scans/plain.h"
@@ -364,6 +365,9 @@ class builder : private scan_variant_slot<scan_has_variants> {
       clear_and_select(v.cells[ptrdiff_t(p.y) * v.width + p.x], bits, 0, 1);  // selects no cell
     });
   }
+
+  // pools.clusters as the module's work elements (cluster_work.h).
+  cluster_work* work() const { return reinterpret_cast<cluster_work*>(pools_.clusters); }
 
   void note_queue(uint32_t n) {
     if (n > res_.queue_used) res_.queue_used = n;

@@ -318,7 +318,11 @@ uint32_t builder<T>::add_chain_vertex(const graph_pixel& p) {
   const uint32_t v = res_.vertex_count++;
   pools_.vertices[v] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one),
                                     int32_t(p.y) * int32_t(graph_q4_one), clearance2(p.x, p.y), 1, 0};
-  pools_.clusters[v] = graph_cluster_work{p.x, p.y, none_id, none_id, v, 0};
+  cluster_work& w = work()[v];
+  w.sums = coordinate_sums{p.x, p.y};
+  w.edges = first_edges{none_id, none_id};
+  w.link = v;
+  w.verdict = 0;
   set(p.x, p.y, flag::graph_vertex);
   return v;
 }

@@ -66,14 +66,11 @@ struct graph_vertex_pixel {
   uint32_t link;  // union-find parent during clustering, then the cluster id
 };
 
-// Work storage of steps 8 and 10 (one entry per vertex).
+// Work storage of steps 8-10, one element per vertex: room the caller provides. What the bytes
+// hold is private to the module (core/graph/src/cluster_work.h); only the size (32 bytes) and the
+// alignment (8) are public, for the pool sizes.
 struct graph_cluster_work {
-  int64_t sum_x;
-  int64_t sum_y;
-  uint32_t edge0;  // step 10: the first two edges met at this vertex (for merging chains)
-  uint32_t edge1;
-  uint32_t link;  // step 10: union-find parent for counting graph components
-  uint32_t spare;
+  alignas(8) unsigned char room[32];
 };
 
 // Work storage of steps 6 and 9: the flood-fill queue. Step 9 keeps a whole edge segment in
