@@ -51,7 +51,8 @@ struct cluster_work {
   // (drop_fragments, at the root).
   uint32_t verdict;
 };
-static_assert(sizeof(cluster_work) == sizeof(graph_cluster_work) && alignof(cluster_work) <= alignof(graph_cluster_work),
+static_assert(sizeof(cluster_work) == sizeof(graph_cluster_work) &&
+                  alignof(cluster_work) <= alignof(graph_cluster_work),
               "the pool's element is the room of one cluster_work");
 
 }  // namespace graph_detail

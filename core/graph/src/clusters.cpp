@@ -73,11 +73,32 @@ void builder<T>::mark_zone(int32_t x, int32_t y) {
     if (ws_.box().contains(x + l1_dx[k], y + l1_dy[k])) set(x + l1_dx[k], y + l1_dy[k], flag::graph_zone);
 }
 
+// Step 8 in its order: the vertex pixels step 7 marked, the unions of those within the clustering
+// distance, the clusters' ids, their centres and zones, then the table cluster_at looks up.
 template <typename T>
 void builder<T>::cluster_vertices() {
+  const uint32_t n = collect_vertex_pixels();
+  vertex_pixel_count_ = n;
+  join_close_pixels(n);
+  const uint32_t clusters = number_clusters(n);
+  res_.vertex_count = clusters;
+  bool shared_key = false;
+  const uint32_t total = place_centres(n, clusters, shared_key);
+  const graph_vertex_pixel* const e = pools_.vertex_pixels;
+  for (uint32_t i = 0; i < n; ++i)
+    if (e[i].link != none_id) mark_zone(key_x(e[i].key), key_y(e[i].key));
+  unreached_centre_clearances(n, clusters);
+  lookup_count_ = total;
+  sort_lookup(n, total, shared_key);
+  res_.vertex_pixels_used = total;
+}
+
+// The pixels with graph_vertex into pools.vertex_pixels, in raster order (so sorted by key), each
+// its own parent; returns how many. A pixel the pool has no room for loses the bit.
+template <typename T>
+uint32_t builder<T>::collect_vertex_pixels() {
   graph_vertex_pixel* e = pools_.vertex_pixels;
   uint32_t n = 0;
-  // Collect in raster order, so the entries are sorted by key.
   auto collect = [&](int32_t x, int32_t y, cell<T>& c) {
     ++res_.vertex_pixels;
     if (n == pools_.max_vertex_pixels) {
@@ -110,11 +131,16 @@ void builder<T>::cluster_vertices() {
   } else {
     scan_skeleton(0, flag::graph_vertex, flag::graph_vertex, collect);
   }
-  vertex_pixel_count_ = n;
-  // Join each pixel with the earlier ones (in raster order) in its clustering window. The window's
-  // vertex pixels of row y + dy are a run of the sorted entries, found from a cursor per row
-  // offset: the run's first key only grows with i, so each cursor moves n times in all (41
-  // flag reads and a binary search per hit before; the entries are the pixels with graph_vertex).
+  return n;
+}
+
+// Joins each pixel with the earlier ones (in raster order) in its clustering window. The window's
+// vertex pixels of row y + dy are a run of the sorted entries, found from a cursor per row
+// offset: the run's first key only grows with i, so each cursor moves n times in all (41
+// flag reads and a binary search per hit before; the entries are the pixels with graph_vertex).
+template <typename T>
+void builder<T>::join_close_pixels(uint32_t n) {
+  graph_vertex_pixel* e = pools_.vertex_pixels;
   const int32_t on_axis = static_cast<int32_t>(params_.cluster_l1);
   const int32_t window = static_cast<int32_t>(params_.cluster_l1_off_axis);
   const int32_t last_x = ws_.width() - 1;
@@ -143,8 +169,14 @@ void builder<T>::cluster_vertices() {
       }
     }
   }
-  // Cluster ids in order of each cluster's first pixel. Parents are earlier, so after one
-  // in-order pass every parent is a root, and a root's id is set before its children read it.
+}
+
+// Cluster ids in order of each cluster's first pixel, in the entries' links (none_id past the
+// vertex pool); returns the number of clusters. Parents are earlier, so after one in-order pass
+// every parent is a root, and a root's id is set before its children read it.
+template <typename T>
+uint32_t builder<T>::number_clusters(uint32_t n) {
+  graph_vertex_pixel* e = pools_.vertex_pixels;
   for (uint32_t i = 0; i < n; ++i) e[i].link = e[e[i].link].link;
   uint32_t clusters = 0;
   for (uint32_t i = 0; i < n; ++i) {
@@ -159,8 +191,16 @@ void builder<T>::cluster_vertices() {
       e[i].link = e[e[i].link].link;
     }
   }
-  res_.vertex_count = clusters;
-  // Centres by mean.
+  return clusters;
+}
+
+// The vertices: centre by mean, pixel count, the centre as a vertex pixel of its cluster with its
+// zone (an entry after the n pixels), and the clearance at the centre (none_id when the centre
+// was not reached). Returns the entries in use; shared_key tells whether a centre lies on another
+// cluster's vertex pixel or on another centre (see sort_lookup).
+template <typename T>
+uint32_t builder<T>::place_centres(uint32_t n, uint32_t clusters, bool& shared_key) {
+  graph_vertex_pixel* e = pools_.vertex_pixels;
   for (uint32_t c = 0; c < clusters; ++c) {
     cluster_work& w = work()[c];
     w.sums = coordinate_sums{0, 0};
@@ -177,8 +217,6 @@ void builder<T>::cluster_vertices() {
     ++pools_.vertices[e[i].link].pixel_count;
   }
   uint32_t total = n;
-  // Whether a centre lies on another cluster's vertex pixel or on another centre (see sort_lookup).
-  bool shared_key = false;
   for (uint32_t c = 0; c < clusters; ++c) {
     graph_vertex& v = pools_.vertices[c];
     const coordinate_sums& sums = work()[c].sums;
@@ -201,9 +239,13 @@ void builder<T>::cluster_vertices() {
     }
     v.clearance2 = (flags(cx, cy) & flag::reached) ? clearance2(cx, cy) : none_id;
   }
-  for (uint32_t i = 0; i < n; ++i)
-    if (e[i].link != none_id) mark_zone(key_x(e[i].key), key_y(e[i].key));
-  // A centre that was not reached: the clearance of the cluster's pixel nearest to it.
+  return total;
+}
+
+// A centre that was not reached takes the clearance of its cluster's pixel nearest to it.
+template <typename T>
+void builder<T>::unreached_centre_clearances(uint32_t n, uint32_t clusters) {
+  const graph_vertex_pixel* e = pools_.vertex_pixels;
   for (uint32_t i = 0; i < n; ++i) {
     const uint32_t c = e[i].link;
     if (c == none_id || pools_.vertices[c].clearance2 != none_id) continue;
@@ -219,9 +261,6 @@ void builder<T>::cluster_vertices() {
     if (v.clearance2 == none_id) v.clearance2 = clearance2(key_x(w.nearest.key), key_y(w.nearest.key));
     w.edges = first_edges{none_id, none_id};
   }
-  lookup_count_ = total;
-  sort_lookup(n, total, shared_key);
-  res_.vertex_pixels_used = total;
 }
 
 // Sorts cluster_at's entries by key: the first n (the vertex pixels) are in raster order already,

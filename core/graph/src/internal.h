@@ -459,6 +459,11 @@ class builder : private scan_variant_slot<scan_has_variants> {
   uint32_t find_key(uint32_t k, uint32_t n) const;
   void mark_zone(int32_t x, int32_t y);
   void cluster_vertices();
+  uint32_t collect_vertex_pixels();
+  void join_close_pixels(uint32_t n);
+  uint32_t number_clusters(uint32_t n);
+  uint32_t place_centres(uint32_t n, uint32_t clusters, bool& shared_key);
+  void unreached_centre_clearances(uint32_t n, uint32_t clusters);
   void sort_lookup(uint32_t n, uint32_t total, bool shared_key);
   // Cluster of a vertex or zone pixel (used by step 9).
   uint32_t cluster_at(int32_t x, int32_t y) const;

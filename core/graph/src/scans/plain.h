@@ -20,8 +20,8 @@ namespace graph_detail {
 // row and y made the callers keep them in memory at -Os, and step 9's chain, the deepest of the
 // module on Cortex-M4, went past the stack bound of tests/rules.
 template <typename T, typename Visit>
-inline void plain_scan_row(cell<T>* row, int32_t y, int32_t x, int32_t x1, typename coord_traits<T>::flags_type bits,
-                           Visit& visit) {
+inline void plain_scan_row(cell<T>* row, int32_t y, int32_t x, int32_t x1,
+                           typename coord_traits<T>::flags_type bits, Visit& visit) {
   // Four cells at a time: most cells of a box carry none of the bits, and one or of their
   // flags is cheaper than four tests.
   for (; x + 3 <= x1; x += 4) {

@@ -45,7 +45,8 @@ inline uint32_t block_hits(const cell<int16_t>* c, const block_masks& m) {
   const __m128i any = _mm_or_si128(
       _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m.m0), _mm_and_si128(_mm_loadu_si128(p + 1), m.m1)),
       _mm_and_si128(_mm_loadu_si128(p + 2), m.m2));
-  const uint32_t zero_bytes = static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, _mm_setzero_si128())));
+  const uint32_t zero_bytes =
+      static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, _mm_setzero_si128())));
   if (zero_bytes == 0xFFFFu) return 0;  // the odd bytes are masked to 0: all 16 are, no cell has a bit
   const uint32_t found = ~zero_bytes & 0x5555u;
   return sse2_scan_cells.cells[(found | found >> 7) & 0xFFu];
@@ -66,7 +67,8 @@ int32_t sse2_chunk_hits(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t
   // Four blocks to a word, the word built in a register and stored once.
   int32_t w = 0;
   for (; 32 * w + 32 <= n; ++w, c += 32)
-    hits[w] = block_hits(c, m) | block_hits(c + 8, m) << 8 | block_hits(c + 16, m) << 16 | block_hits(c + 24, m) << 24;
+    hits[w] = block_hits(c, m) | block_hits(c + 8, m) << 8 | block_hits(c + 16, m) << 16 |
+              block_hits(c + 24, m) << 24;
   if (32 * w < n) {
     uint32_t word = 0;
     for (int32_t k = 0; 32 * w + 8 * k < n; ++k) word |= block_hits(c + 8 * k, m) << (8 * k);

@@ -28,7 +28,8 @@ namespace graph_detail {
 // Cells per chunk: a 64-byte array of hit bits in the scan's frame (hosts only: the targets have
 // no variant), one call per 512 cells.
 constexpr int32_t scan_chunk_cells = 512;
-using block_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits);
+using block_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits,
+                                  uint32_t* hits);
 
 // In scans/sse2.cpp: eight cells per 16-byte compare (SSE2, the x86-64 baseline).
 int32_t sse2_chunk_hits(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits);
