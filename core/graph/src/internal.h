@@ -76,6 +76,8 @@ struct scan_variant_slot {
 template <>
 struct scan_variant_slot<false> {};
 
+struct touched_set;  // segments.cpp
+
 template <typename T>
 class builder : private scan_variant_slot<scan_has_variants> {
  public:
@@ -477,6 +479,9 @@ class builder : private scan_variant_slot<scan_has_variants> {
   template <typename Visit>
   uint32_t grow(uint32_t sources, Visit visit);
   void extract_edges();
+  void trace_segment(int32_t x, int32_t y);
+  uint32_t fill_segment(int32_t x, int32_t y, touched_set& touched, bool parents_kept);
+  uint32_t pass2_sources(uint32_t a, uint32_t size, uint32_t& first_source);
   template <typename IsEnd, typename Blocked>
   uint32_t loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, uint32_t& far_end);
   bool split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a);

@@ -29,6 +29,9 @@ constexpr uint32_t near_bit = 0x80000000u;
 constexpr uint8_t segment_bits =
     flag::edge | flag::graph_keep | flag::graph_vertex | flag::graph_zone | flag::graph_mark;
 
+}  // namespace
+
+// The clusters one segment touches, in the order met (at most graph_params::max_touched).
 struct touched_set {
   uint32_t ids[graph_max_touched];
   int count = 0;
@@ -47,8 +50,6 @@ struct touched_set {
       ids[count++] = c;
   }
 };
-
-}  // namespace
 
 // Calls f(cluster) for every cluster a skeleton neighbour of (x, y) belongs to.
 template <typename T>
@@ -125,93 +126,122 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
   return tail;
 }
 
+// Each segment once, from its first pixel in raster order.
 template <typename T>
 void builder<T>::extract_edges() {
-  graph_queue_item* q = pools_.queue;
   if (list_in_pixel_pool_) edge_list_complete_ = false;  // the chains overwrite it: scan the box
-  scan_skeleton(0, segment_bits, flag::edge | flag::graph_keep, [&](int32_t x, int32_t y, cell<T>&) {
-    ++res_.segments;
-    // Pass 1: the whole segment and the clusters it touches.
-    set(x, y, flag::graph_mark);
-    q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
-    touched_set touched;
-    touched.max_touched = static_cast<int>(params_.max_touched);
-    // A pixel touching no cluster cannot be a source of pass 2: the top bit of its parent
-    // remembers that, so pass 2 reads the neighbours of the few that touch one only. The parent
-    // itself stays, for the shortcut below, when no queue index reaches that bit.
-    const bool parents_kept = pools_.max_queue <= near_bit;
-    const uint32_t size = grow(1, [&](uint32_t i, uint32_t touching) {
-      bool near = false;
-      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
-        touched.add(c);
-        near = true;
-      });
-      q[i].parent = (parents_kept ? q[i].parent : 0u) | (near ? near_bit : 0u);
-    });
-    if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
-      res_.truncated = true;
-      return;
+  scan_skeleton(0, segment_bits, flag::edge | flag::graph_keep,
+                [this](int32_t x, int32_t y, cell<T>&) { trace_segment(x, y); });
+}
+
+// Pass 1 from (x, y), then what the segment becomes by the number of clusters it touches: a ring
+// (none), a loop (one), or edges from the first cluster met (pass 2). The passes' own work is in
+// fill_segment and pass2_sources, whose frames are gone before the deepest calls of step 9 (the
+// stack bound of tests/rules).
+template <typename T>
+void builder<T>::trace_segment(int32_t x, int32_t y) {
+  graph_queue_item* q = pools_.queue;
+  ++res_.segments;
+  touched_set touched;
+  touched.max_touched = static_cast<int>(params_.max_touched);
+  // The parent itself stays for the shortcut below when no queue index reaches near_bit.
+  const bool parents_kept = pools_.max_queue <= near_bit;
+  const uint32_t size = fill_segment(x, y, touched, parents_kept);
+  if (size == none_id) {  // larger than the queue: left out (its pixels stay marked)
+    res_.truncated = true;
+    return;
+  }
+  if (touched.count == 0) {
+    if (keep_ring(size))
+      ++res_.loops_kept;
+    else
+      ++res_.pruned_dangling;
+    return;
+  }
+  if (touched.count == 1 && !touched.overflow) {
+    if (keep_loop(touched.ids[0], size))
+      ++res_.loops_kept;
+    else
+      ++res_.pruned_self_loops;
+    return;
+  }
+  if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
+  // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
+  // touches another cluster ends the shortest chain to it.
+  const uint32_t a = touched.ids[0];
+  uint32_t first_source = none_id;
+  const uint32_t sources = pass2_sources(a, size, first_source);
+  bool done[graph_max_touched] = {};
+  auto reach = [&](uint32_t i, uint32_t c) {
+    for (int t = 1; t < touched.count; ++t) {
+      if (done[t] || touched.ids[t] != c) continue;
+      done[t] = true;
+      add_edge(a, c, i);
     }
-    if (touched.count == 0) {
-      if (keep_ring(size))
-        ++res_.loops_kept;
-      else
-        ++res_.pruned_dangling;
-      return;
-    }
-    if (touched.count == 1 && !touched.overflow) {
-      if (keep_loop(touched.ids[0], size))
-        ++res_.loops_kept;
-      else
-        ++res_.pruned_self_loops;
-      return;
-    }
-    if (touched.count > 2 || touched.overflow) ++res_.pruned_multi;
-    // Pass 2: again from the pixels touching the first cluster; the first pixel reached that
-    // touches another cluster ends the shortest chain to it.
-    const uint32_t a = touched.ids[0];
-    uint32_t sources = 0, first_source = none_id;
-    cell<T>* const cells = &ws_.at(0, 0);  // not reloaded after each store to the queue
-    const ptrdiff_t width = ws_.width();
-    auto mark = [cells, width](const graph_queue_item& it) -> flags_t& {
-      return cells[ptrdiff_t(it.y) * width + it.x].flags;
-    };
+  };
+  const grid_view v = view();  // not reloaded after each store to the queue
+  auto mark = [v](const graph_queue_item& it) -> flags_t& {
+    return v.cells[ptrdiff_t(it.y) * v.width + it.x].flags;
+  };
+  if (parents_kept && sources == 1 && first_source == 0) {
+    // Pass 1's start is the only source: pass 2's fill would repeat pass 1 item for item (the
+    // same start, marks and neighbour order), so pass 1's order and tree are its result, and
+    // only the pixels that touch a cluster are visited again, in that order. (Most segments:
+    // their first pixel in raster order is an end.) The marks go back as pass 2 leaves them.
     for (uint32_t i = 0; i < size; ++i) {
-      mark(q[i]) = static_cast<flags_t>(mark(q[i]) & static_cast<flags_t>(~flag::graph_mark));
-      if ((q[i].parent & near_bit) != 0 && touches(q[i].x, q[i].y, a)) {
-        if (sources == 0) first_source = i;
-        q[sources++] = q[i];
-      }
-    }
-    bool done[graph_max_touched] = {};
-    auto reach = [&](uint32_t i, uint32_t c) {
-      for (int t = 1; t < touched.count; ++t) {
-        if (done[t] || touched.ids[t] != c) continue;
-        done[t] = true;
-        add_edge(a, c, i);
-      }
-    };
-    if (parents_kept && sources == 1 && first_source == 0) {
-      // Pass 1's start is the only source: pass 2's fill would repeat pass 1 item for item (the
-      // same start, marks and neighbour order), so pass 1's order and tree are its result, and
-      // only the pixels that touch a cluster are visited again, in that order. (Most segments:
-      // their first pixel in raster order is an end.) The marks go back as pass 2 leaves them.
-      for (uint32_t i = 0; i < size; ++i) {
-        mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
-        const bool near = (q[i].parent & near_bit) != 0;
-        q[i].parent &= ~near_bit;  // the chains walk the parents of items before i
-        if (near) for_touched(q[i].x, q[i].y, [&](uint32_t c) { reach(i, c); });
-      }
-      return;
-    }
-    for (uint32_t i = 0; i < sources; ++i) {
-      q[i].parent = i;
       mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
+      const bool near = (q[i].parent & near_bit) != 0;
+      q[i].parent &= ~near_bit;  // the chains walk the parents of items before i
+      if (near) for_touched(q[i].x, q[i].y, [&](uint32_t c) { reach(i, c); });
     }
-    grow(sources, [&](uint32_t i, uint32_t touching) {
-      for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) { reach(i, c); });
-    });
+    return;
+  }
+  for (uint32_t i = 0; i < sources; ++i) {
+    q[i].parent = i;
+    mark(q[i]) = static_cast<flags_t>(mark(q[i]) | flag::graph_mark);
+  }
+  grow(sources, [&](uint32_t i, uint32_t touching) {
+    for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) { reach(i, c); });
   });
+}
+
+// Pass 1: the whole segment from (x, y) into the queue and the clusters it touches into
+// `touched`; returns its size, or none_id when the queue cannot hold it. A pixel touching no
+// cluster cannot be a source of pass 2: the top bit of its parent remembers that, so pass 2
+// reads the neighbours of the few that touch one only (the parent itself stays when
+// parents_kept).
+template <typename T>
+uint32_t builder<T>::fill_segment(int32_t x, int32_t y, touched_set& touched, bool parents_kept) {
+  graph_queue_item* q = pools_.queue;
+  set(x, y, flag::graph_mark);
+  q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
+  return grow(1, [&](uint32_t i, uint32_t touching) {
+    bool near = false;
+    for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
+      touched.add(c);
+      near = true;
+    });
+    q[i].parent = (parents_kept ? q[i].parent : 0u) | (near ? near_bit : 0u);
+  });
+}
+
+// Pass 2's sources: the segment's pixels (q[0, size)) that touch cluster a, moved to the front of
+// the queue in order, the marks of all its pixels cleared; returns how many, and in first_source
+// the index the first one had.
+template <typename T>
+uint32_t builder<T>::pass2_sources(uint32_t a, uint32_t size, uint32_t& first_source) {
+  graph_queue_item* q = pools_.queue;
+  const grid_view v = view();  // not reloaded after each store to the queue
+  uint32_t sources = 0;
+  for (uint32_t i = 0; i < size; ++i) {
+    flags_t& f = v.cells[ptrdiff_t(q[i].y) * v.width + q[i].x].flags;
+    f = static_cast<flags_t>(f & static_cast<flags_t>(~flag::graph_mark));
+    if ((q[i].parent & near_bit) != 0 && touches(q[i].x, q[i].y, a)) {
+      if (sources == 0) first_source = i;
+      q[sources++] = q[i];
+    }
+  }
+  return sources;
 }
 
 // The chain of a segment (q[0, size)) that leaves a vertex and comes back to it: from the first
