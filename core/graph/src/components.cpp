@@ -166,12 +166,96 @@ typename builder<T>::component builder<T>::plane_fill(int32_t sx, int32_t sy) {
   return flood(sx, sy, neighbours, take);
 }
 
+// Step 6's two ways to hold its marks: the plane's bits (plane_on_) or the cells' graph_mark and
+// graph_keep bits. The floods first take each component in turn, from its first pixel in raster
+// order, marking what they took; then the kept pixels are marked. keep_marked decides once which
+// components are kept; these say how each way finds the components and marks the result.
+//
+// The plane: its set bits are the pixels no flood has taken yet, in raster order, so each next
+// component starts at its first set bit; the floods clear the bits they take.
+template <typename T>
+struct builder<T>::plane_marks {
+  builder& b;
+  template <typename F>
+  void for_each_component(F found) {
+    const uint32_t* const w = b.plane();
+    const int32_t x0 = b.skeleton_box_.x0 - plane_margin, y0 = b.skeleton_box_.y0 - plane_margin;
+    for (uint32_t i = 0, n = b.plane_words(); i < n; ++i) {
+      while (w[i] != 0) {
+        const uint32_t bit = 32u * i + lowest_set(w[i]);
+        const int32_t x = x0 + static_cast<int32_t>(bit % b.plane_row_bits_);
+        const int32_t y = y0 + static_cast<int32_t>(bit / b.plane_row_bits_);
+        found(x, y, b.plane_fill(x, y));
+      }
+    }
+  }
+  // Every listed pixel kept: the plane as load_plane made it (step 7 sets the cells' keep bits).
+  void keep_listed() { b.reload_plane(); }
+  void drop(int32_t x, int32_t y) { b.plane_fill(x, y); }
+  // Only the component at (x, y) kept; returns its size. The flood clears its bits from the
+  // listed ones, so the kept ones are what the flood took: the copy has them and the plane lost
+  // them.
+  uint32_t keep_only(int32_t x, int32_t y) {
+    b.reload_plane();
+    const uint32_t pixels = b.plane_fill(x, y).pixels;
+    if (b.vertex_plane_on_) {
+      uint32_t* const w = b.plane();
+      const uint32_t* const saved = b.vertex_plane();
+      for (uint32_t i = 0, n = b.plane_words(); i < n; ++i) w[i] ^= saved[i];
+    } else {
+      b.toggle_plane();
+    }
+    return pixels;
+  }
+};
+
+// The cells: graph_mark for the pixels the floods took (step 7's pass clears them), graph_keep
+// for the kept ones. The components are found along the list when it is complete, else by a scan
+// of the zone box.
+template <typename T>
+struct builder<T>::cell_marks {
+  builder& b;
+  bool scan_kept;  // keep_mode::all: the listing scan set every edge pixel's keep bit
+  template <typename F>
+  void for_each_component(F found) {
+    if (b.edge_list_complete_) {
+      for (uint32_t i = 0; i < b.edge_list_count_; ++i) {
+        const int32_t x = b.list_[i].x, y = b.list_[i].y;
+        if (!(b.flags(x, y) & flag::graph_mark)) found(x, y, b.template fill<flag::graph_mark, false>(x, y));
+      }
+      return;
+    }
+    b.scan(b.ws_.box(), 0, flag::edge | flag::graph_mark, flag::edge, [&](int32_t x, int32_t y, cell<T>&) {
+      found(x, y, b.template fill<flag::graph_mark, false>(x, y));
+    });
+  }
+  void keep_listed() {
+    if (scan_kept) return;
+    for (uint32_t i = 0; i < b.edge_list_count_; ++i) b.set(b.list_[i].x, b.list_[i].y, flag::graph_keep);
+  }
+  void drop(int32_t x, int32_t y) { b.template fill<flag::graph_keep, true>(x, y); }
+  uint32_t keep_only(int32_t x, int32_t y) { return b.template fill<flag::graph_keep, false>(x, y).pixels; }
+};
+
 template <typename T>
 void builder<T>::keep_components() {
-  int32_t best_x = -1, best_y = -1;
-  component best = {0, 0xFFFFFFFFu};
+  list_edge_pixels();
+  // With the plane, the floods leave its bits set exactly on the kept pixels, and step 7 sets
+  // their keep bits in the cells as it visits them (one pass over those cells, not two).
+  if (make_plane()) {
+    load_plane();
+    keep_marked(plane_marks{*this});
+  } else {
+    keep_marked(cell_marks{*this, params_.keep == keep_mode::all});
+  }
+}
+
+// Step 6's pass over the zone box: clears the previous run's vertices, zones and keep bits, lists
+// the edge pixels in raster order (when the list has room), finds their bounding box and, in
+// keep_mode::all, sets their keep bits.
+template <typename T>
+void builder<T>::list_edge_pixels() {
   const bool all = params_.keep == keep_mode::all;
-  // Clears the previous run's vertices, zones and keep bits on the way.
   constexpr uint8_t stale = graph_bits & static_cast<uint8_t>(~flag::graph_mark);
   skeleton_box_ = zone_box{ws_.box().x1 + 1, ws_.box().y1 + 1, ws_.box().x0 - 1, ws_.box().y0 - 1};
   edge_list_count_ = 0;
@@ -179,24 +263,6 @@ void builder<T>::keep_components() {
   list_ = list_in_pixel_pool_ ? pools_.pixels : pools_.edge_list;
   list_capacity_ = list_in_pixel_pool_ ? pools_.max_pixels : pools_.max_edge_list;
   edge_list_complete_ = list_ != nullptr;
-  // Each component's first pixel (key) and size, in the vertex-pixel pool (free until step 8;
-  // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
-  graph_vertex_pixel* const starts = pools_.vertex_pixels;
-  uint32_t start_count = 0;
-  // Each component is flooded from its first pixel in raster order, after the list and box are
-  // complete, so that the floods can run in the plane.
-  auto component_at = [&](int32_t x, int32_t y, const component& c) {
-    ++res_.skeleton_components;
-    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
-    ++start_count;
-    const bool better =
-        params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
-    if (best_x < 0 || better) {
-      best = c;
-      best_x = x;
-      best_y = y;
-    }
-  };
   // The list's count and the box in locals while the scan runs: as the builder's fields they were
   // loaded and stored again for every edge pixel.
   graph_pixel* const list = list_;
@@ -216,33 +282,36 @@ void builder<T>::keep_components() {
   edge_list_count_ = edges < capacity ? edges : capacity;
   edge_list_complete_ = list != nullptr && edges <= capacity;
   if (all) res_.kept_pixels = edges;
-  // With the plane, the floods below leave its bits set exactly on the kept pixels, and step 7
-  // sets their keep bits in the cells as it visits them (one pass over those cells, not two).
-  if (make_plane()) {
-    load_plane();
-    // The plane's bits lie in raster order, and the floods clear those they take, so each next
-    // component starts at the plane's first set bit: the words are read, not the list.
-    const uint32_t* const w = plane();
-    const int32_t x0 = skeleton_box_.x0 - plane_margin, y0 = skeleton_box_.y0 - plane_margin;
-    for (uint32_t i = 0, n = plane_words(); i < n; ++i) {
-      while (w[i] != 0) {
-        const uint32_t bit = 32u * i + lowest_set(w[i]);
-        const int32_t x = x0 + static_cast<int32_t>(bit % plane_row_bits_);
-        const int32_t y = y0 + static_cast<int32_t>(bit / plane_row_bits_);
-        component_at(x, y, plane_fill(x, y));
-      }
+}
+
+// Which components are kept (graph_params::keep), marked through `marks`.
+template <typename T>
+template <typename Marks>
+void builder<T>::keep_marked(Marks marks) {
+  int32_t best_x = -1, best_y = -1;
+  component best = {0, 0xFFFFFFFFu};
+  const bool all = params_.keep == keep_mode::all;
+  // Each component's first pixel (key) and size, in the vertex-pixel pool (free until step 8;
+  // not counted in vertex_pixels_used: too small a pool only takes the slower way below).
+  graph_vertex_pixel* const starts = pools_.vertex_pixels;
+  uint32_t start_count = 0;
+  marks.for_each_component([&](int32_t x, int32_t y, const component& c) {
+    ++res_.skeleton_components;
+    if (start_count < pools_.max_vertex_pixels) starts[start_count] = graph_vertex_pixel{key(x, y), c.pixels};
+    ++start_count;
+    const bool better =
+        params_.keep == keep_mode::largest ? c.pixels > best.pixels : c.nearest2 < best.nearest2;
+    if (best_x < 0 || better) {
+      best = c;
+      best_x = x;
+      best_y = y;
     }
-  } else if (edge_list_complete_) {
-    for (uint32_t i = 0; i < edge_list_count_; ++i) {
-      const int32_t x = list_[i].x, y = list_[i].y;
-      if (!(flags(x, y) & flag::graph_mark)) component_at(x, y, fill<flag::graph_mark, false>(x, y));
-    }
-  } else {
-    scan(ws_.box(), 0, flag::edge | flag::graph_mark, flag::edge,
-         [&](int32_t x, int32_t y, cell<T>&) { component_at(x, y, fill<flag::graph_mark, false>(x, y)); });
+  });
+  if (all) {
+    marks.keep_listed();
+    return;
   }
-  if (all && plane_on_) reload_plane();
-  if (all || best_x < 0) return;
+  if (best_x < 0) return;
   // The kept component is most of the skeleton, as a rule: then every edge pixel of the list
   // takes the keep bit, and fills clear it again from the other components, which are smaller
   // than a second fill of the kept one. Without truncation the fills met every edge pixel once,
@@ -250,37 +319,15 @@ void builder<T>::keep_components() {
   // repeats its first fill's flood (same queue peak).
   const uint32_t others = edge_list_count_ - best.pixels;
   if (!res_.truncated && edge_list_complete_ && start_count <= pools_.max_vertex_pixels && others < best.pixels) {
-    if (plane_on_)
-      reload_plane();
-    else
-      for (uint32_t i = 0; i < edge_list_count_; ++i) set(list_[i].x, list_[i].y, flag::graph_keep);
+    marks.keep_listed();
     const uint32_t best_key = key(best_x, best_y);
-    for (uint32_t i = 0; i < start_count; ++i) {
-      if (starts[i].key == best_key) continue;
-      const int32_t x = key_x(starts[i].key), y = key_y(starts[i].key);
-      if (plane_on_)
-        plane_fill(x, y);
-      else
-        fill<flag::graph_keep, true>(x, y);
-    }
+    for (uint32_t i = 0; i < start_count; ++i)
+      if (starts[i].key != best_key) marks.drop(key_x(starts[i].key), key_y(starts[i].key));
     res_.kept_pixels = best.pixels;
     return;
   }
-  if (plane_on_) {
-    reload_plane();
-    res_.kept_pixels = plane_fill(best_x, best_y).pixels;
-    // Set: the pixels the flood took, the ones the copy has and the plane lost.
-    if (vertex_plane_on_) {
-      uint32_t* const w = plane();
-      const uint32_t* const saved = vertex_plane();
-      for (uint32_t i = 0, n = plane_words(); i < n; ++i) w[i] ^= saved[i];
-    } else {
-      toggle_plane();
-    }
-    return;
-  }
-  res_.kept_pixels = fill<flag::graph_keep, false>(best_x, best_y).pixels;
-  // Step 7's pass clears the marks of these fills.
+  res_.kept_pixels = marks.keep_only(best_x, best_y);
+  // Without the plane, step 7's pass clears the marks of the floods.
 }
 
 template void builder<int16_t>::keep_components();

@@ -449,6 +449,11 @@ class builder : private scan_variant_slot<scan_has_variants> {
   component fill(int32_t sx, int32_t sy);
   component plane_fill(int32_t sx, int32_t sy);
   void keep_components();
+  void list_edge_pixels();
+  struct plane_marks;
+  struct cell_marks;
+  template <typename Marks>
+  void keep_marked(Marks marks);
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
