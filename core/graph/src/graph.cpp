@@ -190,12 +190,30 @@ void builder<T>::drop_fragments() {
   drop_removed();
 }
 
+// The window of reaches_longer_component: two bitmaps of side x side pixels from (x0, y0),
+// visited = words [0, words), targets = [words, 2 words), in the vertex-pixel pool (two uint32_t
+// words per entry). Word k is one of the two words of entry k / 2 (read as words, never through
+// a pointer that walks past one member).
+struct fragment_window {
+  graph_vertex_pixel* entries;
+  uint32_t words;
+  int32_t x0, y0, side;
+  uint32_t& word(uint32_t k) const {
+    graph_vertex_pixel& e = entries[k / 2u];
+    return (k & 1u) ? e.link : e.key;
+  }
+  bool index(int32_t x, int32_t y, uint32_t& i) const {
+    if (x < x0 || y < y0 || x >= x0 + side || y >= y0 + side) return false;
+    i = static_cast<uint32_t>(y - y0) * static_cast<uint32_t>(side) + static_cast<uint32_t>(x - x0);
+    return true;
+  }
+  void set(uint32_t first_word, uint32_t i) const { word(first_word + i / 32u) |= 1u << (i % 32u); }
+  bool has(uint32_t first_word, uint32_t i) const { return (word(first_word + i / 32u) >> (i % 32u)) & 1u; }
+};
+
 // The flood of drop_fragments from vertex p (component: roots and their lengths, as set there).
 template <typename T>
 bool builder<T>::reaches_longer_component(uint32_t p) {
-  const cluster_work* w = work();
-  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
-  auto longer = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 >= two_d_q4; };
   const graph_pixel c = centre_pixel(p);
   // D^2 <= clearance2, in half pixels: half_px^2 <= 4 clearance2.
   const uint64_t half2 = uint64_t(ws_.robot_radius_half_px()) * ws_.robot_radius_half_px();
@@ -210,28 +228,48 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   const uint32_t bits = static_cast<uint32_t>(side) * static_cast<uint32_t>(side);
   const uint32_t words = (bits + 31u) / 32u;
   if (words > pools_.max_vertex_pixels) return false;  // two uint32_t words per entry: room for both
-  // Word k of the two bitmaps: visited = words [0, words), targets = [words, 2 words).
   if (words > res_.vertex_pixels_used) res_.vertex_pixels_used = words;  // pools sized as reported suffice
-  // Word k of the bitmaps is one of the two words of entry k / 2 (read as words, never through a
-  // pointer that walks past one member).
-  graph_vertex_pixel* const entries = pools_.vertex_pixels;
-  auto word = [entries](uint32_t k) -> uint32_t& {
-    graph_vertex_pixel& e = entries[k / 2u];
-    return (k & 1u) ? e.link : e.key;
-  };
-  for (uint32_t k = 0; k < 2u * words; ++k) word(k) = 0;
   const int32_t x0 = int32_t(c.x) - radius, y0 = int32_t(c.y) - radius;
-  auto index = [&](int32_t x, int32_t y, uint32_t& i) {
-    if (x < x0 || y < y0 || x >= x0 + side || y >= y0 + side) return false;
-    i = static_cast<uint32_t>(y - y0) * static_cast<uint32_t>(side) + static_cast<uint32_t>(x - x0);
-    return true;
-  };
+  const fragment_window win = {pools_.vertex_pixels, words, x0, y0, side};
+  for (uint32_t k = 0; k < 2u * words; ++k) win.word(k) = 0;
+  if (!mark_fragment_targets(win, c, radius)) return false;
+  graph_queue_item* q = pools_.queue;
+  uint32_t tail = 0;
+  uint32_t i0 = 0;
+  win.index(c.x, c.y, i0);
+  win.set(0, i0);
+  q[tail++] = graph_queue_item{c.x, c.y, 0};
+  for (uint32_t head = 0; head < tail; ++head) {
+    const graph_queue_item it = q[head];
+    uint32_t i = 0;
+    win.index(it.x, it.y, i);
+    if (win.has(words, i)) return true;
+    for (int k = 0; k < 8; ++k) {
+      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
+      uint32_t j = 0;
+      if (!win.index(nx, ny, j) || win.has(0, j) || !occupiable(nx, ny)) continue;
+      if (tail == pools_.max_queue) return false;
+      win.set(0, j);
+      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+      note_queue(tail);
+    }
+  }
+  return false;
+}
+
+// The targets of the flood from centre pixel c: the centres and the chain pixels of the longer
+// components inside the window; false when there is none.
+template <typename T>
+bool builder<T>::mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius) {
+  const cluster_work* w = work();
+  const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
+  auto longer = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 >= two_d_q4; };
   bool any_target = false;
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
     uint32_t i = 0;
     const graph_pixel q = centre_pixel(v);
-    if (longer(v) && index(q.x, q.y, i)) {
-      word(words + i / 32u) |= 1u << (i % 32u);
+    if (longer(v) && win.index(q.x, q.y, i)) {
+      win.set(win.words, i);
       any_target = true;
     }
   }
@@ -246,34 +284,12 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
     for (uint32_t k = 0; k < ed.pixel_count; ++k) {
       uint32_t i = 0;
       const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
-      if (!index(q.x, q.y, i)) continue;
-      word(words + i / 32u) |= 1u << (i % 32u);
+      if (!win.index(q.x, q.y, i)) continue;
+      win.set(win.words, i);
       any_target = true;
     }
   }
-  if (!any_target) return false;
-  graph_queue_item* q = pools_.queue;
-  uint32_t tail = 0;
-  uint32_t i0 = 0;
-  index(c.x, c.y, i0);
-  word(i0 / 32u) |= 1u << (i0 % 32u);
-  q[tail++] = graph_queue_item{c.x, c.y, 0};
-  for (uint32_t head = 0; head < tail; ++head) {
-    const graph_queue_item it = q[head];
-    uint32_t i = 0;
-    index(it.x, it.y, i);
-    if (word(words + i / 32u) & (1u << (i % 32u))) return true;
-    for (int k = 0; k < 8; ++k) {
-      const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      uint32_t j = 0;
-      if (!index(nx, ny, j) || (word(j / 32u) & (1u << (j % 32u))) || !occupiable(nx, ny)) continue;
-      if (tail == pools_.max_queue) return false;
-      word(j / 32u) |= 1u << (j % 32u);
-      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
-      note_queue(tail);
-    }
-  }
-  return false;
+  return any_target;
 }
 
 // Renumbers the vertices left (those whose link is not none_id) and drops the removed edges
@@ -435,7 +451,7 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
   if (ws.stage() < 5) return status::not_ready;
   if (ws.robot_radius_half_px() > max_half_px) return status::bad_robot_radius;  // a caller wrote it
   // The one lookup of the scans' variant: at the level step 3 resolved for this workspace.
-  const detail::variant<graph_detail::block_scan_fn>& scans = graph_detail::scan_variant_for<T>(ws.state().simd);
+  const auto& scans = graph_detail::scan_variant_for<T>(ws.state().simd);
   result.scans_ran = scans.level;
   graph_detail::builder<T>(ws, params, pools, result, scans).run();
   return result.truncated ? status::truncated : status::ok;

@@ -76,7 +76,8 @@ struct scan_variant_slot {
 template <>
 struct scan_variant_slot<false> {};
 
-struct touched_set;  // segments.cpp
+struct touched_set;      // segments.cpp
+struct fragment_window;  // graph.cpp
 
 template <typename T>
 class builder : private scan_variant_slot<scan_has_variants> {
@@ -519,6 +520,7 @@ class builder : private scan_variant_slot<scan_has_variants> {
   uint32_t component_root(uint32_t v);
   void drop_fragments();
   bool reaches_longer_component(uint32_t p);
+  bool mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius);
   void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);
