@@ -71,7 +71,7 @@ void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 // stack of the module on the targets, tests/rules).
 template <bool held>
 struct scan_variant_slot {
-  block_scan_fn chunk_hits_ = nullptr;  // scans/variants.h; nullptr: the plain specification
+  chunk_scan_fn chunk_hits_ = nullptr;  // scans/variants.h; nullptr: the plain specification
 };
 template <>
 struct scan_variant_slot<false> {};
@@ -84,7 +84,7 @@ class builder : private scan_variant_slot<scan_has_variants> {
  public:
   // `scans`: the variant build_graph looked up for the level the workspace runs at.
   builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res,
-          const detail::variant<block_scan_fn>& scans)
+          const detail::variant<chunk_scan_fn>& scans)
       : ws_(ws), params_(params), pools_(pools), res_(res) {
     for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width() + n8_dx[k];
     if constexpr (scan_has_variants) this->chunk_hits_ = scans.run;
@@ -299,7 +299,7 @@ class builder : private scan_variant_slot<scan_has_variants> {
   // The row's chunks as a variant finds them (scans/variants.h), visited in order, up to where it
   // leaves the row to the plain specification; returns that column.
   template <typename Visit>
-  static int32_t scan_chunks(block_scan_fn chunk_hits, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
+  static int32_t scan_chunks(chunk_scan_fn chunk_hits, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
                              uint8_t bits, Visit& visit) {
     uint32_t hits[scan_chunk_cells / 32];
     for (;;) {

@@ -11,10 +11,11 @@
 // other bits of the words it covered are 0). The builder's scan (internal.h) then visits the set
 // bits in order, so the variant runs over the empty cells, most of a box, with one call per chunk,
 // and the visits stay inline in the scan. A chunk's bits are found before its cells are visited,
-// and that gives the plain specification's result too: no visit gives a cell of its row a bit
-// that would make the cell selected (every pass selects edge pixels, `edge` is among the bits it
-// scans for, and the bits the visits set go to edge pixels or, step 9's zones, to cells no pass
-// selects).
+// and that gives the plain specification's result too: no visit gives a later cell of its row a
+// bit that would make the pass select or clear it. Steps 6 and 9 set bits on edge pixels only,
+// which carry `edge`, one of the bits those passes scan for (step 9's zones also go to other
+// cells, which no pass selects); step 7 sets graph_vertex, which its pass neither clears nor needs
+// (it selects edge and graph_keep); step 8's collection and the final clear set none.
 // int8 cells (3 bytes) have no variant: their scans run the plain specification at every level.
 #include <stddef.h>
 #include <stdint.h>
@@ -28,14 +29,14 @@ namespace graph_detail {
 // Cells per chunk: a 64-byte array of hit bits in the scan's frame (hosts only: the targets have
 // no variant), one call per 512 cells.
 constexpr int32_t scan_chunk_cells = 512;
-using block_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits,
+using chunk_scan_fn = int32_t (*)(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits,
                                   uint32_t* hits);
 
 // In scans/sse2.cpp: eight cells per 16-byte compare (SSE2, the x86-64 baseline).
 int32_t sse2_chunk_hits(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, uint32_t* hits);
 
 // run = nullptr: the plain specification, inline in the scan.
-inline constexpr detail::variant<block_scan_fn> scan_variants[] = {
+inline constexpr detail::variant<chunk_scan_fn> scan_variants[] = {
 #if TOPOGRID_VARIANT_SSE2
     {simd_level::sse2, sse2_chunk_hits},
 #endif
@@ -48,8 +49,8 @@ constexpr bool scan_has_variants = sizeof(scan_variants) / sizeof(scan_variants[
 
 // The variant the scans of a workspace of T run at `level`.
 template <typename T>
-const detail::variant<block_scan_fn>& scan_variant_for(simd_level level) {
-  static constexpr detail::variant<block_scan_fn> plain_only[] = {{simd_level::plain, nullptr}};
+const detail::variant<chunk_scan_fn>& scan_variant_for(simd_level level) {
+  static constexpr detail::variant<chunk_scan_fn> plain_only[] = {{simd_level::plain, nullptr}};
   if constexpr (sizeof(T) == 2) {
     return detail::variant_for(scan_variants, level);
   } else {
