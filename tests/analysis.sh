@@ -16,7 +16,7 @@ if [[ ! -f $build/compile_commands.json ]]; then
   cmake -S "$root" -B "$build" -DCMAKE_BUILD_TYPE=Debug -DCMAKE_EXPORT_COMPILE_COMMANDS=ON >"$build.configure.log" 2>&1 ||
     { tail -n 20 "$build.configure.log"; exit 1; }
 fi
-mapfile -t sources < <(ls core/skeleton/src/*.cpp core/graph/src/*.cpp 2>/dev/null)
+mapfile -t sources < <(ls core/skeleton/src/*.cpp core/graph/src/*.cpp core/graph/src/scans/*.cpp 2>/dev/null)
 failed=0
 
 echo "=== cppcheck $(cppcheck --version | cut -d' ' -f2) on ${#sources[@]} files"

@@ -28,7 +28,7 @@ flags=(-std=c++17 -g -O1 -fsanitize=fuzzer,address,undefined -fno-sanitize-recov
        -fno-omit-frame-pointer -DTOPOGRID_VARIANT_PORTABLE=1 -DTOPOGRID_VARIANT_SSE2=1 -DTOPOGRID_VARIANT_AVX2=0 -DTOPOGRID_VARIANT_ARM_DSP=0
        -I"$root/core/skeleton/include" -I"$root/core/skeleton/internal" -I"$root/core/skeleton/src" -I"$root/core/graph/include")
 core_src=($(find "$root/core/skeleton/src" -name "*.cpp" ! -name "*_avx2.cpp" | sort))
-graph_src=("$root"/core/graph/src/*.cpp)
+graph_src=($(find "$root/core/graph/src" -name "*.cpp" | sort))  # scans/ holds the variant files
 host_src=("$root"/port/host/src/{file_bytes,numbers,atomic_file,pgm,png,occupancy,map_files,big_buffer}.cpp)
 
 build() {
