@@ -6,9 +6,13 @@ add_executable(variant_tests
   main.cpp
   test_wavefront_variants.cpp
   test_vedm_variants.cpp
-  test_edge_variants.cpp)
-target_include_directories(variant_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+  test_edge_variants.cpp
+  test_graph_variants.cpp)
+# ../graph: the graph tests' fixture (built_graph), shared rather than written again.
+target_include_directories(variant_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR} ${CMAKE_CURRENT_SOURCE_DIR}/../support
+                           ${CMAKE_CURRENT_SOURCE_DIR}/../graph)
 target_compile_definitions(variant_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
   ${topogrid_variant_definitions})
-target_link_libraries(variant_tests PRIVATE topogrid_core topogrid_core_internal topogrid_host PkgConfig::CPPUTEST)
+target_link_libraries(variant_tests PRIVATE topogrid_graph topogrid_core topogrid_core_internal topogrid_host
+                      PkgConfig::CPPUTEST)
 add_test(NAME variant_tests COMMAND variant_tests -v)

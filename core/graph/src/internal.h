@@ -10,21 +10,11 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "cluster_work.h"
 #include "topogrid/graph.h"
 
-// x86-64 hosts skip the cells without the bits a scan looks for eight at a time in int16 mode with
-// SSE2, their baseline (sse2_scan_row); -DTOPOGRID_GRAPH_SSE2=0 selects the plain loop, which
-// every other target and mode uses.
-#if !defined(TOPOGRID_GRAPH_SSE2)
-#if defined(__SSE2__)
-#define TOPOGRID_GRAPH_SSE2 1
-#else
-#define TOPOGRID_GRAPH_SSE2 0
-#endif
-#endif
-#if TOPOGRID_GRAPH_SSE2
-#include <emmintrin.h>
-#endif
+#include "scans/plain.h"
+#include "scans/variants.h"
 
 namespace topogrid {
 namespace graph_detail {
@@ -76,56 +66,29 @@ inline uint32_t isqrt64(uint64_t v) {
 // Sorts work entries by key (heapsort: no recursion, no extra storage). In clusters.cpp.
 void sort_by_key(graph_vertex_pixel* a, uint32_t n);
 
-#if TOPOGRID_GRAPH_SSE2
-// The cells (bit k: cell k of eight) whose bytes of sse2_scan_row's or-ed vector are nonzero, for
-// v = those even bytes folded into 8 bits: bit j of v is byte j for even j, byte 7 + j for odd j.
-struct sse2_scan_table {
-  uint8_t cells[256];
-  constexpr sse2_scan_table() : cells() {
-    constexpr uint8_t cell_at_even[8] = {2, 5, 0, 3, 6, 1, 4, 7};  // byte 2i holds cell cell_at_even[i]
-    for (uint32_t v = 0; v < 256; ++v) {
-      uint32_t m = 0;
-      for (uint32_t j = 0; j < 8; ++j)
-        if ((v >> j) & 1u) m |= 1u << cell_at_even[(j % 2u == 0u ? j : 7u + j) / 2u];
-      cells[v] = static_cast<uint8_t>(m);
-    }
-  }
+// The scans' variant, held by the builder only when the build has one besides the plain
+// specification (an empty base otherwise: the builder lives in build_graph's frame, the deepest
+// stack of the module on the targets, tests/rules).
+template <bool held>
+struct scan_variant_slot {
+  chunk_scan_fn chunk_hits_ = nullptr;  // scans/variants.h; nullptr: the plain specification
 };
-inline constexpr sse2_scan_table sse2_scan_cells{};
+template <>
+struct scan_variant_slot<false> {};
 
-// From column x of an int16 row on, eight cells at a time while eight remain up to x1: calls
-// visit(column) in order for the cells whose flags have one of `bits` (in their low byte), and
-// returns the first column left. Cell k of 48 bytes keeps its flags' low byte at byte 6k + 4:
-// bytes 4 and 10 of the first 16, 0, 6 and 12 of the next, 2, 8 and 14 of the last, so the three
-// masked there and or-ed hold the eight at distinct even bytes.
-template <typename Visit>
-inline int32_t sse2_scan_row(const cell<int16_t>* row, int32_t x, int32_t x1, uint8_t bits, Visit visit) {
-  static_assert(sizeof(cell<int16_t>) == 6 && offsetof(cell<int16_t>, flags) == 4, "int16 cell layout");
-  const char b = static_cast<char>(bits);
-  const __m128i m0 = _mm_setr_epi8(0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0);
-  const __m128i m1 = _mm_setr_epi8(b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0);
-  const __m128i m2 = _mm_setr_epi8(0, 0, b, 0, 0, 0, 0, 0, b, 0, 0, 0, 0, 0, b, 0);
-  const __m128i zero = _mm_setzero_si128();
-  for (; x + 7 <= x1; x += 8) {
-    const __m128i* p = reinterpret_cast<const __m128i*>(row + x);
-    const __m128i any = _mm_or_si128(
-        _mm_or_si128(_mm_and_si128(_mm_loadu_si128(p), m0), _mm_and_si128(_mm_loadu_si128(p + 1), m1)),
-        _mm_and_si128(_mm_loadu_si128(p + 2), m2));
-    const uint32_t hits = ~static_cast<uint32_t>(_mm_movemask_epi8(_mm_cmpeq_epi8(any, zero))) & 0x5555u;
-    if (hits == 0) continue;
-    for (uint32_t m = sse2_scan_cells.cells[(hits | hits >> 7) & 0xFFu]; m != 0; m &= m - 1u)
-      visit(x + static_cast<int32_t>(lowest_bits.k[m]));
-  }
-  return x;
-}
-#endif
+struct touched_set;      // segments.cpp
+struct fragment_window;  // graph.cpp
 
 template <typename T>
-class builder {
+class builder : private scan_variant_slot<scan_has_variants> {
  public:
-  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res)
+  // `scans`: the variant build_graph looked up for the level the workspace runs at.
+  builder(workspace<T>& ws, const graph_params& params, const graph_pools& pools, graph_result& res,
+          const detail::variant<chunk_scan_fn>& scans)
       : ws_(ws), params_(params), pools_(pools), res_(res) {
     for (int k = 0; k < 8; ++k) n8_offset_[k] = ptrdiff_t(n8_dy[k]) * ws.width() + n8_dx[k];
+    if constexpr (scan_has_variants) this->chunk_hits_ = scans.run;
+    static_cast<void>(scans);
   }
 
   // Bits 4-7 are cleared as the scans pass (graph_mark is always clear between two runs: the
@@ -317,7 +280,7 @@ class builder {
   template <typename F>
   void scan(const zone_box& box, uint8_t clear, uint8_t mask, uint8_t want, F f) {
     // Every caller selects cells with a bit set (want != 0, inside mask), so a cell with none of
-    // `mask | clear` needs nothing: most cells, skipped four at a time.
+    // `mask | clear` needs nothing: most cells, which the row scans skip (scans/plain.h).
     const flags_t any = static_cast<flags_t>(mask | clear);
     const int32_t x0 = box.x0, x1 = box.x1;
     auto visit = [&](cell<T>& c, int32_t x, int32_t y) {
@@ -326,15 +289,30 @@ class builder {
     for (int32_t y = box.y0; y <= box.y1; ++y) {
       cell<T>* row = &ws_.at(0, y);
       int32_t x = x0;
-#if TOPOGRID_GRAPH_SSE2
-      if constexpr (sizeof(T) == 2)
-        x = sse2_scan_row(row, x, x1, static_cast<uint8_t>(any), [&](int32_t cx) { visit(row[cx], cx, y); });
-#endif
-      for (; x + 3 <= x1; x += 4) {
-        if (!((row[x].flags | row[x + 1].flags | row[x + 2].flags | row[x + 3].flags) & any)) continue;
-        for (int32_t k = 0; k < 4; ++k) visit(row[x + k], x + k, y);
+      if constexpr (scan_has_variants && sizeof(T) == 2) {
+        if (this->chunk_hits_ != nullptr)
+          x = scan_chunks(this->chunk_hits_, row, y, x, x1, static_cast<uint8_t>(any), visit);
       }
-      for (; x <= x1; ++x) visit(row[x], x, y);
+      plain_scan_row(row, y, x, x1, any, visit);
+    }
+  }
+  // The row's chunks as a variant finds them (scans/variants.h), visited in order, up to where it
+  // leaves the row to the plain specification; returns that column.
+  template <typename Visit>
+  static int32_t scan_chunks(chunk_scan_fn chunk_hits, cell<int16_t>* row, int32_t y, int32_t x, int32_t x1,
+                             uint8_t bits, Visit& visit) {
+    uint32_t hits[scan_chunk_cells / 32];
+    for (;;) {
+      const int32_t n = chunk_hits(row, x, x1, bits, hits);
+      if (n == 0) return x;
+      for (int32_t w = 0; 32 * w < n; ++w) {
+        // __builtin_ctz: hosts only (the targets have no variant), one instruction there.
+        for (uint32_t m = hits[w]; m != 0; m &= m - 1u) {
+          const int32_t cx = x + 32 * w + __builtin_ctz(m);
+          visit(row[cx], cx, y);
+        }
+      }
+      x += n;
     }
   }
 
@@ -390,6 +368,9 @@ class builder {
       clear_and_select(v.cells[ptrdiff_t(p.y) * v.width + p.x], bits, 0, 1);  // selects no cell
     });
   }
+
+  // pools.clusters as the module's work elements (cluster_work.h).
+  cluster_work* work() const { return reinterpret_cast<cluster_work*>(pools_.clusters); }
 
   void note_queue(uint32_t n) {
     if (n > res_.queue_used) res_.queue_used = n;
@@ -469,6 +450,11 @@ class builder {
   component fill(int32_t sx, int32_t sy);
   component plane_fill(int32_t sx, int32_t sy);
   void keep_components();
+  void list_edge_pixels();
+  struct plane_marks;
+  struct cell_marks;
+  template <typename Marks>
+  void keep_marked(Marks marks);
 
   // ---- step 7 (vertices.cpp) ----
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
@@ -481,6 +467,11 @@ class builder {
   uint32_t find_key(uint32_t k, uint32_t n) const;
   void mark_zone(int32_t x, int32_t y);
   void cluster_vertices();
+  uint32_t collect_vertex_pixels();
+  void join_close_pixels(uint32_t n);
+  uint32_t number_clusters(uint32_t n);
+  uint32_t place_centres(uint32_t n, uint32_t clusters, bool& shared_key);
+  void unreached_centre_clearances(uint32_t n, uint32_t clusters);
   void sort_lookup(uint32_t n, uint32_t total, bool shared_key);
   // Cluster of a vertex or zone pixel (used by step 9).
   uint32_t cluster_at(int32_t x, int32_t y) const;
@@ -494,6 +485,9 @@ class builder {
   template <typename Visit>
   uint32_t grow(uint32_t sources, Visit visit);
   void extract_edges();
+  void trace_segment(int32_t x, int32_t y);
+  uint32_t fill_segment(int32_t x, int32_t y, touched_set& touched, bool parents_kept);
+  uint32_t pass2_sources(uint32_t a, uint32_t size, uint32_t& first_source);
   template <typename IsEnd, typename Blocked>
   uint32_t loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, uint32_t& far_end);
   bool split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a);
@@ -526,6 +520,7 @@ class builder {
   uint32_t component_root(uint32_t v);
   void drop_fragments();
   bool reaches_longer_component(uint32_t p);
+  bool mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius);
   void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);

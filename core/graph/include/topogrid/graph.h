@@ -21,6 +21,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
+#include "topogrid/simd.h"
 #include "topogrid/status.h"
 #include "topogrid/workspace.h"
 
@@ -65,14 +66,11 @@ struct graph_vertex_pixel {
   uint32_t link;  // union-find parent during clustering, then the cluster id
 };
 
-// Work storage of steps 8 and 10 (one entry per vertex).
+// Work storage of steps 8-10, one element per vertex: room the caller provides. What the bytes
+// hold is private to the module (core/graph/src/cluster_work.h); only the size (32 bytes) and the
+// alignment (8) are public, for the pool sizes.
 struct graph_cluster_work {
-  int64_t sum_x;
-  int64_t sum_y;
-  uint32_t edge0;  // step 10: the first two edges met at this vertex (for merging chains)
-  uint32_t edge1;
-  uint32_t link;  // step 10: union-find parent for counting graph components
-  uint32_t spare;
+  alignas(8) unsigned char room[32];
 };
 
 // Work storage of steps 6 and 9: the flood-fill queue. Step 9 keeps a whole edge segment in
@@ -261,6 +259,10 @@ struct graph_result {
   uint32_t vertex_pixels_used = 0;   // peak use of pools.vertex_pixels
   uint32_t queue_used = 0;           // peak use of pools.queue
   bool truncated = false;            // a pool was full: the graph is valid but incomplete
+  // The variant level the scans of steps 6-10 ran at (topogrid/simd.h): the best the build holds
+  // at or below the level step 3 resolved (workspace_state::simd). Every level gives the same
+  // graph; int8 workspaces run the plain specification at every level.
+  simd_level scans_ran = simd_level::automatic;
 };
 
 // Steps 6-10 on a workspace that went through step 5 (otherwise status::not_ready). Uses the
