@@ -5,9 +5,11 @@ add_library(topogrid_core STATIC
   src/workspace.cpp
   src/filter.cpp
   src/wavefront.cpp
-  src/vedm.cpp
+  src/vedm/vedm.cpp
+  src/vedm/vedm_plain.cpp
   src/edge/edge.cpp
-  src/edge/edge_plain.cpp)
+  src/edge/edge_plain.cpp
+  src/skeleton.cpp)
 add_library(topogrid::core ALIAS topogrid_core)
 target_include_directories(topogrid_core PUBLIC
   $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
@@ -25,19 +27,20 @@ if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_core PRIVATE -ffreestanding)
 endif()
 target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
-# Step 5's variants, each level's file only when the build holds that level.
+# The variant files of each level this build holds (cmake/topogrid_variants.cmake), one per step.
 if(TOPOGRID_VARIANT_PORTABLE)
-  target_sources(topogrid_core PRIVATE src/edge/edge_portable.cpp)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_portable.cpp src/edge/edge_portable.cpp)
 endif()
 if(TOPOGRID_VARIANT_ARM_DSP)
-  target_sources(topogrid_core PRIVATE src/edge/edge_arm_dsp.cpp)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_arm_dsp.cpp src/edge/edge_arm_dsp.cpp)
 endif()
 if(TOPOGRID_VARIANT_SSE2)
-  target_sources(topogrid_core PRIVATE src/edge/edge_sse2.cpp)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_sse2.cpp src/edge/edge_sse2.cpp)
 endif()
 if(TOPOGRID_VARIANT_AVX2)
-  target_sources(topogrid_core PRIVATE src/edge/edge_avx2.cpp)
-  set_source_files_properties(src/edge/edge_avx2.cpp PROPERTIES COMPILE_OPTIONS "${TOPOGRID_AVX2_FLAGS}")
+  set(topogrid_avx2_sources src/vedm/vedm_avx2.cpp src/edge/edge_avx2.cpp)
+  target_sources(topogrid_core PRIVATE ${topogrid_avx2_sources})
+  set_source_files_properties(${topogrid_avx2_sources} PROPERTIES COMPILE_OPTIONS "${TOPOGRID_AVX2_FLAGS}")
 endif()
 if(NOT TOPOGRID_SIMD)
   target_compile_definitions(topogrid_core PRIVATE TOPOGRID_VEDM_SSE2=0 TOPOGRID_USE_ARM_SIMD32=0)

@@ -9,9 +9,15 @@ For every function whose demangled name starts with a ROOT_PREFIX ("topogrid::st
 topogrid::extract_skeleton"), the deepest chain is the frame plus the deepest callee chain.
 Fails (exit 1) when a chain exceeds BOUND bytes, a frame is not static, the graph has a cycle
 (recursion, forbidden in the core), or a call goes to a function that is neither defined in
-the files nor a known runtime routine (an indirect call would hide its depth), except the
-calls through a step's variant table, whose targets DISPATCH names.
+the files nor a known runtime routine.
+
+An indirect call is a step's dispatch (core/skeleton/internal/topogrid/detail/variants.h: a
+table of the variants of one step, each in its own file of the step's folder). It is counted as
+a call to every variant it can reach: every function defined in the caller's folder that no
+function calls directly and that makes no indirect call itself (the table's entries). An
+indirect call elsewhere, or in a folder without such functions, is unknown depth: a failure.
 """
+import os
 import re
 import sys
 
@@ -21,12 +27,6 @@ RUNTIME = {"memset": 16, "memcpy": 16, "memmove": 16, "__aeabi_memset": 16, "__a
            "__aeabi_memclr": 16, "__aeabi_memclr4": 16, "__aeabi_memcpy4": 16, "__aeabi_memset4": 16,
            "__aeabi_uldivmod": 32, "__aeabi_ldivmod": 32, "__aeabi_uidivmod": 8, "__aeabi_idivmod": 8,
            "__aeabi_uidiv": 8, "__aeabi_idiv": 8, "__aeabi_lmul": 8}
-
-# The steps' variant tables (topogrid/detail/variants.h): the one indirect call of a step's
-# entry (name prefix) goes to one of the functions whose names start with the prefixes given.
-# Every variant of both modes counts: the bound holds for whichever the table picks.
-DISPATCH = {"topogrid::status topogrid::edge_test": ["uint32_t topogrid::edge::rows_"]}
-INDIRECT = "__indirect_call"
 
 NODE = re.compile(r'node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
@@ -38,8 +38,9 @@ def symbol(title):
 
 
 def is_local(sym):
-    """Whether a mangled name has internal linkage (anonymous namespace or static), so that
-    functions of the same name in two files are two functions."""
+    """Whether a mangled name has internal linkage (anonymous namespace or static, as each
+    variant file's copy of a shared helper), so that such functions of one name in two files
+    are two functions."""
     if "_GLOBAL__N" in sym or sym.startswith("_ZL"):
         return True
     i = 3 if sym.startswith("_ZN") else len(sym)
@@ -60,7 +61,7 @@ def key_of(title):
 def main():
     bound = int(sys.argv[1])
     roots = sys.argv[2].split(",")
-    frames, names, calls = {}, {}, {}
+    frames, names, calls, folders = {}, {}, {}, {}
     for path in sys.argv[3:]:
         text = open(path).read()
         for title, label in NODE.findall(text):
@@ -70,13 +71,17 @@ def main():
             key = key_of(title)
             frames[key] = (int(m.group(1)), m.group(2))
             names[key] = label.split("\\n")[0]
+            folders[key] = os.path.dirname(title.rsplit(":", 1)[0])
         for src, dst in EDGE.findall(text):
             calls.setdefault(key_of(src), set()).add(key_of(dst))
-    for key in list(calls):
-        prefixes = [t for entry, ts in DISPATCH.items() if names.get(key, "").startswith(entry) for t in ts]
-        if INDIRECT in calls[key] and prefixes:
-            calls[key].discard(INDIRECT)
-            calls[key].update(k for k in frames if any(names[k].startswith(t) for t in prefixes))
+
+    called = {d for targets in calls.values() for d in targets}
+    dispatchers = {s for s, targets in calls.items() if "__indirect_call" in targets}
+    for fn in dispatchers:
+        variants = {k for k in frames if folders[k] == folders.get(fn) and k not in called
+                    and k not in dispatchers}
+        if variants:
+            calls[fn] = (calls[fn] - {"__indirect_call"}) | variants
 
     problems = []
     for key, (size, kind) in frames.items():

@@ -9,6 +9,7 @@
 #include <vector>
 
 #include "drawn_grid.h"
+#include "levels.h"
 #include "pgm_fixture.h"
 #include "status_equal.h"
 #include "topogrid/detail/workspace_access.h"
@@ -18,24 +19,16 @@ using namespace topogrid_test;
 
 namespace {
 
-// Every level this build and this CPU run, the specification first.
-std::vector<simd_level> edge_levels() {
-  std::vector<simd_level> levels;
-  for (uint8_t l = static_cast<uint8_t>(simd_level::plain); l < simd_level_count; ++l) {
-    if (simd_available(static_cast<simd_level>(l))) levels.push_back(static_cast<simd_level>(l));
-  }
-  return levels;
-}
-
-// The variant step 5 has for a level: SSE2 and AVX2 exist for int16 only, so int8 mode falls
-// back to the best level below them.
+// The levels at which step 5 has a variant of its own in mode T (core/skeleton/src/edge/edge.cpp):
+// SSE2 and AVX2 exist for int16 only.
 template <typename T>
-simd_level edge_variant_for(simd_level level) {
-  const bool x86_level = level == simd_level::sse2 || level == simd_level::avx2;
-  if (sizeof(T) == 1 && x86_level) {
-    return simd_available(simd_level::portable) ? simd_level::portable : simd_level::plain;
-  }
-  return level;
+std::vector<simd_level> edge_levels() {
+  std::vector<simd_level> has = {simd_level::plain};
+  if (TOPOGRID_VARIANT_PORTABLE) has.push_back(simd_level::portable);
+  if (TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::arm_dsp);
+  if (sizeof(T) == 2 && TOPOGRID_VARIANT_SSE2) has.push_back(simd_level::sse2);
+  if (sizeof(T) == 2 && TOPOGRID_VARIANT_AVX2) has.push_back(simd_level::avx2);
+  return has;
 }
 
 // D and L (half pixels) of one run of step 5.
@@ -81,7 +74,7 @@ void check_edge_levels(const step4_result<T>& base, int32_t width, int32_t heigh
                        size_t run_count, const std::string& what) {
   owned_workspace<T> spec(width, height);
   owned_workspace<T> other(width, height);
-  for (const simd_level level : edge_levels()) {
+  for (const simd_level level : available_levels()) {
     restore(base, spec, simd_level::plain);
     restore(base, other, level);
     for (size_t r = 0; r < run_count; ++r) {
@@ -94,7 +87,7 @@ void check_edge_levels(const step4_result<T>& base, int32_t width, int32_t heigh
                                 std::to_string(p.robot_radius_half_px) + " half px, L " +
                                 std::to_string(p.egvg_distance_half_px) + " half px";
       CHECK_TEXT(spec.ws.state().ran[2] == simd_level::plain, where.c_str());
-      CHECK_TEXT(other.ws.state().ran[2] == edge_variant_for<T>(level), where.c_str());
+      CHECK_TEXT(other.ws.state().ran[2] == expected_variant(level, edge_levels<T>()), where.c_str());
       const std::string difference = first_difference(spec, other);
       CHECK_TEXT(difference.empty(), (where + ": " + difference).c_str());
       UNSIGNED_LONGS_EQUAL_TEXT(spec.ws.edges(), other.ws.edges(), where.c_str());
@@ -121,7 +114,8 @@ void check_grid(const drawn_grid& g, const skeleton_params& p, const edge_run* r
                 const std::string& what) {
   step4_result<T> base;
   if (!run_steps_3_4<T>(g, p, base)) return;
-  check_edge_levels<T>(base, g.width, g.height, runs, run_count, what + (sizeof(T) == 1 ? ", int8" : ", int16"));
+  check_edge_levels<T>(base, g.width, g.height, runs, run_count,
+                       what + (sizeof(T) == 1 ? ", int8" : ", int16"));
 }
 
 uint32_t pick(lcg& rng, const uint32_t* values, size_t count) {
@@ -169,7 +163,8 @@ TEST(EdgeVariants, EveryLevelGivesTheSpecificationsEdgesOnRandomGrids) {
     g.at(ox, oy) = kFree;
     skeleton_params p = params_at(ox, oy, between(rng, 1, 320), 10);
     p.all_occupied = (rng.next() & 0x300u) == 0;  // step 3' in a quarter of the cases
-    const edge_run runs[] = {{pick(rng, kRadii, 7), pick(rng, kEgvg, 7)}, {pick(rng, kRadii, 7), pick(rng, kEgvg, 7)}};
+    const edge_run runs[] = {{pick(rng, kRadii, 7), pick(rng, kEgvg, 7)},
+                             {pick(rng, kRadii, 7), pick(rng, kEgvg, 7)}};
     const std::string what = "random grid " + std::to_string(n) + " (" + std::to_string(width) + " x " +
                              std::to_string(height) + (p.all_occupied ? ", step 3'" : "") + ")";
     check_grid<int16_t>(g, p, runs, 2, what);
@@ -202,7 +197,7 @@ TEST(EdgeVariants, TheLevelAskedForIsTheOneThatRan) {
   lcg rng{7u};
   g.scatter(rng, 20);
   g.at(45, 35) = kFree;
-  for (const simd_level level : edge_levels()) {
+  for (const simd_level level : available_levels()) {
     skeleton_params p = params_at(45, 35, 200, 10);
     p.simd = level;
     owned_workspace<int16_t> w16(g.width, g.height);
@@ -211,7 +206,8 @@ TEST(EdgeVariants, TheLevelAskedForIsTheOneThatRan) {
     p.range_px = 40;
     owned_workspace<int8_t> w8(g.width, g.height);
     STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, w8.ws));
-    CHECK_TEXT(w8.ws.state().ran[2] == edge_variant_for<int8_t>(level), simd_level_name(level));
+    CHECK_TEXT(w8.ws.state().ran[2] == expected_variant(level, edge_levels<int8_t>()),
+               simd_level_name(level));
   }
 }
 

@@ -61,24 +61,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   return status::ok;
 }
 
-template <typename T, typename V>
-status extract_skeleton(const grid_view<V>& grid, const skeleton_params& params, workspace<T>& ws) {
-  status s = wavefront(grid, params, ws);
-  if (s != status::ok) return s;
-  s = vector_distance_map(ws);
-  if (s != status::ok) return s;
-  return edge_test(ws, params);
-}
-
 template status edge_test<int16_t>(workspace<int16_t>&, const skeleton_params&);
 template status edge_test<int8_t>(workspace<int8_t>&, const skeleton_params&);
-template status extract_skeleton<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
-                                                  workspace<int16_t>&);
-template status extract_skeleton<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
-                                                   workspace<int16_t>&);
-template status extract_skeleton<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
-                                                 workspace<int8_t>&);
-template status extract_skeleton<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
-                                                  workspace<int8_t>&);
 
 }  // namespace topogrid
