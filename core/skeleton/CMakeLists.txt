@@ -29,7 +29,10 @@ endif()
 target_compile_definitions(topogrid_core PRIVATE ${topogrid_variant_definitions})
 # The variant files of each level this build holds (cmake/topogrid_variants.cmake), one per step.
 if(TOPOGRID_VARIANT_PORTABLE)
-  target_sources(topogrid_core PRIVATE src/vedm/vedm_portable.cpp src/edge/edge_portable.cpp)
+  target_sources(topogrid_core PRIVATE src/vedm/vedm_portable.cpp)
+endif()
+if(TOPOGRID_VARIANT_PORTABLE AND NOT TOPOGRID_VARIANT_ARM_DSP)  # the DSP one serves both modes
+  target_sources(topogrid_core PRIVATE src/edge/edge_portable.cpp)
 endif()
 if(TOPOGRID_VARIANT_ARM_DSP)
   target_sources(topogrid_core PRIVATE src/vedm/vedm_arm_dsp.cpp src/edge/edge_arm_dsp.cpp)

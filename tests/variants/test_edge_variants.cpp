@@ -20,11 +20,11 @@ using namespace topogrid_test;
 namespace {
 
 // The levels at which step 5 has a variant of its own in mode T (core/skeleton/src/edge/edge.cpp):
-// SSE2 and AVX2 exist for int16 only.
+// SSE2 and AVX2 exist for int16 only, the portable one where the DSP one does not.
 template <typename T>
 std::vector<simd_level> edge_levels() {
   std::vector<simd_level> has = {simd_level::plain};
-  if (TOPOGRID_VARIANT_PORTABLE) has.push_back(simd_level::portable);
+  if (TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::portable);
   if (TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::arm_dsp);
   if (sizeof(T) == 2 && TOPOGRID_VARIANT_SSE2) has.push_back(simd_level::sse2);
   if (sizeof(T) == 2 && TOPOGRID_VARIANT_AVX2) has.push_back(simd_level::avx2);

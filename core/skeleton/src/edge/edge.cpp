@@ -20,7 +20,9 @@ const detail::variant<edge::rows_fn<int16_t>> rows_int16[] = {
 #if TOPOGRID_VARIANT_ARM_DSP
     {simd_level::arm_dsp, edge::rows_arm_dsp<int16_t>},
 #endif
-#if TOPOGRID_VARIANT_PORTABLE
+#if TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP
+    // (a target with the DSP variant runs it always, in both modes: the portable one would only
+    // take flash)
     {simd_level::portable, edge::rows_portable<int16_t>},
 #endif
     {simd_level::plain, edge::rows_plain<int16_t>}};
@@ -29,7 +31,7 @@ const detail::variant<edge::rows_fn<int8_t>> rows_int8[] = {
 #if TOPOGRID_VARIANT_ARM_DSP
     {simd_level::arm_dsp, edge::rows_arm_dsp<int8_t>},
 #endif
-#if TOPOGRID_VARIANT_PORTABLE
+#if TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP
     {simd_level::portable, edge::rows_portable<int8_t>},
 #endif
     {simd_level::plain, edge::rows_plain<int8_t>}};
