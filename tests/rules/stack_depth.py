@@ -28,13 +28,6 @@ RUNTIME = {"memset": 16, "memcpy": 16, "memmove": 16, "__aeabi_memset": 16, "__a
            "__aeabi_uldivmod": 32, "__aeabi_ldivmod": 32, "__aeabi_uidivmod": 8, "__aeabi_idivmod": 8,
            "__aeabi_uidiv": 8, "__aeabi_idiv": 8, "__aeabi_lmul": 8}
 
-# The steps' variant tables (topogrid/detail/variants.h) whose targets are named here: the one
-# indirect call of a step's entry (name prefix) goes to one of the functions whose names start
-# with the prefixes given. Every variant of both modes counts: the bound holds for whichever the
-# table picks. A step not named here follows the folder rule of the docstring.
-DISPATCH = {"topogrid::status topogrid::edge_test": ["uint32_t topogrid::edge::rows_"]}
-INDIRECT = "__indirect_call"
-
 NODE = re.compile(r'node: \{ title: "([^"]*)" label: "([^"]*)"')
 EDGE = re.compile(r'edge: \{ sourcename: "([^"]*)" targetname: "([^"]*)"')
 FRAME = re.compile(r"\\n(\d+) bytes \(([a-z,]+)\)")
@@ -45,8 +38,9 @@ def symbol(title):
 
 
 def is_local(sym):
-    """Whether a mangled name has internal linkage (anonymous namespace or static), so that
-    functions of the same name in two files are two functions."""
+    """Whether a mangled name has internal linkage (anonymous namespace or static, as each
+    variant file's copy of a shared helper), so that such functions of one name in two files
+    are two functions."""
     if "_GLOBAL__N" in sym or sym.startswith("_ZL"):
         return True
     i = 3 if sym.startswith("_ZN") else len(sym)
@@ -80,11 +74,6 @@ def main():
             folders[key] = os.path.dirname(title.rsplit(":", 1)[0])
         for src, dst in EDGE.findall(text):
             calls.setdefault(key_of(src), set()).add(key_of(dst))
-    for key in list(calls):
-        prefixes = [t for entry, ts in DISPATCH.items() if names.get(key, "").startswith(entry) for t in ts]
-        if INDIRECT in calls[key] and prefixes:
-            calls[key].discard(INDIRECT)
-            calls[key].update(k for k in frames if any(names[k].startswith(t) for t in prefixes))
 
     called = {d for targets in calls.values() for d in targets}
     dispatchers = {s for s, targets in calls.items() if "__indirect_call" in targets}

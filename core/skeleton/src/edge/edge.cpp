@@ -20,7 +20,9 @@ const detail::variant<edge::rows_fn<int16_t>> rows_int16[] = {
 #if TOPOGRID_VARIANT_ARM_DSP
     {simd_level::arm_dsp, edge::rows_arm_dsp<int16_t>},
 #endif
-#if TOPOGRID_VARIANT_PORTABLE
+#if TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP
+    // (a target with the DSP variant runs it always, in both modes: the portable one would only
+    // take flash)
     {simd_level::portable, edge::rows_portable<int16_t>},
 #endif
     {simd_level::plain, edge::rows_plain<int16_t>}};
@@ -29,7 +31,7 @@ const detail::variant<edge::rows_fn<int8_t>> rows_int8[] = {
 #if TOPOGRID_VARIANT_ARM_DSP
     {simd_level::arm_dsp, edge::rows_arm_dsp<int8_t>},
 #endif
-#if TOPOGRID_VARIANT_PORTABLE
+#if TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP
     {simd_level::portable, edge::rows_portable<int8_t>},
 #endif
     {simd_level::plain, edge::rows_plain<int8_t>}};
@@ -61,24 +63,7 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
   return status::ok;
 }
 
-template <typename T, typename V>
-status extract_skeleton(const grid_view<V>& grid, const skeleton_params& params, workspace<T>& ws) {
-  status s = wavefront(grid, params, ws);
-  if (s != status::ok) return s;
-  s = vector_distance_map(ws);
-  if (s != status::ok) return s;
-  return edge_test(ws, params);
-}
-
 template status edge_test<int16_t>(workspace<int16_t>&, const skeleton_params&);
 template status edge_test<int8_t>(workspace<int8_t>&, const skeleton_params&);
-template status extract_skeleton<int16_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
-                                                  workspace<int16_t>&);
-template status extract_skeleton<int16_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
-                                                   workspace<int16_t>&);
-template status extract_skeleton<int8_t, int8_t>(const grid_view<int8_t>&, const skeleton_params&,
-                                                 workspace<int8_t>&);
-template status extract_skeleton<int8_t, int16_t>(const grid_view<int16_t>&, const skeleton_params&,
-                                                  workspace<int8_t>&);
 
 }  // namespace topogrid
