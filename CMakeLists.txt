@@ -1,5 +1,5 @@
 cmake_minimum_required(VERSION 3.20)
-project(topogrid VERSION 0.2.0 LANGUAGES C CXX)
+project(topogrid VERSION 0.3.0 LANGUAGES C CXX)
 
 # topogrid: occupancy grid -> vector distance map -> skeleton -> graph.
 # The same tree builds the host tools and tests (preset `host`, `host-debug`) and the

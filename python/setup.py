@@ -5,6 +5,7 @@ CMakeLists.txt as the command line rather than by a second list of sources here.
 """
 
 import os
+import re
 import shutil
 import subprocess
 import sys
@@ -13,6 +14,16 @@ from setuptools import Extension, setup
 from setuptools.command.build_ext import build_ext
 
 ROOT = os.path.dirname(os.path.dirname(os.path.abspath(__file__)))
+
+
+def project_version() -> str:
+    """project(topogrid VERSION X.Y.Z ...) of the top CMakeLists.txt: the one source of the version."""
+    with open(os.path.join(ROOT, "CMakeLists.txt"), encoding="utf-8") as f:
+        found = re.search(r"project\(\s*topogrid\s+VERSION\s+([0-9]+\.[0-9]+\.[0-9]+)", f.read())
+    if not found:
+        raise RuntimeError("no project(topogrid VERSION X.Y.Z) in " + os.path.join(ROOT, "CMakeLists.txt"))
+    return found.group(1)
+
 
 
 class CMakeBuild(build_ext):
@@ -39,4 +50,8 @@ class CMakeBuild(build_ext):
         shutil.copyfile(built, target)
 
 
-setup(ext_modules=[Extension("topogrid._core", sources=[])], cmdclass={"build_ext": CMakeBuild})
+setup(
+    version=project_version(),
+    ext_modules=[Extension("topogrid._core", sources=[])],
+    cmdclass={"build_ext": CMakeBuild},
+)

@@ -21,16 +21,23 @@ target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)
 
 # The command: steps 1-5 from the core, 6-10 from the graph module (core/graph).
 add_library(topogrid_cli STATIC
+  src/settings.cpp
   src/cli_options.cpp
   src/pipeline.cpp
+  src/default_origin.cpp
+  src/workspace_ahead.cpp
+  src/graph_pools.cpp
+  src/memory_budget.cpp
   src/graph_json.cpp
   src/run_notes.cpp
   src/graph_formats.cpp
   src/pictures.cpp)
-find_package(Threads REQUIRED)  # pipeline.h's workspace_ahead
+find_package(Threads REQUIRED)  # workspace_ahead.h
 target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph Threads::Threads
   PRIVATE CLI11::CLI11 PkgConfig::CAIRO topogrid_core_internal)
-target_compile_definitions(topogrid_cli PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
+# The version from project(VERSION), the one source of it (cmake/version.h.in).
+configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/topogrid/version.h @ONLY)
+target_include_directories(topogrid_cli PUBLIC ${PROJECT_BINARY_DIR}/generated)
 target_compile_options(topogrid_cli PRIVATE -Wall -Wextra -Wshadow -Werror)
 
 add_executable(topogrid src/main.cpp)

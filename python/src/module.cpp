@@ -1,7 +1,9 @@
 // topogrid._core: the host port's map readers, pipeline and JSON writer (port/host) for the
-// Python package. The package's Python layer (python/topogrid/__init__.py) turns arguments into
-// the command line's options and the results into numpy arrays; this file only crosses the
-// language boundary, so that a run from Python is the command line's run (docs/python.md).
+// Python package. The package's Python layer (python/topogrid/__init__.py) checks the types of
+// its arguments and turns the results into numpy arrays; this file fills the host's run
+// settings (settings.h) from the arguments, as the command line's parser fills them from argv,
+// and runs the same pipeline, so that a run from Python is the command line's run
+// (docs/python.md).
 #include <pybind11/numpy.h>
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -38,7 +40,6 @@ struct run_state {
   cli_options options;
   pipeline_output out;
   uintptr_t grid_address = 0;  // the first cell the pipeline read (zero-copy check)
-  bool int8_mode = false;
   // When the pipeline started and ended (steady clock, ns): two threads' runs overlap in time
   // only if the GIL was released meanwhile (python/tests/test_gil.py).
   int64_t started_ns = 0, finished_ns = 0;
@@ -96,18 +97,85 @@ py::array_t<int8_t> grey_to_occupancy(py::array_t<uint8_t, py::array::c_style> g
   return out;
 }
 
-// Runs the pipeline with the GIL released. Returns (run, "ok", "") or (None, status, message).
-py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>> grid,
-              const std::vector<std::string>& args, bool int8_mode) {
-  const result<cli_options> parsed = parse_cli(args);
-  if (!parsed.ok()) return py::make_tuple(py::none(), "bad_argument", parsed.error);
+// A refused argument: (None, status, field, message), the setting named by its keyword.
+py::tuple refused(topogrid::status status, setting field, const std::string& message) {
+  return py::make_tuple(py::none(), topogrid::status_name(status),
+                        field == setting::none ? py::object(py::none()) : py::object(py::str(setting_name(field))),
+                        message);
+}
+
+// The extract() arguments the binding receives, already of the right Python types.
+struct run_arguments {
+  double robot_radius = 0;
+  bool px = false;
+  std::optional<std::pair<double, double>> origin, origin_world;
+  std::optional<double> range, egvg;
+  bool all_occupied = false;
+  std::optional<std::string> unknown, keep, leaves, simd;
+  int median = 0, smooth = 0;
+  std::optional<bool> merge;
+  std::string workspace = "int16";
+};
+
+// Fills the settings; "" or the refusal's message (with the field in `field`).
+std::string fill_settings(const run_arguments& a, run_settings& s, setting& field, std::string& note) {
+  s.robot_radius = a.robot_radius;
+  s.lengths_in_px = a.px;
+  if (a.origin) s.origin_px = point2{a.origin->first, a.origin->second};
+  if (a.origin_world) s.origin_world = point2{a.origin_world->first, a.origin_world->second};
+  s.range = a.range;
+  s.egvg = a.egvg;
+  s.all_occupied = a.all_occupied;
+  s.median = a.median;
+  s.smooth = a.smooth;
+  s.merge = a.merge;
+  std::string expected;
+  auto bad_choice = [&](setting f, const std::string& text) {
+    field = f;
+    return std::string(setting_name(f)) + "='" + text + "': expected " + expected;
+  };
+  if (a.unknown) {
+    topogrid::unknown_policy u = topogrid::unknown_policy::free;
+    if (!unknown_policy_from(*a.unknown, u, expected)) return bad_choice(setting::unknown, *a.unknown);
+    s.unknown = u;
+  }
+  if (a.keep && !keep_mode_from(*a.keep, s.keep, expected)) return bad_choice(setting::keep, *a.keep);
+  if (a.leaves && !leaf_rule_from(*a.leaves, s.leaves, expected)) return bad_choice(setting::leaves, *a.leaves);
+  if (a.workspace == "int8") {
+    s.workspace = workspace_mode::int8;
+  } else if (a.workspace != "int16") {
+    expected = "int16 or int8";
+    return bad_choice(setting::workspace, a.workspace);
+  }
+  if (a.simd) {
+    if (!simd_level_from(*a.simd, s.simd, expected)) return bad_choice(setting::simd, *a.simd);
+  } else {
+    // As the command line: without simd=, TOPOGRID_SIMD (or the deprecated variable) may ask.
+    std::string error;
+    s.simd = simd_from_environment(note, error);
+    if (!error.empty()) {
+      field = setting::simd;
+      return error;
+    }
+  }
+  return "";
+}
+
+// Runs the pipeline with the GIL released. Returns (run, "ok", None, note) or
+// (None, status, field, message); field is the refused setting's keyword (None: the map or the run).
+py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>> grid, const std::string& name,
+              const run_arguments& args) {
   auto state = std::make_unique<run_state>();
-  state->options = parsed.value;
+  setting field = setting::none;
+  std::string note;
+  const std::string problem = fill_settings(args, state->options, field, note);
+  if (!problem.empty()) return refused(topogrid::status::bad_argument, field, problem);
+  state->options.map_path = name;
   state->map = map;
-  state->int8_mode = int8_mode;
 
   pipeline_input in;
-  in.mode = int8_mode ? workspace_mode::int8 : workspace_mode::int16;
+  in.name = name;
+  in.style = setting_style::keyword;
   if (grid) {
     if (grid->ndim() != 2 || grid->shape(0) != map->height || grid->shape(1) != map->width)
       throw py::value_error("bad_size: the grid is not the map's shape");
@@ -117,7 +185,7 @@ py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>
   }
   state->grid_address = reinterpret_cast<uintptr_t>(in.cells);
 
-  topogrid::status why = topogrid::status::ok;
+  run_error why;
   result<pipeline_output> r;
   {
     py::gil_scoped_release unlocked;
@@ -127,9 +195,10 @@ py::tuple run(map_ptr map, std::optional<py::array_t<int8_t, py::array::c_style>
     state->finished_ns = steady_ns();
     state->cpu_ns = thread_cpu_ns() - cpu0;
   }
-  if (!r.ok()) return py::make_tuple(py::none(), topogrid::status_name(why), r.error);
+  if (!r.ok()) return refused(why.status, why.field, r.error);
   state->out = std::move(r.value);
-  return py::make_tuple(py::cast(state.release(), py::return_value_policy::take_ownership), "ok", "");
+  return py::make_tuple(py::cast(state.release(), py::return_value_policy::take_ownership), "ok", py::none(),
+                        note);
 }
 
 template <typename T>
@@ -269,7 +338,7 @@ py::dict params(const run_state& s) {
   d["unknown"] = unknown_policy_name(p.binarize.unknown);
   d["leaves"] = leaf_rule_name(s.out.graph_params.leaves);
   d["merge"] = s.out.graph_params.merge_degree2;
-  d["workspace"] = s.int8_mode ? "int8" : "int16";
+  d["workspace"] = s.options.workspace == workspace_mode::int8 ? "int8" : "int16";
   return d;
 }
 
@@ -334,6 +403,15 @@ PYBIND11_MODULE(_core, m) {
       .def_property_readonly("origin_default", [](const run_state& s) { return s.out.origin_was_default; })
       .def_property_readonly("defaults", [](const run_state& s) { return defaulted_settings(s.out); })
       .def_property_readonly("truncated", [](const run_state& s) { return s.out.truncated; })
+      .def_property_readonly("simd",
+                             [](const run_state& s) { return topogrid::simd_level_name(s.out.ws.state().simd); })
+      .def_property_readonly("simd_ran",
+                             [](const run_state& s) {
+                               const topogrid::workspace_state& st = s.out.ws.state();
+                               return std::make_tuple(topogrid::simd_level_name(st.ran[0]),
+                                                      topogrid::simd_level_name(st.ran[1]),
+                                                      topogrid::simd_level_name(st.ran[2]));
+                             })
       .def_property_readonly("grid_address", [](const run_state& s) { return s.grid_address; })
       .def_property_readonly("cpu_ns", [](const run_state& s) { return s.cpu_ns; })
       .def_property_readonly("interval_ns",
@@ -342,7 +420,25 @@ PYBIND11_MODULE(_core, m) {
   m.def("load_map", &load, py::arg("path"));
   m.def("array_map", &array_map);
   m.def("grey_to_occupancy", &grey_to_occupancy, py::arg("grey").noconvert());
-  m.def("run", &run, py::arg("map"), py::arg("grid").noconvert(), py::arg("args"), py::arg("int8"));
+  py::class_<run_arguments>(m, "RunArguments")
+      .def(py::init<>())
+      .def_readwrite("robot_radius", &run_arguments::robot_radius)
+      .def_readwrite("px", &run_arguments::px)
+      .def_readwrite("origin", &run_arguments::origin)
+      .def_readwrite("origin_world", &run_arguments::origin_world)
+      .def_readwrite("range", &run_arguments::range)
+      .def_readwrite("egvg", &run_arguments::egvg)
+      .def_readwrite("all_occupied", &run_arguments::all_occupied)
+      .def_readwrite("unknown", &run_arguments::unknown)
+      .def_readwrite("keep", &run_arguments::keep)
+      .def_readwrite("leaves", &run_arguments::leaves)
+      .def_readwrite("simd", &run_arguments::simd)
+      .def_readwrite("median", &run_arguments::median)
+      .def_readwrite("smooth", &run_arguments::smooth)
+      .def_readwrite("merge", &run_arguments::merge)
+      .def_readwrite("workspace", &run_arguments::workspace);
+  m.def("run", &run, py::arg("map"), py::arg("grid").noconvert(), py::arg("name"), py::arg("args"));
+  m.def("version", [] { return std::string(cli_version()).substr(sizeof "topogrid " - 1); });
   m.attr("NO_VECTOR") = topogrid::coord_traits<int16_t>::none;
   m.attr("FLAG_REACHED") = topogrid::flag::reached;
   m.attr("FLAG_SEED") = topogrid::flag::seed;

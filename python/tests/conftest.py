@@ -56,6 +56,24 @@ def cli(tmp_path):
     return Cli(tmp_path)
 
 
+@pytest.fixture(scope="module")
+def house():
+    import topogrid
+
+    return topogrid.load_map(MAPS / "aws_small_house.yaml")
+
+
+def refusal(call):
+    """The StatusError `call()` raises (a ValueError whose message starts with its status)."""
+    import topogrid
+
+    with pytest.raises(topogrid.StatusError) as e:
+        call()
+    assert isinstance(e.value, ValueError)
+    assert str(e.value).startswith(e.value.status + ": ")
+    return e.value
+
+
 def graph_lists(text: str) -> dict:
     """The "vertices" and "edges" lists of a graph JSON, re-serialised for exact comparison."""
     doc = json.loads(text)

@@ -5,7 +5,7 @@ import numpy as np
 import pytest
 
 import topogrid
-from conftest import MAPS
+from conftest import MAPS, refusal
 
 
 def test_a_missing_file_is_file_not_found(tmp_path):
@@ -44,17 +44,8 @@ def test_a_folder_is_an_os_error(tmp_path):
         topogrid.load_map(tmp_path)
 
 
-@pytest.fixture(scope="module")
-def house():
-    return topogrid.load_map(MAPS / "aws_small_house.yaml")
-
-
 def status_of(call):
-    with pytest.raises(topogrid.StatusError) as e:
-        call()
-    assert isinstance(e.value, ValueError)
-    assert str(e.value).startswith(e.value.status + ": ")
-    return e.value.status
+    return refusal(call).status
 
 
 def test_the_core_statuses_are_named(house):

@@ -8,14 +8,15 @@ The C++ host pipeline of the ``topogrid`` command (port/host) behind a numpy API
     >>> nxg = g.to_networkx()                              # weight = length in metres
 
 A run from Python is the command line's run: the same readers, the same options and defaults
-(the arguments become the command line's options), the same pipeline, and ``Graph.to_json()``
-is the command line's JSON writer. docs/python.md has the worked example and the conventions
+(the arguments fill, by value, the settings struct the command line's parser fills), the same
+pipeline, and ``Graph.to_json()`` is the command line's JSON writer. docs/python.md has the worked example and the conventions
 (pixel coordinates, row 0 at the top, the "no vector" value, how arrays are read).
 """
 
 from __future__ import annotations
 
 import os
+import warnings
 from dataclasses import dataclass
 from typing import TYPE_CHECKING, Any, Literal, Optional, Sequence, Tuple, Union
 
@@ -37,7 +38,7 @@ __all__ = [
     "load_map",
     "vedm",
 ]
-__version__ = "0.1.0"
+__version__: str = _core.version()  # project(VERSION) of the top CMakeLists.txt
 
 #: The value of both components of a vedm() vector where no vector was computed (not reached).
 NO_VECTOR: int = int(_core.NO_VECTOR)
@@ -46,19 +47,24 @@ Workspace = Literal["int16", "int8"]
 Unknown = Literal["free", "occupied"]
 Keep = Literal["nearest", "largest", "all"]
 Leaves = Literal["robot", "paper"]
+Simd = Literal["auto", "plain", "portable", "sse2", "avx2"]
 
 
 class StatusError(ValueError):
     """A bad argument or a run the core refused; ``status`` is the core's status name.
 
     The names are the core's (``bad_size``, ``origin_outside``, ``origin_occupied``,
-    ``bad_robot_radius``, ``bad_range``, ``zone_too_large``, ``bad_argument``, ...); the
-    message is the command line's one-line error.
+    ``bad_robot_radius``, ``bad_range``, ``zone_too_large``, ``bad_argument``, ...); ``field``
+    the argument it is about (or None); the message is the command line's one-line error with
+    the argument named by its keyword.
     """
 
-    def __init__(self, status: str, message: str) -> None:
+    def __init__(self, status: str, message: str, field: Optional[str] = None) -> None:
         super().__init__(f"{status}: {message}")
         self.status = status
+        #: The argument refused (extract()'s keyword, e.g. "robot_radius"), None when the
+        #: problem is the map or the run as a whole.
+        self.field = field
 
 
 class Map:
@@ -270,6 +276,10 @@ class Graph:
         #: as the JSON's "defaults" (README, "Defaults by input kind").
         self.defaults: Tuple[str, ...] = tuple(run.defaults)
         self.truncated: bool = bool(run.truncated)
+        #: The variant level the core ran at ("avx2", "sse2", "portable", "plain", ...; the
+        #: JSON's "simd"), and what each of steps 3, 4 and 5 ran (``simd_ran``).
+        self.simd: str = run.simd
+        self.simd_ran: Tuple[str, str, str] = tuple(run.simd_ran)
         self.status: str = "truncated" if self.truncated else "ok"
         self.counts: dict = run.counts()
         self.params: dict = run.params()
@@ -432,32 +442,37 @@ def _occupancy_cells(grid: Any, copy: Optional[bool]) -> Tuple[np.ndarray, bool]
     )
 
 
-def _number(name: str, value: float) -> str:
-    # repr() of a float is its shortest round-trip text: strtod gives back the very same double.
+def _number(name: str, value: Any) -> float:
     if isinstance(value, bool) or not isinstance(value, (int, float, np.integer, np.floating)):
         raise TypeError(f"{name} must be a number, got {type(value).__name__}")
-    return repr(float(value))
+    return float(value)
 
 
-def _pair(name: str, value: Sequence[float], integers: bool) -> str:
+def _optional_number(name: str, value: Any) -> Optional[float]:
+    return None if value is None else _number(name, value)
+
+
+def _pair(name: str, value: Optional[Sequence[float]]) -> Optional[Tuple[float, float]]:
+    if value is None:
+        return None
     if len(value) != 2:
         raise ValueError(f"bad_argument: {name} is a pair (x, y)")
-    if integers:
-        x, y = value
-        if int(x) != x or int(y) != y:
-            raise StatusError("bad_argument", f"{name}: pixel coordinates must be integers")
-        return f"{int(x)},{int(y)}"
-    return f"{_number(name, value[0])},{_number(name, value[1])}"
+    return (_number(name, value[0]), _number(name, value[1]))
 
 
-def _choice(name: str, value: Optional[str], allowed: Sequence[str]) -> Optional[str]:
-    if value is not None and value not in allowed:
-        raise StatusError("bad_argument", f"{name}={value!r}: expected one of {', '.join(allowed)}")
+def _kernel(name: str, value: Any) -> int:
+    if value is None:
+        return 0
+    k = _number(name, value)
+    if k != int(k):
+        raise StatusError("bad_argument", f"{name}: kernel size must be 3 or 5, got {value!r}", name)
+    return int(k)
+
+
+def _text(name: str, value: Any) -> Optional[str]:
+    if value is not None and not isinstance(value, str):
+        raise TypeError(f"{name} must be a str, got {type(value).__name__}")
     return value
-
-
-# The status of an option the command line refuses before the core sees it.
-_OPTION_STATUS = {"--robot-radius": "bad_robot_radius", "--range": "bad_range"}
 
 
 def extract(
@@ -479,6 +494,7 @@ def extract(
     leaves: Optional[Leaves] = None,
     merge: Optional[bool] = None,
     workspace: Workspace = "int16",
+    simd: Optional[Simd] = None,
     copy: Optional[bool] = None,
 ) -> Graph:
     """Extracts the topological graph of a map or a numpy grid (steps 1-10 of the paper).
@@ -510,15 +526,14 @@ def extract(
         alone gives the paper's graph.
     workspace: "int16" (default) or "int8", the core's workspace width for steps 3-5 (int8 as
         small MCUs run it: the reached zone must fit in 128 x 128 pixels).
+    simd: the variant of the core's hot loops, "auto", "plain", "portable", "sse2" or "avx2"
+        (the command line's --simd; every level gives the same graph). None (default): the
+        TOPOGRID_SIMD environment variable, else "auto" (the best this CPU runs). A level this
+        CPU or build lacks is refused (StatusError, bad_argument). ``Graph.simd`` says which ran.
 
     The GIL is released while the pipeline runs. Raises StatusError (a ValueError) naming
     the core's status for a bad argument or a refused run, TypeError for a wrong type.
     """
-    if workspace not in ("int16", "int8"):
-        raise StatusError("bad_argument", f"workspace={workspace!r}: expected 'int16' or 'int8'")
-    _choice("unknown", unknown, ("free", "occupied"))
-    _choice("keep", keep, ("nearest", "largest", "all"))
-    _choice("leaves", leaves, ("robot", "paper"))
     if merge is not None and not isinstance(merge, bool):
         raise TypeError("merge must be True, False or None")
 
@@ -538,37 +553,30 @@ def extract(
         core_map = _core.array_map(width, height, None if resolution is None else float(resolution), *mo)
         name, res = "<array>", (None if resolution is None else float(resolution))
 
-    args = [name, "--robot-radius", _number("robot_radius", robot_radius)]
-    if px:
-        args.append("--px")
-    if origin is not None:
-        args += ["--origin", _pair("origin", origin, True)]
-    if origin_world is not None:
-        args += ["--origin-world", _pair("origin_world", origin_world, False)]
-    if range is not None:
-        args += ["--range", _number("range", range)]
-    if egvg is not None:
-        args += ["--egvg", _number("egvg", egvg)]
-    if all_occupied:
-        args.append("--all-occupied")
-    if unknown is not None:
-        args += ["--unknown", unknown]
-    if keep is not None:
-        args += ["--keep", keep]
-    if leaves is not None:
-        args += ["--leaves", leaves]
-    if merge is not None:
-        args.append("--merge" if merge else "--no-merge")
-    if median is not None:
-        args += ["--median", _number("median", median)]
-    if smooth is not None:
-        args += ["--smooth", _number("smooth", smooth)]
+    # The settings by value (port/host's settings.h), not as a command line: the binding fills
+    # the same struct the command line's parser fills, and checks the choices against its tables.
+    a = _core.RunArguments()
+    a.robot_radius = _number("robot_radius", robot_radius)
+    a.px = bool(px)
+    a.origin = _pair("origin", origin)
+    a.origin_world = _pair("origin_world", origin_world)
+    a.range = _optional_number("range", range)
+    a.egvg = _optional_number("egvg", egvg)
+    a.all_occupied = bool(all_occupied)
+    a.unknown = _text("unknown", unknown)
+    a.keep = _text("keep", keep)
+    a.leaves = _text("leaves", leaves)
+    a.simd = _text("simd", simd)
+    a.median = _kernel("median", median)
+    a.smooth = _kernel("smooth", smooth)
+    a.merge = merge
+    a.workspace = _text("workspace", workspace)
 
-    run, status, message = _core.run(core_map, cells, args, workspace == "int8")
+    run, status, field, message = _core.run(core_map, cells, name, a)
     if run is None:
-        if status == "bad_argument":
-            status = next((s for o, s in _OPTION_STATUS.items() if message.startswith(o + ":")), status)
-        raise StatusError(status, message)
+        raise StatusError(status, message, field)
+    if message:  # a note about the environment (a deprecated variable)
+        warnings.warn(message, DeprecationWarning, stacklevel=2)
     return Graph(run, res, width, height, grid_or_map)
 
 

@@ -8,7 +8,8 @@ add_executable(host_tests
   test_cli.cpp
   test_end_to_end.cpp
   test_outputs.cpp
-  test_default_origin.cpp)
+  test_default_origin.cpp
+  test_settings.cpp)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR}/port/host/src)  # number_text.h

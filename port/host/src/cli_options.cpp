@@ -10,11 +10,9 @@
 #include <CLI/CLI.hpp>
 #include <memory>
 
+#include "topogrid/version.h"
 #include "topogrid_host/numbers.h"
 
-#ifndef TOPOGRID_VERSION
-#define TOPOGRID_VERSION "unknown"
-#endif
 
 namespace topogrid_host {
 namespace {
@@ -23,39 +21,8 @@ struct usage_error {
   std::string what;
 };
 
-template <typename E>
-struct named {
-  E value;
-  const char* name;
-};
-
-constexpr named<topogrid::unknown_policy> unknown_names[] = {
-    {topogrid::unknown_policy::free, "free"}, {topogrid::unknown_policy::occupied, "occupied"}};
-constexpr named<topogrid::keep_mode> keep_names[] = {{topogrid::keep_mode::nearest, "nearest"},
-                                                     {topogrid::keep_mode::largest, "largest"},
-                                                     {topogrid::keep_mode::all, "all"}};
-constexpr named<topogrid::leaf_rule> leaf_names[] = {{topogrid::leaf_rule::robot, "robot"},
-                                                     {topogrid::leaf_rule::paper, "paper"}};
-
-template <typename E, size_t N>
-const char* name_of(const named<E> (&table)[N], E v) {
-  for (const named<E>& n : table)
-    if (n.value == v) return n.name;
-  return "?";
-}
-
-// Sets `out` from a non-empty `text`, or refuses with the names the option takes.
-template <typename E, size_t N>
-void parse_choice(const char* option, const named<E> (&table)[N], const std::string& text, E& out) {
-  if (text.empty()) return;
-  std::string expected;
-  for (size_t i = 0; i < N; ++i) {
-    if (text == table[i].name) {
-      out = table[i].value;
-      return;
-    }
-    expected += (i == 0 ? "" : i + 1 == N ? " or " : ", ") + std::string(table[i].name);
-  }
+// Refuses a name the choice does not take, with the names it takes.
+void refuse_choice(const char* option, const std::string& expected, const std::string& text) {
   throw usage_error{std::string(option) + ": expected " + expected + ", got '" + text + "'"};
 }
 
@@ -79,16 +46,15 @@ int parse_kernel(const std::string& option, const std::string& text) {
   return static_cast<int>(k);
 }
 
+// A length; negative ones are refused by check_settings (settings.h), with the Python package's.
 double parse_length(const std::string& option, const std::string& text) {
-  const double v = parse_number(option, text);
-  if (v < 0) throw usage_error{option + ": negative length " + text};
-  return v;
+  return parse_number(option, text);
 }
 
 // The option values as the user typed them; converted and checked after the parse.
 struct raw_options {
   std::string robot_radius, range, egvg, origin, origin_world, unknown, median, smooth, keep, leaves,
-      max_memory;
+      max_memory, simd;
   bool merge = false, no_merge = false;
 };
 
@@ -144,7 +110,10 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
   app->add_option("--nodelink", o.nodelink_path, "the graph as networkx node-link JSON")->type_name("FILE");
   app->add_option("--graphml", o.graphml_path, "the graph as GraphML")->type_name("FILE");
   app->add_option("--dump-vedm", o.vedm_path, "the vector field (docs/design.md format)")->type_name("FILE");
-  app->add_flag("--time", o.time, "per-step timings (microseconds) on stderr");
+  app->add_option("--simd", raw.simd,
+                  "variant of the hot loops (default auto: the best this CPU runs, or TOPOGRID_SIMD)")
+      ->type_name("auto|plain|portable|sse2|avx2");
+  app->add_flag("--time", o.time, "per-step timings (microseconds) and the variant level on stderr");
   app->add_option("--max-memory", raw.max_memory,
                   "refuse a run that needs more (bytes, or 800M, 2G; default half the RAM)")
       ->type_name("SIZE");
@@ -155,43 +124,39 @@ void convert(const raw_options& raw, cli_options& o) {
   if (!raw.robot_radius.empty()) o.robot_radius = parse_length("--robot-radius", raw.robot_radius);
   if (!raw.range.empty()) o.range = parse_length("--range", raw.range);
   if (!raw.egvg.empty()) o.egvg = parse_length("--egvg", raw.egvg);
-  if (!raw.origin.empty()) {
-    const point2 p = parse_pair("--origin", raw.origin);
-    if (p.x != floor(p.x) || p.y != floor(p.y))
-      throw usage_error{"--origin: pixel coordinates must be integers"};
-    o.origin_px = p;
-  }
+  if (!raw.origin.empty()) o.origin_px = parse_pair("--origin", raw.origin);
   if (!raw.origin_world.empty()) o.origin_world = parse_pair("--origin-world", raw.origin_world);
+  std::string expected;
   if (!raw.unknown.empty()) {
     topogrid::unknown_policy u = topogrid::unknown_policy::free;
-    parse_choice("--unknown", unknown_names, raw.unknown, u);
+    if (!unknown_policy_from(raw.unknown, u, expected)) refuse_choice("--unknown", expected, raw.unknown);
     o.unknown = u;
   }
   if (!raw.median.empty()) o.median = parse_kernel("--median", raw.median);
   if (!raw.smooth.empty()) o.smooth = parse_kernel("--smooth", raw.smooth);
-  parse_choice("--keep", keep_names, raw.keep, o.keep);
-  parse_choice("--leaves", leaf_names, raw.leaves, o.leaves);
+  if (!raw.keep.empty() && !keep_mode_from(raw.keep, o.keep, expected)) refuse_choice("--keep", expected, raw.keep);
+  if (!raw.leaves.empty() && !leaf_rule_from(raw.leaves, o.leaves, expected))
+    refuse_choice("--leaves", expected, raw.leaves);
   if (!raw.max_memory.empty() &&
       (!parse_memory_size(raw.max_memory, o.max_memory_bytes) || o.max_memory_bytes == 0))
     throw usage_error{"--max-memory: expected a size such as 800M or 2G, got '" + raw.max_memory + "'"};
   if (raw.merge && raw.no_merge) throw usage_error{"--merge and --no-merge exclude each other"};
   if (raw.merge || raw.no_merge) o.merge = raw.merge;
+  if (!raw.simd.empty()) {
+    if (!simd_level_from(raw.simd, o.simd, expected)) refuse_choice("--simd", expected, raw.simd);
+    o.simd_given = true;
+  } else {
+    // The command line wins; without --simd the environment may ask for a level.
+    std::string error;
+    o.simd = simd_from_environment(o.environment_note, error);
+    if (!error.empty()) throw usage_error{error};
+  }
 }
 
 }  // namespace
 
-const char* unknown_policy_name(topogrid::unknown_policy u) {
-  return name_of(unknown_names, u);
-}
-const char* keep_mode_name(topogrid::keep_mode k) {
-  return name_of(keep_names, k);
-}
-const char* leaf_rule_name(topogrid::leaf_rule l) {
-  return name_of(leaf_names, l);
-}
-
 const char* cli_version() {
-  return "topogrid " TOPOGRID_VERSION;
+  return "topogrid " TOPOGRID_VERSION_STRING;
 }
 
 std::string cli_usage() {
@@ -232,10 +197,8 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
     if (o.version) return result<cli_options>::success(o);
     convert(raw, o);
     if (o.map_path.empty()) throw usage_error{"no map given"};
-    if (!o.robot_radius) throw usage_error{"--robot-radius is required"};
-    if (o.origin_px && o.origin_world) throw usage_error{"--origin and --origin-world exclude each other"};
-    if (o.egvg && *o.egvg == 0) throw usage_error{"--egvg: L must be positive"};
-    if (o.range && *o.range == 0) throw usage_error{"--range: r must be positive"};
+    const run_error refused = check_settings(o, setting_style::option);
+    if (!refused.ok()) throw usage_error{refused.message};
   } catch (const usage_error& e) {
     return result<cli_options>::failure(e.what);
   }

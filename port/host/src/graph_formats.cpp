@@ -1,6 +1,7 @@
-// networkx node-link JSON and GraphML (graph_formats.h). The attributes are listed once, as
-// (name, value) records, and each format renders the same list with the same digits
-// (number_text.h), so the two cannot drift apart from each other or from the graph JSON.
+// networkx node-link JSON and GraphML (graph_formats.h). The vertex and edge attributes are
+// graph_attributes.h's, the list every writer reads; here they become (name, value) records,
+// and each format renders the same records with the same digits (number_text.h), so the two
+// cannot drift apart from each other or from the graph JSON.
 #include "topogrid_host/graph_formats.h"
 
 #include <math.h>
@@ -8,8 +9,8 @@
 #include <string>
 #include <vector>
 
+#include "graph_attributes.h"
 #include "number_text.h"
-#include "topogrid_host/units.h"
 
 namespace topogrid_host {
 namespace {
@@ -94,31 +95,30 @@ graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
   g.graph.push_back(real_attr("pixel_offset", 0.5, 1));
   g.graph.push_back(text_attr("status", run.truncated ? "truncated" : "ok"));
 
+  const attr_frame frame = frame_of(map);
+  auto record = [&](const attr_info& info, attr_digits digits, double v) {
+    return digits == attr_digits::integer ? int_attr(info.name, static_cast<long long>(v))
+                                          : real_attr(info.name, v, attr_decimals(digits, frame));
+  };
+  // Nodes and edges carry graph_attributes.h's attributes in its order.
   for (const topogrid::graph_vertex& v : run.vertices) {
-    const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4),
-                 clearance = sqrt(static_cast<double>(v.clearance2));
-    attributes a = {real_attr("x", x, q4_decimals), real_attr("y", y, q4_decimals)};
-    if (world) {
-      const world_point w = map.pixel_to_world(x, y);
-      a.push_back(real_attr("wx", w.x, md));
-      a.push_back(real_attr("wy", w.y, md));
+    attributes a;
+    for (size_t k = 0; k < size_t(vertex_attr::count_); ++k) {
+      const auto which = static_cast<vertex_attr>(k);
+      if (info(which).world_only && !world) continue;
+      a.push_back(record(info(which), info(which).digits, vertex_value(which, v, frame)));
     }
-    a.push_back(real_attr("clearance_px", clearance, root_decimals));
-    if (world) a.push_back(real_attr("clearance_m", clearance * res, md));
-    a.push_back(int_attr("degree", v.degree));
     g.nodes.push_back(a);
   }
+  constexpr edge_attr edge_order[] = {edge_attr::weight,          edge_attr::length_px,       edge_attr::length_m,
+                                      edge_attr::min_clearance_px, edge_attr::min_clearance_m, edge_attr::pixel_count};
   for (size_t i = 0; i < run.edges.size(); ++i) {
     const topogrid::graph_edge& e = run.edges[i];
-    const double length = q4_to_px(e.length_q4), clearance = sqrt(static_cast<double>(e.min_clearance2));
     attributes a = {int_attr("id", static_cast<long long>(i))};
-    // `weight` is what networkx's shortest paths add up by default name: metres on a map.
-    a.push_back(world ? real_attr("weight", length * res, md) : real_attr("weight", length, q4_decimals));
-    a.push_back(real_attr("length_px", length, q4_decimals));
-    if (world) a.push_back(real_attr("length_m", length * res, md));
-    a.push_back(real_attr("min_clearance_px", clearance, root_decimals));
-    if (world) a.push_back(real_attr("min_clearance_m", clearance * res, md));
-    a.push_back(int_attr("pixel_count", e.pixel_count));
+    for (const edge_attr which : edge_order) {
+      if (info(which).world_only && !world) continue;
+      a.push_back(record(info(which), edge_digits(which, frame), edge_value(which, e, frame)));
+    }
     std::vector<double> px, wo;
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
       const topogrid::graph_pixel& p = run.pixels[e.first_pixel + k];
@@ -130,8 +130,8 @@ graph_records records_of(const occupancy_map& map, const pipeline_output& run) {
         wo.push_back(w.y);
       }
     }
-    a.push_back(polyline_attr("polyline_px", std::move(px), 0));
-    if (world) a.push_back(polyline_attr("polyline_m", std::move(wo), md));
+    a.push_back(polyline_attr(edge_polyline_px_name, std::move(px), 0));
+    if (world) a.push_back(polyline_attr(edge_polyline_m_name, std::move(wo), md));
     g.edges.push_back({e.a, e.b, std::move(a)});
   }
   return g;

@@ -1,4 +1,5 @@
-// The graph JSON (docs/design.md, "The graph JSON"), version 2, written by hand into one string:
+// The graph JSON (docs/design.md, "The graph JSON"), version 2, written by hand into one string
+// (the vertex and edge attributes named as graph_attributes.h lists them):
 // the header members one per line, then one vertex or edge per line. No DOM: at 4000x4000 a
 // JSON DOM cost about 300 instructions per pixel, this writer a few per number.
 //
@@ -15,6 +16,7 @@
 #include <string>
 #include <vector>
 
+#include "graph_attributes.h"
 #include "number_text.h"
 #include "topogrid_host/big_buffer.h"
 #include "topogrid_host/outputs.h"
@@ -154,6 +156,7 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
   j.text("format", "topogrid-graph");
   j.integer("version", 2);
   j.text("generator", cli_version());
+  j.text("simd", topogrid::simd_level_name(run.ws.state().simd));  // the level steps 3-10 ran at
   j.next_line();
   j.integer("width", map.width);
   j.integer("height", map.height);
@@ -278,22 +281,22 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j.open('{');
     j.integer("id", static_cast<long long>(i));
     const double x = q4_to_px(v.x_q4), y = q4_to_px(v.y_q4);
-    j.key("x");
+    j.key(info(vertex_attr::x).name);
     put_q4(out, v.x_q4);
-    j.key("y");
+    j.key(info(vertex_attr::y).name);
     put_q4(out, v.y_q4);
-    j.key("clearance_px");
+    j.key(info(vertex_attr::clearance_px).name);
     roots->put(out, v.clearance2);
     if (world) {
-      j.key("clearance_m");
+      j.key(info(vertex_attr::clearance_m).name);
       metres(sqrt(static_cast<double>(v.clearance2)));
     }
-    j.integer("degree", v.degree);
+    j.integer(info(vertex_attr::degree).name, v.degree);
     if (world) {
       const world_point w = map.pixel_to_world(x, y);
-      j.key("wx");
+      j.key(info(vertex_attr::wx).name);
       put_fixed(out, w.x, md);
-      j.key("wy");
+      j.key(info(vertex_attr::wy).name);
       put_fixed(out, w.y, md);
     }
     j.close('}');
@@ -306,25 +309,25 @@ std::string graph_json(const occupancy_map& map, const cli_options& o, const pip
     j.integer("id", static_cast<long long>(i));
     j.integer("a", e.a);
     j.integer("b", e.b);
-    j.key("length_px");
+    j.key(info(edge_attr::length_px).name);
     put_q4(out, e.length_q4);
     if (world) {
-      j.key("length_m");
+      j.key(info(edge_attr::length_m).name);
       metres(q4_to_px(e.length_q4));
     }
-    j.key("min_clearance_px");
+    j.key(info(edge_attr::min_clearance_px).name);
     roots->put(out, e.min_clearance2);
     if (world) {
-      j.key("min_clearance_m");
+      j.key(info(edge_attr::min_clearance_m).name);
       metres(sqrt(static_cast<double>(e.min_clearance2)));
     }
     const topogrid::graph_pixel* px = run.pixels.data() + e.first_pixel;
-    j.key("pixels");
+    j.key(edge_pixels_name);
     put_pixel_list(out, px, e.pixel_count);
     if (world) {  // world coordinates of `pixels`, element by element
-      j.key("wx");
+      j.key(info(vertex_attr::wx).name);  // the same names, here one per pixel
       put_listed(out, px, e.pixel_count, world_x, &topogrid::graph_pixel::x);
-      j.key("wy");
+      j.key(info(vertex_attr::wy).name);
       put_listed(out, px, e.pixel_count, world_y, &topogrid::graph_pixel::y);
     }
     j.close('}');

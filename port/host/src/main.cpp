@@ -40,10 +40,16 @@ int64_t micros_since(clock_type::time_point start) {
   return std::chrono::duration_cast<std::chrono::microseconds>(clock_type::now() - start).count();
 }
 
-void print_times(const step_times_us& t, int64_t reading, int64_t writing) {
+void print_times(const pipeline_output& r, int64_t reading, int64_t writing) {
+  const step_times_us& t = r.times;
   auto line = [](const char* what, int64_t us) {
     fprintf(stderr, "time %s: %lld us\n", what, static_cast<long long>(us));
   };
+  // The level the run resolved, then the variant each of steps 3, 4 and 5 ran (workspace.h).
+  const topogrid::workspace_state& st = r.ws.state();
+  fprintf(stderr, "simd: %s (step 3 %s, step 4 %s, step 5 %s)\n", topogrid::simd_level_name(st.simd),
+          topogrid::simd_level_name(st.ran[0]), topogrid::simd_level_name(st.ran[1]),
+          topogrid::simd_level_name(st.ran[2]));
   line("reading", reading);
   // On the second thread, at the same time as reading and origin: not part of the wall time
   // unless the main thread waited for it before step 3 (the next line).
@@ -116,6 +122,7 @@ int run(int argc, char** argv) {
     return 0;
   }
   current_file = o.map_path;
+  if (!o.environment_note.empty()) fprintf(stderr, "topogrid: warning: %s\n", o.environment_note.c_str());
   install_output_cleanup();
 
   occupancy_map map;
@@ -177,7 +184,9 @@ int run(int argc, char** argv) {
                     exit_failure);
 
   pipeline_input in;
+  in.name = o.map_path;
   in.ahead = &ahead;
+  in.output_bytes = output_memory_bytes(map.width, map.height, o);
   result<pipeline_output> ran = run_pipeline(map, o, in);
   if (!ran.ok()) return fail(ran.error, exit_failure);
   r = std::move(ran.value);
@@ -194,7 +203,7 @@ int run(int argc, char** argv) {
     const std::string err = out.file.commit();
     if (!err.empty()) return fail(err, exit_failure);
   }
-  if (o.time) print_times(r.times, reading_us, micros_since(t_write));
+  if (o.time) print_times(r, reading_us, micros_since(t_write));
   return 0;
 }
 

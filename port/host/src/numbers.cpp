@@ -2,6 +2,7 @@
 
 #include <errno.h>
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 
 namespace topogrid_host {
@@ -73,6 +74,15 @@ bool parse_memory_size(const std::string& text, uint64_t& bytes) {
   if (shift && v > (UINT64_MAX >> shift)) return false;
   bytes = v << shift;
   return true;
+}
+
+std::string number_text(double v) {
+  char text[32];
+  if (within(v, -1e15, 1e15) && v == floor(v))
+    snprintf(text, sizeof text, "%lld", static_cast<long long>(v));
+  else
+    snprintf(text, sizeof text, "%g", v);
+  return text;
 }
 
 }  // namespace topogrid_host

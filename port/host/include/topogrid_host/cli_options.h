@@ -9,38 +9,20 @@
 #include <string>
 #include <vector>
 
-#include "topogrid/graph.h"
-#include "topogrid/grid.h"
 #include "topogrid_host/result.h"
+#include "topogrid_host/settings.h"
 
 namespace topogrid_host {
 
-struct point2 {
-  double x, y;
-};
-
-struct cli_options {
+// The command line's settings: the run's (settings.h) and the command's own (the map, the
+// outputs, --time, --help, --version).
+struct cli_options : run_settings {
   std::string map_path;
-  std::optional<double> robot_radius;  // D, in the map's length unit
-  std::optional<double> range;         // r; none: the whole map (YAML) or min(w, h) px (plain image)
-  std::optional<double> egvg;          // L
-  bool lengths_in_px = false;          // --px
-  std::optional<point2> origin_px;     // --origin (integers)
-  std::optional<point2> origin_world;  // --origin-world (metres)
-  bool all_occupied = false;
-  std::optional<topogrid::unknown_policy> unknown;  // none: occupied (YAML) or free (plain image)
-  int median = 0;                                   // 0 = off, otherwise 3 or 5
-  int smooth = 0;
-  topogrid::keep_mode keep = topogrid::keep_mode::nearest;
-  topogrid::leaf_rule leaves = topogrid::leaf_rule::robot;  // --leaves robot|paper
-  // --merge / --no-merge; none: merge with the robot rule (a degree-2 vertex is no place a robot
-  // picks), not with the paper's, so that --leaves paper alone gives the paper's graph.
-  std::optional<bool> merge;
-  bool merging() const { return merge ? *merge : leaves == topogrid::leaf_rule::robot; }
+  bool simd_given = false;  // --simd was on the command line (it wins over TOPOGRID_SIMD)
+  std::string environment_note;  // a line for stderr about the environment (a deprecated variable)
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
   bool time = false;
-  uint64_t max_memory_bytes = 0;  // --max-memory; 0 = the default (default_max_memory_bytes)
   bool help = false;
   bool version = false;
 
@@ -57,13 +39,7 @@ result<cli_options> parse_cli(const std::vector<std::string>& args);
 // The --help text: every option, its short form and the defaults by input kind.
 std::string cli_usage();
 
-// The names of the choices, as --unknown, --keep and --leaves take them and the JSON and the
-// Python package print them: one table, so that a name read back is the name written.
-const char* unknown_policy_name(topogrid::unknown_policy u);
-const char* keep_mode_name(topogrid::keep_mode k);
-const char* leaf_rule_name(topogrid::leaf_rule l);
-
-// "topogrid 0.1.0" (the project version), for --version and the outputs.
+// "topogrid X.Y.Z" (project(VERSION) of the top CMakeLists.txt), for --version and the outputs.
 const char* cli_version();
 
 }  // namespace topogrid_host

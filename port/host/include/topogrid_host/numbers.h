@@ -16,6 +16,10 @@ bool parse_decimal(const std::string& text, double& value);
 // 800M (--max-memory). False when it is malformed or does not fit in 64 bits.
 bool parse_memory_size(const std::string& text, uint64_t& bytes);
 
+// A number as the user would have written it: integers plainly ("500", not "500.000000"),
+// others by %g.
+std::string number_text(double v);
+
 // A double that is finite and lies within [lo, hi], so that converting it cannot overflow.
 inline bool within(double v, double lo, double hi) {
   return v >= lo && v <= hi;  // false for NaN

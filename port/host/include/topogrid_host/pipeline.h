@@ -1,12 +1,13 @@
 #ifndef TOPOGRID_HOST_PIPELINE_H
 #define TOPOGRID_HOST_PIPELINE_H
-// One run of the pipeline on a loaded map: the options turned into pixel parameters, steps
-// 1-5 of the core (int16 mode unless asked for int8), steps 6-10 of the graph module, and the
-// per-step times.
+// One run of the pipeline on a loaded map: the settings (settings.h) turned into pixel
+// parameters, steps 1-5 of the core (int16 mode unless asked for int8), steps 6-10 of the
+// graph module, and the per-step times. The default origin's search (default_origin.h), the
+// workspace made ahead (workspace_ahead.h) and the growing graph pools (graph_pools.cpp) are
+// in files of their own.
 #include <stdint.h>
 
 #include <string>
-#include <thread>
 #include <vector>
 
 #include "topogrid/graph.h"
@@ -15,8 +16,11 @@
 #include "topogrid/workspace.h"
 #include "topogrid_host/big_buffer.h"
 #include "topogrid_host/cli_options.h"
+#include "topogrid_host/default_origin.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/result.h"
+#include "topogrid_host/settings.h"
+#include "topogrid_host/workspace_ahead.h"
 
 namespace topogrid_host {
 
@@ -65,70 +69,34 @@ struct pipeline_output {
   step_times_us times;
 };
 
-// Memory a run on a width x height map holds at its peak, graph pools aside (they grow within
-// what is left, pipeline.cpp): the map's cells, the workspace, the filters' grids, and the
-// outputs asked for (the vEDM dump, the pictures' rasters and their encodings).
-uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o);
+// Memory a run holds at its peak, graph pools aside (they grow within what is left,
+// graph_pools.cpp): the map's cells, the workspace and the filters' grids (the pipeline), and
+// the outputs asked for (the vEDM dump, the pictures' rasters and their encodings).
+uint64_t pipeline_memory_bytes(int32_t width, int32_t height, const run_settings& s);
+uint64_t output_memory_bytes(int32_t width, int32_t height, const cli_options& o);
+uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o);  // the two added
 // --max-memory's default: half the machine's RAM (or of the container's cgroup limit, when lower).
 uint64_t default_max_memory_bytes();
-uint64_t max_memory_bytes(const cli_options& o);
-
-// The integer width of the core's workspace for steps 3-5 (design.md: int16, or int8 as on a
-// small MCU, whose zone box must fit in 128 x 128). An int8 run is widened into the int16
-// workspace afterwards, so every output reads one type; the values are the same.
-enum class workspace_mode { int16, int8 };
-
-// The workspace's storage made ahead of the run: allocated at once, its pages touched by a
-// second thread while the caller goes on (main.cpp: while the map's raster is read and
-// converted), so that step 3 does not take the first-touch page faults of the 6 bytes a pixel
-// on the main thread (96 MB at 4000x4000: 17-35 ms in huge pages on the 2-core VM of
-// docs/benchmarks.md, over 100 ms in 4 KiB pages). Only bytes the core writes before it reads
-// them are touched (big_buffer.h), so no output can depend on the thread or its timing.
-class workspace_ahead {
- public:
-  workspace_ahead() = default;
-  ~workspace_ahead();  // waits for the thread
-  workspace_ahead(const workspace_ahead&) = delete;
-  workspace_ahead& operator=(const workspace_ahead&) = delete;
-  // Throws std::bad_alloc. Without a thread (none can start) the pages are left to the core.
-  void start(int32_t width, int32_t height);
-  // The storage, once the thread is done, when it was made for width x height; else empty.
-  big_buffer<topogrid::cell<int16_t>> take(int32_t width, int32_t height, step_times_us& times);
-
- private:
-  void finish();
-  big_buffer<topogrid::cell<int16_t>> storage_;
-  int32_t width_ = 0, height_ = 0;
-  std::thread toucher_;
-  int64_t touch_us_ = 0;  // written by the thread, read after the join
-};
+uint64_t max_memory_bytes(const run_settings& s);
 
 // What run_pipeline reads besides the map's metadata: `cells` (map.width * map.height values,
 // row 0 on top) instead of map.cells when not null, so a caller's buffer (the Python package's
 // numpy array) is read in place, never copied.
 struct pipeline_input {
+  std::string name;  // the map as messages name it ("MAP: problem")
+  setting_style style = setting_style::option;  // how messages name a setting
   const int8_t* cells = nullptr;
-  workspace_mode mode = workspace_mode::int16;
   workspace_ahead* ahead = nullptr;  // the workspace's storage, when made ahead
+  uint64_t output_bytes = 0;         // memory the caller's outputs will hold (output_memory_bytes)
 };
 
 // Errors are one line "MAP: problem"; `why`, when not null, receives the core status the
-// problem corresponds to (bad_argument for an option the core never sees).
+// problem corresponds to (bad_argument for a setting the core never sees), the setting it is
+// about (setting::none when none) and the same line.
+result<pipeline_output> run_pipeline(const occupancy_map& map, const run_settings& settings,
+                                     const pipeline_input& input, run_error* why = nullptr);
+// The command line's run: the name is options.map_path, the outputs' memory counted.
 result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options);
-result<pipeline_output> run_pipeline(const occupancy_map& map, const cli_options& options,
-                                     const pipeline_input& input, topogrid::status* why = nullptr);
-
-// The default origin: the free pixel nearest the grid centre where the robot fits, i.e. whose
-// (2k+1) x (2k+1) square (k = D rounded up) is all known free (0..50), so that a speck of
-// free noise in a wall is not chosen; failing that, the known-free pixel nearest the centre;
-// failing that, any pixel the unknown policy counts free. Ties: first in raster order.
-// False when no pixel is free.
-bool default_origin(const int8_t* cells, int32_t width, int32_t height, const topogrid::binarize_params& b,
-                    int32_t half_side, int32_t& x, int32_t& y);
-inline bool default_origin(const std::vector<int8_t>& cells, int32_t width, int32_t height,
-                           const topogrid::binarize_params& b, int32_t half_side, int32_t& x, int32_t& y) {
-  return default_origin(cells.data(), width, height, b, half_side, x, y);
-}
 
 }  // namespace topogrid_host
 
