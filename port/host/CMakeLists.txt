@@ -19,6 +19,15 @@ target_include_directories(topogrid_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(topogrid_host PUBLIC PNG::PNG topogrid_core PRIVATE yaml-cpp)
 target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)
 
+# The Nav2 route graph and its GeoJSON: the core, the graph module and nlohmann-json only, so the
+# web page's WebAssembly build can compile these two files as they are (docs/ros.md).
+find_package(nlohmann_json 3 REQUIRED)  # Debian's nlohmann-json3-dev
+add_library(topogrid_route STATIC src/route_graph.cpp src/route_geojson.cpp)
+target_include_directories(topogrid_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
+  PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
+target_link_libraries(topogrid_route PUBLIC topogrid_core topogrid_graph PRIVATE nlohmann_json::nlohmann_json)
+target_compile_options(topogrid_route PRIVATE -Wall -Wextra -Wshadow -Werror)
+
 # The command: steps 1-5 from the core, 6-10 from the graph module (core/graph).
 add_library(topogrid_cli STATIC
   src/settings.cpp
@@ -31,9 +40,10 @@ add_library(topogrid_cli STATIC
   src/graph_json.cpp
   src/run_notes.cpp
   src/graph_formats.cpp
+  src/route_output.cpp
   src/pictures.cpp)
 find_package(Threads REQUIRED)  # workspace_ahead.h
-target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph Threads::Threads
+target_link_libraries(topogrid_cli PUBLIC topogrid_host topogrid_core topogrid_graph topogrid_route Threads::Threads
   PRIVATE CLI11::CLI11 PkgConfig::CAIRO topogrid_core_internal)
 # The version from project(VERSION), the one source of it (cmake/version.h.in).
 configure_file(${PROJECT_SOURCE_DIR}/cmake/version.h.in ${PROJECT_BINARY_DIR}/generated/topogrid/version.h @ONLY)

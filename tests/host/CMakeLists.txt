@@ -24,3 +24,10 @@ add_test(NAME host_tests COMMAND host_tests -v)
 # The golden summary with step 4's SSE2 baseline path (tests/core/CMakeLists.txt says why).
 add_test(NAME host_tests.vedm_baseline COMMAND host_tests -v -g EndToEnd)
 set_tests_properties(host_tests.vedm_baseline PROPERTIES ENVIRONMENT TOPOGRID_VEDM_BASELINE=1)
+# The Nav2 route GeoJSON against the Route Server loader's rules, the distance map and the
+# graph's connectivity, on every bundled map and on synthetic curved corridors (docs/ros.md).
+find_package(Python3 COMPONENTS Interpreter)
+if(Python3_Interpreter_FOUND)
+  add_test(NAME host_tests.nav2_route
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/nav2_route_check.py $<TARGET_FILE:topogrid>)
+endif()

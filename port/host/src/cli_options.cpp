@@ -109,6 +109,10 @@ std::unique_ptr<CLI::App> make_parser(raw_options& raw, cli_options& o) {
   app->add_option("--png", o.png_path, "the same picture as PNG")->type_name("FILE");
   app->add_option("--nodelink", o.nodelink_path, "the graph as networkx node-link JSON")->type_name("FILE");
   app->add_option("--graphml", o.graphml_path, "the graph as GraphML")->type_name("FILE");
+  app->add_option("--geojson", o.geojson_path,
+                  "the route graph for the Nav2 Route Server (YAML map; docs/ros.md)")
+      ->type_name("FILE");
+  app->add_flag("--geojson-cost", o.geojson_cost, "with --geojson: each edge's cost = its length (m)");
   app->add_option("--dump-vedm", o.vedm_path, "the vector field (docs/design.md format)")->type_name("FILE");
   app->add_option("--simd", raw.simd,
                   "variant of the hot loops (default auto: the best this CPU runs, or TOPOGRID_SIMD)")
@@ -183,7 +187,7 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
       if (opt->count() > 1) throw usage_error{opt->get_name() + " given more than once"};
     if (app->get_option("--max-memory")->count() > 0 && raw.max_memory.empty())
       throw usage_error{"--max-memory: expected a size such as 800M or 2G, got ''"};
-    for (const char* file_option : {"--json", "--svg", "--png", "--nodelink", "--graphml", "--dump-vedm"}) {
+    for (const char* file_option : {"--json", "--svg", "--png", "--nodelink", "--graphml", "--geojson", "--dump-vedm"}) {
       const CLI::Option* opt = app->get_option(file_option);
       if (opt->count() > 0 && opt->as<std::string>().empty())
         throw usage_error{std::string(file_option) + ": empty file name"};
@@ -197,6 +201,7 @@ result<cli_options> parse_cli(const std::vector<std::string>& args) {
     if (o.version) return result<cli_options>::success(o);
     convert(raw, o);
     if (o.map_path.empty()) throw usage_error{"no map given"};
+    if (o.geojson_cost && o.geojson_path.empty()) throw usage_error{"--geojson-cost needs --geojson FILE"};
     const run_error refused = check_settings(o, setting_style::option);
     if (!refused.ok()) throw usage_error{refused.message};
   } catch (const usage_error& e) {

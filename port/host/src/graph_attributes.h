@@ -66,6 +66,15 @@ constexpr const char* edge_pixels_name = "pixels";
 constexpr const char* edge_polyline_px_name = "polyline_px";
 constexpr const char* edge_polyline_m_name = "polyline_m";
 
+// The Nav2 route's own names (route_geojson.cpp), beside the vertex and edge attributes it
+// shares (degree, clearance_m; length_m, min_clearance_m): a node's graph vertex and whether it
+// is an intermediate node on a graph edge's chain, a segment's graph edge, its clearance
+// against the robot's, its cost.
+constexpr const char* route_vertex_name = "graph_vertex";
+constexpr const char* route_intermediate_name = "intermediate";
+constexpr const char* route_edge_name = "graph_edge";
+constexpr const char* route_within_d_name = "keeps_robot_clearance";
+
 inline const attr_info& info(vertex_attr a) {
   return vertex_attrs[size_t(a)];
 }

@@ -9,6 +9,7 @@
 #include <functional>
 #include <list>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -127,20 +128,34 @@ int run(int argc, char** argv) {
 
   occupancy_map map;
   pipeline_output r;
+  std::optional<route_graph> route;  // the Nav2 route, made once for --geojson and the pictures
+  const auto route_of_run = [&]() -> const route_graph* {
+    if (o.geojson_path.empty()) return nullptr;
+    if (!route) route = run_route(r);
+    return &*route;
+  };
   std::list<planned_output> outputs;
   const auto add = [&](const char* option, const std::string& path, std::function<std::string()> bytes) {
     if (!path.empty()) outputs.emplace_back(option, path, std::move(bytes));
   };
   add("--dump-vedm", o.vedm_path, [&] { return vedm_dump(r); });
-  add("--svg", o.svg_path, [&] { return svg_picture(map, r); });
+  add("--svg", o.svg_path, [&] { return svg_picture(map, r, route_of_run()); });
   add("--png", o.png_path, [&]() -> std::string {
-    const picture pic = render_png_picture(map, r);
+    const picture pic = render_png_picture(map, r, route_of_run());
     result<std::string> png = encode_png_rgb(pic.width, pic.height, pic.rgb);
     if (!png.ok()) throw std::runtime_error(png.error);
     return std::move(png.value);
   });
   add("--nodelink", o.nodelink_path, [&] { return graph_node_link_json(map, r); });
   add("--graphml", o.graphml_path, [&] { return graph_graphml(map, r); });
+  add("--geojson", o.geojson_path, [&]() -> std::string {
+    const route_graph& g = *route_of_run();
+    // The Route Server refuses a file without nodes or without edges (docs/ros.md).
+    if (g.segments.empty())
+      throw std::runtime_error("--geojson: the graph has no edges, and the Nav2 Route Server refuses a route "
+                               "graph without edges (nothing written)");
+    return run_route_geojson(map, g, o.geojson_cost);
+  });
   add("--json", o.json_path, [&] {
     cli_options shown = o;  // the file name as JSON can hold it
     shown.map_path = utf8_or_escaped(o.map_path);
@@ -177,6 +192,10 @@ int run(int argc, char** argv) {
   const int64_t reading_us = micros_since(t_read);
   if (!read.ok()) return fail(read.error, exit_failure);
   map = std::move(read.value);
+  if (!o.geojson_path.empty() && !map.has_world())
+    return fail(o.map_path + ": --geojson needs a map with a resolution (a map_server YAML): a plain image has "
+                "no metres (see docs/ros.md)",
+                exit_failure);
   for (planned_output& out : outputs)
     for (const source_file& in : map.sources)
       if (out.file.same_as(in))

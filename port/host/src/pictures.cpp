@@ -26,6 +26,7 @@ constexpr rgb8 skeleton_colour{250, 165, 200};
 constexpr rgb8 kept_colour{225, 70, 150};
 constexpr rgb8 graph_edge_colour{150, 0, 20};
 constexpr rgb8 origin_colour{0, 150, 60};
+constexpr rgb8 route_colour{0, 150, 200};  // the Nav2 route's straight segments (--geojson)
 constexpr rgb8 free_grey{245, 245, 245};
 constexpr rgb8 legend_paper{255, 255, 255};
 constexpr rgb8 ink{0, 0, 0};
@@ -111,7 +112,7 @@ std::string count_text(const char* what, size_t n) {
   return std::string(what) + " (" + std::to_string(n) + ")";
 }
 
-std::vector<legend_entry> legend_entries(const pipeline_output& run) {
+std::vector<legend_entry> legend_entries(const pipeline_output& run, const route_graph* route) {
   size_t by_degree[5] = {0, 0, 0, 0, 0};
   for (const topogrid::graph_vertex& v : run.vertices) ++by_degree[v.degree < 4 ? v.degree : 4];
   // The map's own greys first: without them a reader cannot tell unknown from the reached tint.
@@ -131,6 +132,11 @@ std::vector<legend_entry> legend_entries(const pipeline_output& run) {
   e.push_back({legend_entry::disk, degree_colour(3), count_text("degree 3", by_degree[3])});
   e.push_back({legend_entry::disk, degree_colour(4), count_text("degree 4+", by_degree[4])});
   e.push_back({legend_entry::cross, origin_colour, "origin"});
+  if (route) {
+    e.push_back({legend_entry::line, route_colour, count_text("route segments", route->segments.size())});
+    e.push_back({legend_entry::disk, route_colour,
+                 count_text("route nodes", route->nodes.size() - run.vertices.size()) + " between vertices"});
+  }
   return e;
 }
 
@@ -148,7 +154,8 @@ std::string length_label(double v, const char* unit) {
   return buf;
 }
 
-layout make_layout(cairo_t* measure, const occupancy_map& map, const pipeline_output& run) {
+layout make_layout(cairo_t* measure, const occupancy_map& map, const pipeline_output& run,
+                   const route_graph* route) {
   layout L;
   L.scale = picture_scale(map);
   L.map_width = map.width * L.scale;
@@ -157,7 +164,7 @@ layout make_layout(cairo_t* measure, const occupancy_map& map, const pipeline_ou
   L.font = L.width >= 900 ? 15 : 12;
   L.row = L.font * 1.6;
   L.pad = L.font * 0.6;
-  L.entries = legend_entries(run);
+  L.entries = legend_entries(run, route);
   cairo_select_font_face(measure, "sans-serif", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
   cairo_set_font_size(measure, L.font);
 
@@ -298,14 +305,36 @@ void draw_graph(cairo_t* cr, const layout& L, const pipeline_output& run) {
   cairo_stroke(cr);
 }
 
+// The route's straight segments over the graph, and its intermediate nodes as small disks.
+void draw_route(cairo_t* cr, const layout& L, const route_graph& route) {
+  const int32_t s = L.scale;
+  set_colour(cr, route_colour);
+  cairo_set_line_width(cr, 0.4 * s + 0.6);
+  cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+  for (const route_segment& seg : route.segments) {
+    const route_node& a = route.nodes[seg.a];
+    const route_node& b = route.nodes[seg.b];
+    cairo_move_to(cr, to_picture(a.x, s), to_picture(a.y, s));
+    cairo_line_to(cr, to_picture(b.x, s), to_picture(b.y, s));
+    cairo_stroke(cr);
+  }
+  for (const route_node& n : route.nodes) {
+    if (n.vertex != route_no_vertex) continue;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, to_picture(n.x, s), to_picture(n.y, s), 0.8 + 0.5 * s, 0, 2 * M_PI);
+    cairo_fill(cr);
+  }
+}
+
 // Everything drawn over the map layers: white beside a narrow map, the graph, the legend.
-void draw_over_map(cairo_t* cr, const layout& L, const pipeline_output& run) {
+void draw_over_map(cairo_t* cr, const layout& L, const pipeline_output& run, const route_graph* route) {
   if (L.width > L.map_width) {
     cairo_rectangle(cr, L.map_width, 0, L.width - L.map_width, L.map_height);
     set_colour(cr, legend_paper);
     cairo_fill(cr);
   }
   draw_graph(cr, L, run);
+  if (route) draw_route(cr, L, *route);
   draw_legend(cr, L);
 }
 
@@ -317,12 +346,12 @@ void release_font_caches() {
   FcFini();
 }
 
-layout measured_layout(const occupancy_map& map, const pipeline_output& run) {
+layout measured_layout(const occupancy_map& map, const pipeline_output& run, const route_graph* route) {
   static const bool registered = atexit(release_font_caches) == 0;
   (void)registered;
   const surface_ptr scratch(cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1), cairo_surface_destroy);
   const context_ptr cr(cairo_create(scratch.get()), cairo_destroy);
-  return make_layout(cr.get(), map, run);
+  return make_layout(cr.get(), map, run, route);
 }
 
 cairo_status_t append_to_string(void* closure, const unsigned char* data, unsigned int length) {
@@ -347,14 +376,14 @@ rgb8 degree_colour(uint32_t degree) {
   }
 }
 
-picture render_png_picture(const occupancy_map& map, const pipeline_output& run) {
-  const layout L = measured_layout(map, run);
+picture render_png_picture(const occupancy_map& map, const pipeline_output& run, const route_graph* route) {
+  const layout L = measured_layout(map, run, route);
   const surface_ptr surface(cairo_image_surface_create(CAIRO_FORMAT_RGB24, L.width, L.height),
                             cairo_surface_destroy);
   paint_map_layers(surface.get(), map, run, L.scale);
   {
     const context_ptr cr(cairo_create(surface.get()), cairo_destroy);
-    draw_over_map(cr.get(), L, run);
+    draw_over_map(cr.get(), L, run, route);
   }
   cairo_surface_flush(surface.get());
   picture pic;
@@ -378,8 +407,8 @@ picture render_png_picture(const occupancy_map& map, const pipeline_output& run)
   return pic;
 }
 
-std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
-  const layout L = measured_layout(map, run);
+std::string svg_picture(const occupancy_map& map, const pipeline_output& run, const route_graph* route) {
+  const layout L = measured_layout(map, run, route);
   std::string svg;
   {
     const surface_ptr surface(cairo_svg_surface_create_for_stream(append_to_string, &svg, L.width, L.height),
@@ -394,7 +423,7 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run) {
     cairo_set_source_surface(cr.get(), layers.get(), 0, 0);
     cairo_rectangle(cr.get(), 0, 0, L.map_width, L.map_height);
     cairo_fill(cr.get());
-    draw_over_map(cr.get(), L, run);
+    draw_over_map(cr.get(), L, run, route);
     cairo_show_page(cr.get());
   }  // the surface writes its last bytes when destroyed
   return svg;

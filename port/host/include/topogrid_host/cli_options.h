@@ -22,13 +22,15 @@ struct cli_options : run_settings {
   std::string environment_note;  // a line for stderr about the environment (a deprecated variable)
   std::string json_path, svg_path, png_path, vedm_path;  // "" = not written; json "-" = stdout
   std::string nodelink_path, graphml_path;               // the graph for networkx & co (graph_formats.h)
+  std::string geojson_path;                              // the Nav2 route graph (route_geojson.h)
+  bool geojson_cost = false;                             // --geojson-cost: edges carry "cost"
   bool time = false;
   bool help = false;
   bool version = false;
 
   bool any_output() const {
     return !json_path.empty() || !svg_path.empty() || !png_path.empty() || !vedm_path.empty() ||
-           !nodelink_path.empty() || !graphml_path.empty();
+           !nodelink_path.empty() || !graphml_path.empty() || !geojson_path.empty();
   }
 };
 

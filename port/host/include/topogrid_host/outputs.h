@@ -8,6 +8,7 @@
 #include "topogrid_host/cli_options.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/pipeline.h"
+#include "topogrid_host/route_graph.h"
 
 namespace topogrid_host {
 
@@ -39,8 +40,15 @@ struct picture {
   std::vector<uint8_t> rgb;
 };
 // The whole picture (cairo, antialiased); the SVG draws the same with the graph as vectors.
-picture render_png_picture(const occupancy_map& map, const pipeline_output& run);
-std::string svg_picture(const occupancy_map& map, const pipeline_output& run);
+// With a route (--geojson), its straight segments and intermediate nodes are drawn over the
+// graph and listed in the legend.
+picture render_png_picture(const occupancy_map& map, const pipeline_output& run, const route_graph* route = nullptr);
+std::string svg_picture(const occupancy_map& map, const pipeline_output& run, const route_graph* route = nullptr);
+
+// The Nav2 route of a run (route_graph.h) and its GeoJSON file (route_geojson.h), for a map
+// with a resolution: the frame is the map's, the generator the command line's.
+route_graph run_route(const pipeline_output& run);
+std::string run_route_geojson(const occupancy_map& map, const route_graph& route, bool cost);
 
 // The colour of a vertex of a given degree (the dots and the legend).
 struct rgb8 {
