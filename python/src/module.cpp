@@ -393,6 +393,22 @@ PYBIND11_MODULE(_core, m) {
       .def("params", &params)
       .def("times", &times)
       .def("json", [](const run_state& s) { return graph_json(*s.map, s.options, s.out); })
+      // The command line's --geojson file: ("", text), or (message, "") when it cannot be written.
+      .def(
+          "geojson",
+          [](const run_state& s, bool cost) {
+            if (!s.map->has_world())
+              return std::make_tuple(std::string("--geojson needs a resolution (a map_server YAML, or resolution=): "
+                                                 "a grid without one has no metres"),
+                                     std::string());
+            const route_graph route = run_route(s.out);
+            if (route.segments.empty())
+              return std::make_tuple(std::string("the graph has no edges, and the Nav2 Route Server refuses a "
+                                                 "route graph without edges"),
+                                     std::string());
+            return std::make_tuple(std::string(), run_route_geojson(*s.map, route, cost));
+          },
+          py::arg("cost"))
       .def_property_readonly(
           "origin_px",
           [](const run_state& s) { return std::make_tuple(s.out.params.origin_x, s.out.params.origin_y); })

@@ -295,6 +295,20 @@ class Graph:
         """The command line's graph JSON for this run (``topogrid MAP --json``), byte for byte."""
         return self._run.json()
 
+    def to_geojson(self, cost: bool = False) -> str:
+        """The route graph for the Nav2 Route Server: the command line's ``--geojson`` file, byte for byte.
+
+        Every graph edge becomes straight segments through intermediate nodes on its pixel chain,
+        each keeping the robot's clearance in the distance map, written both ways (docs/ros.md).
+        cost=True adds each edge's length in metres as its "cost" (``--geojson-cost``). Needs a
+        resolution (a Map from a YAML, or an array with ``resolution=``) and at least one edge:
+        StatusError(bad_argument) otherwise.
+        """
+        error, text = self._run.geojson(bool(cost))
+        if error:
+            raise StatusError("bad_argument", error)
+        return text
+
     def vedm(self) -> np.ndarray:
         """The (height, width, 2) int16 vector field (dx, dy) from each pixel to its nearest seed.
 

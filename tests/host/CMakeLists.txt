@@ -9,7 +9,8 @@ add_executable(host_tests
   test_end_to_end.cpp
   test_outputs.cpp
   test_default_origin.cpp
-  test_settings.cpp)
+  test_settings.cpp
+  test_route.cpp)
 find_package(ZLIB REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 target_include_directories(host_tests PRIVATE ${PROJECT_SOURCE_DIR}/port/host/src)  # number_text.h
