@@ -19,13 +19,12 @@ target_include_directories(topogrid_host PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/incl
 target_link_libraries(topogrid_host PUBLIC PNG::PNG topogrid_core PRIVATE yaml-cpp)
 target_compile_options(topogrid_host PRIVATE -Wall -Wextra -Wshadow -Werror)
 
-# The Nav2 route graph and its GeoJSON: the core, the graph module and nlohmann-json only, so the
-# web page's WebAssembly build can compile these two files as they are (docs/ros.md).
-find_package(nlohmann_json 3 REQUIRED)  # Debian's nlohmann-json3-dev
+# The Nav2 route graph and its GeoJSON: the core and the graph module only (no yaml, png or
+# cairo), so the web page's WebAssembly build can compile these two files as they are (docs/ros.md).
 add_library(topogrid_route STATIC src/route_graph.cpp src/route_geojson.cpp)
 target_include_directories(topogrid_route PUBLIC ${CMAKE_CURRENT_SOURCE_DIR}/include
   PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/src)
-target_link_libraries(topogrid_route PUBLIC topogrid_core topogrid_graph PRIVATE nlohmann_json::nlohmann_json)
+target_link_libraries(topogrid_route PUBLIC topogrid_core topogrid_graph)
 target_compile_options(topogrid_route PRIVATE -Wall -Wextra -Wshadow -Werror)
 
 # The command: steps 1-5 from the core, 6-10 from the graph module (core/graph).

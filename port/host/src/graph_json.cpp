@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "graph_attributes.h"
+#include "json_text.h"
 #include "number_text.h"
 #include "topogrid_host/big_buffer.h"
 #include "topogrid_host/outputs.h"
@@ -24,45 +25,6 @@
 
 namespace topogrid_host {
 namespace {
-
-// Appends `"name":` (after a comma unless first in its object).
-struct json_text {
-  std::string out;
-  bool first = true;
-
-  json_text& key(const char* name) {
-    if (!first) out += ',';
-    first = false;
-    out += '"';
-    out += name;
-    out += "\":";
-    return *this;
-  }
-  void open(char c) {
-    out += c;
-    first = true;
-  }
-  void close(char c) {
-    out += c;
-    first = false;
-  }
-  void line() { out += '\n'; }
-  // The next group of header members on its own line.
-  void next_line() {
-    out += ",\n";
-    first = true;
-  }
-  void integer(const char* name, long long v) {
-    key(name);
-    put_int(out, v);
-  }
-  void text(const char* name, const std::string& v) {
-    key(name);
-    put_json_string(out, v);
-  }
-  void boolean(bool b) { out += b ? "true" : "false"; }
-  void null() { out += "null"; }
-};
 
 // The text of one number per index (a column's or a row's world coordinate), in one string.
 struct number_table {

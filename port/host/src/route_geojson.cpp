@@ -1,96 +1,128 @@
-// The Nav2 route GeoJSON (route_geojson.h), written with nlohmann-json (ordered objects, so
-// "type" comes first as GeoJSON readers show it). The loader's rules the file keeps: every
-// feature has properties.id, unique over nodes and edges; a Point's coordinates are x, y in
-// metres in properties.frame; an edge's startid and endid name nodes; metadata values are
-// numbers, booleans or strings (never null, never an array of arrays); edges are directed, so
-// each segment is written both ways. The loader ignores an edge's geometry: it is the segment
-// itself, for viewers (QGIS, geojson.io).
+// The Nav2 route GeoJSON (route_geojson.h), written by hand into one string as the graph JSON is
+// (graph_json.cpp, number_text.h's digits): a DOM per feature cost most of the run's time on
+// a 4000 x 4000 maze (137 000 features). The loader's rules the file keeps: every feature has
+// properties.id, unique over nodes and edges; a Point's coordinates are x, y in metres in
+// properties.frame; an edge's startid and endid name nodes; metadata values are numbers,
+// booleans or strings (never null, never an array of arrays); edges are directed, so each
+// segment is written both ways. The loader ignores an edge's geometry: it is the segment
+// itself, for viewers (QGIS, geojson.io). tests/host/nav2_route_check.py parses the file.
 #include "topogrid_host/route_geojson.h"
 
 #include <math.h>
 
-#include <nlohmann/json.hpp>
-
 #include "graph_attributes.h"
+#include "json_text.h"
+#include "number_text.h"
 
 namespace topogrid_host {
 namespace {
 
-using json = nlohmann::ordered_json;
+struct geojson_text : json_text {
+  attr_frame f;
 
-// A length in metres, rounded to the decimals that resolve 1/16 px (number_text.h).
-double metres(double px, const attr_frame& f) {
-  const double scale = pow(10.0, f.metre_decimals);
-  return round(px * f.resolution * scale) / scale;
-}
-
-// A position: 3 more decimals than the lengths, so that the written point is within 1/1000 px
-// of the checked one (route_raster.h's margin).
-double coordinate(double metres_value, const attr_frame& f) {
-  const double scale = pow(10.0, f.metre_decimals + 3);
-  return round(metres_value * scale) / scale;
-}
-
-json point(const route_node& n, const attr_frame& f) {
-  return json::array({coordinate(f.world_x(n.x), f), coordinate(f.world_y(n.y), f)});
-}
+  void open() { json_text::open('{'); }
+  void close() { json_text::close('}'); }
+  void boolean(const char* name, bool v) {
+    key(name);
+    json_text::boolean(v);
+  }
+  // A length in metres, to the decimals that resolve 1/16 px (number_text.h).
+  void metres(const char* name, double px) {
+    key(name);
+    put_fixed(out, px * f.resolution, f.metre_decimals);
+  }
+  // A position: 3 more decimals than the lengths, so that the written point is within 1/1000 px
+  // of the checked one (route_raster.h's margin).
+  void point(const route_node& n) {
+    out += '[';
+    put_fixed(out, f.world_x(n.x), f.metre_decimals + 3);
+    out += ',';
+    put_fixed(out, f.world_y(n.y), f.metre_decimals + 3);
+    out += ']';
+  }
+  void feature_start(const char* geometry) {
+    out += "{\"type\":\"Feature\",\"geometry\":{\"type\":\"";
+    out += geometry;
+    out += "\",\"coordinates\":";
+  }
+};
 
 }  // namespace
 
 std::string route_geojson(const route_graph& route, const route_file_options& o) {
-  attr_frame f;
-  f.resolution = o.resolution;
-  f.metre_decimals = metre_decimals(o.resolution);
-  f.origin_x = o.origin_x;
-  f.origin_y = o.origin_y;
-  f.height = o.height;
+  geojson_text j;
+  j.f.resolution = o.resolution;
+  j.f.metre_decimals = metre_decimals(o.resolution);
+  j.f.origin_x = o.origin_x;
+  j.f.origin_y = o.origin_y;
+  j.f.height = o.height;
+  std::string& out = j.out;
+  out.reserve(512 + route.nodes.size() * 220 + route.segments.size() * 2 * 240);
 
-  std::string out = "{\"type\":\"FeatureCollection\",";
-  if (!o.generator.empty()) out += "\"generator\":" + json(o.generator).dump() + ",";
+  out += "{\"type\":\"FeatureCollection\",";
+  if (!o.generator.empty()) {
+    out += "\"generator\":";
+    put_json_string(out, o.generator);
+    out += ',';
+  }
   out += "\n\"features\":[\n";
-  bool first = true;
-  auto add = [&](const json& feature) {
-    if (!first) out += ",\n";
-    first = false;
-    out += feature.dump();
+  bool any = false;
+  auto next_feature = [&] {
+    if (any) out += ",\n";
+    any = true;
   };
   for (uint32_t id = 0; id < route.nodes.size(); ++id) {
     const route_node& n = route.nodes[id];
-    json meta;
-    if (n.vertex != route_no_vertex) meta[route_vertex_name] = n.vertex;
-    meta[route_intermediate_name] = n.vertex == route_no_vertex;
-    if (n.vertex == route_no_vertex) meta[route_edge_name] = n.edge;
-    meta[info(vertex_attr::degree).name] = n.degree;
-    meta[info(vertex_attr::clearance_m).name] = metres(sqrt(double(n.clearance2)), f);
-    json feature = {{"type", "Feature"},
-                    {"geometry", {{"type", "Point"}, {"coordinates", point(n, f)}}},
-                    {"properties", {{"id", id}, {"frame", o.frame}, {"metadata", meta}}}};
-    add(feature);
+    const bool intermediate = n.vertex == route_no_vertex;
+    next_feature();
+    j.feature_start("Point");
+    j.point(n);
+    out += "},\"properties\":";
+    j.open();
+    j.integer("id", id);
+    j.key("frame");
+    put_json_string(out, o.frame);
+    j.key("metadata");
+    j.open();
+    if (!intermediate) j.integer(route_vertex_name, n.vertex);
+    j.boolean(route_intermediate_name, intermediate);
+    if (intermediate) j.integer(route_edge_name, n.edge);
+    j.integer(info(vertex_attr::degree).name, n.degree);
+    j.metres(info(vertex_attr::clearance_m).name, sqrt(static_cast<double>(n.clearance2)));
+    j.close();
+    j.close();
+    out += '}';
   }
   const uint32_t base = static_cast<uint32_t>(route.nodes.size());
   for (uint32_t s = 0; s < route.segments.size(); ++s) {
     const route_segment& seg = route.segments[s];
     for (uint32_t back = 0; back < 2; ++back) {
       const uint32_t from = back ? seg.b : seg.a, to = back ? seg.a : seg.b;
-      json meta;
-      meta[route_edge_name] = seg.edge;
-      meta[info(edge_attr::length_m).name] = metres(seg.length_px, f);
-      meta[info(edge_attr::min_clearance_m).name] = metres(sqrt(double(seg.min_clearance2)), f);
-      meta[route_within_d_name] = seg.within_d;
-      json props = {{"id", base + 2 * s + back}, {"startid", from}, {"endid", to}};
-      if (o.cost) props["cost"] = metres(seg.length_px, f);
-      props["metadata"] = meta;
-      json feature = {
-          {"type", "Feature"},
-          {"geometry",
-           {{"type", "LineString"},
-            {"coordinates", json::array({point(route.nodes[from], f), point(route.nodes[to], f)})}}},
-          {"properties", props}};
-      add(feature);
+      next_feature();
+      j.feature_start("LineString");
+      out += '[';
+      j.point(route.nodes[from]);
+      out += ',';
+      j.point(route.nodes[to]);
+      out += "]},\"properties\":";
+      j.open();
+      j.integer("id", base + 2 * s + back);
+      j.integer("startid", from);
+      j.integer("endid", to);
+      if (o.cost) j.metres("cost", seg.length_px);
+      j.key("metadata");
+      j.open();
+      j.integer(route_edge_name, seg.edge);
+      j.metres(info(edge_attr::length_m).name, seg.length_px);
+      j.metres(info(edge_attr::min_clearance_m).name, sqrt(static_cast<double>(seg.min_clearance2)));
+      j.boolean(route_within_d_name, seg.within_d);
+      j.close();
+      j.close();
+      out += '}';
     }
   }
   out += "\n]}\n";
-  return out;
+  return std::move(out);  // a member of j: a plain return would copy the whole text
 }
 
 }  // namespace topogrid_host

@@ -64,7 +64,10 @@ std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& 
   }
   if (map.has_world() && map.origin_yaw != 0)
     notes.push_back("warning: " + name + ": the map's origin yaw (" + fixed(map.origin_yaw, 4) +
-                    " rad) is ignored: wx, wy are not rotated (as most map_server users do)");
+                    " rad) is ignored: wx, wy are not rotated (as most map_server users do)" +
+                    (o.geojson_path.empty() ? ""
+                                            : "; nor is the --geojson route, as Nav2's costmap and AMCL do not "
+                                              "rotate the map (docs/ros.md)"));
   // memory_full implies truncated: the pools could not grow within --max-memory.
   if (run.memory_full)
     notes.push_back("warning: " + name + ": graph truncated: its pools reached --max-memory (" +

@@ -3,7 +3,8 @@
 // The route graph (route_graph.h) as the GeoJSON file the Nav2 Route Server's GeoJSON loader
 // reads (docs/ros.md): a FeatureCollection of Point features (nodes) and LineString features
 // (directed edges, two per segment). route_geojson.cpp needs the core, the graph module and
-// nlohmann-json only, as route_graph.cpp.
+// header-only host files (graph_attributes.h, number_text.h, map.h's structs) only, as
+// route_graph.cpp: no yaml, png or cairo.
 #include <stdint.h>
 
 #include <string>

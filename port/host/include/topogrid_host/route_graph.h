@@ -7,7 +7,7 @@
 // (route_geojson.cpp) is written from it.
 //
 // Depends on the core and the graph module only (no yaml, png or cairo), so that the web page's
-// WebAssembly build can compile it with route_geojson.cpp and nlohmann-json.
+// WebAssembly build can compile it with route_geojson.cpp as they are.
 //
 // The clearance rule. A point's clearance is its distance to the nearest obstacle pixel's
 // centre, as the distance map and the graph's clearance_px measure it: dx^2 + dy^2 of the
