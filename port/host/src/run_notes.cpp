@@ -87,7 +87,7 @@ std::vector<std::string> run_notes(const occupancy_map& map, const cli_options& 
   if (!o.any_output())
     notes.push_back(
         "warning: no output requested: nothing written (give -o/--json FILE, --svg, --png, --nodelink, "
-        "--graphml or --dump-vedm)");
+        "--graphml, --geojson or --dump-vedm)");
   return notes;
 }
 
