@@ -1,5 +1,6 @@
-// The route graph (route_graph.h): each graph edge simplified, Douglas-Peucker fashion, into
-// straight segments whose acceptance test is the clearance check on the distance map.
+// The route graph (route_graph.h): each graph edge simplified into straight segments whose
+// acceptance test is the clearance check on the distance map: the fewest segments for chains
+// of up to exact_points points, Douglas-Peucker splits and a dropping pass for longer ones.
 #include "topogrid_host/route_graph.h"
 
 #include <math.h>
@@ -49,7 +50,11 @@ struct edge_points {
       const uint64_t c4 = 4ull * clearance2(chain[k - 1].x, chain[k - 1].y);
       if (c4 < need) need = c4;
     }
-    return 4ull * segment_min2(i, j) >= need;
+    bool ok = true;  // the first pixel under the need decides; the others are not read
+    for_each_touched_pixel(x(i), y(i), x(j), y(j), [&](int32_t px, int32_t py) {
+      if (ok && 4ull * clearance2(px, py) < need) ok = false;
+    });
+    return ok;
   }
 
   // The point of i+1 .. j-1 farthest from the line i-j (the middle one when all lie on it).
@@ -68,6 +73,23 @@ struct edge_points {
     return best;
   }
 
+  // The fewest points that join 0 to the last point with accepted segments (a shortest path
+  // over the accepted pairs; the first such path in the order of its points), as kept points.
+  std::vector<size_t> fewest() const {
+    const size_t last = count() - 1;
+    std::vector<size_t> hops(count(), SIZE_MAX), from(count(), 0);
+    hops[0] = 0;
+    for (size_t j = 1; j <= last; ++j)
+      for (size_t i = 0; i < j; ++i)
+        if (hops[i] != SIZE_MAX && hops[i] + 1 < hops[j] && accepted(i, j)) {
+          hops[j] = hops[i] + 1;
+          from[j] = i;
+        }
+    std::vector<size_t> kept{last};
+    while (kept.back() != 0) kept.push_back(from[kept.back()]);
+    return std::vector<size_t>(kept.rbegin(), kept.rend());
+  }
+
   // Splits i-j until every piece is accepted; appends the kept inner points in order.
   void simplify(size_t i, size_t j, std::vector<size_t>& kept) const {
     if (accepted(i, j)) return;
@@ -77,6 +99,13 @@ struct edge_points {
     simplify(k, j, kept);
   }
 };
+
+// Chains of up to this many points get the fewest intermediate nodes the rule allows (a
+// shortest path over every accepted pair, O(points^2) checks); longer ones the Douglas-Peucker
+// splits and the dropping pass (which alone kept 13-27 % more nodes than the fewest on the
+// bundled maps' chains of up to 120 px; docs/ros.md). 64: the 4000 x 4000 maze's 12 200 short
+// chains then cost about 0.3 s more than the splits.
+constexpr size_t exact_points = 64;
 
 }  // namespace
 
@@ -105,10 +134,16 @@ route_graph build_route(const topogrid::workspace<int16_t>& ws, const std::vecto
                           ge.pixel_count,
                           half_d2};
     const size_t last = pts.count() - 1;
-    std::vector<size_t> kept{0};
-    pts.simplify(0, last, kept);
-    kept.push_back(last);
-    // As few points as the rule allows: drop every inner point whose neighbours join without it.
+    std::vector<size_t> kept;
+    if (pts.count() <= exact_points) {
+      kept = pts.fewest();
+    } else {
+      kept = {0};
+      pts.simplify(0, last, kept);
+      kept.push_back(last);
+    }
+    // A long chain: as few points as the splits allow, dropping every inner point whose
+    // neighbours join without it (a shortest chain already has none).
     for (bool dropped = true; dropped;) {
       dropped = false;
       for (size_t k = 1; k + 1 < kept.size(); ++k) {
