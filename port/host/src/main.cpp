@@ -9,6 +9,7 @@
 #include <functional>
 #include <list>
 #include <new>
+#include <optional>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -40,10 +41,16 @@ int64_t micros_since(clock_type::time_point start) {
   return std::chrono::duration_cast<std::chrono::microseconds>(clock_type::now() - start).count();
 }
 
-void print_times(const step_times_us& t, int64_t reading, int64_t writing) {
+void print_times(const pipeline_output& r, int64_t reading, int64_t writing) {
+  const step_times_us& t = r.times;
   auto line = [](const char* what, int64_t us) {
     fprintf(stderr, "time %s: %lld us\n", what, static_cast<long long>(us));
   };
+  // The level the run resolved, then the variant each of steps 3, 4 and 5 ran (workspace.h).
+  const topogrid::workspace_state& st = r.ws.state();
+  fprintf(stderr, "simd: %s (step 3 %s, step 4 %s, step 5 %s)\n", topogrid::simd_level_name(st.simd),
+          topogrid::simd_level_name(st.ran[0]), topogrid::simd_level_name(st.ran[1]),
+          topogrid::simd_level_name(st.ran[2]));
   line("reading", reading);
   // On the second thread, at the same time as reading and origin: not part of the wall time
   // unless the main thread waited for it before step 3 (the next line).
@@ -116,24 +123,39 @@ int run(int argc, char** argv) {
     return 0;
   }
   current_file = o.map_path;
+  if (!o.environment_note.empty()) fprintf(stderr, "topogrid: warning: %s\n", o.environment_note.c_str());
   install_output_cleanup();
 
   occupancy_map map;
   pipeline_output r;
+  std::optional<route_graph> route;  // the Nav2 route, made once for --geojson and the pictures
+  const auto route_of_run = [&]() -> const route_graph* {
+    if (o.geojson_path.empty()) return nullptr;
+    if (!route) route = run_route(r);
+    return &*route;
+  };
   std::list<planned_output> outputs;
   const auto add = [&](const char* option, const std::string& path, std::function<std::string()> bytes) {
     if (!path.empty()) outputs.emplace_back(option, path, std::move(bytes));
   };
   add("--dump-vedm", o.vedm_path, [&] { return vedm_dump(r); });
-  add("--svg", o.svg_path, [&] { return svg_picture(map, r); });
+  add("--svg", o.svg_path, [&] { return svg_picture(map, r, route_of_run()); });
   add("--png", o.png_path, [&]() -> std::string {
-    const picture pic = render_png_picture(map, r);
+    const picture pic = render_png_picture(map, r, route_of_run());
     result<std::string> png = encode_png_rgb(pic.width, pic.height, pic.rgb);
     if (!png.ok()) throw std::runtime_error(png.error);
     return std::move(png.value);
   });
   add("--nodelink", o.nodelink_path, [&] { return graph_node_link_json(map, r); });
   add("--graphml", o.graphml_path, [&] { return graph_graphml(map, r); });
+  add("--geojson", o.geojson_path, [&]() -> std::string {
+    const route_graph& g = *route_of_run();
+    // The Route Server refuses a file without nodes or without edges (docs/ros.md).
+    if (g.segments.empty())
+      throw std::runtime_error("--geojson: the graph has no edges, and the Nav2 Route Server refuses a route "
+                               "graph without edges (nothing written)");
+    return run_route_geojson(map, g, o.geojson_cost);
+  });
   add("--json", o.json_path, [&] {
     cli_options shown = o;  // the file name as JSON can hold it
     shown.map_path = utf8_or_escaped(o.map_path);
@@ -170,6 +192,10 @@ int run(int argc, char** argv) {
   const int64_t reading_us = micros_since(t_read);
   if (!read.ok()) return fail(read.error, exit_failure);
   map = std::move(read.value);
+  if (!o.geojson_path.empty() && !map.has_world())
+    return fail(o.map_path + ": --geojson needs a map with a resolution (a map_server YAML): a plain image has "
+                "no metres (see docs/ros.md)",
+                exit_failure);
   for (planned_output& out : outputs)
     for (const source_file& in : map.sources)
       if (out.file.same_as(in))
@@ -177,7 +203,9 @@ int run(int argc, char** argv) {
                     exit_failure);
 
   pipeline_input in;
+  in.name = o.map_path;
   in.ahead = &ahead;
+  in.output_bytes = output_memory_bytes(map.width, map.height, o);
   result<pipeline_output> ran = run_pipeline(map, o, in);
   if (!ran.ok()) return fail(ran.error, exit_failure);
   r = std::move(ran.value);
@@ -194,7 +222,7 @@ int run(int argc, char** argv) {
     const std::string err = out.file.commit();
     if (!err.empty()) return fail(err, exit_failure);
   }
-  if (o.time) print_times(r.times, reading_us, micros_since(t_write));
+  if (o.time) print_times(r, reading_us, micros_since(t_write));
   return 0;
 }
 
