@@ -14,7 +14,7 @@ else()
   if(CONSUMER_MAP)
     list(APPEND components host)
   endif()
-  find_package(topogrid 0.2 REQUIRED COMPONENTS ${components} ${CONSUMER_EXTRA_COMPONENT})
+  find_package(topogrid 0.3 REQUIRED COMPONENTS ${components} ${CONSUMER_EXTRA_COMPONENT})
 endif()
 
 add_executable(consumer_cpp consumer.cpp)

@@ -8,7 +8,7 @@
 cmake_minimum_required(VERSION 3.20)
 project(topogrid_firmware_consumer LANGUAGES C CXX)
 
-find_package(topogrid 0.2 REQUIRED COMPONENTS graph port ${EXTRA_COMPONENTS})
+find_package(topogrid 0.3 REQUIRED COMPONENTS graph port ${EXTRA_COMPONENTS})
 
 add_executable(firmware ${EXAMPLES_DIR}/firmware/main.cpp)
 set_target_properties(firmware PROPERTIES SUFFIX .elf)
