@@ -4,7 +4,8 @@
 module vedm_fixed_top #(
     parameter int W  = 64,
     parameter int H  = 64,
-    parameter int CW = 8
+    parameter int CW = 8,
+    parameter int BANKS = 1
 ) (
     input  logic          clk,
     input  logic          rst,
@@ -17,7 +18,7 @@ module vedm_fixed_top #(
     output logic [CW-1:0] out_dy,
     output logic          out_last
 );
-  vedm_stream #(.W(W), .H(H), .CW(CW)) core (
+  vedm_stream #(.W(W), .H(H), .CW(CW), .BANKS(BANKS)) core (
       .clk(clk), .rst(rst), .cfg_w(16'(W)), .cfg_h(16'(H)),
       .in_valid(in_valid), .in_ready(in_ready), .in_class(in_class),
       .out_valid(out_valid), .out_ready(out_ready), .out_dx(out_dx), .out_dy(out_dy),

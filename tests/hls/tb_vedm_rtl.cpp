@@ -1,13 +1,17 @@
-// Verilator testbench of hls/rtl/vedm_stream.sv: streams frames through the RTL with random
-// valid/ready bubbles, back to back without reset, and compares every output vector with the
-// core's step 4. Then streams one full W x H frame without bubbles and prints its cycle count.
-// Exit status 0 only when every vector matches. Built once per parameter set (VEDM_W, VEDM_H,
-// VEDM_CW) by tests/hls/CMakeLists.txt.
+// Verilator testbench of hls/rtl/vedm_stream.sv: streams frames through the RTL back to back,
+// without reset, the source and the sink independent of each other (the source offers the next
+// frame as soon as the last pixel of one is taken) and with random valid/ready bubbles on both
+// sides, and compares every output vector with the core's step 4. Then measures the clocks of
+// one full W x H frame alone (first input to last output) and of full frames in a stream (the
+// distance between the last outputs of consecutive frames). Exit status 0 only when every
+// vector matches. Built once per parameter set (VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS) by
+// tests/hls/CMakeLists.txt.
 #include <stdio.h>
 #include <stdlib.h>
 
 #include <random>
 #include <string>
+#include <vector>
 
 #include "frame_cases.h"
 #include VEDM_MODEL_HEADER
@@ -22,6 +26,12 @@ int sign_extend(uint32_t v) {
   return static_cast<int>(v ^ m) - static_cast<int>(m);
 }
 
+struct stream_result {
+  std::vector<std::string> problems;  // the first problem of each failing frame
+  std::vector<uint64_t> first_in;     // per frame: clock of its first input
+  std::vector<uint64_t> last_out;     // per frame: clock of its last output
+};
+
 class bench {
  public:
   explicit bench(uint32_t seed) : rng_(seed) {
@@ -33,22 +43,31 @@ class bench {
     m_.rst = 0;
   }
 
-  // Streams one frame; returns "" or the first problem. in_pct / out_pct: chance (percent) that
-  // the source offers a pixel / the sink takes one in a cycle. `cycles` gets first input to last
-  // output, inclusive.
-  std::string run(const hls_check::frame_case& c, int in_pct, int out_pct, uint64_t& cycles) {
-    if (c.w == 0) return c.name + ": the core run failed";
-    m_.cfg_w = static_cast<uint16_t>(c.w);
-    m_.cfg_h = static_cast<uint16_t>(c.h);
-    const size_t n = c.classes.size();
-    size_t sent = 0, got = 0;
-    uint64_t first = 0, t = 0;
+  // Streams the frames back to back. in_pct / out_pct: chance (percent) that the source offers
+  // a pixel / the sink takes one in a clock (100: always).
+  stream_result run(const std::vector<const hls_check::frame_case*>& frames, int in_pct, int out_pct) {
+    stream_result r;
+    r.first_in.assign(frames.size(), 0);
+    r.last_out.assign(frames.size(), 0);
+    size_t in_frame = 0, in_pixel = 0, out_frame = 0, out_pixel = 0;
+    uint64_t total = 0;
+    for (const auto* f : frames) total += f->classes.size();
+    const uint64_t limit = 40 * total + 2000;
+    std::string problem;  // of the frame being received
     std::uniform_int_distribution<int> pct(0, 99);
-    const uint64_t limit = 40 * static_cast<uint64_t>(n) + 1000;
-    while (got < n) {
-      if (++t > limit) return c.name + ": timeout after " + std::to_string(got) + " outputs";
-      m_.in_valid = sent < n && pct(rng_) < in_pct;
-      m_.in_class = m_.in_valid ? c.classes[sent] : static_cast<uint8_t>(rng_() & 3);  // noise when idle
+    for (uint64_t t = 0; out_frame < frames.size(); ++t, ++now_) {
+      if (t > limit) {
+        r.problems.push_back("timeout in frame " + std::to_string(out_frame) + " (" + frames[out_frame]->name +
+                             ") after " + std::to_string(out_pixel) + " outputs");
+        return r;
+      }
+      const bool offering = in_frame < frames.size() && pct(rng_) < in_pct;
+      if (in_frame < frames.size()) {
+        m_.cfg_w = static_cast<uint16_t>(frames[in_frame]->w);
+        m_.cfg_h = static_cast<uint16_t>(frames[in_frame]->h);
+      }
+      m_.in_valid = offering;
+      m_.in_class = offering ? frames[in_frame]->classes[in_pixel] : static_cast<uint8_t>(rng_() & 3);
       m_.out_ready = pct(rng_) < out_pct;
       m_.clk = 0;
       m_.eval();
@@ -59,24 +78,45 @@ class bench {
       m_.clk = 1;
       m_.eval();
       if (in_fire) {
-        if (sent == 0) first = t;
-        ++sent;
+        if (in_pixel == 0) r.first_in[in_frame] = now_;
+        if (++in_pixel == frames[in_frame]->classes.size()) {
+          ++in_frame;
+          in_pixel = 0;
+        }
       }
       if (!out_fire) continue;
-      const size_t p = got;
+      const hls_check::frame_case& c = *frames[out_frame];
+      const size_t p = out_pixel;
       const int want_dx = c.dx[p] == -32768 ? none_rtl : c.dx[p];
       const int want_dy = c.dy[p] == -32768 ? none_rtl : c.dy[p];
-      if (dx != want_dx || dy != want_dy) {
-        return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
-               std::to_string(p / static_cast<size_t>(c.w)) + ") rtl (" + std::to_string(dx) + "," +
-               std::to_string(dy) + ") core (" + std::to_string(want_dx) + "," + std::to_string(want_dy) +
-               ")";
+      const bool end = p + 1 == c.classes.size();
+      if (problem.empty() && (dx != want_dx || dy != want_dy)) {
+        problem = c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
+                  std::to_string(p / static_cast<size_t>(c.w)) + ") rtl (" + std::to_string(dx) + "," +
+                  std::to_string(dy) + ") core (" + std::to_string(want_dx) + "," + std::to_string(want_dy) + ")";
       }
-      if (last != (got + 1 == n)) return c.name + ": out_last at output " + std::to_string(got);
-      ++got;
+      if (problem.empty() && last != end) problem = c.name + ": out_last at output " + std::to_string(p);
+      if (end) {
+        r.last_out[out_frame] = now_;
+        if (!problem.empty()) r.problems.push_back(problem);
+        problem.clear();
+        ++out_frame;
+        out_pixel = 0;
+      } else {
+        ++out_pixel;
+      }
     }
-    cycles = t - first + 1;
-    return sent == n ? "" : c.name + ": outputs ended before all inputs were taken";
+    return r;
+  }
+
+  // Clocks with nothing offered, so the next run starts from an idle circuit.
+  void idle(int n) {
+    m_.in_valid = 0;
+    m_.out_ready = 1;
+    for (int i = 0; i < n; ++i) {
+      tick();
+      ++now_;
+    }
   }
 
  private:
@@ -88,6 +128,7 @@ class bench {
   }
   VEDM_MODEL m_;
   std::mt19937 rng_;
+  uint64_t now_ = 0;
 };
 
 }  // namespace
@@ -98,45 +139,79 @@ int main(int argc, char** argv) {
   for (uint32_t s = 0; s < 6; ++s)
     cases.push_back(hls_check::random_case(900 + s, 1 + static_cast<int>(s % 3), VEDM_H, 20, false));
   int repeated = 0;
-  for (const auto& c : cases) repeated += c.pairs > 1;
+  for (const auto& c : cases) {
+    repeated += c.pairs > 1;
+    if (c.w == 0) {
+      printf("FAIL %s: the core run failed\n", c.name.c_str());
+      return 1;
+    }
+  }
   if (repeated < 8) {
     printf("FAIL only %d frames need a repeated pair of passes\n", repeated);
     return 1;
   }
+  // Debugging: VEDM_TB_ONLY=i or i-j streams only cases i..j, without bubbles.
+  const char* only = getenv("VEDM_TB_ONLY");
+  size_t lo = 0, hi = cases.size();
+  if (only) {
+    char* end = nullptr;
+    lo = strtoul(only, &end, 10);
+    hi = *end == '-' ? strtoul(end + 1, nullptr, 10) + 1 : lo + 1;
+  }
   bench b(7);
   int failures = 0;
   size_t pixels = 0;
-  for (size_t i = 0; i < cases.size(); ++i) {
-    uint64_t cycles = 0;
-    const int in_pct = i % 4 == 0 ? 100 : 70, out_pct = i % 4 == 1 ? 100 : 60;
-    const std::string diff = b.run(cases[i], in_pct, out_pct, cycles);
-    if (!diff.empty()) {
-      printf("FAIL %s\n", diff.c_str());
+  // Three streams of every case: with bubbles on both sides, with a slow sink, without bubbles.
+  static const int rates[][2] = {{70, 60}, {100, 35}, {100, 100}};
+  for (const auto& rate : rates) {
+    std::vector<const hls_check::frame_case*> frames;
+    for (size_t i = 0; i < cases.size(); ++i)
+      if (i >= lo && i < hi) frames.push_back(&cases[i]);
+    const stream_result r = b.run(frames, only ? 100 : rate[0], only ? 100 : rate[1]);
+    for (const auto& p : r.problems) printf("FAIL (in %d%% out %d%%) %s\n", rate[0], rate[1], p.c_str());
+    failures += static_cast<int>(r.problems.size());
+    for (const auto* f : frames) pixels += f->classes.size();
+    if (only) fprintf(stderr, "pairs of the first: %d\n", frames[0]->pairs);
+    b.idle(8);
+  }
+  // Clocks per frame: full frames that one pair of passes completes, without bubbles; first
+  // alone (first input to last output), then a stream of them (last output to last output).
+  std::vector<hls_check::frame_case> full;
+  for (uint32_t s = 0; s < 4; ++s) full.push_back(hls_check::random_case(4242 + s, VEDM_W, VEDM_H, 10, false, true));
+  for (const auto& f : full) {
+    if (f.pairs != 1) {
+      printf("FAIL full frame %s needs %d pairs\n", f.name.c_str(), f.pairs);
       ++failures;
     }
-    pixels += cases[i].classes.size();
-    if (getenv("VEDM_TB_TRACE"))
-      fprintf(stderr, "%zu %s %llu %s\n", i, cases[i].name.c_str(), static_cast<unsigned long long>(cycles),
-              diff.c_str());
   }
-  // Throughput: a full frame, no bubbles, that one pair of passes completes. The design's
-  // claim is 5 clocks per pixel (two sub-passes per pass, one pixel per clock each, and the
-  // read-out) plus one turnaround per row and a fill of a few clocks.
-  const hls_check::frame_case full = hls_check::random_case(4242, VEDM_W, VEDM_H, 10, false, true);
-  uint64_t cycles = 0;
-  const std::string diff = b.run(full, 100, 100, cycles);
-  const uint64_t steps = 5ull * VEDM_W * VEDM_H + VEDM_H;
-  if (!diff.empty() || full.pairs != 1 || cycles > steps + 4) {
-    printf("FAIL full frame: %s cycles %llu\n", diff.c_str(), static_cast<unsigned long long>(cycles));
+  std::vector<const hls_check::frame_case*> one = {&full[0]}, four;
+  for (const auto& f : full) four.push_back(&f);
+  b.idle(8);
+  const stream_result alone = b.run(one, 100, 100);
+  b.idle(8);
+  const stream_result streamed = b.run(four, 100, 100);
+  for (const auto& p : alone.problems) printf("FAIL %s\n", p.c_str());
+  for (const auto& p : streamed.problems) printf("FAIL %s\n", p.c_str());
+  failures += static_cast<int>(alone.problems.size() + streamed.problems.size());
+  const uint64_t wh = static_cast<uint64_t>(VEDM_W) * VEDM_H;
+  const uint64_t single = alone.last_out[0] - alone.first_in[0] + 1;
+  const uint64_t period = streamed.last_out[3] - streamed.last_out[2];
+  // The design's claims: 5 clocks per pixel alone (4 sub-passes, the read-out) plus at most 8
+  // per row; in a stream 4 per pixel (ping-pong) or 5 (one frame store) plus at most 8 per row.
+  const uint64_t per_pixel = VEDM_BANKS == 2 ? 4 : 5;
+  if (single > 5 * wh + 8 * VEDM_H + 16 || period > per_pixel * wh + 8 * VEDM_H + 16) {
+    printf("FAIL clocks per frame: alone %llu, in a stream %llu\n", static_cast<unsigned long long>(single),
+           static_cast<unsigned long long>(period));
     ++failures;
   }
-  printf(
-      "vedm_stream W=%d H=%d CW=%d: %zu frames (%d with a repeated pair), %zu pixels with bubbles, %d "
-      "failures\n",
-      VEDM_W, VEDM_H, VEDM_CW, cases.size(), repeated, pixels, failures);
-  printf("full %dx%d frame without bubbles: %llu cycles = 5*w*h + h + %llu (first input to last output)\n",
-         VEDM_W, VEDM_H, static_cast<unsigned long long>(cycles),
-         static_cast<unsigned long long>(cycles - steps));
+  printf("vedm_stream W=%d H=%d CW=%d BANKS=%d: %zu frames (%d with a repeated pair) streamed 3 times, %zu pixels, "
+         "%d failures\n",
+         VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS, cases.size(), repeated, pixels, failures);
+  printf("full %dx%d frame alone: %llu cycles = 5*w*h + %lld (first input to last output)\n", VEDM_W, VEDM_H,
+         static_cast<unsigned long long>(single), static_cast<long long>(single - 5 * wh));
+  printf("full %dx%d frames in a stream: %llu cycles per frame = %llu*w*h + %lld\n", VEDM_W, VEDM_H,
+         static_cast<unsigned long long>(period), static_cast<unsigned long long>(per_pixel),
+         static_cast<long long>(period - per_pixel * wh));
   printf("%s\n", failures ? "FAIL" : "PASS");
   return failures ? 1 : 0;
 }
