@@ -48,12 +48,15 @@ module vedm_stream #(
     parameter int W     = 64,  // widest frame (a power of two, at most 2**(CW-1))
     parameter int H     = 64,  // tallest frame (a power of two, at most 2**(CW-1))
     parameter int CW    = 8,   // bits of dx and dy
-    parameter int BANKS = 1    // frame stores: 2 = ping-pong between passes and read-out
+    parameter int BANKS = 1,   // frame stores: 2 = ping-pong between passes and read-out
+    parameter int EDGE  = 0    // 1: the read-out applies step 5 (hls/rtl/edge_readout.sv)
 ) (
     input  logic          clk,
     input  logic          rst,        // synchronous, active high
     input  logic [15:0]   cfg_w,      // 1 .. W
     input  logic [15:0]   cfg_h,      // 1 .. H
+    input  logic [15:0]   cfg_d,      // step 5 (EDGE = 1): robot radius D in half pixels, 2 ..
+    input  logic [15:0]   cfg_l,      // step 5: Extended GVG distance L in half pixels, 0 = off
     input  logic          in_valid,
     output logic          in_ready,
     input  logic [1:0]    in_class,
@@ -61,6 +64,7 @@ module vedm_stream #(
     input  logic          out_ready,
     output logic [CW-1:0] out_dx,
     output logic [CW-1:0] out_dy,
+    output logic          out_edge,   // step 5's flag (EDGE = 1; else 0)
     output logic          out_last
 );
   localparam int XB = $clog2(W);
@@ -142,6 +146,7 @@ module vedm_stream #(
   logic [2:0] q_ph, q_bub;
   logic [XB-1:0] q_x, f_lx;
   logic [YB-1:0] q_y, f_ly;
+  logic [15:0] f_d, f_l;  // the frame's D and L, sampled with its size
   logic q_ag;
   logic pb;  // the bank of the passes
 
@@ -243,6 +248,8 @@ module vedm_stream #(
           q_y <= '0;
           f_lx <= XB'(cfg_w - 16'd1);
           f_ly <= YB'(cfg_h - 16'd1);
+          f_d <= cfg_d;
+          f_l <= cfg_l;
         end
       endcase
     end
@@ -490,68 +497,73 @@ module vedm_stream #(
   always_ff @(posedge clk) if (en && e_real) $display("E %0d %0d %0d %h cwin %0d pass %0d mu %0d cv %h", e_ph, st_x(e_st), st_y(e_st), res, c_wins, e_pass, e_mu, cv);
 `endif
   // ======================================================================================
-  // R: the read-out engine. Started by the sequencer on the bank the passes just finished;
-  // reads it in raster order into a 4-word FIFO that feeds the output.
-  logic [XB-1:0] r_x, r_lx;
-  logic [YB-1:0] r_y, r_ly;
-  logic r_inflight, r_inflight_last;
-  logic [2:0] r_count;
-  logic [1:0] r_head, r_tail;
-  logic [DW:0] r_fifo[4];
-  wire r_issue = r_busy && (r_count + {2'b00, r_inflight}) <= 3'd2;
-  wire r_last = r_x == r_lx && r_y == r_ly;
-  wire r_pop = out_valid && out_ready;
+  // R: the read-out engine, started by the sequencer on the bank the passes just finished.
+  logic r_fs_ce;
+  logic [AW-1:0] r_fs_addr;
   logic [DW-1:0] r_rdata;
-  always_ff @(posedge clk) begin
-    if (rst) begin
-      r_busy <= 1'b0;
-      r_bank <= 1'b0;
-      r_inflight <= 1'b0;
-      r_count <= '0;
-      r_head <= '0;
-      r_tail <= '0;
-    end else begin
-      if (en && s_handoff) begin
-        r_busy <= 1'b1;
-        r_bank <= pb;
-        r_x <= '0;
-        r_y <= '0;
-        r_lx <= f_lx;
-        r_ly <= f_ly;
-      end else if (r_issue) begin
-        if (r_x != r_lx) r_x <= r_x + 1'b1;
-        else begin
+  if (EDGE == 0) begin : g_plain
+    // Reads the bank in raster order into a 4-word FIFO that feeds the output.
+    logic [XB-1:0] r_x, r_lx;
+    logic [YB-1:0] r_y, r_ly;
+    logic r_inflight, r_inflight_last;
+    logic [2:0] r_count;
+    logic [DW:0] r_out;
+    vedm_out_fifo #(.DW(DW + 1)) fifo (
+        .clk(clk), .rst(rst), .push(r_inflight), .wdata({r_inflight_last, r_rdata}),
+        .pop(out_valid && out_ready), .count(r_count), .head(r_out));
+    wire r_issue = r_busy && (r_count + {2'b00, r_inflight}) <= 3'd2;
+    wire r_last = r_x == r_lx && r_y == r_ly;
+    assign r_fs_ce = r_issue;
+    assign r_fs_addr = {r_y, r_x};
+    always_ff @(posedge clk) begin
+      if (rst) begin
+        r_busy <= 1'b0;
+        r_inflight <= 1'b0;
+      end else begin
+        if (en && s_handoff) begin
+          r_busy <= 1'b1;
           r_x <= '0;
-          r_y <= r_y + 1'b1;
+          r_y <= '0;
+          r_lx <= f_lx;
+          r_ly <= f_ly;
+        end else if (r_issue) begin
+          {r_y, r_x} <= r_x == r_lx ? {r_y + 1'b1, {$bits(r_x){1'b0}}} : {r_y, r_x + 1'b1};  // raster order
+          if (r_last) r_busy <= 1'b0;
         end
-        if (r_last) r_busy <= 1'b0;
+        r_inflight <= r_issue;
+        r_inflight_last <= r_last;
       end
-      r_inflight <= r_issue;
-      r_inflight_last <= r_last;
-      if (r_inflight) begin
-        r_fifo[r_tail] <= {r_inflight_last, r_rdata};
-        r_tail <= r_tail + 1'b1;
-      end
-      if (r_pop) r_head <= r_head + 1'b1;
-      r_count <= r_count + {2'b00, r_inflight} - {2'b00, r_pop};
     end
+    assign out_valid = r_count != '0;
+    assign out_dx = r_out[DW-1:CW];
+    assign out_dy = has_vector(r_out[DW-1:0]) ? r_out[CW-1:0] : NONE;
+    assign out_edge = 1'b0;
+    assign out_last = r_out[DW];
+    /* verilator lint_off UNUSEDSIGNAL */
+    wire unused_edge_cfg = ^{f_d, f_l};
+    /* verilator lint_on UNUSEDSIGNAL */
+  end else begin : g_edge
+    vedm_edge_readout #(.W(W), .H(H), .CW(CW)) readout (
+        .clk(clk), .rst(rst), .start(en && s_handoff), .start_lx(f_lx), .start_ly(f_ly),
+        .start_d(f_d), .start_l(f_l), .busy(r_busy), .fs_ce(r_fs_ce), .fs_addr(r_fs_addr),
+        .fs_rdata(r_rdata), .out_valid(out_valid), .out_ready(out_ready), .out_dx(out_dx),
+        .out_dy(out_dy), .out_edge(out_edge), .out_last(out_last));
   end
-  wire [DW:0] r_out = r_fifo[r_head];
-  assign out_valid = r_count != '0;
-  assign out_dx = r_out[DW-1:CW];
-  assign out_dy = has_vector(r_out[DW-1:0]) ? r_out[CW-1:0] : NONE;
-  assign out_last = r_out[DW];
+  always_ff @(posedge clk) begin
+    if (rst) r_bank <= 1'b0;
+    else if (en && s_handoff) r_bank <= pb;
+  end
 
   // ======================================================================================
   // frame stores: single port, registered read. A bank is the read-out's while it reads it,
   // else the passes'.
   logic [DW-1:0] bank_rdata[BANKS];
   for (genvar b = 0; b < BANKS; b++) begin : g_bank
-    wire r_use = r_issue && r_bank == 1'(b);
+    wire r_use = r_fs_ce && r_bank == 1'(b);
     wire p_use = en && pb == 1'(b) && (fs_we || fs_re);
     vedm_frame_ram #(.AW(AW), .DW(DW)) frame_ram (
         .clk(clk), .ce(r_use || p_use), .we(!r_use && fs_we),
-        .addr(r_use ? {r_y, r_x} : fs_we ? {st_y(e_st), st_x(e_st)} : {q_y, q_x}),
+        .addr(r_use ? r_fs_addr : fs_we ? {st_y(e_st), st_x(e_st)} : {q_y, q_x}),
         .wdata(res), .rdata(bank_rdata[b]));
   end
   if (BANKS == 2) begin : g_two
@@ -609,4 +621,35 @@ module vedm_frame_ram #(
       else rdata <= mem[addr];
     end
   end
+endmodule
+
+// A 4-word FIFO: the output of a read-out engine. count: words held; head: the oldest.
+module vedm_out_fifo #(
+    parameter int DW = 17
+) (
+    input  logic          clk,
+    input  logic          rst,
+    input  logic          push,
+    input  logic [DW-1:0] wdata,
+    input  logic          pop,
+    output logic [2:0]    count,
+    output logic [DW-1:0] head
+);
+  logic [DW-1:0] mem[4];
+  logic [1:0] rd, wr;
+  always_ff @(posedge clk) begin
+    if (rst) begin
+      count <= '0;
+      rd <= '0;
+      wr <= '0;
+    end else begin
+      if (push) begin
+        mem[wr] <= wdata;
+        wr <= wr + 1'b1;
+      end
+      if (pop) rd <= rd + 1'b1;
+      count <= count + {2'b00, push} - {2'b00, pop};
+    end
+  end
+  assign head = mem[rd];
 endmodule

@@ -43,6 +43,24 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
       c.dx.push_back(ws.at(x, y).dx);
       c.dy.push_back(ws.at(x, y).dy);
     }
+  // Step 5 with a D and an L that depend on the case (its name), small enough that thin
+  // passages and the Extended GVG boundary both occur.
+  static const uint32_t robots[] = {2, 3, 4, 5, 6, 8, 11, 16};
+  static const uint32_t egvgs[] = {0, 0, 6, 9, 14, 20};
+  uint32_t h = 0;
+  for (char ch : name) h = h * 31u + static_cast<unsigned char>(ch);
+  topogrid::skeleton_params p5 = p;
+  p5.robot_radius_half_px = robots[h % 8u];
+  p5.egvg_distance_half_px = egvgs[(h / 8u) % 6u];
+  if (topogrid::edge_test(ws, p5) != topogrid::status::ok) {
+    c.w = 0;
+    return c;
+  }
+  c.robot_half = p5.robot_radius_half_px;
+  c.egvg_half = p5.egvg_distance_half_px;
+  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
+    for (int x = ws.box.x0; x <= ws.box.x1; ++x)
+      c.edge.push_back((ws.at(x, y).flags & topogrid::flag::edge) ? 1 : 0);
   return c;
 }
 

@@ -18,6 +18,11 @@ struct frame_case {
   std::vector<int16_t> dx, dy;   // the core's vectors, same order (the kernel's output order);
                                  // -32768 = no vector
   int pairs = 0;                 // pairs of passes step 4 needs (one-bit model, frame_cases.cpp)
+  // Step 5 on the same zone: the core's edge_test with D = robot_half and L = egvg_half (half
+  // pixels, 0: no Extended GVG rule), chosen per case; edge[i] = the pixel's flag::edge.
+  uint32_t robot_half = 2;
+  uint32_t egvg_half = 0;
+  std::vector<uint8_t> edge;
 };
 
 // A random log-odds grid of at most max_w x max_h cells with the given occupied share (percent),

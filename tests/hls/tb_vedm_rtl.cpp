@@ -4,7 +4,8 @@
 // sides, and compares every output vector with the core's step 4. Then measures the clocks of
 // one full W x H frame alone (first input to last output) and of full frames in a stream (the
 // distance between the last outputs of consecutive frames). Exit status 0 only when every
-// vector matches. Built once per parameter set (VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS) by
+// vector (and, with VEDM_EDGE, every step-5 flag: the core's edge_test with each case's D and
+// L) matches. Built once per parameter set (VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS, VEDM_EDGE) by
 // tests/hls/CMakeLists.txt.
 #include <stdio.h>
 #include <stdlib.h>
@@ -65,6 +66,8 @@ class bench {
       if (in_frame < frames.size()) {
         m_.cfg_w = static_cast<uint16_t>(frames[in_frame]->w);
         m_.cfg_h = static_cast<uint16_t>(frames[in_frame]->h);
+        m_.cfg_d = static_cast<uint16_t>(frames[in_frame]->robot_half);
+        m_.cfg_l = static_cast<uint16_t>(frames[in_frame]->egvg_half);
       }
       m_.in_valid = offering;
       m_.in_class = offering ? frames[in_frame]->classes[in_pixel] : static_cast<uint8_t>(rng_() & 3);
@@ -74,7 +77,7 @@ class bench {
       const bool in_fire = m_.in_valid && m_.in_ready;
       const bool out_fire = m_.out_valid && m_.out_ready;
       const int dx = sign_extend(m_.out_dx), dy = sign_extend(m_.out_dy);
-      const bool last = m_.out_last;
+      const bool last = m_.out_last, edge = m_.out_edge;
       m_.clk = 1;
       m_.eval();
       if (in_fire) {
@@ -94,6 +97,12 @@ class bench {
         problem = c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
                   std::to_string(p / static_cast<size_t>(c.w)) + ") rtl (" + std::to_string(dx) + "," +
                   std::to_string(dy) + ") core (" + std::to_string(want_dx) + "," + std::to_string(want_dy) + ")";
+      }
+      if (problem.empty() && VEDM_EDGE && edge != (c.edge[p] != 0)) {
+        problem = c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
+                  std::to_string(p / static_cast<size_t>(c.w)) + ") edge flag rtl " + std::to_string(edge) +
+                  " core " + std::to_string(c.edge[p]) + " (D " + std::to_string(c.robot_half) + ", L " +
+                  std::to_string(c.egvg_half) + ")";
       }
       if (problem.empty() && last != end) problem = c.name + ": out_last at output " + std::to_string(p);
       if (end) {
@@ -139,8 +148,11 @@ int main(int argc, char** argv) {
   for (uint32_t s = 0; s < 6; ++s)
     cases.push_back(hls_check::random_case(900 + s, 1 + static_cast<int>(s % 3), VEDM_H, 20, false));
   int repeated = 0;
+  size_t edges = 0, egvg_frames = 0;
   for (const auto& c : cases) {
     repeated += c.pairs > 1;
+    for (uint8_t e : c.edge) edges += e;
+    egvg_frames += c.egvg_half != 0;
     if (c.w == 0) {
       printf("FAIL %s: the core run failed\n", c.name.c_str());
       return 1;
@@ -148,6 +160,10 @@ int main(int argc, char** argv) {
   }
   if (repeated < 8) {
     printf("FAIL only %d frames need a repeated pair of passes\n", repeated);
+    return 1;
+  }
+  if (VEDM_EDGE && (edges < 1000 || egvg_frames < 10)) {
+    printf("FAIL only %zu edge pixels, %zu frames with the Extended GVG rule\n", edges, egvg_frames);
     return 1;
   }
   // Debugging: VEDM_TB_ONLY=i or i-j streams only cases i..j, without bubbles.
@@ -196,19 +212,24 @@ int main(int argc, char** argv) {
   const uint64_t wh = static_cast<uint64_t>(VEDM_W) * VEDM_H;
   const uint64_t single = alone.last_out[0] - alone.first_in[0] + 1;
   const uint64_t period = streamed.last_out[3] - streamed.last_out[2];
-  // The design's claims: 5 clocks per pixel alone (4 sub-passes, the read-out) plus at most 8
-  // per row; in a stream 4 per pixel (ping-pong) or 5 (one frame store) plus at most 8 per row.
-  const uint64_t per_pixel = VEDM_BANKS == 2 ? 4 : 5;
-  if (single > 5 * wh + 8 * VEDM_H + 16 || period > per_pixel * wh + 8 * VEDM_H + 16) {
+  // The design's claims: alone 4 clocks per pixel for the sub-passes and 1 for the read-out (2
+  // with step 5, whose window trails the reads by a row: 2 * (w + 1) more), plus at most 8 per
+  // row; in a stream 4 per pixel with two frame stores (the read-out overlaps the next frame's
+  // passes), or the sum with one, plus as much.
+  const uint64_t readout = VEDM_EDGE ? 2 : 1, alone_pp = 4 + readout;
+  const uint64_t per_pixel = VEDM_BANKS == 2 ? 4 : alone_pp;
+  const uint64_t extra = 8 * VEDM_H + (VEDM_EDGE ? 2 * VEDM_W : 0) + 64;
+  if (single > alone_pp * wh + extra || period > per_pixel * wh + extra) {
     printf("FAIL clocks per frame: alone %llu, in a stream %llu\n", static_cast<unsigned long long>(single),
            static_cast<unsigned long long>(period));
     ++failures;
   }
-  printf("vedm_stream W=%d H=%d CW=%d BANKS=%d: %zu frames (%d with a repeated pair) streamed 3 times, %zu pixels, "
-         "%d failures\n",
-         VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS, cases.size(), repeated, pixels, failures);
-  printf("full %dx%d frame alone: %llu cycles = 5*w*h + %lld (first input to last output)\n", VEDM_W, VEDM_H,
-         static_cast<unsigned long long>(single), static_cast<long long>(single - 5 * wh));
+  printf("vedm_stream W=%d H=%d CW=%d BANKS=%d EDGE=%d: %zu frames (%d with a repeated pair, %zu edge pixels, %zu "
+         "with the Extended GVG rule) streamed 3 times, %zu pixels, %d failures\n",
+         VEDM_W, VEDM_H, VEDM_CW, VEDM_BANKS, VEDM_EDGE, cases.size(), repeated, edges, egvg_frames, pixels, failures);
+  printf("full %dx%d frame alone: %llu cycles = %llu*w*h + %lld (first input to last output)\n", VEDM_W, VEDM_H,
+         static_cast<unsigned long long>(single), static_cast<unsigned long long>(alone_pp),
+         static_cast<long long>(single - alone_pp * wh));
   printf("full %dx%d frames in a stream: %llu cycles per frame = %llu*w*h + %lld\n", VEDM_W, VEDM_H,
          static_cast<unsigned long long>(period), static_cast<unsigned long long>(per_pixel),
          static_cast<long long>(period - per_pixel * wh));
