@@ -160,7 +160,9 @@ module vedm_edge_readout #(
   logic [DW-1:0] m_c;
   logic [XB-1:0] m_ax;
   logic [YB-1:0] m_ay;
-  logic [PB-1:0] m_sx, m_sy;  // twice the midpoint of the chosen jump, before rounding
+  // the midpoint of the chosen jump, rounded (half up) from twice it, and whether it is in the box
+  wire [PB-1:0] ax2 = (j_along ? j_sxr : j_sxb) + PB'(1), ay2 = (j_along ? j_syr : j_syb) + PB'(1);
+  wire j_in = !ax2[PB-1] && !ay2[PB-1] && ax2[PB-2:1] <= (PB - 2)'(lx) && ay2[PB-2:1] <= (PB - 2)'(ly);
 
   // ---- T: the midpoint's norm and the flag
   logic t_ok, t_last, t_known, t_edge, t_pass, t_in, t_mvalid;
@@ -277,8 +279,9 @@ module vedm_edge_readout #(
         m_known <= !j_has || (egvg && (j_cfar || j_nbfar));
         m_edge <= j_has && egvg && !j_cfar && j_nbfar;
         m_pass <= j_pass;
-        m_sx <= j_along ? j_sxr : j_sxb;
-        m_sy <= j_along ? j_syr : j_syb;
+        m_ax <= ax2[XB:1];
+        m_ay <= ay2[YB:1];
+        m_in <= j_in;
         // T
         t_ok <= m_ok;
         t_last <= m_last;
@@ -295,11 +298,6 @@ module vedm_edge_readout #(
       if (!ph && !start) t_mvalid <= valid(fs_rdata);  // the midpoint word, in its ph 0
     end
   end
-  // MP's rounded midpoint and whether it lies in the box (from m_sx, m_sy: registers)
-  wire [PB-1:0] ax2 = m_sx + PB'(1), ay2 = m_sy + PB'(1);
-  assign m_ax = ax2[XB:1];
-  assign m_ay = ay2[YB:1];
-  assign m_in = !ax2[PB-1] && !ay2[PB-1] && ax2[PB-2:1] <= (PB - 2)'(lx) && ay2[PB-2:1] <= (PB - 2)'(ly);
 
   assign out_valid = count != '0;
   assign out_dx = head_w[DW-1:CW];

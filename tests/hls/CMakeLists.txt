@@ -10,21 +10,21 @@ target_compile_definitions(test_vedm_hls PRIVATE TOPOGRID_MAPS_DIR="${PROJECT_SO
 add_test(NAME hls.vedm_csim COMMAND test_vedm_hls)
 
 # The RTL under Verilator, one model per parameter set (W, H, CW, BANKS, EDGE): 128 x 128 with
-# 8-bit vectors, two frame stores and step 5 (the int8 mode's largest zone box, the UP5K SPRAM
-# build); 64 x 64 with 16-bit vectors, one frame store and step 5; 64 x 64 with 8-bit vectors,
-# one frame store, step 4 alone (the BRAM builds).
+# 8-bit vectors and two frame stores (the int8 mode's largest zone box, the UP5K SPRAM build),
+# with step 5 and without; 64 x 64 with one frame store, with 16-bit vectors and step 5, and
+# with 8-bit vectors without (the BRAM builds). hls/synth/synth.sh reads their cycle counts.
 find_program(VERILATOR_BIN verilator)
 if(VERILATOR_BIN)
   find_package(verilator HINTS $ENV{VERILATOR_ROOT} /usr/share/verilator)
 endif()
 if(VERILATOR_BIN AND verilator_FOUND)
-  foreach(config "128;128;8;2;1;" "64;64;16;1;1;" "64;64;8;1;0;_vedm_only")
+  foreach(config "128;128;8;2;1" "128;128;8;2;0" "64;64;16;1;1" "64;64;8;1;0")
     list(GET config 0 w)
     list(GET config 1 h)
     list(GET config 2 cw)
     list(GET config 3 banks)
     list(GET config 4 edge)
-    list(GET config 5 suffix)
+    set(suffix _b${banks}_e${edge})
     set(model Vvedm_${w}x${h}_cw${cw}${suffix})
     set(tb tb_vedm_rtl_${w}x${h}_cw${cw}${suffix})
     add_executable(${tb} tb_vedm_rtl.cpp)

@@ -1,11 +1,13 @@
 // C simulation of the HLS kernel (hls/include/topogrid_hls/vedm_hls.h): its vectors must equal
-// the core's step 4 bit for bit, on random grids and on crops of the bundled maps.
+// the core's step 4 bit for bit, on random grids and on crops of the bundled maps; with step 5
+// (hls/include/topogrid_hls/edge_hls.h) its flags must equal the core's edge_test.
 #include <memory>
 #include <string>
 
 #include "CppUTest/CommandLineTestRunner.h"
 #include "CppUTest/TestHarness.h"
 #include "frame_cases.h"
+#include "topogrid_hls/edge_hls.h"
 #include "topogrid_hls/vedm_hls.h"
 
 namespace {
@@ -43,6 +45,40 @@ std::string run_and_compare(const hls_check::frame_case& c, entry how) {
              std::to_string(v.dy) + ") core (" + std::to_string(c.dx[p]) + "," + std::to_string(c.dy[p]) +
              ")";
     }
+  }
+  return "";
+}
+
+struct edge_io {
+  topogrid_hls::top_in_stream in;
+  topogrid_hls::top_edge_out_stream out;
+  topogrid_hls::vec16 frame[top_max_w * top_max_h];
+};
+
+// Steps 4 and 5 through the kernel with the case's D and L; "" or the first difference. `edges`
+// counts the flags set.
+std::string run_edge_and_compare(const hls_check::frame_case& c, entry how, size_t& edges) {
+  if (c.w == 0) return c.name + ": the core run failed";
+  std::unique_ptr<edge_io> io(new edge_io());
+  for (uint8_t k : c.classes) io->in.write(k);
+  if (how == entry::top_level) {
+    topogrid_hls::vedm_edge_top(io->in, io->out, c.w, c.h, c.robot_half, c.egvg_half);
+  } else {
+    topogrid_hls::vedm_edge_frame<top_max_w, top_max_h>(io->in, io->out, io->frame, c.w, c.h, c.robot_half,
+                                                         c.egvg_half);
+  }
+  const size_t n = c.classes.size();
+  if (!io->in.empty() || io->out.size() != n || io->in.misuse() || io->out.misuse())
+    return c.name + ": the kernel did not read and write exactly one word per pixel";
+  for (size_t p = 0; p < n; ++p) {
+    const topogrid_hls::edge_out o = io->out.read();
+    if (o.v.dx != c.dx[p] || o.v.dy != c.dy[p] || o.edge != c.edge[p]) {
+      return c.name + ": pixel (" + std::to_string(p % static_cast<size_t>(c.w)) + "," +
+             std::to_string(p / static_cast<size_t>(c.w)) + ") kernel edge " + std::to_string(o.edge) + " core " +
+             std::to_string(c.edge[p]) + " (D " + std::to_string(c.robot_half) + ", L " +
+             std::to_string(c.egvg_half) + ")";
+    }
+    edges += o.edge;
   }
   return "";
 }
@@ -90,6 +126,19 @@ TEST(vedm_hls, thin_and_tiny_frames) {
       if (!diff.empty()) FAIL(diff.c_str());
     }
   }
+}
+
+TEST(vedm_hls, edge_flags_match_core) {
+  const auto cases = hls_check::standard_cases(top_max_w, top_max_h, 60, TOPOGRID_MAPS_DIR);
+  size_t edges = 0;
+  int egvg = 0;
+  for (size_t i = 0; i < cases.size(); ++i) {
+    const std::string diff = run_edge_and_compare(cases[i], i % 10 == 0 ? entry::top_level : entry::frame_template, edges);
+    if (!diff.empty()) FAIL(diff.c_str());
+    egvg += cases[i].egvg_half != 0;
+  }
+  CHECK(edges > 10000);  // not vacuous: thin passages
+  CHECK(egvg >= 20);     // and the Extended GVG rule
 }
 
 int main(int argc, char** argv) {

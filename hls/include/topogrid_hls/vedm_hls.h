@@ -189,10 +189,10 @@ BWD_LTR:
   }
 }
 
-// The whole step 4 on one w x h frame. `frame` is the caller's frame store, MAX_W * MAX_H
-// words, row y at frame + y * MAX_W.
-template <int MAX_W, int MAX_H, typename InStream, typename OutStream>
-void vedm_frame(InStream& in, OutStream& out, vec16 (&frame)[MAX_W * MAX_H], int w, int h) {
+// The passes of step 4 on one w x h frame, until the rule stops repeating them: `frame`, the
+// caller's frame store (MAX_W * MAX_H words, row y at frame + y * MAX_W), then holds the vectors.
+template <int MAX_W, int MAX_H, typename InStream>
+void vedm_passes(InStream& in, vec16 (&frame)[MAX_W * MAX_H], int w, int h) {
 #ifndef __SYNTHESIS__
   assert(w >= 1 && w <= MAX_W && h >= 1 && h <= MAX_H);
 #endif
@@ -216,6 +216,12 @@ PAIRS:
     if (missing_words == 0 || missing_words == missing_before) break;
     missing_before = missing_words;
   }
+}
+
+// The whole step 4 on one w x h frame: the passes, then the frame store read out.
+template <int MAX_W, int MAX_H, typename InStream, typename OutStream>
+void vedm_frame(InStream& in, OutStream& out, vec16 (&frame)[MAX_W * MAX_H], int w, int h) {
+  vedm_passes<MAX_W, MAX_H>(in, frame, w, h);
 READ_OUT_ROWS:
   for (int y = 0; y < h; ++y) {
 #pragma HLS LOOP_TRIPCOUNT min = 1 max = MAX_H
