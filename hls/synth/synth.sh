@@ -8,7 +8,8 @@
 #
 # build-dir (default build/host) holds the Verilator testbenches of tests/hls; their measured
 # clocks per frame (alone, and in a stream of frames) go into the table. Work files go to
-# build-dir/synth; per seed the nextpnr log (its critical path report) stays there.
+# build-dir/synth; per seed the nextpnr log (its critical path report) stays there, summarized
+# in build-dir/synth/critical.txt (hls/synth/critical_paths.sh).
 set -eu
 root=$(cd "$(dirname "$0")/../.." && pwd)
 build=${1:-$root/build/host}
@@ -82,3 +83,4 @@ if [ -f "$doc" ] && grep -q '<!-- synth table begin -->' "$doc"; then
   echo "table written into $doc" >&2
 fi
 cat "$work/table.md"
+"$root/hls/synth/critical_paths.sh" "$build" > /dev/null  # build-dir/synth/critical.txt
