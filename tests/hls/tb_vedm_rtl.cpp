@@ -206,9 +206,16 @@ int main(int argc, char** argv) {
   const stream_result alone = b.run(one, 100, 100);
   b.idle(8);
   const stream_result streamed = b.run(four, 100, 100);
+  // A frame that needs a second pair of passes (a single-seed zone, its size from the seed),
+  // three times in a stream: its cost per frame, last output to last output.
+  const hls_check::frame_case twice = hls_check::single_seed_case(3001, VEDM_W, VEDM_H);
+  std::vector<const hls_check::frame_case*> mixed = {&twice, &twice, &twice};
+  b.idle(8);
+  const stream_result with_repeat = b.run(mixed, 100, 100);
   for (const auto& p : alone.problems) printf("FAIL %s\n", p.c_str());
   for (const auto& p : streamed.problems) printf("FAIL %s\n", p.c_str());
-  failures += static_cast<int>(alone.problems.size() + streamed.problems.size());
+  for (const auto& p : with_repeat.problems) printf("FAIL %s\n", p.c_str());
+  failures += static_cast<int>(alone.problems.size() + streamed.problems.size() + with_repeat.problems.size());
   const uint64_t wh = static_cast<uint64_t>(VEDM_W) * VEDM_H;
   const uint64_t single = alone.last_out[0] - alone.first_in[0] + 1;
   const uint64_t period = streamed.last_out[3] - streamed.last_out[2];
@@ -233,6 +240,11 @@ int main(int argc, char** argv) {
   printf("full %dx%d frames in a stream: %llu cycles per frame = %llu*w*h + %lld\n", VEDM_W, VEDM_H,
          static_cast<unsigned long long>(period), static_cast<unsigned long long>(per_pixel),
          static_cast<long long>(period - per_pixel * wh));
+  const uint64_t twice_period = with_repeat.last_out[2] - with_repeat.last_out[1];
+  const uint64_t twice_wh = static_cast<uint64_t>(twice.w) * static_cast<uint64_t>(twice.h);
+  printf("%dx%d frames needing %d pairs in a stream: %llu cycles per frame = %.2f*w*h\n", twice.w, twice.h,
+         twice.pairs, static_cast<unsigned long long>(twice_period),
+         static_cast<double>(twice_period) / static_cast<double>(twice_wh));
   printf("%s\n", failures ? "FAIL" : "PASS");
   return failures ? 1 : 0;
 }
