@@ -51,6 +51,15 @@ if(TOPOGRID_BUILD_PYTHON)
 endif()
 
 add_subdirectory(core)
+# Preset wasm (toolchains/wasm.cmake): the web page's module and its tests (web/, docs/web.md);
+# no board port, host tools or examples exist for emscripten.
+if(EMSCRIPTEN AND EXISTS ${PROJECT_SOURCE_DIR}/web/CMakeLists.txt)
+  if(TOPOGRID_BUILD_TESTS)
+    enable_testing()
+  endif()
+  add_subdirectory(web)
+  return()
+endif()
 # The port API for this build (port/CMakeLists.txt: stdout on a host, the board when cross).
 add_subdirectory(port)
 if(TOPOGRID_BUILD_HOST AND EXISTS ${PROJECT_SOURCE_DIR}/port/host/CMakeLists.txt)

@@ -1,0 +1,70 @@
+# Tests of the wasm preset (docs/web.md):
+#  - wasm32 as one more bit-exact target: the target tests' firmware (tests/target/
+#    firmware_main.cpp, the same embedded crops and pools) built with emscripten and run under
+#    node; its per-pixel hashes and graph lines must equal the same source built for the host;
+#  - the page in headless chromium (browser_test.mjs): its JSON against the command line's.
+find_package(Python3 REQUIRED COMPONENTS Interpreter)
+find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
+
+set(target_dir ${PROJECT_SOURCE_DIR}/tests/target)
+set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
+file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp)
+file(GLOB graph_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp)
+# emscripten 3.1.6's loader takes node 18+'s fetch for a URL fetcher and fails on a path.
+set(node_run ${TOPOGRID_NODE} --no-experimental-fetch)
+
+# wasm_firmware(<name> MODE int16|int8 MAX_W <w> MAX_H <h> POOLS <...> CASES <...>): the
+# arguments of tests/target's topogrid_target_image for the same image.
+function(wasm_firmware name)
+  cmake_parse_arguments(img "" "MODE;MAX_W;MAX_H;POOLS" "CASES" ${ARGN})
+  set(gen ${CMAKE_CURRENT_BINARY_DIR}/${name}_maps.cpp)
+  set(case_files)
+  foreach(c ${img_CASES})
+    string(REPLACE ":" ";" parts "${c}")
+    list(GET parts 1 pgm)
+    list(APPEND case_files ${maps}/${pgm})
+  endforeach()
+  add_custom_command(OUTPUT ${gen}
+    COMMAND ${Python3_EXECUTABLE} ${target_dir}/embed_map.py --out ${gen} --map-dir ${maps}
+            --robot-radius-half-px 10 ${img_CASES}
+    DEPENDS ${target_dir}/embed_map.py ${case_files})
+  set(defs TOPOGRID_FW_MAX_W=${img_MAX_W} TOPOGRID_FW_MAX_H=${img_MAX_H} TOPOGRID_FW_GRAPH=1
+           "TOPOGRID_FW_POOLS=${img_POOLS}")
+  if(img_MODE STREQUAL "int8")
+    list(APPEND defs TOPOGRID_FW_INT8=1)
+  endif()
+
+  set(fw wasm_fw_${name})
+  add_executable(${fw} ${target_dir}/firmware_main.cpp ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp ${gen})
+  set_target_properties(${fw} PROPERTIES SUFFIX .js)
+  target_include_directories(${fw} PRIVATE ${target_dir} ${PROJECT_SOURCE_DIR}/port/include)
+  target_compile_definitions(${fw} PRIVATE ${defs})
+  target_compile_options(${fw} PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
+  target_link_libraries(${fw} PRIVATE topogrid_graph topogrid_core)
+  target_link_options(${fw} PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1 -sTOTAL_STACK=1MB)
+
+  set(host ${CMAKE_CURRENT_BINARY_DIR}/host_${name})
+  set(expected ${CMAKE_CURRENT_BINARY_DIR}/${name}.expected)
+  list(TRANSFORM defs PREPEND -D OUTPUT_VARIABLE host_defs)
+  add_custom_command(OUTPUT ${expected}
+    COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs} -I${target_dir}
+            -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
+            -I${PROJECT_SOURCE_DIR}/port/include ${target_dir}/firmware_main.cpp
+            ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp ${gen} ${core_sources} ${graph_sources} -o ${host}
+    COMMAND ${host} > ${expected}
+    DEPENDS ${target_dir}/firmware_main.cpp ${target_dir}/firmware_case.h ${gen} ${core_sources} ${graph_sources}
+    COMMENT "Building and running the host reference of ${name}")
+  add_custom_target(${name}_wasm_reference ALL DEPENDS ${expected})
+  add_test(NAME wasm.${name}
+    COMMAND sh ${target_dir}/run_and_compare.sh ${expected} 300 ${CMAKE_CURRENT_BINARY_DIR}/${name}.node.log
+            ${node_run} $<TARGET_FILE:${fw}>)
+  set_tests_properties(wasm.${name} PROPERTIES TIMEOUT 400 LABELS wasm)
+endfunction()
+
+# The two images of tests/target/CMakeLists.txt, with the same crops and pools.
+wasm_firmware(int16_300 MODE int16 MAX_W 300 MAX_H 300 POOLS "256,512,8192,2048,4096"
+  CASES intel_lab_300:intel_lab.pgm:128:176:300:300:150
+        nav2_depot_300:nav2_depot.pgm:152:4:300:300:150)
+wasm_firmware(int8_128 MODE int8 MAX_W 128 MAX_H 128 POOLS "48,96,768,192,320"
+  CASES house_128:aws_small_house.pgm:288:208:128:128:90
+        intel_lab_128:intel_lab.pgm:224:576:128:128:90)

@@ -1,0 +1,213 @@
+// The web page's binding (docs/web.md): the command line's run, by value, for the page's Web
+// Worker (web/src/worker.js). The map's image arrives as a file in emscripten's memory file
+// system (a PGM, decoded by the host's own decoder) or as samples the page decoded (a PNG,
+// web/src/png.js); the options arrive as the command line's arguments, parsed by the host's
+// parser; the run is the host's run_pipeline; the outputs are the host's writers. What the
+// binding adds is the YAML's fields, checked by the worker (js-yaml), and one layer per pixel
+// for drawing.
+#include <emscripten/emscripten.h>
+#include <stdint.h>
+
+#include <chrono>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "../../port/host/src/image_decode.h"
+#include "topogrid_host/graph_formats.h"
+#include "topogrid_host/map.h"
+#include "topogrid_host/outputs.h"
+#include "topogrid_host/pipeline.h"
+
+namespace topogrid_host {
+
+// The host's decode_image picks PNG or PGM; in the page a PNG never reaches C++ (the worker
+// decodes it), so only the PGM decoder is linked.
+std::string decode_png(input_file& file, image_sink&) {
+  return file_error(file.path(), "PNG files are decoded by the page, not here");
+}
+std::string decode_image(input_file& file, image_sink& sink) {
+  return decode_pgm(file, sink);
+}
+
+}  // namespace topogrid_host
+
+namespace {
+
+using namespace topogrid_host;
+
+// Rows of samples -> occupancy values, as the host's map reader converts them.
+class cells_sink : public image_sink {
+ public:
+  cells_sink(occupancy_map& m, const header_check& check) : image_sink(check), map_(m) {}
+  void start(const image_header& h) override {
+    map_.width = h.width;
+    map_.height = h.height;
+    table_.reset(new occupancy_table(h.channels, h.maxval, map_.interpretation));
+    map_.cells.assign(static_cast<size_t>(h.width) * static_cast<size_t>(h.height), 0);
+  }
+  void row(int32_t y, const uint16_t* samples) override {
+    table_->convert_row(samples, map_.width, &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
+  }
+
+ private:
+  occupancy_map& map_;
+  std::unique_ptr<occupancy_table> table_;
+};
+
+struct web_state {
+  occupancy_map map;
+  pipeline_output run;
+  bool have_run = false;
+  std::string texts[6];  // error, json, node-link, graphml, notes, times
+  std::vector<uint8_t> layer;
+};
+web_state g;
+
+enum text_kind { text_error, text_json, text_nodelink, text_graphml, text_notes, text_times };
+
+int fail(std::string message) {
+  g.texts[text_error] = std::move(message);
+  return 1;
+}
+
+void reset_map(const char* image_path, int mode, int negate, double occupied, double free_thresh) {
+  g.map = occupancy_map();
+  g.have_run = false;
+  g.map.image_path = image_path;
+  g.map.interpretation.mode = static_cast<map_mode>(mode);
+  g.map.interpretation.negate = negate != 0;
+  g.map.interpretation.occupied_thresh = occupied;
+  g.map.interpretation.free_thresh = free_thresh;
+}
+
+// One code a pixel for the page's picture, with the precedence of the command line's
+// (pictures.cpp): 0 map only, 1 reached, 2 seed, 3 skeleton, 4 kept skeleton.
+void make_layer() {
+  const topogrid::workspace<int16_t>& ws = g.run.ws;
+  g.layer.assign(static_cast<size_t>(g.map.width) * static_cast<size_t>(g.map.height), 0);
+  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
+    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+      const uint8_t f = ws.flags_at(x, y);
+      uint8_t code = 0;
+      if (f & topogrid::flag::reached) code = 1;
+      if (f & topogrid::flag::seed) code = 2;
+      if (f & topogrid::flag::edge) code = (f & topogrid::flag::graph_keep) ? 4 : 3;
+      g.layer[static_cast<size_t>(y) * static_cast<size_t>(g.map.width) + static_cast<size_t>(x)] = code;
+    }
+  }
+}
+
+std::string times_json(const step_times_us& t, int64_t writing_us) {
+  auto item = [](const char* name, int64_t us) { return std::string("\"") + name + "\":" + std::to_string(us); };
+  return "{" + item("origin", t.origin) + "," + item("filter", t.filter) + "," + item("wavefront", t.wavefront) +
+         "," + item("vedm", t.vedm) + "," + item("edges", t.edges) + "," + item("graph", t.graph) + "," +
+         item("writing", writing_us) + "}";
+}
+
+}  // namespace
+
+extern "C" {
+
+// The map's image as a PGM file in the memory file system (the host's decoder and messages).
+EMSCRIPTEN_KEEPALIVE int tgw_load_pgm(const char* path, int mode, int negate, double occupied, double free_thresh) {
+  reset_map(path, mode, negate, occupied, free_thresh);
+  input_file file;
+  std::string err = file.open(path);
+  if (!err.empty()) return fail(err);
+  cells_sink sink(g.map, header_check());
+  err = decode_pgm(file, sink);
+  return err.empty() ? 0 : fail(err);
+}
+
+// The map's image as decoded samples (a PNG the page decoded): width * height * channels
+// values, row 0 on top, each at most maxval.
+EMSCRIPTEN_KEEPALIVE int tgw_load_samples(const char* path, int width, int height, int channels, int maxval,
+                                          const uint16_t* samples, int mode, int negate, double occupied,
+                                          double free_thresh) {
+  reset_map(path, mode, negate, occupied, free_thresh);
+  const std::string size_problem = check_image_size(width, height);
+  if (!size_problem.empty()) return fail(file_error(path, size_problem));
+  cells_sink sink(g.map, header_check());
+  image_header h;
+  h.width = width;
+  h.height = height;
+  h.channels = channels;
+  h.maxval = static_cast<uint32_t>(maxval);
+  sink.header(h);
+  const size_t row = static_cast<size_t>(width) * static_cast<size_t>(channels);
+  for (int32_t y = 0; y < height; ++y) sink.row(y, samples + row * static_cast<size_t>(y));
+  return 0;
+}
+
+// A YAML map's world frame (after a load).
+EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, double origin_y, double origin_yaw) {
+  g.map.resolution = resolution;
+  g.map.origin_x = origin_x;
+  g.map.origin_y = origin_y;
+  g.map.origin_yaw = origin_yaw;
+}
+
+// One run on the loaded map: `args` are the command line's arguments after "topogrid", one
+// a line (the map's name first, as the command line is given it). 0, or 1 with the error in
+// tgw_text(0), in the command line's words.
+EMSCRIPTEN_KEEPALIVE int tgw_run(const char* args) {
+  using clock_type = std::chrono::steady_clock;
+  g.have_run = false;
+  for (std::string& t : g.texts) t.clear();
+  std::vector<std::string> list;
+  std::string item;
+  for (const char* c = args; *c; ++c) {
+    if (*c == '\n') {
+      list.push_back(item);
+      item.clear();
+    } else {
+      item += *c;
+    }
+  }
+  if (!item.empty()) list.push_back(item);
+  result<cli_options> parsed = parse_cli(list);
+  if (!parsed.ok()) return fail(parsed.error + " (see topogrid --help)");
+  const cli_options& o = parsed.value;
+  if (g.map.width <= 0) return fail(o.map_path + ": no map loaded");
+  result<pipeline_output> ran = run_pipeline(g.map, o);
+  if (!ran.ok()) return fail(ran.error);
+  g.run = std::move(ran.value);
+  g.have_run = true;
+  const auto t = clock_type::now();
+  g.texts[text_json] = graph_json(g.map, o, g.run);
+  g.texts[text_nodelink] = graph_node_link_json(g.map, g.run);
+  g.texts[text_graphml] = graph_graphml(g.map, g.run);
+  const int64_t writing =
+      std::chrono::duration_cast<std::chrono::microseconds>(clock_type::now() - t).count();
+  for (const std::string& note : run_notes(g.map, o, g.run)) g.texts[text_notes] += "topogrid: " + note + "\n";
+  g.texts[text_times] = times_json(g.run.times, writing);
+  make_layer();
+  return 0;
+}
+
+// 0 the error line, 1 the graph JSON, 2 node-link JSON, 3 GraphML, 4 the notes (stderr lines),
+// 5 the per-step times (JSON, microseconds).
+EMSCRIPTEN_KEEPALIVE const char* tgw_text(int which) {
+  return which >= 0 && which < 6 ? g.texts[which].c_str() : "";
+}
+EMSCRIPTEN_KEEPALIVE int tgw_text_length(int which) {
+  return which >= 0 && which < 6 ? static_cast<int>(g.texts[which].size()) : 0;
+}
+
+// The loaded map: its size and cells (-1, 0..100), for drawing.
+EMSCRIPTEN_KEEPALIVE int tgw_width() {
+  return g.map.width;
+}
+EMSCRIPTEN_KEEPALIVE int tgw_height() {
+  return g.map.height;
+}
+EMSCRIPTEN_KEEPALIVE const int8_t* tgw_cells() {
+  return g.map.cells.data();
+}
+// The last run's layer (make_layer's codes), width * height bytes; null before a run.
+EMSCRIPTEN_KEEPALIVE const uint8_t* tgw_layer() {
+  return g.have_run ? g.layer.data() : nullptr;
+}
+
+}  // extern "C"
