@@ -1,6 +1,8 @@
 # The web page (preset wasm, docs/web.md): the core, the graph module and the host's run and
-# writers (those that need no third-party library but header-only CLI11) as one WebAssembly
-# module with its JavaScript loader, and the static site around it in build/wasm/site/.
+# writers (the files of port/host that need no third-party library) as one WebAssembly module
+# with its JavaScript loader, and the static site around it in build/wasm/site/. The host code
+# is built for size (-Os; the module's size is measured in docs/benchmarks.md), the core and
+# the graph module as every Release build.
 find_program(TOPOGRID_NPM npm REQUIRED)
 find_program(TOPOGRID_NODE NAMES node nodejs REQUIRED)
 
@@ -16,17 +18,6 @@ add_custom_command(OUTPUT ${npm_stamp}
   COMMENT "npm ci (web/package-lock.json)")
 add_custom_target(topogrid_web_npm DEPENDS ${npm_stamp})
 
-# Debian's CLI11 is header-only, under /usr/include/CLI; emscripten's sysroot must not see the
-# rest of /usr/include (glibc's headers), so the parser's folder is offered alone.
-set(cli11_dir ${CMAKE_CURRENT_BINARY_DIR}/cli11)
-if(NOT EXISTS ${cli11_dir}/CLI)
-  if(NOT EXISTS /usr/include/CLI/CLI.hpp)
-    message(FATAL_ERROR "web/: CLI11's headers are missing (toolchains/install-deps.sh base: libcli11-dev)")
-  endif()
-  file(MAKE_DIRECTORY ${cli11_dir})
-  file(CREATE_LINK /usr/include/CLI ${cli11_dir}/CLI SYMBOLIC)
-endif()
-
 # core/capi adds libgcc to the graph module of every cross build (for Arm's 64-bit division
 # helpers); emscripten has none and needs none (compiler-rt is linked by default).
 get_target_property(graph_links topogrid_graph INTERFACE_LINK_LIBRARIES)
@@ -38,7 +29,6 @@ endif()
 set(host_src ${PROJECT_SOURCE_DIR}/port/host/src)
 add_executable(topogrid_web
   src/topogrid_web.cpp
-  ${host_src}/cli_options.cpp
   ${host_src}/numbers.cpp
   ${host_src}/big_buffer.cpp
   ${host_src}/file_bytes.cpp
@@ -49,14 +39,13 @@ add_executable(topogrid_web
   ${host_src}/graph_formats.cpp
   ${host_src}/run_notes.cpp)
 target_include_directories(topogrid_web PRIVATE ${PROJECT_SOURCE_DIR}/port/host/include)
-target_include_directories(topogrid_web SYSTEM PRIVATE ${cli11_dir})
 target_link_libraries(topogrid_web PRIVATE topogrid_graph topogrid_core)
 target_compile_definitions(topogrid_web PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
 # The host code reports errors by exceptions (the core has none): WebAssembly's own.
 # Ahead of every file: std::to_chars for double, which emscripten's libc++ lacks (src/
 # to_chars_double.h); its <cmath> also gives numbers.cpp the std::isfinite that glibc's
 # <math.h> declares and emscripten's does not.
-target_compile_options(topogrid_web PRIVATE -Wall -Wextra -Wshadow -Werror -fwasm-exceptions
+target_compile_options(topogrid_web PRIVATE -Os -Wall -Wextra -Wshadow -Werror -fwasm-exceptions
   -include ${CMAKE_CURRENT_SOURCE_DIR}/src/to_chars_double.h)
 set(web_exports _malloc _free)
 string(REPLACE ";" "," web_exports "${web_exports}")
@@ -80,6 +69,14 @@ set(js_yaml ${npm_dir}/node_modules/js-yaml/dist/js-yaml.min.js)
 add_custom_command(OUTPUT ${site}/js-yaml.min.js
   COMMAND ${CMAKE_COMMAND} -E copy ${js_yaml} ${site}/js-yaml.min.js
   DEPENDS ${npm_stamp})
+# The example behind the page's "Open the example" button: the AWS small house (MIT-0,
+# tests/data/maps/ATTRIBUTION.md).
+foreach(name aws_small_house.yaml aws_small_house.pgm)
+  add_custom_command(OUTPUT ${site}/examples/${name}
+    COMMAND ${CMAKE_COMMAND} -E copy ${PROJECT_SOURCE_DIR}/tests/data/maps/${name} ${site}/examples/${name}
+    DEPENDS ${PROJECT_SOURCE_DIR}/tests/data/maps/${name})
+  list(APPEND site_outputs ${site}/examples/${name})
+endforeach()
 add_custom_target(topogrid_site ALL DEPENDS ${site_outputs} ${site}/js-yaml.min.js topogrid_web)
 
 if(TOPOGRID_BUILD_TESTS AND EXISTS ${PROJECT_SOURCE_DIR}/tests/web/CMakeLists.txt)

@@ -1,15 +1,16 @@
 // The web page's binding (docs/web.md): the command line's run, by value, for the page's Web
 // Worker (web/src/worker.js). The map's image arrives as a file in emscripten's memory file
 // system (a PGM, decoded by the host's own decoder) or as samples the page decoded (a PNG,
-// web/src/png.js); the options arrive as the command line's arguments, parsed by the host's
-// parser; the run is the host's run_pipeline; the outputs are the host's writers. What the
+// web/site/png.js); the options arrive as the command line's (cli_options, by value); the run is the host's run_pipeline; the outputs are the host's writers. What the
 // binding adds is the YAML's fields, checked by the worker (js-yaml), and one layer per pixel
 // for drawing.
 #include <emscripten/emscripten.h>
 #include <stdint.h>
 
 #include <chrono>
+#include <cmath>
 #include <memory>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -20,6 +21,23 @@
 #include "topogrid_host/pipeline.h"
 
 namespace topogrid_host {
+
+// The choices' names and the version as port/host/src/cli_options.cpp has them, whose
+// option parser (CLI11) would double the module's size and is not needed here: the page
+// passes the options by value. The browser test compares the page's JSON, which holds these
+// names, with the command line's.
+const char* unknown_policy_name(topogrid::unknown_policy u) {
+  return u == topogrid::unknown_policy::occupied ? "occupied" : "free";
+}
+const char* keep_mode_name(topogrid::keep_mode k) {
+  return k == topogrid::keep_mode::all ? "all" : k == topogrid::keep_mode::largest ? "largest" : "nearest";
+}
+const char* leaf_rule_name(topogrid::leaf_rule l) {
+  return l == topogrid::leaf_rule::paper ? "paper" : "robot";
+}
+const char* cli_version() {
+  return "topogrid " TOPOGRID_VERSION;
+}
 
 // The host's decode_image picks PNG or PGM; in the page a PNG never reaches C++ (the worker
 // decodes it), so only the PGM decoder is linked.
@@ -63,6 +81,8 @@ struct web_state {
   std::vector<uint8_t> layer;
 };
 web_state g;
+// image_sink keeps a reference to its header check: one that outlives every sink.
+const header_check no_check;
 
 enum text_kind { text_error, text_json, text_nodelink, text_graphml, text_notes, text_times };
 
@@ -115,7 +135,7 @@ EMSCRIPTEN_KEEPALIVE int tgw_load_pgm(const char* path, int mode, int negate, do
   input_file file;
   std::string err = file.open(path);
   if (!err.empty()) return fail(err);
-  cells_sink sink(g.map, header_check());
+  cells_sink sink(g.map, no_check);
   err = decode_pgm(file, sink);
   return err.empty() ? 0 : fail(err);
 }
@@ -128,7 +148,7 @@ EMSCRIPTEN_KEEPALIVE int tgw_load_samples(const char* path, int width, int heigh
   reset_map(path, mode, negate, occupied, free_thresh);
   const std::string size_problem = check_image_size(width, height);
   if (!size_problem.empty()) return fail(file_error(path, size_problem));
-  cells_sink sink(g.map, header_check());
+  cells_sink sink(g.map, no_check);
   image_header h;
   h.width = width;
   h.height = height;
@@ -140,6 +160,12 @@ EMSCRIPTEN_KEEPALIVE int tgw_load_samples(const char* path, int width, int heigh
   return 0;
 }
 
+// check_image_size's answer for a PNG header the page reads ("" when the size is fine).
+EMSCRIPTEN_KEEPALIVE const char* tgw_check_image_size(int width, int height) {
+  g.texts[text_error] = check_image_size(width, height);
+  return g.texts[text_error].c_str();
+}
+
 // A YAML map's world frame (after a load).
 EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, double origin_y, double origin_yaw) {
   g.map.resolution = resolution;
@@ -148,27 +174,36 @@ EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, doub
   g.map.origin_yaw = origin_yaw;
 }
 
-// One run on the loaded map: `args` are the command line's arguments after "topogrid", one
-// a line (the map's name first, as the command line is given it). 0, or 1 with the error in
-// tgw_text(0), in the command line's words.
-EMSCRIPTEN_KEEPALIVE int tgw_run(const char* args) {
+// One run on the loaded map, with the command line's options by value: `map_name` as the
+// command line is given the map (messages and the JSON's "map" name it); lengths in the map's
+// unit (metres with a resolution, unless px) and NaN where the option is not given; origin_x
+// < 0 for the default origin; merge and unknown -1 for their defaults by input kind. 0, or 1
+// with the error in tgw_text(0), in the command line's words.
+EMSCRIPTEN_KEEPALIVE int tgw_run(const char* map_name, double robot_radius, double range, double egvg, int px,
+                                 int origin_x, int origin_y, int leaves, int merge, int unknown, int all_occupied) {
   using clock_type = std::chrono::steady_clock;
   g.have_run = false;
   for (std::string& t : g.texts) t.clear();
-  std::vector<std::string> list;
-  std::string item;
-  for (const char* c = args; *c; ++c) {
-    if (*c == '\n') {
-      list.push_back(item);
-      item.clear();
-    } else {
-      item += *c;
-    }
+  cli_options o;
+  o.map_path = map_name;
+  o.json_path = "-";  // the page shows and offers every output: no "nothing written" note
+  o.lengths_in_px = px != 0;
+  const struct {
+    const char* option;
+    double value;
+    std::optional<double>& into;
+  } lengths[] = {{"--robot-radius", robot_radius, o.robot_radius}, {"--range", range, o.range}, {"--egvg", egvg, o.egvg}};
+  for (const auto& l : lengths) {
+    if (std::isnan(l.value)) continue;
+    if (l.value < 0) return fail(std::string(l.option) + ": negative length " + std::to_string(l.value));
+    l.into = l.value;
   }
-  if (!item.empty()) list.push_back(item);
-  result<cli_options> parsed = parse_cli(list);
-  if (!parsed.ok()) return fail(parsed.error + " (see topogrid --help)");
-  const cli_options& o = parsed.value;
+  if (!o.robot_radius) return fail("--robot-radius is required (see topogrid --help)");
+  if (origin_x >= 0 && origin_y >= 0) o.origin_px = point2{double(origin_x), double(origin_y)};
+  o.leaves = leaves ? topogrid::leaf_rule::paper : topogrid::leaf_rule::robot;
+  if (merge >= 0) o.merge = merge != 0;
+  if (unknown >= 0) o.unknown = unknown ? topogrid::unknown_policy::occupied : topogrid::unknown_policy::free;
+  o.all_occupied = all_occupied != 0;
   if (g.map.width <= 0) return fail(o.map_path + ": no map loaded");
   result<pipeline_output> ran = run_pipeline(g.map, o);
   if (!ran.ok()) return fail(ran.error);
