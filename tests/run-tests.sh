@@ -2,18 +2,19 @@
 # The README's test command: installs what is missing, then builds and runs every test suite:
 # host (Release), host-debug (ASan + UBSan), host-plain (steps 4 and 5 without their SSE2
 # paths, as the targets without SIMD run them), the four bare-metal targets under QEMU, the
-# static analysis of core/ (cppcheck, clang-tidy) and the Python package (pytest).
+# static analysis of core/ (cppcheck, clang-tidy), the Python package (pytest) and the web page
+# (wasm: emscripten, the firmware's hashes under node, the page in headless chromium).
 #   tests/run-tests.sh            everything
-#   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ... python)
+#   tests/run-tests.sh host       only the listed presets (host host-debug cortex-m0plus ... python wasm)
 set -uo pipefail
 cd "$(dirname "$0")/.."
 
-known=(host host-debug host-plain cortex-m0plus cortex-m4 cortex-m7 rv32 python)
+known=(host host-debug host-plain cortex-m0plus cortex-m4 cortex-m7 rv32 python wasm)
 presets=("$@")
 [[ ${#presets[@]} -gt 0 ]] || presets=("${known[@]}")
 for preset in "${presets[@]}"; do
   if [[ " ${known[*]} " != *" $preset "* ]]; then
-    sed -n '2,7s/^# \{0,1\}//p' "$0"
+    sed -n '2,9s/^# \{0,1\}//p' "$0"
     [[ $preset == -h || $preset == --help ]] && exit 0
     echo "run-tests: unknown preset '$preset' (one of: ${known[*]})" >&2
     exit 2
@@ -29,6 +30,7 @@ for preset in "${presets[@]}"; do
     host) profiles+=(fpga lint) ;;
     host-*) profiles+=(fpga) ;;
     python) profiles+=(python) ;;
+    wasm) profiles+=(wasm web-test) ;;
     *) profiles+=(cross) ;;
   esac
 done
@@ -85,6 +87,14 @@ for preset in "${presets[@]}"; do
   echo "=== preset $preset"
   mkdir -p build
   log="build/$preset.log"
+  # The browser test compares the page with the host's command line: that one target first.
+  if [[ $preset == wasm ]] && ! { cmake --preset host && cmake --build build/host -j2 --target topogrid; } \
+       >"build/wasm-cli.log" 2>&1; then
+    tail -n 40 build/wasm-cli.log
+    echo "preset wasm: the host's topogrid (the browser test's reference) FAILED (log: build/wasm-cli.log)"
+    failed=$((failed + 1)); failed_presets+=("wasm:cli")
+    continue
+  fi
   if ! { cmake --preset "$preset" && cmake --build --preset "$preset"; } >"$log" 2>&1; then
     tail -n 40 "$log"
     echo "preset $preset: build FAILED (log: $log)"

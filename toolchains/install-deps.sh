@@ -1,6 +1,7 @@
 #!/usr/bin/env bash
 # Installs the Debian packages a part of topogrid needs, only those missing.
-#   toolchains/install-deps.sh [base] [cross] [fpga] [lint] [analysis] [bench] [python]    (default: base)
+#   toolchains/install-deps.sh [base] [cross] [fpga] [lint] [analysis] [bench] [python] [wasm] [web-test]
+#                                                                                  (default: base)
 #   base      host build, tests and the command line
 #   cross     arm-none-eabi and riscv64-unknown-elf compilers, QEMU for the target tests
 #   fpga      Verilator, Yosys, nextpnr-ice40 and icestorm for hls/
@@ -8,6 +9,9 @@
 #   analysis  lint, and clang (sanitizers, libFuzzer) and valgrind
 #   bench     the peers and plotting of the host benchmark (Debian's python3 packages)
 #   python    the Python package (python/): pybind11, pip/setuptools for the offline install, pytest
+#   wasm      the web page's module (preset wasm, web/): emscripten, node and npm (npm ci fetches
+#             web/package-lock.json's packages from the npm registry)
+#   web-test  the page's browser test (tests/web/browser_test.mjs): Debian's chromium headless shell
 set -euo pipefail
 
 declare -A profile=(
@@ -18,6 +22,8 @@ declare -A profile=(
   [analysis]="clang libclang-rt-14-dev clang-tidy cppcheck valgrind"
   [python]="python3-dev python3-pybind11 pybind11-dev python3-numpy python3-pip python3-setuptools python3-wheel python3-pytest python3-networkx python3-matplotlib python3-pil"
   [bench]="python3-numpy python3-scipy python3-opencv python3-skimage python3-matplotlib python3-networkx"
+  [wasm]="emscripten nodejs npm"
+  [web-test]="chromium-headless-shell nodejs npm"
 )
 
 wanted=()
@@ -28,6 +34,8 @@ done
 
 missing=()
 for pkg in "${wanted[@]}"; do
+  # A node from elsewhere (NodeSource's nodejs package) brings its own npm and conflicts with Debian's.
+  [[ $pkg == npm ]] && command -v npm >/dev/null && continue
   dpkg-query -W -f='${Status}' "$pkg" 2>/dev/null | grep -q 'install ok installed' || missing+=("$pkg")
 done
 [[ ${#missing[@]} -eq 0 ]] && exit 0

@@ -68,3 +68,12 @@ wasm_firmware(int16_300 MODE int16 MAX_W 300 MAX_H 300 POOLS "256,512,8192,2048,
 wasm_firmware(int8_128 MODE int8 MAX_W 128 MAX_H 128 POOLS "48,96,768,192,320"
   CASES house_128:aws_small_house.pgm:288:208:128:128:90
         intel_lab_128:intel_lab.pgm:224:576:128:128:90)
+
+# The page in headless chromium, against the host's command line (built by the host preset:
+# tests/run-tests.sh wasm builds it first).
+set(TOPOGRID_WEB_CLI ${PROJECT_SOURCE_DIR}/build/host/bin/topogrid CACHE FILEPATH
+    "the host's topogrid, the reference of the browser test")
+add_test(NAME wasm.browser
+  COMMAND ${TOPOGRID_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs --site ${CMAKE_BINARY_DIR}/site
+          --cli ${TOPOGRID_WEB_CLI} --maps ${maps} --npm ${npm_dir})
+set_tests_properties(wasm.browser PROPERTIES TIMEOUT 300 LABELS "wasm;browser")
