@@ -255,17 +255,26 @@ await page.setInputFiles("#map-files", [path.join(maps, "aws_small_house.yaml"),
 await page.waitForFunction(() => window.topogrid.state === "done");
 await page.screenshot({path: path.join(path.dirname(args.site), "web-test.png")});
 
-// Timings of big maps (docs/benchmarks.md), printed, never asserted.
+// Timings of big maps (docs/benchmarks.md), printed, never asserted: one open, then three runs
+// (the radius field's text changed between "5" and "5.0": the same D, a new run).
 for (const map of args.bench) {
-  const runs = [];
-  for (let i = 0; i < 3; ++i) {
-    const r = await openAndRun([path.resolve(map)], {"robot-radius": "5"});
-    const t = await page.evaluate(() => window.topogrid.timings);
-    runs.push(t.run);
-    if (i === 0) console.log(`bench ${path.basename(map)}: state ${r.state}, open ${t.open.toFixed(0)} ms`);
+  await openAndRun([path.resolve(map)], {"robot-radius": "5"});
+  const first = await page.evaluate(() => window.topogrid.timings);
+  const runs = [], cycles = [];
+  for (const text of ["5.0", "5", "5.0"]) {
+    const before = await page.evaluate(() => window.topogrid.runs);
+    await page.fill("#robot-radius", text);
+    const r = await waitForRun(before);
+    runs.push(r.timings.run);
+    cycles.push(r.timings.cycle);
   }
-  runs.sort((a, b) => a - b);
-  console.log(`bench ${path.basename(map)}: run in the worker, median of 3: ${runs[1].toFixed(0)} ms (${runs.map((x) => x.toFixed(0)).join(", ")})`);
+  const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
+  console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, open to first drawn graph ` +
+              `${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
+              `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
+              `${median(cycles)} ms`);
+  const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));
+  console.log(`bench ${path.basename(map)}: last run's steps (us) ${steps}`);
 }
 
 check(consoleErrors.length === 0, "no uncaught error in the page", consoleErrors.join("; "));

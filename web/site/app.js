@@ -22,7 +22,9 @@ const hooks = {
   state: "loading",   // loading | idle | running | done | error
   runs: 0,            // completed runs (results or errors)
   command: "",        // the equivalent command line
-  timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph)
+  timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph),
+                      //     cycle (the last setting's run request -> its graph drawn)
+  steps: null,        // the last run's per-step times, microseconds (origin, wavefront, vedm, ...)
   legend: [],         // legend swatches: {label, colour [r, g, b], x, y} in #legend's pixels
   view: null,         // {scale, tx, ty}: screen = map * scale + t
 };
@@ -30,7 +32,7 @@ window.topogrid = hooks;
 
 let worker = null, workerBusy = false, workerHasMap = false;
 let files = null, mapInfo = null, result = null, mapCanvas = null;
-let requestId = 0, openStartedAt = 0, firstDrawPending = false, runTimer = 0;
+let requestId = 0, openStartedAt = 0, runStartedAt = 0, firstDrawPending = false, runTimer = 0;
 let origin = null;  // the clicked pixel [x, y], or null for the default
 const view = {scale: 1, tx: 0, ty: 0};
 
@@ -138,6 +140,7 @@ function runNow(fresh) {
   if (!workerHasMap) worker.postMessage({type: "open", id: requestId, files});
   worker.postMessage(Object.assign({type: "run", id: requestId}, s));
   workerBusy = true;
+  runStartedAt = performance.now();
   hooks.state = "running";
   setStatus("Running...");
 }
@@ -178,6 +181,8 @@ function onResult(msg) {
     firstDrawPending = false;
     hooks.timings.firstDraw = performance.now() - openStartedAt;
   }
+  hooks.timings.cycle = performance.now() - runStartedAt;
+  hooks.steps = msg.times;
   hooks.state = "done";
   const g = result.graph;
   setStatus(`${g.vertices.length} vertices, ${g.edges.length} edges (status ${g.status}).`);
