@@ -77,3 +77,22 @@ add_test(NAME wasm.browser
   COMMAND ${TOPOGRID_NODE} ${CMAKE_CURRENT_SOURCE_DIR}/browser_test.mjs --site ${CMAKE_BINARY_DIR}/site
           --cli ${TOPOGRID_WEB_CLI} --maps ${maps} --npm ${npm_dir})
 set_tests_properties(wasm.browser PROPERTIES TIMEOUT 300 LABELS "wasm;browser")
+
+# std::to_chars for double (web/src/to_chars_double.h) against the host's libstdc++.
+add_executable(wasm_to_chars_compare to_chars_compare.cpp)
+set_target_properties(wasm_to_chars_compare PROPERTIES SUFFIX .js)
+target_compile_options(wasm_to_chars_compare PRIVATE -include ${PROJECT_SOURCE_DIR}/web/src/to_chars_double.h)
+target_link_options(wasm_to_chars_compare PRIVATE -sENVIRONMENT=node -sEXIT_RUNTIME=1)
+set(to_chars_expected ${CMAKE_CURRENT_BINARY_DIR}/to_chars.expected)
+add_custom_command(OUTPUT ${to_chars_expected}
+  COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 ${CMAKE_CURRENT_SOURCE_DIR}/to_chars_compare.cpp
+          -o ${CMAKE_CURRENT_BINARY_DIR}/host_to_chars_compare
+  COMMAND ${CMAKE_CURRENT_BINARY_DIR}/host_to_chars_compare > ${to_chars_expected}
+  DEPENDS to_chars_compare.cpp
+  COMMENT "Formatting the host's std::to_chars reference")
+add_custom_target(to_chars_reference ALL DEPENDS ${to_chars_expected})
+add_test(NAME wasm.to_chars
+  COMMAND sh -c "\"$0\" --no-experimental-fetch \"$1\" > \"$2\" && cmp \"$2\" \"$3\" && wc -l < \"$2\""
+          ${TOPOGRID_NODE} $<TARGET_FILE:wasm_to_chars_compare> ${CMAKE_CURRENT_BINARY_DIR}/to_chars.wasm.txt
+          ${to_chars_expected})
+set_tests_properties(wasm.to_chars PROPERTIES TIMEOUT 120 LABELS wasm)

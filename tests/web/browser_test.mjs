@@ -12,7 +12,7 @@
 //     decode): the page's error line is the command line's stderr line.
 //
 //   node tests/web/browser_test.mjs --site DIR --cli TOPOGRID --maps DIR --npm DIR [--chromium PATH]
-//        [--bench MAP.pgm ...]   (also times runs of those maps; docs/benchmarks.md)
+//        [--bench MAP.pgm ...]   (instead of the checks: times of those maps, docs/benchmarks.md)
 import {execFileSync, spawnSync} from "node:child_process";
 import fs from "node:fs";
 import http from "node:http";
@@ -144,139 +144,154 @@ async function waitForRun(runsBefore) {
 }
 
 const maps = path.resolve(args.maps);
-const cases = [
-  {map: "aws_small_house", radius: "0.2", extra: {}, cli: []},
-  {map: "nav2_depot", radius: "0.25", extra: {}, cli: []},
-  {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"]},
-];
-for (const c of cases) {
-  const r = await openAndRun([path.join(maps, c.map + ".yaml"), path.join(maps, c.map + ".pgm")],
-                             Object.assign({"robot-radius": c.radius, range: "", egvg: "", leaves: "0"}, c.extra));
-  const ref = runCli(maps, [c.map + ".yaml", "-r", c.radius, ...c.cli, "-o", "-"]);
-  const same = r.json && withoutGenerator(r.json) === withoutGenerator(ref.stdout);
-  check(r.state === "done" && same, `${c.map}.yaml -r ${c.radius} ${c.cli.join(" ")}: the page's JSON is the command line's`,
-        r.error || (r.json ? firstDifference(r.json, ref.stdout) : "no JSON"));
-  if (c.map === "aws_small_house") console.log(`     opening to the first drawn graph: ${r.timings.firstDraw.toFixed(0)} ms`);
-}
+async function runChecks() {
+  const cases = [
+    {map: "aws_small_house", radius: "0.2", extra: {}, cli: []},
+    {map: "nav2_depot", radius: "0.25", extra: {}, cli: []},
+    {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"]},
+  ];
+  for (const c of cases) {
+    const r = await openAndRun([path.join(maps, c.map + ".yaml"), path.join(maps, c.map + ".pgm")],
+                               Object.assign({"robot-radius": c.radius, range: "", egvg: "", leaves: "0"}, c.extra));
+    const ref = runCli(maps, [c.map + ".yaml", "-r", c.radius, ...c.cli, "-o", "-"]);
+    const same = r.json && withoutGenerator(r.json) === withoutGenerator(ref.stdout);
+    check(r.state === "done" && same, `${c.map}.yaml -r ${c.radius} ${c.cli.join(" ")}: the page's JSON is the command line's`,
+          r.error || (r.json ? firstDifference(r.json, ref.stdout) : "no JSON"));
+    if (c.map === "aws_small_house") console.log(`     opening to the first drawn graph: ${r.timings.firstDraw.toFixed(0)} ms`);
+  }
 
-// The colours: the legend's swatches, and the layers on the map as drawn.
-{
-  const colours = await page.evaluate(() => {
-    const canvas = document.getElementById("legend");
-    const ctx = canvas.getContext("2d");
-    const dpr = canvas.width / canvas.clientWidth;
-    return window.topogrid.legend.map((e) => ({label: e.label, want: e.colour,
-      got: Array.from(ctx.getImageData(Math.round(e.x * dpr), Math.round(e.y * dpr), 1, 1).data.slice(0, 3))}));
-  });
-  const wrong = colours.filter((c) => c.want.join() !== c.got.join());
-  check(colours.length >= 13 && wrong.length === 0, `the legend's ${colours.length} swatches hold the command line's colours`,
-        JSON.stringify(wrong));
-  const expected = {"free": [245, 245, 245], "occupied": [35, 35, 35], "unknown": [175, 175, 175], "reached zone": [205, 225, 250],
-                    "seeds": [235, 130, 30], "kept skeleton": [225, 70, 150]};
-  const legendLabels = Object.fromEntries(colours.map((c) => [c.label, c.want.join()]));
-  const names = Object.keys(expected).filter((k) => legendLabels[k] !== expected[k].join());
-  check(names.length === 0, "the legend's colours are pictures.cpp's", names.join(", "));
-  const onMap = await page.evaluate((want) => {
-    const canvas = document.getElementById("view");
-    const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
-    const found = {};
-    const keys = Object.fromEntries(Object.entries(want).map(([k, c]) => [c.join(), k]));
-    for (let i = 0; i < d.length; i += 4) {
-      const k = keys[d[i] + "," + d[i + 1] + "," + d[i + 2]];
-      if (k) found[k] = (found[k] || 0) + 1;
+  // The colours: the legend's swatches, and the layers on the map as drawn.
+  {
+    const colours = await page.evaluate(() => {
+      const canvas = document.getElementById("legend");
+      const ctx = canvas.getContext("2d");
+      const dpr = canvas.width / canvas.clientWidth;
+      return window.topogrid.legend.map((e) => ({label: e.label, want: e.colour,
+        got: Array.from(ctx.getImageData(Math.round(e.x * dpr), Math.round(e.y * dpr), 1, 1).data.slice(0, 3))}));
+    });
+    const wrong = colours.filter((c) => c.want.join() !== c.got.join());
+    check(colours.length >= 13 && wrong.length === 0, `the legend's ${colours.length} swatches hold the command line's colours`,
+          JSON.stringify(wrong));
+    const expected = {"free": [245, 245, 245], "occupied": [35, 35, 35], "unknown": [175, 175, 175], "reached zone": [205, 225, 250],
+                      "seeds": [235, 130, 30], "kept skeleton": [225, 70, 150]};
+    const legendLabels = Object.fromEntries(colours.map((c) => [c.label, c.want.join()]));
+    const names = Object.keys(expected).filter((k) => legendLabels[k] !== expected[k].join());
+    check(names.length === 0, "the legend's colours are pictures.cpp's", names.join(", "));
+    const onMap = await page.evaluate((want) => {
+      const canvas = document.getElementById("view");
+      const d = canvas.getContext("2d").getImageData(0, 0, canvas.width, canvas.height).data;
+      const found = {};
+      const keys = Object.fromEntries(Object.entries(want).map(([k, c]) => [c.join(), k]));
+      for (let i = 0; i < d.length; i += 4) {
+        const k = keys[d[i] + "," + d[i + 1] + "," + d[i + 2]];
+        if (k) found[k] = (found[k] || 0) + 1;
+      }
+      return found;
+    }, {"reached zone": [205, 225, 250], "seeds": [235, 130, 30], "kept skeleton": [225, 70, 150], "graph edges": [150, 0, 20]});
+    check(["reached zone", "seeds", "kept skeleton", "graph edges"].every((k) => onMap[k] > 0),
+          "the view shows the reached zone, seeds, kept skeleton and graph edges in their colours", JSON.stringify(onMap));
+  }
+
+  // A second origin, clicked, with a range of 4 m: the reached zone follows it as --origin says.
+  {
+    const dir = maps, name = "aws_small_house";
+    let r = await openAndRun([path.join(dir, name + ".yaml"), path.join(dir, name + ".pgm")],
+                             {"robot-radius": "0.2", range: "4", leaves: "0"});
+    const first = JSON.parse(r.json);
+    // The graph vertex farthest from the first origin: a free, reachable pixel elsewhere.
+    const far = first.vertices.reduce((a, v) => (Math.hypot(v.x - first.origin_px[0], v.y - first.origin_px[1]) >
+                                                  Math.hypot(a.x - first.origin_px[0], a.y - first.origin_px[1]) ? v : a));
+    const [px, py] = [Math.round(far.x), Math.round(far.y)];
+    const box = await page.locator("#viewport").boundingBox();
+    const v = await page.evaluate(() => window.topogrid.view);
+    const runsBefore = await page.evaluate(() => window.topogrid.runs);
+    await page.mouse.click(box.x + (px + 0.5) * v.scale + v.tx, box.y + (py + 0.5) * v.scale + v.ty);
+    r = await waitForRun(runsBefore);
+    const second = r.json ? JSON.parse(r.json) : null;
+    const ref = runCli(dir, [name + ".yaml", "-r", "0.2", "--range", "4", "--origin", `${px},${py}`, "-o", "-"]);
+    check(second && second.origin_px.join() === `${px},${py}`, `the click put the robot on pixel (${px}, ${py})`,
+          second ? "origin_px " + second.origin_px : r.error);
+    check(second && withoutGenerator(r.json) === withoutGenerator(ref.stdout),
+          `the clicked run's JSON is the command line's with --origin ${px},${py} --range 4`,
+          r.json ? firstDifference(r.json, ref.stdout) : r.error);
+    check(second && second.skeleton.reached !== first.skeleton.reached,
+          `the reached zone changed: ${first.skeleton.reached} -> ${second ? second.skeleton.reached : "?"} pixels`);
+    await page.click("#origin-reset");
+    await page.fill("#range", "");
+    await waitForRun(runsBefore + 1);
+  }
+
+  // A PNG map (its own decoder in the page; libpng on the command line).
+  {
+    const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "topogrid-web-"));
+    fs.writeFileSync(path.join(tmp, "depot.png"), pgmToPng(fs.readFileSync(path.join(maps, "nav2_depot.pgm"))));
+    fs.writeFileSync(path.join(tmp, "depot.yaml"),
+                     fs.readFileSync(path.join(maps, "nav2_depot.yaml"), "utf8").replace(/^image:.*$/m, "image: depot.png"));
+    const r = await openAndRun([path.join(tmp, "depot.yaml"), path.join(tmp, "depot.png")], {"robot-radius": "0.25", range: ""});
+    const ref = runCli(tmp, ["depot.yaml", "-r", "0.25", "-o", "-"]);
+    check(r.state === "done" && withoutGenerator(r.json) === withoutGenerator(ref.stdout),
+          "a PNG map: the page's JSON is the command line's", r.state === "done" ? firstDifference(r.json, ref.stdout) : r.error);
+
+    // Errors, in the command line's words.
+    const broken = {
+      "bad.yaml": "image: bad.pgm\nresolution: [0.05\norigin: [0, 0, 0]\n",
+      "no_origin.yaml": "image: depot.png\nresolution: 0.05\n",
+      "garbage.yaml": "image: garbage.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
+    };
+    fs.writeFileSync(path.join(tmp, "garbage.pgm"), "P5\n10 10\n255\nnot enough bytes");
+    for (const [name, text] of Object.entries(broken)) {
+      fs.writeFileSync(path.join(tmp, name), text);
+      const files = [path.join(tmp, name), path.join(tmp, name === "garbage.yaml" ? "garbage.pgm" : "depot.png")];
+      const r2 = await openAndRun(files, {"robot-radius": "0.25"});
+      const ref2 = runCli(tmp, [name, "-r", "0.25", "-o", "-"]);
+      const line = ref2.stderr.trim().split("\n")[0];
+      check(r2.state === "error" && r2.errorText === line && ref2.status === 1, `${name}: the page says "${r2.errorText}"`,
+            `the command line says "${line}"`);
     }
-    return found;
-  }, {"reached zone": [205, 225, 250], "seeds": [235, 130, 30], "kept skeleton": [225, 70, 150], "graph edges": [150, 0, 20]});
-  check(["reached zone", "seeds", "kept skeleton", "graph edges"].every((k) => onMap[k] > 0),
-        "the view shows the reached zone, seeds, kept skeleton and graph edges in their colours", JSON.stringify(onMap));
-}
-
-// A second origin, clicked, with a range of 4 m: the reached zone follows it as --origin says.
-{
-  const dir = maps, name = "aws_small_house";
-  let r = await openAndRun([path.join(dir, name + ".yaml"), path.join(dir, name + ".pgm")],
-                           {"robot-radius": "0.2", range: "4", leaves: "0"});
-  const first = JSON.parse(r.json);
-  // The graph vertex farthest from the first origin: a free, reachable pixel elsewhere.
-  const far = first.vertices.reduce((a, v) => (Math.hypot(v.x - first.origin_px[0], v.y - first.origin_px[1]) >
-                                                Math.hypot(a.x - first.origin_px[0], a.y - first.origin_px[1]) ? v : a));
-  const [px, py] = [Math.round(far.x), Math.round(far.y)];
-  const box = await page.locator("#viewport").boundingBox();
-  const v = await page.evaluate(() => window.topogrid.view);
-  const runsBefore = await page.evaluate(() => window.topogrid.runs);
-  await page.mouse.click(box.x + (px + 0.5) * v.scale + v.tx, box.y + (py + 0.5) * v.scale + v.ty);
-  r = await waitForRun(runsBefore);
-  const second = r.json ? JSON.parse(r.json) : null;
-  const ref = runCli(dir, [name + ".yaml", "-r", "0.2", "--range", "4", "--origin", `${px},${py}`, "-o", "-"]);
-  check(second && second.origin_px.join() === `${px},${py}`, `the click put the robot on pixel (${px}, ${py})`,
-        second ? "origin_px " + second.origin_px : r.error);
-  check(second && withoutGenerator(r.json) === withoutGenerator(ref.stdout),
-        `the clicked run's JSON is the command line's with --origin ${px},${py} --range 4`,
-        r.json ? firstDifference(r.json, ref.stdout) : r.error);
-  check(second && second.skeleton.reached !== first.skeleton.reached,
-        `the reached zone changed: ${first.skeleton.reached} -> ${second ? second.skeleton.reached : "?"} pixels`);
-  await page.click("#origin-reset");
-  await page.fill("#range", "");
-  await waitForRun(runsBefore + 1);
-}
-
-// A PNG map (its own decoder in the page; libpng on the command line).
-{
-  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "topogrid-web-"));
-  fs.writeFileSync(path.join(tmp, "depot.png"), pgmToPng(fs.readFileSync(path.join(maps, "nav2_depot.pgm"))));
-  fs.writeFileSync(path.join(tmp, "depot.yaml"),
-                   fs.readFileSync(path.join(maps, "nav2_depot.yaml"), "utf8").replace(/^image:.*$/m, "image: depot.png"));
-  const r = await openAndRun([path.join(tmp, "depot.yaml"), path.join(tmp, "depot.png")], {"robot-radius": "0.25", range: ""});
-  const ref = runCli(tmp, ["depot.yaml", "-r", "0.25", "-o", "-"]);
-  check(r.state === "done" && withoutGenerator(r.json) === withoutGenerator(ref.stdout),
-        "a PNG map: the page's JSON is the command line's", r.state === "done" ? firstDifference(r.json, ref.stdout) : r.error);
-
-  // Errors, in the command line's words.
-  const broken = {
-    "bad.yaml": "image: bad.pgm\nresolution: [0.05\norigin: [0, 0, 0]\n",
-    "no_origin.yaml": "image: depot.png\nresolution: 0.05\n",
-    "garbage.yaml": "image: garbage.pgm\nresolution: 0.05\norigin: [0, 0, 0]\n",
-  };
-  fs.writeFileSync(path.join(tmp, "garbage.pgm"), "P5\n10 10\n255\nnot enough bytes");
-  for (const [name, text] of Object.entries(broken)) {
-    fs.writeFileSync(path.join(tmp, name), text);
-    const files = [path.join(tmp, name), path.join(tmp, name === "garbage.yaml" ? "garbage.pgm" : "depot.png")];
-    const r2 = await openAndRun(files, {"robot-radius": "0.25"});
-    const ref2 = runCli(tmp, [name, "-r", "0.25", "-o", "-"]);
-    const line = ref2.stderr.trim().split("\n")[0];
-    check(r2.state === "error" && r2.errorText === line && ref2.status === 1, `${name}: the page says "${r2.errorText}"`,
-          `the command line says "${line}"`);
+    fs.rmSync(tmp, {recursive: true, force: true});
   }
-  fs.rmSync(tmp, {recursive: true, force: true});
+
+  // A look at the page, for people: build/wasm/web-test.png.
+  await page.setInputFiles("#map-files", [path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")]);
+  await page.waitForFunction(() => window.topogrid.state === "done");
+  await page.screenshot({path: path.join(path.dirname(args.site), "web-test.png")});
+
 }
 
-// A look at the page, for people: build/wasm/web-test.png.
-await page.setInputFiles("#map-files", [path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")]);
-await page.waitForFunction(() => window.topogrid.state === "done");
-await page.screenshot({path: path.join(path.dirname(args.site), "web-test.png")});
-
-// Timings of big maps (docs/benchmarks.md), printed, never asserted: one open, then three runs
-// (the radius field's text changed between "5" and "5.0": the same D, a new run).
-for (const map of args.bench) {
-  await openAndRun([path.resolve(map)], {"robot-radius": "5"});
-  const first = await page.evaluate(() => window.topogrid.timings);
-  const runs = [], cycles = [];
-  for (const text of ["5.0", "5", "5.0"]) {
-    const before = await page.evaluate(() => window.topogrid.runs);
-    await page.fill("#robot-radius", text);
-    const r = await waitForRun(before);
-    runs.push(r.timings.run);
-    cycles.push(r.timings.cycle);
+// Timings (docs/benchmarks.md), printed, never asserted: opening aws_small_house to its first
+// drawn graph, three times; then each --bench map opened once and run three more times.
+async function runBench() {
+  const draws = [];
+  for (let i = 0; i < 3; ++i) {
+    const r = await openAndRun([path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")],
+                               {"robot-radius": i % 2 ? "0.2" : "0.20"});
+    draws.push(r.timings.firstDraw);
   }
-  const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
-  console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, open to first drawn graph ` +
-              `${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
-              `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
-              `${median(cycles)} ms`);
-  const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));
-  console.log(`bench ${path.basename(map)}: last run's steps (us) ${steps}`);
+  console.log(`bench aws_small_house.yaml -r 0.2: open to first drawn graph ${draws.map((x) => x.toFixed(0)).join(", ")} ms`);
+  for (const map of args.bench) {
+    await openAndRun([path.resolve(map)], {"robot-radius": "5"});
+    const first = await page.evaluate(() => window.topogrid.timings);
+    const runs = [], cycles = [];
+    for (const text of ["5.0", "5", "5.0"]) {
+      const before = await page.evaluate(() => window.topogrid.runs);
+      await page.fill("#robot-radius", text);
+      const r = await waitForRun(before);
+      runs.push(r.timings.run);
+      cycles.push(r.timings.cycle);
+    }
+    const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
+    console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, open to first drawn graph ` +
+                `${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
+                `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
+                `${median(cycles)} ms`);
+    const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));
+    console.log(`bench ${path.basename(map)}: last run's steps (us) ${steps}`);
+  }
+
 }
 
+if (args.bench.length) await runBench();
+else await runChecks();
 check(consoleErrors.length === 0, "no uncaught error in the page", consoleErrors.join("; "));
 await browser.close();
 server.close();

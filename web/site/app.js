@@ -583,6 +583,7 @@ function viewPng() {
 function setup() {
   $("map-files").addEventListener("change", async (e) => {
     if (e.target.files.length) openFiles(await readFiles(e.target.files));
+    e.target.value = "";  // so that picking the same files again (after editing them) reopens them
   });
   document.addEventListener("dragover", (e) => { e.preventDefault(); document.body.classList.add("drop-target"); });
   document.addEventListener("dragleave", (e) => { if (!e.relatedTarget) document.body.classList.remove("drop-target"); });

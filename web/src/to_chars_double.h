@@ -25,6 +25,32 @@ inline to_chars_result topogrid_web_copy(char* first, char* last, const char* te
 }
 
 inline to_chars_result to_chars(char* first, char* last, double v, chars_format, int precision) {
+  // The common case without printf: v * 10^precision rounds to an integer N below 2^50. The
+  // exact product is then within 2^-4 of N (half an ulp), so N is also the exact value rounded
+  // to the nearest integer, and N / 10^precision the exact decimal rounding of v: N's digits
+  // with the point put in. (Multiples of 1/16 px at 4 decimals are exact products.)
+  static const double powers[] = {1, 1e1, 1e2, 1e3, 1e4, 1e5, 1e6, 1e7, 1e8, 1e9, 1e10, 1e11, 1e12};
+  if (precision >= 0 && precision <= 12) {
+    const double scaled = v * powers[precision];
+    if (fabs(scaled) < 1125899906842624.0 && scaled == trunc(scaled)) {  // 2^50
+      char digits[32];
+      int n = 0;
+      unsigned long long u = static_cast<unsigned long long>(fabs(scaled));
+      do {
+        digits[n++] = static_cast<char>('0' + u % 10u);
+        u /= 10u;
+      } while (u != 0);
+      while (n <= precision) digits[n++] = '0';  // at least one digit before the point
+      char text[48];
+      int k = 0;
+      if (signbit(v)) text[k++] = '-';  // "-0.000" for a negative v that rounds to zero, as printf
+      for (int i = n - 1; i >= 0; --i) {
+        text[k++] = digits[i];
+        if (i == precision && precision > 0) text[k++] = '.';
+      }
+      return topogrid_web_copy(first, last, text, static_cast<size_t>(k));
+    }
+  }
   char text[400];  // DBL_MAX in %f has 309 integer digits; the host asks for at most 12 decimals
   const int n = snprintf(text, sizeof text, "%.*f", precision, v);
   if (n < 0 || n >= static_cast<int>(sizeof text)) return {last, errc::value_too_large};
