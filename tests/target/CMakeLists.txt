@@ -3,10 +3,9 @@
 find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
-set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
 set(core_src_dir ${PROJECT_SOURCE_DIR}/core/skeleton/src)
 file(GLOB core_sources CONFIGURE_DEPENDS ${core_src_dir}/*.cpp)
-set(robot_radius_half_px 10)  # D = 5 px
+include(${CMAKE_CURRENT_SOURCE_DIR}/firmware_images.cmake)  # the images and their maps, D = 5 px
 
 set(firmware_libraries topogrid_core)
 set(graph_sources)
@@ -23,18 +22,7 @@ endif()
 # the host one at build time into <name>.expected, and adds the ctest target.<name>.
 function(topogrid_target_image name)
   cmake_parse_arguments(img "" "MODE;MAX_W;MAX_H;POOLS;RAM_BUDGET;STACK_SIZE" "CASES" ${ARGN})
-  set(gen ${CMAKE_CURRENT_BINARY_DIR}/${name}_maps.cpp)
-  set(case_files)
-  foreach(c ${img_CASES})
-    string(REPLACE ":" ";" parts "${c}")
-    list(GET parts 1 pgm)
-    list(APPEND case_files ${maps}/${pgm})
-  endforeach()
-  add_custom_command(OUTPUT ${gen}
-    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py --out ${gen}
-            --map-dir ${maps} --robot-radius-half-px ${robot_radius_half_px} ${img_CASES}
-    DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/embed_map.py ${case_files}
-    COMMENT "Embedding the maps of ${name}")
+  topogrid_firmware_maps(${name} gen ${img_CASES})
 
   set(defs TOPOGRID_FW_MAX_W=${img_MAX_W} TOPOGRID_FW_MAX_H=${img_MAX_H})
   if(img_MODE STREQUAL "int8")
@@ -84,16 +72,9 @@ function(topogrid_target_image name)
   set_tests_properties(target.${name} PROPERTIES TIMEOUT 900 LABELS target)
 endfunction()
 
-# (a) int16 mode: crops near 300 x 300 of two real maps.
-topogrid_target_image(int16_300 MODE int16 MAX_W 300 MAX_H 300 POOLS "256,512,8192,2048,4096"
-  CASES intel_lab_300:intel_lab.pgm:128:176:300:300:150
-        nav2_depot_300:nav2_depot.pgm:152:4:300:300:150)
-# (b) int8 mode: 128 x 128 crops, linked with a 64 KiB RAM budget (data + bss + stack):
-# workspace 48 KiB, graph pools under 12 KiB, stack 3 KiB.
-topogrid_target_image(int8_128 MODE int8 MAX_W 128 MAX_H 128 POOLS "48,96,768,192,320"
-                      RAM_BUDGET 65536 STACK_SIZE 3072
-  CASES house_128:aws_small_house.pgm:288:208:128:128:90
-        intel_lab_128:intel_lab.pgm:224:576:128:128:90)
+# The images (firmware_images.cmake): int16 crops near 300 x 300, int8 crops of 128 x 128
+# linked with a 64 KiB RAM budget.
+topogrid_firmware_images(topogrid_target_image)
 
 # The rules of issue 2 on the built archives: no soft-float helpers, heap or exception
 # machinery. The negative control runs the same script on an object that uses float and

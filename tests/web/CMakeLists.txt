@@ -7,27 +7,19 @@ find_package(Python3 REQUIRED COMPONENTS Interpreter)
 find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
 set(target_dir ${PROJECT_SOURCE_DIR}/tests/target)
-set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)
+set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)  # the browser test's
 file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp)
 file(GLOB graph_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp)
 # emscripten 3.1.6's loader takes node 18+'s fetch for a URL fetcher and fails on a path.
 set(node_run ${TOPOGRID_NODE} --no-experimental-fetch)
 
-# wasm_firmware(<name> MODE int16|int8 MAX_W <w> MAX_H <h> POOLS <...> CASES <...>): the
-# arguments of tests/target's topogrid_target_image for the same image.
+include(${target_dir}/firmware_images.cmake)
+
+# wasm_firmware(<name> MODE ... CASES ...): one image of firmware_images.cmake for node (its
+# RAM and stack budgets are the boards' link limits: none here).
 function(wasm_firmware name)
-  cmake_parse_arguments(img "" "MODE;MAX_W;MAX_H;POOLS" "CASES" ${ARGN})
-  set(gen ${CMAKE_CURRENT_BINARY_DIR}/${name}_maps.cpp)
-  set(case_files)
-  foreach(c ${img_CASES})
-    string(REPLACE ":" ";" parts "${c}")
-    list(GET parts 1 pgm)
-    list(APPEND case_files ${maps}/${pgm})
-  endforeach()
-  add_custom_command(OUTPUT ${gen}
-    COMMAND ${Python3_EXECUTABLE} ${target_dir}/embed_map.py --out ${gen} --map-dir ${maps}
-            --robot-radius-half-px 10 ${img_CASES}
-    DEPENDS ${target_dir}/embed_map.py ${case_files})
+  cmake_parse_arguments(img "" "MODE;MAX_W;MAX_H;POOLS;RAM_BUDGET;STACK_SIZE" "CASES" ${ARGN})
+  topogrid_firmware_maps(${name}_wasm gen ${img_CASES})
   set(defs TOPOGRID_FW_MAX_W=${img_MAX_W} TOPOGRID_FW_MAX_H=${img_MAX_H} TOPOGRID_FW_GRAPH=1
            "TOPOGRID_FW_POOLS=${img_POOLS}")
   if(img_MODE STREQUAL "int8")
@@ -61,13 +53,7 @@ function(wasm_firmware name)
   set_tests_properties(wasm.${name} PROPERTIES TIMEOUT 400 LABELS wasm)
 endfunction()
 
-# The two images of tests/target/CMakeLists.txt, with the same crops and pools.
-wasm_firmware(int16_300 MODE int16 MAX_W 300 MAX_H 300 POOLS "256,512,8192,2048,4096"
-  CASES intel_lab_300:intel_lab.pgm:128:176:300:300:150
-        nav2_depot_300:nav2_depot.pgm:152:4:300:300:150)
-wasm_firmware(int8_128 MODE int8 MAX_W 128 MAX_H 128 POOLS "48,96,768,192,320"
-  CASES house_128:aws_small_house.pgm:288:208:128:128:90
-        intel_lab_128:intel_lab.pgm:224:576:128:128:90)
+topogrid_firmware_images(wasm_firmware)
 
 # The page in headless chromium, against the host's command line (built by the host preset:
 # tests/run-tests.sh wasm builds it first).

@@ -35,6 +35,7 @@ let files = null, mapInfo = null, result = null, mapCanvas = null;
 let requestId = 0, openStartedAt = 0, runStartedAt = 0, firstDrawPending = false, runTimer = 0;
 let origin = null;  // the clicked pixel [x, y], or null for the default
 const view = {scale: 1, tx: 0, ty: 0};
+let fitted = true;  // the view is the whole map (no zoom or pan since): it follows a resize
 
 function setStatus(text) {
   $("status").textContent = text;
@@ -80,8 +81,24 @@ function onWorkerMessage(msg) {
   onResult(msg);
 }
 
+// A YAML map's lengths are metres, a plain image's pixels: a change of kind resets D to a
+// value that means something in the new unit (0.2 m, 5 px).
+let openedKind = "yaml";
+function adaptRadius(kind) {
+  if (kind === openedKind) return;
+  openedKind = kind;
+  const metres = kind === "yaml" && !$("px").checked;
+  const radius = $("robot-radius"), slider = $("robot-radius-slider");
+  slider.max = metres ? "1" : "50";
+  slider.step = metres ? "0.01" : "0.5";
+  radius.step = slider.step;
+  radius.value = slider.value = metres ? "0.2" : "5";
+  $("robot-radius-unit").textContent = metres ? "m" : "px";
+}
+
 // Opens the map in a fresh worker, then runs it with the current settings.
 function openFiles(list) {
+  adaptRadius(list.some((f) => /\.ya?ml$/i.test(f.name)) ? "yaml" : "image");
   files = list;
   mapInfo = null;
   result = null;
@@ -170,9 +187,9 @@ function onResult(msg) {
   const fitNeeded = !mapCanvas || mapCanvas.width !== msg.width || mapCanvas.height !== msg.height;
   mapCanvas = canvas;
   buildHoverIndex();
+  drawLegend();  // first: its height sets the view's
   if (fitNeeded) fit();
   draw();
-  drawLegend();
   showTimes(msg);
   for (const id of ["download-json", "download-nodelink", "download-graphml", "download-png"]) $(id).disabled = false;
   const o = result.graph.origin_px;
@@ -214,6 +231,7 @@ function fit() {
   view.scale = s > 0 ? s : 1;
   view.tx = (vp.clientWidth - mapCanvas.width * view.scale) / 2;
   view.ty = (vp.clientHeight - mapCanvas.height * view.scale) / 2;
+  fitted = true;
 }
 
 function resizeCanvas(canvas, w, h) {
@@ -484,6 +502,7 @@ function zoomAt(factor, mx, my) {
   view.tx = mx - ((mx - view.tx) * s) / view.scale;
   view.ty = my - ((my - view.ty) * s) / view.scale;
   view.scale = s;
+  fitted = false;
   draw();
   drawLegend();
 }
@@ -510,6 +529,7 @@ function setupViewport() {
         vp.classList.add("dragging");
         view.tx = drag.tx + dx;
         view.ty = drag.ty + dy;
+        fitted = false;
         draw();
       }
       return;
@@ -544,7 +564,11 @@ function setupViewport() {
   $("zoom-in").onclick = () => zoomAt(1.5, vp.clientWidth / 2, vp.clientHeight / 2);
   $("zoom-out").onclick = () => zoomAt(1 / 1.5, vp.clientWidth / 2, vp.clientHeight / 2);
   $("zoom-fit").onclick = () => { fit(); draw(); drawLegend(); };
-  window.addEventListener("resize", () => { draw(); drawLegend(); });
+  new ResizeObserver(() => {
+    if (fitted) fit();
+    draw();
+  }).observe(vp);
+  window.addEventListener("resize", () => drawLegend());
 }
 
 async function readFiles(list) {
