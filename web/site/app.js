@@ -108,7 +108,10 @@ function openFiles(list) {
   firstDrawPending = true;
   hooks.timings = {};
   showError("");
-  startWorker();
+  // An idle worker (started with the page, its module compiled and, after runs, optimised) opens
+  // the new map; a busy one is replaced.
+  if (!worker || workerBusy) startWorker();
+  workerHasMap = false;
   runNow(true);
 }
 
@@ -188,7 +191,10 @@ function onResult(msg) {
   mapCanvas = canvas;
   buildHoverIndex();
   drawLegend();  // first: its height sets the view's
-  if (fitNeeded) fit();
+  if (fitNeeded) {
+    fit();
+    drawLegend();  // again: its scale bar is the new zoom's
+  }
   draw();
   showTimes(msg);
   for (const id of ["download-json", "download-nodelink", "download-graphml", "download-png"]) $(id).disabled = false;
@@ -249,6 +255,17 @@ function resizeCanvas(canvas, w, h) {
 const sx = (x) => (x + 0.5) * view.scale + view.tx;
 const sy = (y) => (y + 0.5) * view.scale + view.ty;
 
+// Redraws at the next frame (a pan or hover asks many times a frame).
+let drawPending = false;
+function drawSoon() {
+  if (drawPending) return;
+  drawPending = true;
+  requestAnimationFrame(() => {
+    drawPending = false;
+    draw();
+  });
+}
+
 function draw() {
   hooks.view = {scale: view.scale, tx: view.tx, ty: view.ty};
   const vp = $("viewport");
@@ -277,17 +294,25 @@ function draw() {
   ctx.lineWidth = 0.6 * s + 0.6;
   ctx.lineJoin = "round";
   ctx.lineCap = "round";
+  // Only what the view shows; zoomed out, every k-th pixel of an edge (k map pixels a screen
+  // pixel), which a 4000 x 4000 map's hundreds of thousands of edge pixels need to pan smoothly.
+  const [vx0, vy0] = [-view.tx / view.scale - 1, -view.ty / view.scale - 1];
+  const [vx1, vy1] = [(vp.clientWidth - view.tx) / view.scale + 1, (vp.clientHeight - view.ty) / view.scale + 1];
+  const visible = (box) => !box || (box[2] >= vx0 && box[0] <= vx1 && box[3] >= vy0 && box[1] <= vy1);
+  const stride = Math.max(1, Math.floor(1 / view.scale));
+  ctx.beginPath();
   for (const e of g.edges) {
+    if (!visible(e.box)) continue;
     const a = g.vertices[e.a], b = g.vertices[e.b];
-    ctx.beginPath();
     ctx.moveTo(sx(a.x), sy(a.y));
-    for (const p of e.pixels) ctx.lineTo(sx(p[0]), sy(p[1]));
+    for (let i = 0; i < e.pixels.length; i += stride) ctx.lineTo(sx(e.pixels[i][0]), sy(e.pixels[i][1]));
     ctx.lineTo(sx(b.x), sy(b.y));
-    ctx.stroke();
   }
+  ctx.stroke();
   const radius = 1.5 + s;
   ctx.lineWidth = 1;
   for (const v of g.vertices) {
+    if (v.x < vx0 || v.x > vx1 || v.y < vy0 || v.y > vy1) continue;
     ctx.beginPath();
     ctx.arc(sx(v.x), sy(v.y), radius, 0, 2 * Math.PI);
     ctx.fillStyle = rgb(COLOURS.degree[Math.min(v.degree, 4)]);
@@ -449,33 +474,62 @@ function drawLegend() {
 let hoverIndex = null, hoverItem = null;
 const CELL = 32;  // map pixels a bucket side
 
+// Buckets of CELL x CELL map pixels: the vertices in each, and the edges that pass through it
+// (each edge once a bucket); an edge's bounding box for the drawing's culling.
 function buildHoverIndex() {
   const g = result.graph;
-  const cols = Math.ceil(g.width / CELL), buckets = new Map();
-  const add = (x, y, item) => {
-    const k = Math.floor(y / CELL) * cols + Math.floor(x / CELL);
-    if (!buckets.has(k)) buckets.set(k, []);
-    buckets.get(k).push(item);
+  const cols = Math.ceil(g.width / CELL) || 1;
+  const vertices = new Map(), edges = new Map();
+  const put = (map, k, i) => {
+    let list = map.get(k);
+    if (!list) map.set(k, (list = []));
+    if (list[list.length - 1] !== i) list.push(i);
   };
-  for (const v of g.vertices) add(v.x, v.y, {kind: "vertex", v, x: v.x, y: v.y});
-  for (const e of g.edges) for (const p of e.pixels) add(p[0], p[1], {kind: "edge", e, x: p[0], y: p[1]});
-  hoverIndex = {cols, buckets};
+  const key = (x, y) => Math.floor(y / CELL) * cols + Math.floor(x / CELL);
+  g.vertices.forEach((v, i) => put(vertices, key(v.x, v.y), i));
+  g.edges.forEach((e, i) => {
+    let x0 = Infinity, y0 = Infinity, x1 = -Infinity, y1 = -Infinity;
+    for (const p of e.pixels) {
+      put(edges, key(p[0], p[1]), i);
+      if (p[0] < x0) x0 = p[0];
+      if (p[0] > x1) x1 = p[0];
+      if (p[1] < y0) y0 = p[1];
+      if (p[1] > y1) y1 = p[1];
+    }
+    for (const v of [g.vertices[e.a], g.vertices[e.b]]) {
+      x0 = Math.min(x0, v.x); x1 = Math.max(x1, v.x); y0 = Math.min(y0, v.y); y1 = Math.max(y1, v.y);
+    }
+    e.box = [x0, y0, x1, y1];
+  });
+  hoverIndex = {cols, vertices, edges};
 }
 
 function itemAt(mx, my) {
   if (!hoverIndex) return null;
+  const g = result.graph;
   const x = (mx - view.tx) / view.scale - 0.5, y = (my - view.ty) / view.scale - 0.5;
   const reach = Math.max(6 / view.scale, 1.5);  // 6 screen pixels, or 1.5 map pixels
   let best = null, bestD = Infinity;
+  const consider = (d, item) => {
+    if (d < bestD) { bestD = d; best = item; }
+  };
   const c0 = Math.floor((x - reach) / CELL), c1 = Math.floor((x + reach) / CELL);
   const r0 = Math.floor((y - reach) / CELL), r1 = Math.floor((y + reach) / CELL);
+  const seen = new Set();
   for (let r = r0; r <= r1; ++r) {
     for (let c = c0; c <= c1; ++c) {
       if (c < 0 || c >= hoverIndex.cols) continue;
-      for (const item of hoverIndex.buckets.get(r * hoverIndex.cols + c) || []) {
-        // Vertices win over the edge pixels beside them.
-        const d = Math.hypot(item.x - x, item.y - y) - (item.kind === "vertex" ? reach : 0);
-        if (d < bestD) { bestD = d; best = item; }
+      const k = r * hoverIndex.cols + c;
+      // Vertices win over the edge pixels beside them.
+      for (const i of hoverIndex.vertices.get(k) || []) {
+        const v = g.vertices[i];
+        consider(Math.hypot(v.x - x, v.y - y) - reach, {kind: "vertex", v});
+      }
+      for (const i of hoverIndex.edges.get(k) || []) {
+        if (seen.has(i)) continue;
+        seen.add(i);
+        const e = g.edges[i];
+        for (const p of e.pixels) consider(Math.hypot(p[0] - x, p[1] - y), {kind: "edge", e});
       }
     }
   }
@@ -516,7 +570,7 @@ function setupViewport() {
     zoomAt(Math.pow(1.0015, -e.deltaY), e.clientX - r.left, e.clientY - r.top);
   }, {passive: false});
   vp.addEventListener("pointerdown", (e) => {
-    if (e.button !== 0) return;
+    if (e.button !== 0 || e.target !== $("view")) return;  // not the zoom buttons
     drag = {x: e.clientX, y: e.clientY, tx: view.tx, ty: view.ty, moved: false};
     vp.setPointerCapture(e.pointerId);
   });
@@ -530,13 +584,13 @@ function setupViewport() {
         view.tx = drag.tx + dx;
         view.ty = drag.ty + dy;
         fitted = false;
-        draw();
+        drawSoon();
       }
       return;
     }
     const item = result ? itemAt(e.clientX - r.left, e.clientY - r.top) : null;
     const tip = $("hover");
-    if (item !== hoverItem) { hoverItem = item; draw(); }
+    if (item !== hoverItem) { hoverItem = item; drawSoon(); }
     if (item) {
       tip.hidden = false;
       tip.textContent = describe(item);
@@ -633,6 +687,7 @@ function setup() {
   $("download-graphml").onclick = () => download(baseName() + ".graphml", result.graphml, "application/xml");
   $("download-png").onclick = async () => download(baseName() + ".png", await viewPng(), "image/png");
   setupViewport();
+  startWorker();  // the module compiles while the visitor picks a map
   draw();
   hooks.state = "idle";
   setStatus("Open a map to begin.");
