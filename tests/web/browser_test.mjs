@@ -5,6 +5,7 @@
 //     (window.topogrid.lastResult) equals `topogrid MAP -r D -o -` run in the map's folder,
 //     byte for byte apart from the "generator" field; the same for a PNG of a map and for
 //     --leaves paper;
+//   - D changed while a run is going: the page ends with the new D's JSON, not the stale run's;
 //   - a click on a second origin, with a short range: the JSON equals the command line's with
 //     that --origin, and the reached zone differs from the first origin's;
 //   - the legend's swatches and the map's layers hold the command line's picture colours;
@@ -158,6 +159,23 @@ async function runChecks() {
     check(r.state === "done" && same, `${c.map}.yaml -r ${c.radius} ${c.cli.join(" ")}: the page's JSON is the command line's`,
           r.error || (r.json ? firstDifference(r.json, ref.stdout) : "no JSON"));
     if (c.map === "aws_small_house") console.log(`     opening to the first drawn graph: ${r.timings.firstDraw.toFixed(0)} ms`);
+  }
+
+  // A new setting while a run is going: the page ends with the new setting's graph, never the
+  // stale run's (which is cancelled when it has not ended by then: `cancelled` counts those).
+  {
+    await page.selectOption("#leaves", "0");
+    const cancelledBefore = await page.evaluate(() => window.topogrid.cancelled);
+    await page.setInputFiles("#map-files", [path.join(maps, "willow_garage.yaml"), path.join(maps, "willow_garage.pgm")]);
+    await page.fill("#robot-radius", "0.35");
+    await page.waitForFunction(() => window.topogrid.state === "done" && window.topogrid.command.includes(" -r 0.35 "),
+                               null, {timeout: 240000});
+    const json = await page.evaluate(() => window.topogrid.lastResult);
+    const ref = runCli(maps, ["willow_garage.yaml", "-r", "0.35", "-o", "-"]);
+    const cancelled = (await page.evaluate(() => window.topogrid.cancelled)) - cancelledBefore;
+    check(withoutGenerator(json) === withoutGenerator(ref.stdout),
+          `willow_garage.yaml, D changed to 0.35 during the run (${cancelled} run cancelled): the JSON is -r 0.35's`,
+          firstDifference(json, ref.stdout));
   }
 
   // The colours: the legend's swatches, and the layers on the map as drawn.

@@ -21,6 +21,7 @@ const hooks = {
   notes: "",          // the command line's stderr notes of the last run
   state: "loading",   // loading | idle | running | done | error
   runs: 0,            // completed runs (results or errors)
+  cancelled: 0,       // runs cancelled by a newer setting (their worker replaced)
   command: "",        // the equivalent command line
   timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph),
                       //     cycle (the last setting's run request -> its graph drawn)
@@ -152,7 +153,10 @@ function scheduleRun() {
 // map again (the files stay in this page) before it runs.
 function runNow(fresh) {
   if (!files) return;
-  if (workerBusy && !fresh) startWorker();
+  if (workerBusy && !fresh) {
+    hooks.cancelled += 1;
+    startWorker();
+  }
   const s = readSettings();
   hooks.command = commandLine(s);
   $("command").textContent = hooks.command;
