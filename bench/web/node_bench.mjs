@@ -2,12 +2,13 @@
 // system, process.cpuUsage) and wall time of opening a PGM map and of four runs, the first of
 // them in V8's baseline code (WebAssembly code is tiered up while it runs). For
 // bench/web/run-web-bench.sh; docs/benchmarks.md.
-//   node --no-experimental-fetch bench/web/node_bench.mjs build/wasm/site/topogrid.js MAP.pgm D_PX
+// With WARM.pgm, two runs of it (D = 4 px) come first, as the page's worker warms up.
+//   node --no-experimental-fetch bench/web/node_bench.mjs build/wasm/site/topogrid.js MAP.pgm D_PX [WARM.pgm]
 import fs from "node:fs";
 import {createRequire} from "node:module";
 import path from "node:path";
 
-const [modulePath, mapPath, radius] = process.argv.slice(2);
+const [modulePath, mapPath, radius, warmPath] = process.argv.slice(2);
 const createTopogrid = createRequire(import.meta.url)(path.resolve(modulePath));
 const m = await createTopogrid();
 const str = (s) => {
@@ -21,6 +22,15 @@ const timed = (f) => {
   const d = process.cpuUsage(c);
   return {rc, wall: performance.now() - t, cpu: (d.user + d.system) / 1000};
 };
+if (warmPath) {
+  m.FS.writeFile("warm-up.pgm", fs.readFileSync(warmPath));
+  const w = timed(() => {
+    m._tgw_load_pgm(str("warm-up.pgm"), 0, 0, 0.65, 0.196);
+    for (let i = 0; i < 2; ++i) m._tgw_run(str("warm-up"), 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0);
+    return 0;
+  });
+  console.log(`node warm-up ${path.basename(warmPath)} x 2: wall ${w.wall.toFixed(0)} ms cpu ${w.cpu.toFixed(0)} ms`);
+}
 const name = path.basename(mapPath);
 m.FS.writeFile(name, fs.readFileSync(mapPath));
 const open = timed(() => m._tgw_load_pgm(str(name), 0, 0, 0.65, 0.196));

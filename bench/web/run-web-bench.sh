@@ -34,6 +34,8 @@ native() {
 native
 for map in real maze; do
   node --no-experimental-fetch bench/web/node_bench.mjs $site/topogrid.js "$maps/$map-4000.pgm" 5
+  node --no-experimental-fetch bench/web/node_bench.mjs $site/topogrid.js "$maps/$map-4000.pgm" 5 \
+    tests/data/maps/aws_small_house.pgm | grep -E 'warm-up|run 1:'
 done
 node tests/web/browser_test.mjs --site $site --cli $cli --maps tests/data/maps --npm build/wasm/web/npm \
   --bench $maps/real-4000.pgm --bench $maps/maze-4000.pgm | grep '^bench'

@@ -115,7 +115,7 @@ function pgmToPng(pgm) {
 
 // ---- the page ----
 const browser = await chromium.launch({executablePath, headless: true, args: ["--no-sandbox"]});
-const page = await browser.newPage({viewport: {width: 1280, height: 900}});
+let page = await browser.newPage({viewport: {width: 1280, height: 900}});
 const consoleErrors = [];
 page.on("pageerror", (e) => consoleErrors.push(String(e)));
 await page.goto(url);
@@ -277,7 +277,8 @@ async function runChecks() {
 }
 
 // Timings (docs/benchmarks.md), printed, never asserted: opening aws_small_house to its first
-// drawn graph, three times; then each --bench map opened once and run three more times.
+// drawn graph, three times; then each --bench map opened once in a fresh page (3 s after it
+// loads) and run three more times.
 async function runBench() {
   const draws = [];
   for (let i = 0; i < 3; ++i) {
@@ -287,6 +288,12 @@ async function runBench() {
   }
   console.log(`bench aws_small_house.yaml -r 0.2: open to first drawn graph ${draws.map((x) => x.toFixed(0)).join(", ")} ms`);
   for (const map of args.bench) {
+    // A fresh page, given the few seconds a visitor takes to pick a file (its worker warms up).
+    page = await browser.newPage({viewport: {width: 1280, height: 900}});
+    page.on("pageerror", (e) => consoleErrors.push(String(e)));
+    await page.goto(url);
+    await page.waitForFunction(() => window.topogrid && window.topogrid.state === "idle");
+    await page.waitForTimeout(3000);
     await openAndRun([path.resolve(map)], {"robot-radius": "5"});
     const first = await page.evaluate(() => window.topogrid.timings);
     const runs = [], cycles = [];
@@ -298,8 +305,8 @@ async function runBench() {
       cycles.push(r.timings.cycle);
     }
     const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
-    console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, open to first drawn graph ` +
-                `${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
+    console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, first run ${first.run.toFixed(0)} ms, ` +
+                `open to first drawn graph ${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
                 `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
                 `${median(cycles)} ms`);
     const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));

@@ -49,9 +49,10 @@ function showError(line) {
 
 // ---- the worker ----
 
-function startWorker() {
+// The first worker warms its module up while the visitor picks a map (worker.js).
+function startWorker(warmUp) {
   if (worker) worker.terminate();
-  worker = new Worker("worker.js");
+  worker = new Worker(warmUp ? "worker.js?warm-up" : "worker.js");
   workerBusy = false;
   workerHasMap = false;
   worker.onmessage = (e) => onWorkerMessage(e.data);
@@ -691,7 +692,7 @@ function setup() {
   $("download-graphml").onclick = () => download(baseName() + ".graphml", result.graphml, "application/xml");
   $("download-png").onclick = async () => download(baseName() + ".png", await viewPng(), "image/png");
   setupViewport();
-  startWorker();  // the module compiles while the visitor picks a map
+  startWorker(true);  // the module compiles and warms up while the visitor picks a map
   draw();
   hooks.state = "idle";
   setStatus("Open a map to begin.");

@@ -5,6 +5,26 @@
 importScripts("topogrid.js", "js-yaml.min.js", "png.js");
 
 const modulePromise = createTopogrid();
+
+// V8 runs WebAssembly in baseline code until it has compiled the hot functions again,
+// optimised, and a long run started in baseline code stays there: two runs of the bundled
+// example while the visitor picks a map make the first real run as fast as the later ones
+// (docs/benchmarks.md). Only the worker the page starts with warms up (worker.js?warm-up); one
+// that replaces a cancelled run goes straight to work. A warm-up that fails changes nothing
+// but the speed.
+const warmedUp = modulePromise.then(async (m) => {
+  if (!self.location.search.includes("warm-up")) return;
+  try {
+    const response = await fetch("examples/aws_small_house.pgm");
+    if (!response.ok) return;
+    m.FS.writeFile("/warm-up.pgm", new Uint8Array(await response.arrayBuffer()));
+    withString(m, "/warm-up.pgm", (s) => m._tgw_load_pgm(s, 0, 0, 0.65, 0.196));
+    m.FS.unlink("/warm-up.pgm");
+    for (let i = 0; i < 2; ++i) withString(m, "warm-up", (s) => m._tgw_run(s, 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0));
+  } catch (e) {
+    // nothing to do: the runs that follow load their own map
+  }
+});
 let map = null;  // {name, resolution?, origin?, width, height}
 let failedOpen = -1;  // the request whose open failed: its run has nothing to run on
 
@@ -16,6 +36,7 @@ self.onmessage = (event) => {
 
 async function handle(request) {
   const m = await modulePromise;
+  await warmedUp;
   try {
     if (request.type === "open") {
       map = null;
