@@ -14,6 +14,9 @@ function(topogrid_target_defines result condition)
   check_cxx_source_compiles("#if !(${condition})\n#error no\n#endif\nint topogrid_probe;" ${result})
 endfunction()
 topogrid_target_defines(TOPOGRID_TARGET_X86_64 "defined(__x86_64__) && defined(__SSE2__) && defined(__GNUC__)")
+# SSE2 alone: also WebAssembly built with -msimd128 -msse2 (toolchains/wasm.cmake), whose
+# compiler maps the SSE2 intrinsics onto WebAssembly's 128-bit SIMD.
+topogrid_target_defines(TOPOGRID_TARGET_SSE2 "defined(__SSE2__) && defined(__GNUC__)")
 topogrid_target_defines(TOPOGRID_TARGET_ARM_DSP
   "defined(__ARM_FEATURE_SIMD32) && defined(__ARM_FEATURE_UNALIGNED) && !defined(__ARM_BIG_ENDIAN)")
 
@@ -24,8 +27,10 @@ set(TOPOGRID_VARIANT_AVX2 OFF)
 if(TOPOGRID_SIMD AND TOPOGRID_TARGET_ARM_DSP)
   set(TOPOGRID_VARIANT_ARM_DSP ON)
 endif()
-if(TOPOGRID_SIMD AND TOPOGRID_TARGET_X86_64)
+if(TOPOGRID_SIMD AND TOPOGRID_TARGET_SSE2)
   set(TOPOGRID_VARIANT_SSE2 ON)
+endif()
+if(TOPOGRID_SIMD AND TOPOGRID_TARGET_X86_64)
   set(TOPOGRID_VARIANT_AVX2 ON)
 endif()
 # The flags of the AVX2 files: exactly what simd_available(avx2) checks at run time.

@@ -35,11 +35,16 @@ add_executable(topogrid_web
   ${host_src}/pgm.cpp
   ${host_src}/occupancy.cpp
   ${host_src}/pipeline.cpp
+  ${host_src}/settings.cpp
+  ${host_src}/default_origin.cpp
+  ${host_src}/graph_pools.cpp
+  ${host_src}/memory_budget.cpp
+  ${host_src}/workspace_ahead.cpp
   ${host_src}/graph_json.cpp
   ${host_src}/graph_formats.cpp
   ${host_src}/run_notes.cpp)
 target_include_directories(topogrid_web PRIVATE ${PROJECT_SOURCE_DIR}/port/host/include)
-target_link_libraries(topogrid_web PRIVATE topogrid_graph topogrid_core)
+target_link_libraries(topogrid_web PRIVATE topogrid_graph topogrid_core topogrid_core_internal)
 target_compile_definitions(topogrid_web PRIVATE TOPOGRID_VERSION="${PROJECT_VERSION}")
 # The host code reports errors by exceptions (the core has none): WebAssembly's own.
 # Ahead of every file: std::to_chars for double, which emscripten's libc++ lacks (src/

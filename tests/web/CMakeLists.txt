@@ -8,8 +8,10 @@ find_program(TOPOGRID_HOST_CXX NAMES g++ c++ REQUIRED)
 
 set(target_dir ${PROJECT_SOURCE_DIR}/tests/target)
 set(maps ${PROJECT_SOURCE_DIR}/tests/data/maps)  # the browser test's
-file(GLOB core_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/skeleton/src/*.cpp)
-file(GLOB graph_sources CONFIGURE_DEPENDS ${PROJECT_SOURCE_DIR}/core/graph/src/*.cpp)
+# The host references: the specifications alone, as the boards' (tests/target).
+include(${PROJECT_SOURCE_DIR}/cmake/topogrid_host_reference.cmake)
+set(core_sources ${topogrid_reference_core_sources})
+set(graph_sources ${topogrid_reference_graph_sources})
 # emscripten 3.1.6's loader takes node 18+'s fetch for a URL fetcher and fails on a path.
 set(node_run ${TOPOGRID_NODE} --no-experimental-fetch)
 
@@ -41,6 +43,7 @@ function(wasm_firmware name)
   add_custom_command(OUTPUT ${expected}
     COMMAND ${TOPOGRID_HOST_CXX} -std=c++17 -O2 -Wall -Wextra -Werror ${host_defs} -I${target_dir}
             -I${PROJECT_SOURCE_DIR}/core/skeleton/include -I${PROJECT_SOURCE_DIR}/core/graph/include
+            ${topogrid_reference_core_flags}
             -I${PROJECT_SOURCE_DIR}/port/include ${target_dir}/firmware_main.cpp
             ${PROJECT_SOURCE_DIR}/port/stdio/port_stdio.cpp ${gen} ${core_sources} ${graph_sources} -o ${host}
     COMMAND ${host} > ${expected}

@@ -3,7 +3,7 @@
 // against the command line:
 //   - bundled maps opened through #map-files with D set in #robot-radius: the page's JSON
 //     (window.topogrid.lastResult) equals `topogrid MAP -r D -o -` run in the map's folder,
-//     byte for byte apart from the "generator" field; the same for a PNG of a map and for
+//     byte for byte apart from the "generator" and "simd" fields; the same for a PNG of a map and for
 //     --leaves paper;
 //   - D changed while a run is going: the page ends with the new D's JSON, not the stale run's;
 //   - a click on a second origin, with a short range: the JSON equals the command line's with
@@ -74,7 +74,9 @@ function runCli(dir, argv) {
   const r = spawnSync(cli, argv, {cwd: dir, encoding: "utf8", maxBuffer: 1 << 30});
   return {stdout: r.stdout, stderr: r.stderr, status: r.status};
 }
-const withoutGenerator = (json) => json.replace(/"generator":"[^"]*"/, '"generator":""');
+// The fields that name the generator: its version and the variant level it ran (the page's
+// WebAssembly and the native command line run different levels, with the same output).
+const withoutGenerator = (json) => json.replace(/"generator":"[^"]*"(,"simd":"[^"]*")?/, '"generator":""');
 
 function firstDifference(a, b) {
   let i = 0;

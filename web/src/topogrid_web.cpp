@@ -22,19 +22,9 @@
 
 namespace topogrid_host {
 
-// The choices' names and the version as port/host/src/cli_options.cpp has them, whose
-// option parser (CLI11) would double the module's size and is not needed here: the page
-// passes the options by value. The browser test compares the page's JSON, which holds these
-// names, with the command line's.
-const char* unknown_policy_name(topogrid::unknown_policy u) {
-  return u == topogrid::unknown_policy::occupied ? "occupied" : "free";
-}
-const char* keep_mode_name(topogrid::keep_mode k) {
-  return k == topogrid::keep_mode::all ? "all" : k == topogrid::keep_mode::largest ? "largest" : "nearest";
-}
-const char* leaf_rule_name(topogrid::leaf_rule l) {
-  return l == topogrid::leaf_rule::paper ? "paper" : "robot";
-}
+// The version as port/host/src/cli_options.cpp has it, whose option parser (CLI11) would
+// double the module's size and is not needed here: the page passes the options by value (the
+// choices' names come from port/host/src/settings.cpp, as the command line's).
 const char* cli_version() {
   return "topogrid " TOPOGRID_VERSION;
 }
@@ -106,8 +96,8 @@ void reset_map(const char* image_path, int mode, int negate, double occupied, do
 void make_layer() {
   const topogrid::workspace<int16_t>& ws = g.run.ws;
   g.layer.assign(static_cast<size_t>(g.map.width) * static_cast<size_t>(g.map.height), 0);
-  for (int32_t y = ws.box.y0; y <= ws.box.y1; ++y) {
-    for (int32_t x = ws.box.x0; x <= ws.box.x1; ++x) {
+  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
+    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
       const uint8_t f = ws.flags_at(x, y);
       uint8_t code = 0;
       if (f & topogrid::flag::reached) code = 1;
