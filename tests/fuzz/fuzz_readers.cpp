@@ -19,9 +19,12 @@
 #include <stdlib.h>
 #include <unistd.h>
 
+#include <dirent.h>
 #include <sys/stat.h>
 
 #include <cstdio>
+#include <cstdlib>
+#include <cstring>
 #include <string>
 
 #include "fuzz_support.h"
@@ -32,11 +35,30 @@ namespace {
 
 using namespace topogrid_host;
 
+// The scratch folder's path for remove_work_dir, which runs at exit, when a std::string may be
+// gone already.
+char g_work_dir[32];
+
+// A run leaves nothing in /tmp: the folder and what the cases left in it go when the process
+// ends (libFuzzer's end of run and the replay's both exit normally).
+void remove_work_dir() {
+  if (DIR* d = opendir(g_work_dir)) {
+    while (const dirent* e = readdir(d)) {
+      if (std::strcmp(e->d_name, ".") != 0 && std::strcmp(e->d_name, "..") != 0)
+        unlink((std::string(g_work_dir) + "/" + e->d_name).c_str());
+    }
+    closedir(d);
+  }
+  rmdir(g_work_dir);
+}
+
 const std::string& work_dir() {
   static const std::string dir = [] {
     char tmpl[] = "/tmp/topogrid-fuzz-XXXXXX";
     const char* d = mkdtemp(tmpl);
     FUZZ_CHECK(d != nullptr);
+    std::snprintf(g_work_dir, sizeof g_work_dir, "%s", d);
+    std::atexit(remove_work_dir);
     std::string s(d);
     // The image a fuzzed YAML may name: P5, 3 x 2, one free, one occupied, one unknown pixel per row.
     std::FILE* f = std::fopen((s + "/image.pgm").c_str(), "wb");

@@ -58,8 +58,8 @@ frame_case run_core(const std::string& name, const std::vector<int8_t>& grid, in
   }
   c.robot_half = p5.robot_radius_half_px;
   c.egvg_half = p5.egvg_distance_half_px;
-  for (int y = ws.box.y0; y <= ws.box.y1; ++y)
-    for (int x = ws.box.x0; x <= ws.box.x1; ++x)
+  for (int y = ws.box().y0; y <= ws.box().y1; ++y)
+    for (int x = ws.box().x0; x <= ws.box().x1; ++x)
       c.edge.push_back((ws.at(x, y).flags & topogrid::flag::edge) ? 1 : 0);
   return c;
 }
