@@ -42,6 +42,32 @@ def symbol_size(tool, elf, pattern):
     return total
 
 
+def library_code(tool, elf):
+    """The library's own code and constants in an image, apart from the harness and the test maps:
+    the sizes of the symbols whose demangled names hold `topogrid`, by module."""
+    out = subprocess.run([tool + "nm", "-S", "-C", elf], capture_output=True, text=True, check=True).stdout
+    sizes = {"core": 0, "graph": 0, "c": 0}
+    for line in out.splitlines():
+        parts = line.split(None, 3)
+        if len(parts) < 4 or parts[2] not in "tTrRwWvV" or "topogrid" not in parts[3]:
+            continue
+        name = parts[3]
+        if name.startswith("topogrid_"):
+            module = "c"
+        elif "graph_detail" in name or "build_graph" in name or "graph_pool" in name or "carve_graph" in name:
+            module = "graph"
+        else:
+            module = "core"
+        sizes[module] += int(parts[1], 16)
+    return sizes
+
+
+def library_row(label, tool, elf):
+    c = library_code(tool, elf)
+    total = c["core"] + c["graph"] + c["c"]
+    return f"| {label} | {c['core']} | {c['graph']} | {c['c']} | {total} | {total / 1024:.1f} |"
+
+
 def parse_log(path):
     """Per case: reached pixels, box pixels, instructions per step; and the stack depth."""
     cases, stack = {}, None
@@ -70,10 +96,12 @@ def parse_log(path):
 def main():
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="docs/footprint.md")
+    ap.add_argument("--library-only", action="append", default=[], metavar="LABEL=BUILD_DIR",
+                    help="another build of a board (e.g. -DTOPOGRID_PORTABLE=OFF) for the library-code table")
     ap.add_argument("build_dirs", nargs="+")
     args = ap.parse_args()
 
-    size_rows, insn_rows = [], []
+    size_rows, insn_rows, library_rows = [], [], []
     for build in args.build_dirs:
         preset = os.path.basename(os.path.normpath(build))
         tool = TOOL_PREFIX.get(preset, "arm-none-eabi-")
@@ -83,6 +111,8 @@ def main():
             text = sum(v for k, v in s.items() if k in (".isr_vector", ".text", ".init_array", ".ARM.exidx"))
             rodata = s.get(".rodata", 0)
             data, bss, stack_reserved = s.get(".data", 0), s.get(".bss", 0), s.get(".stack", 0)
+            if image == "fw_int8_128":
+                library_rows.append(library_row(f"{preset}, default", tool, elf))
             workspace = symbol_size(tool, elf, r"g_workspace")
             pools = symbol_size(tool, elf, r"g_pools")
             log = os.path.join(build, "tests", "target", image[3:] + ".qemu.log")
@@ -101,6 +131,12 @@ def main():
                     f"{core / c['reached']:.1f} | {core / c['box']:.1f} | "
                     f"{graph if graph is not None else 'n/a'} |")
 
+    for extra in args.library_only:
+        label, build = extra.rsplit("=", 1)
+        preset = os.path.basename(os.path.normpath(build))
+        library_rows.append(library_row(label, TOOL_PREFIX.get(preset, "arm-none-eabi-"),
+                                        os.path.join(build, "bin", "fw_int8_128.elf")))
+
     lines = [
         "# Firmware footprint and instruction counts",
         "",
@@ -110,7 +146,9 @@ def main():
         "for p in cortex-m0plus cortex-m4 cortex-m7 rv32; do",
         "  cmake --preset $p && cmake --build --preset $p && ctest --test-dir build/$p",
         "done",
-        "python3 tests/target/footprint.py build/cortex-m0plus build/cortex-m4 build/cortex-m7 build/rv32",
+        "cmake --preset cortex-m0plus -B build/m0-spec -DTOPOGRID_PORTABLE=OFF && cmake --build build/m0-spec --target fw_int8_128",
+        "python3 tests/target/footprint.py --library-only 'cortex-m0plus, TOPOGRID_PORTABLE=OFF=build/m0-spec' \\",
+        "  build/cortex-m0plus build/cortex-m4 build/cortex-m7 build/rv32",
         "```",
         "",
         "Images (tests/target/CMakeLists.txt): `fw_int16_300` runs two 300x300 crops of real maps in",
@@ -131,6 +169,20 @@ def main():
         "| target | image | text | rodata | flash | data | bss | workspace | pools | other bss | stack reserved | stack used | RAM total |",
         "| --- | --- | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: | ---: |",
         *size_rows,
+        "",
+        "## The library's own code (bytes)",
+        "",
+        "The symbols of topogrid in `fw_int8_128` (one cell width, steps 3-10, -Os), apart from the",
+        "harness and the test maps: code and constants of the core (steps 3-5), the graph module",
+        "(steps 6-10) and the C API. A build holds each step's plain specification and the variants",
+        "of the levels it keeps (docs/design.md, \"How the core is organised\"): the portable ones by",
+        "default (`TOPOGRID_PORTABLE=ON`: the run-ahead step 4 and step 5 rows, faster on every grid,",
+        "most on large ones), the DSP ones on the Cortex-M4/M7. `TOPOGRID_PORTABLE=OFF` keeps only",
+        "the specifications where no SIMD variant exists, for the smallest parts.",
+        "",
+        "| build | core | graph | C API | total | KiB |",
+        "| --- | ---: | ---: | ---: | ---: | ---: |",
+        *library_rows,
         "",
         "## Instruction counts (QEMU -icount shift=7; instructions, not cycles)",
         "",
