@@ -548,12 +548,15 @@ TEST(capi, median_filter_and_smoothing_equal_the_cpp_ones) {
   STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_median_filter(nullptr, c_out.data(), 3));
 
   const topogrid_params p = c_params();
-  STATUS_EQUAL(TOPOGRID_OK, topogrid_smooth(&src, c_out.data(), 3, &p));
+  STATUS_EQUAL(TOPOGRID_OK, topogrid_binomial_smooth(&src, c_out.data(), 3, &p));
   STATUS_EQUAL(status::ok, topogrid::binomial_smooth(g.view(), cpp_out.data(), 3, cpp_params(p).binarize));
   CHECK(c_out == cpp_out);
   CHECK(c_out != g.cells);
   LONGS_EQUAL(topogrid_test::kUnknown, c_out[5 * 80 + 60]);  // unknown cells are left alone
-  STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_smooth(&src, c_out.data(), 3, nullptr));
+  STATUS_EQUAL(TOPOGRID_BAD_ARGUMENT, topogrid_binomial_smooth(&src, c_out.data(), 3, nullptr));
+  std::vector<int8_t> old_name_out(c_out.size());  // the deprecated name is the same function
+  STATUS_EQUAL(TOPOGRID_OK, topogrid_smooth(&src, old_name_out.data(), 3, &p));
+  CHECK(old_name_out == c_out);
 
   // int16 cells
   std::vector<int16_t> wide(g.cells.begin(), g.cells.end()), c16(wide.size()), cpp16(wide.size());
@@ -568,7 +571,7 @@ TEST(capi, median_filter_and_smoothing_equal_the_cpp_ones) {
   STATUS_EQUAL(status::ok, topogrid::median_filter(view16, cpp16.data(), 3));
   CHECK(c16 == cpp16);
   LONGS_EQUAL(topogrid_test::kFree, c16[30 * 80 + 30]);
-  STATUS_EQUAL(TOPOGRID_OK, topogrid_smooth(&src16, c16.data(), 5, &p));
+  STATUS_EQUAL(TOPOGRID_OK, topogrid_binomial_smooth(&src16, c16.data(), 5, &p));
   STATUS_EQUAL(status::ok, topogrid::binomial_smooth(view16, cpp16.data(), 5, cpp_params(p).binarize));
   CHECK(c16 == cpp16);
 }

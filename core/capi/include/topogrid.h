@@ -193,6 +193,9 @@ uint8_t topogrid_pixel_flags(const topogrid_workspace* ws, int32_t x, int32_t y)
 /* ---- step 1 (optional, out of place): k = 3 or 5; dst holds width*height cells of the
  * grid's cell type; afterwards point a topogrid_grid at dst. ---- */
 topogrid_status topogrid_median_filter(const topogrid_grid* src, void* dst, int32_t k);
+topogrid_status topogrid_binomial_smooth(const topogrid_grid* src, void* dst, int32_t k,
+                                         const topogrid_params* p);
+/* Deprecated name of topogrid_binomial_smooth (the C++ binomial_smooth), kept for 0.3.x. */
 topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, const topogrid_params* p);
 
 /* ---- steps 3, 4, 5, one call each (in this order; step 5 may be repeated with another

@@ -369,12 +369,17 @@ topogrid_status topogrid_median_filter(const topogrid_grid* src, void* dst, int3
   return to_c(topogrid::median_filter(view_of<int8_t>(*src), static_cast<int8_t*>(dst), k));
 }
 
-topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, const topogrid_params* p) {
+topogrid_status topogrid_binomial_smooth(const topogrid_grid* src, void* dst, int32_t k,
+                                         const topogrid_params* p) {
   if (!valid_grid(src) || dst == nullptr || p == nullptr) return TOPOGRID_BAD_ARGUMENT;
   const topogrid::binarize_params b = skeleton_params_of(*p).binarize;
   if (src->cell_type == TOPOGRID_CELLS_INT16)
     return to_c(topogrid::binomial_smooth(view_of<int16_t>(*src), static_cast<int16_t*>(dst), k, b));
   return to_c(topogrid::binomial_smooth(view_of<int8_t>(*src), static_cast<int8_t*>(dst), k, b));
+}
+
+topogrid_status topogrid_smooth(const topogrid_grid* src, void* dst, int32_t k, const topogrid_params* p) {
+  return topogrid_binomial_smooth(src, dst, k, p);
 }
 
 topogrid_status topogrid_wavefront(const topogrid_grid* grid, const topogrid_params* p,
