@@ -23,6 +23,7 @@ TOPOGRID_ALWAYS_INLINE void take_packed(uint32_t& best, uint32_t& best_n2, const
 }
 
 struct packed_other_row {
+  static constexpr bool packed = true;
   template <int32_t oy, typename T>
   static TOPOGRID_ALWAYS_INLINE best_vector best(const cell<T>* o, bool left, bool right) {
     uint32_t best = 0x80008000u, best_n2 = UINT32_MAX;

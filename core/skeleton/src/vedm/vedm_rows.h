@@ -48,20 +48,12 @@ TOPOGRID_ALWAYS_INLINE void take(best_vector& b, const cell<T>& n, int32_t ox, i
   if (n.dx != coord_traits<T>::none) relax(b, n.dx, n.dy, ox, oy);
 }
 
-// The other row's candidates one at a time, as the specification takes them.
+// The other row's candidates one at a time, as the specification takes them (prepare() writes
+// them out inline: a policy function returning the best one measured about 10 % slower on the
+// Cortex-M0+). A variant with its own way of taking them says `packed` and provides
+// best<oy>(o, left, right), the first minimum of the three candidates at o[-1], o[0], o[1].
 struct plain_other_row {
-  // The first minimum of the three candidates of the other row (offset oy) at o[-1], o[0],
-  // o[1]; `left`, `right`: whether o[-1], o[1] exist.
-  template <int32_t oy, typename T>
-  static TOPOGRID_ALWAYS_INLINE best_vector best(const cell<T>* o, bool left, bool right) {
-    best_vector u;
-    u.x = u.y = coord_traits<T>::none;
-    u.n2 = UINT32_MAX;
-    if (left) take(u, o[-1], -1, oy);
-    take(u, o[0], 0, oy);
-    if (right) take(u, o[1], 1, oy);
-    return u;
-  }
+  static constexpr bool packed = false;
 };
 
 // The row-parallel part of a sweep for n pixels from c in direction dir: nothing here depends
@@ -86,7 +78,16 @@ TOPOGRID_ALWAYS_INLINE void prepare(const cell<T>* c, const cell<T>* other, int3
     }
     bool from_other = false;
     if (has_other && reached) {
-      const best_vector u = Other::template best<oy>(o, !edges || i > 0, !edges || i < last);
+      best_vector u;
+      if constexpr (Other::packed) {
+        u = Other::template best<oy>(o, !edges || i > 0, !edges || i < last);
+      } else {
+        u.x = u.y = none;
+        u.n2 = UINT32_MAX;
+        if (!edges || i > 0) take(u, o[-1], -1, oy);
+        take(u, o[0], 0, oy);
+        if (!edges || i < last) take(u, o[1], 1, oy);
+      }
       from_other = u.n2 < own.n2;
       if (from_other) own = u;
     }
