@@ -50,6 +50,8 @@ endif()
 # The variant levels this build holds (options TOPOGRID_SIMD, TOPOGRID_PORTABLE), for the core
 # and the tests that hold the variants to the specifications.
 include(cmake/topogrid_variants.cmake)
+# The graph module's optional features (TOPOGRID_GRAPH_*), each ON unless a small part needs it out.
+include(cmake/topogrid_graph_features.cmake)
 add_subdirectory(core)
 # Preset wasm (toolchains/wasm.cmake): the web page's module and its tests (web/, docs/web.md);
 # no board port, host tools or examples exist for emscripten.

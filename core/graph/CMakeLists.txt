@@ -21,7 +21,7 @@ target_compile_options(topogrid_graph PRIVATE $<TARGET_PROPERTY:topogrid_rules,I
 if(CMAKE_CROSSCOMPILING)
   target_compile_options(topogrid_graph PRIVATE -ffreestanding)
 endif()
-target_compile_definitions(topogrid_graph PRIVATE ${topogrid_variant_definitions})
+target_compile_definitions(topogrid_graph PRIVATE ${topogrid_variant_definitions} ${topogrid_graph_feature_definitions})
 # core/skeleton/internal: the dispatch's variant tables (topogrid/detail/variants.h).
 target_include_directories(topogrid_graph PRIVATE ${PROJECT_SOURCE_DIR}/core/skeleton/internal)
 set_target_properties(topogrid_graph PROPERTIES OUTPUT_NAME topogrid_graph)

@@ -115,6 +115,16 @@ TEST(graph_synthetic, corridor_into_a_ring_around_a_block_is_one_cycle) {
          b.result.edge_count, b.result.loops_kept, b.result.pruned_self_loops);
 }
 
+TEST(graph_synthetic, graph_no_loops_prunes_the_loop_as_the_paper_does) {
+  pipeline_options o;
+  o.graph.loop_min_chain = topogrid::graph_no_loops;  // what a build without the loops accepts
+  const built_graph b = run_pipeline(lollipop_map(), 20, 40, o);
+  check_sound(b);
+  LONGS_EQUAL_TEXT(0, b.result.cycles, b.picture.c_str());
+  LONGS_EQUAL(0, b.result.loops_kept);
+  LONGS_EQUAL(1, b.result.pruned_self_loops);
+}
+
 TEST(graph_synthetic, ring_around_a_pillar_in_a_closed_room_is_one_cycle) {
   drawn_grid g = hall(80, 80);
   g.rect(36, 36, 43, 43, kWall);  // the pillar, far from the walls

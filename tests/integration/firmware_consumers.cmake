@@ -3,6 +3,11 @@
 # toolchain file is the installed one), run in QEMU and compared with the host build of the
 # same program (examples/CMakeLists.txt writes the references). An image that links without
 # its reset code (text = 0, "cannot find entry symbol") fails them.
+# The consumers are the examples, so a build without them (the preset cortex-m0plus-small: its
+# library refuses the examples' default graph parameters) has none.
+if(NOT TOPOGRID_BUILD_EXAMPLES)
+  return()
+endif()
 set(examples ${PROJECT_SOURCE_DIR}/examples)
 set(expected_fw ${PROJECT_BINARY_DIR}/examples/host_example_firmware.expected)
 set(expected_c ${PROJECT_BINARY_DIR}/examples/host_example_c.expected)

@@ -247,6 +247,7 @@ TEST(capi, status_values_and_names_are_the_abi) {
       {TOPOGRID_ZONE_TOO_LARGE, status::zone_too_large, -7, "zone_too_large"},
       {TOPOGRID_BAD_ARGUMENT, status::bad_argument, -8, "bad_argument"},
       {TOPOGRID_NOT_READY, status::not_ready, -10, "not_ready"},
+      {TOPOGRID_UNSUPPORTED, status::unsupported, -11, "unsupported"},
   };
   for (const auto& k : codes) {
     LONGS_EQUAL_TEXT(k.value, k.c, k.name);
@@ -259,7 +260,7 @@ TEST(capi, status_values_and_names_are_the_abi) {
   int known = 0;
   for (int v = -200; v <= 200; ++v)
     if (strcmp(topogrid_status_name(v), "unknown_status") != 0) ++known;
-  LONGS_EQUAL(11, known);
+  LONGS_EQUAL(12, known);
   STRCMP_EQUAL("unknown_status", topogrid_status_name(-9));
   STRCMP_EQUAL("unknown_status", topogrid_status_name(1000));
 }

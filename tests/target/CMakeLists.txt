@@ -30,6 +30,15 @@ function(topogrid_target_image name)
   endif()
   if(TARGET topogrid_graph)
     list(APPEND defs TOPOGRID_FW_GRAPH=1 "TOPOGRID_FW_POOLS=${img_POOLS}")
+    # A build without the robot leaf rule or the loops (cmake/topogrid_graph_features.cmake) runs
+    # the paper's dead ends or prunes every loop; the host reference, which holds every feature,
+    # then runs the same parameters.
+    if(NOT TOPOGRID_GRAPH_ROBOT_LEAVES)
+      list(APPEND defs TOPOGRID_FW_PAPER_LEAVES=1)
+    endif()
+    if(NOT TOPOGRID_GRAPH_LOOPS)
+      list(APPEND defs TOPOGRID_FW_NO_LOOPS=1)
+    endif()
   endif()
 
   set(fw fw_${name})
@@ -75,6 +84,23 @@ endfunction()
 # The images (firmware_images.cmake): int16 crops near 300 x 300, int8 crops of 128 x 128
 # linked with a 64 KiB RAM budget.
 topogrid_firmware_images(topogrid_target_image)
+
+# The library's own code in fw_int8_128 (docs/footprint.md): a build that sets a limit
+# (TOPOGRID_LIBRARY_LIMIT_BYTES: the preset cortex-m0plus-small, 16 KiB) checks its image against
+# it; a cortex-m0plus build builds that preset beside it (tests/target/check-smallest.sh), runs
+# its int8 image under QEMU against the host reference and that check.
+set(TOPOGRID_LIBRARY_LIMIT_BYTES "" CACHE STRING "Largest library code in fw_int8_128, in bytes (empty: no check)")
+if(TOPOGRID_LIBRARY_LIMIT_BYTES AND TARGET fw_int8_128)
+  string(REGEX REPLACE "nm$" "" nm_prefix "${CMAKE_NM}")
+  add_test(NAME target.library_footprint
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/footprint.py --check-library
+            ${TOPOGRID_LIBRARY_LIMIT_BYTES} $<TARGET_FILE:fw_int8_128> ${nm_prefix})
+elseif(TOPOGRID_TARGET STREQUAL "cortex-m0plus")
+  add_test(NAME target.smallest_footprint
+    COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check-smallest.sh ${PROJECT_SOURCE_DIR}
+            ${CMAKE_CURRENT_BINARY_DIR}/smallest)
+  set_tests_properties(target.smallest_footprint PROPERTIES TIMEOUT 900 LABELS target)
+endif()
 
 # The rules of issue 2 on the built archives: no soft-float helpers, heap or exception
 # machinery. The negative control runs the same script on an object that uses float and

@@ -5,7 +5,9 @@
 //
 // TOPOGRID_FW_INT8 selects the int8 workspace mode (default int16); TOPOGRID_FW_MAX_W/H size
 // the static workspace. TOPOGRID_FW_GRAPH (set when the graph module exists) adds steps 6-10
-// with pools sized by TOPOGRID_FW_POOLS (vertices, edges, pixels, vertex pixels, queue).
+// with pools sized by TOPOGRID_FW_POOLS (vertices, edges, pixels, vertex pixels, queue), and
+// TOPOGRID_FW_PAPER_LEAVES the paper's dead ends, TOPOGRID_FW_NO_LOOPS no loop kept (for a
+// library built without those features, docs/footprint.md).
 #include <stdint.h>
 
 #include "firmware_case.h"
@@ -156,10 +158,17 @@ uint32_t hash_graph(const topogrid::graph_pools& pools, const topogrid::graph_re
 }
 
 // Steps 6-10 (keep the largest skeleton component, no merging), after the core's steps.
+// (The robot's dead-end rule unless TOPOGRID_FW_PAPER_LEAVES; loops unless TOPOGRID_FW_NO_LOOPS.)
 bool run_graph(const firmware_case& fc, topogrid::workspace<coord>& ws) {
   const topogrid::graph_pools& pools = g_pools;
   topogrid::graph_params gp;
   gp.keep = topogrid::keep_mode::largest;  // more graph to compare than a speck near the origin
+#if defined(TOPOGRID_FW_PAPER_LEAVES)
+  gp.leaves = topogrid::leaf_rule::paper;
+#endif
+#if defined(TOPOGRID_FW_NO_LOOPS)
+  gp.loop_min_chain = topogrid::graph_no_loops;
+#endif
   topogrid::graph_result r;
   const uint32_t t0 = topogrid_port_ticks();
   const topogrid::status s = topogrid::build_graph(ws, gp, pools, r);

@@ -2,6 +2,8 @@
 """Writes the footprint table of the firmware images (docs/footprint.md).
 
 usage: footprint.py [--out docs/footprint.md] BUILD_DIR...   (e.g. build/cortex-m0plus ...)
+       footprint.py --check-library LIMIT_BYTES ELF [TOOL_PREFIX]   (exit 1 when the library's code
+                    is larger; TOOL_PREFIX of nm, default arm-none-eabi-)
 
 Run after `ctest --test-dir BUILD_DIR` for each: the stack depth (stack painting) and the
 instruction counts come from the QEMU logs the target tests leave in tests/target/.
@@ -17,6 +19,7 @@ import argparse
 import os
 import re
 import subprocess
+import sys
 
 IMAGES = ["fw_int16_300", "fw_int8_128"]
 TOOL_PREFIX = {"rv32": "riscv64-unknown-elf-"}
@@ -93,13 +96,68 @@ def parse_log(path):
     return cases, stack
 
 
+# What a build without each of the graph module's optional features cannot do
+# (cmake/topogrid_graph_features.cmake); build_graph refuses those parameters with unsupported.
+FEATURES = {
+    "TOPOGRID_GRAPH_ROBOT_LEAVES": "`leaf_rule::robot`, the default (dead ends and fragments judged by the "
+                                   "robot's size, docs/graph.md): only `leaf_rule::paper`",
+    "TOPOGRID_GRAPH_MERGE": "`merge_degree2 = true`: no merging of degree-2 chains",
+    "TOPOGRID_GRAPH_LOOPS": "`loop_min_chain` other than `graph_no_loops` (the default is 12): every loop "
+                            "from a cluster back to itself and every closed ring is pruned, as in the paper",
+    "TOPOGRID_GRAPH_EDGE_LIST": "nothing (the same graph): steps 7-9 scan the skeleton's box instead of "
+                                "visiting step 6's list of edge pixels, slower on every grid, most on large ones",
+}
+
+
+def graph_instructions(build):
+    """Steps 6-10 per case of the int8 image's QEMU log of a build, as 'a / b', or 'n/a'."""
+    cases, _ = parse_log(os.path.join(build, "tests", "target", "int8_128.qemu.log"))
+    counts = [str(c["graph"]) for c in cases.values() if "graph" in c]
+    return " / ".join(counts) if counts else "n/a"
+
+
+def feature_rows(base, builds):
+    """One row per build without some features (OPTIONS=BUILD_DIR, OPTIONS joined by '+'): what it
+    cannot do, its library code, the bytes saved against `base` and its steps 6-10 instructions."""
+    tool = "arm-none-eabi-"
+    base_code = library_code(tool, os.path.join(base, "bin", "fw_int8_128.elf"))
+    base_total = sum(base_code.values())
+    rows = [f"| none (TOPOGRID_PORTABLE=OFF) | - | {base_total} | - | {graph_instructions(base)} |"]
+    for entry in builds:
+        options, build = entry.rsplit("=", 1)
+        names = options.split("+")
+        what = "; ".join(f"`{n}`: {FEATURES[n]}" if len(names) > 1 else FEATURES[n] for n in names)
+        label = " + ".join(f"`{n}`" for n in names) if len(names) < len(FEATURES) else \
+            "all four (preset `cortex-m0plus-small`)"
+        total = sum(library_code(tool, os.path.join(build, "bin", "fw_int8_128.elf")).values())
+        rows.append(f"| {label} | {what if len(names) == 1 else 'all of the above'} | {total} | "
+                    f"{base_total - total} | {graph_instructions(build)} |")
+    return rows
+
+
+def check_library(limit, elf, tool):
+    """The library's own code in one image against a limit in bytes (target.library_footprint)."""
+    c = library_code(tool, elf)
+    total = c["core"] + c["graph"] + c["c"]
+    print(f"{elf}: library code {total} bytes (core {c['core']}, graph {c['graph']}, C API {c['c']}), "
+          f"limit {limit}: {'ok' if total <= limit else 'FAILED'}")
+    return 0 if total <= limit else 1
+
+
 def main():
+    if len(sys.argv) in (4, 5) and sys.argv[1] == "--check-library":
+        return check_library(int(sys.argv[2]), sys.argv[3], sys.argv[4] if len(sys.argv) == 5 else "arm-none-eabi-")
     ap = argparse.ArgumentParser(description=__doc__, formatter_class=argparse.RawDescriptionHelpFormatter)
     ap.add_argument("--out", default="docs/footprint.md")
     ap.add_argument("--library-only", action="append", default=[], metavar="LABEL=BUILD_DIR",
                     help="another build of a board (e.g. -DTOPOGRID_PORTABLE=OFF) for the library-code table")
+    ap.add_argument("--features-base", metavar="BUILD_DIR",
+                    help="the cortex-m0plus build with TOPOGRID_PORTABLE=OFF and every graph feature")
+    ap.add_argument("--features-off", action="append", default=[], metavar="OPTION[+OPTION...]=BUILD_DIR",
+                    help="the same build with those TOPOGRID_GRAPH_* options OFF")
     ap.add_argument("build_dirs", nargs="+")
     args = ap.parse_args()
+    features = feature_rows(args.features_base, args.features_off) if args.features_base else []
 
     size_rows, insn_rows, library_rows = [], [], []
     for build in args.build_dirs:
@@ -143,11 +201,20 @@ def main():
         "Written by `tests/target/footprint.py`; regenerate with:",
         "",
         "```sh",
-        "for p in cortex-m0plus cortex-m4 cortex-m7 rv32; do",
+        "for p in cortex-m0plus cortex-m4 cortex-m7 rv32 cortex-m0plus-small; do",
         "  cmake --preset $p && cmake --build --preset $p && ctest --test-dir build/$p",
         "done",
-        "cmake --preset cortex-m0plus -B build/m0-spec -DTOPOGRID_PORTABLE=OFF && cmake --build build/m0-spec --target fw_int8_128",
+        "m0() {  # a cortex-m0plus build with TOPOGRID_PORTABLE=OFF and the given options, its int8 image run",
+        "  cmake --preset cortex-m0plus -B build/$1 -DTOPOGRID_PORTABLE=OFF \"${@:2}\" &&",
+        "    cmake --build build/$1 --target fw_int8_128 int8_128_reference && ctest --test-dir build/$1 -R 'target.int8_128$'",
+        "}",
+        "m0 m0-spec",
+        "for o in ROBOT_LEAVES MERGE LOOPS EDGE_LIST; do m0 m0-no-$o -DTOPOGRID_GRAPH_$o=OFF; done",
         "python3 tests/target/footprint.py --library-only 'cortex-m0plus, TOPOGRID_PORTABLE=OFF=build/m0-spec' \\",
+        "  --library-only 'cortex-m0plus, smallest (preset cortex-m0plus-small)=build/cortex-m0plus-small' \\",
+        "  --features-base build/m0-spec \\",
+        "  $(for o in ROBOT_LEAVES MERGE LOOPS EDGE_LIST; do echo --features-off TOPOGRID_GRAPH_$o=build/m0-no-$o; done) \\",
+        "  --features-off TOPOGRID_GRAPH_ROBOT_LEAVES+TOPOGRID_GRAPH_MERGE+TOPOGRID_GRAPH_LOOPS+TOPOGRID_GRAPH_EDGE_LIST=build/cortex-m0plus-small \\",
         "  build/cortex-m0plus build/cortex-m4 build/cortex-m7 build/rv32",
         "```",
         "",
@@ -184,6 +251,30 @@ def main():
         "| --- | ---: | ---: | ---: | ---: | ---: |",
         *library_rows,
         "",
+        "## Leaving features out",
+        "",
+        "The graph module's optional features are CMake options, each ON by default",
+        "(`cmake/topogrid_graph_features.cmake`, `core/graph/src/features.h`). A build with one OFF",
+        "leaves its code out of the image, and `build_graph` refuses the parameters that ask for it",
+        "with `unsupported` (-11), never with another graph; for every other parameter it builds the",
+        "graph a full build builds. Below, each on the Cortex-M0+ with `TOPOGRID_PORTABLE=OFF`: the",
+        "library's code in `fw_int8_128` as in the table above, the bytes it saves, and steps 6-10 of",
+        "the image's two maps (house_128 / intel_lab_128, instructions) with the parameters such a",
+        "build accepts (the image's: the largest component, no merging; the paper's dead ends without",
+        "the robot rule, no loop without the loops: then a graph of its own, the host reference's for",
+        "the same parameters).",
+        "",
+        "The preset `cortex-m0plus-small` is the smallest library: the plain specification of every",
+        "step (`TOPOGRID_PORTABLE=OFF`) and the paper's graph (every option below OFF). Its ctest",
+        "`target.library_footprint` fails when the library's code in `fw_int8_128` is over 16 384",
+        "bytes (`TOPOGRID_LIBRARY_LIMIT_BYTES`), and the cortex-m0plus preset's",
+        "`target.smallest_footprint` builds it beside itself and runs that check and its int8 image",
+        "under QEMU against the host reference, which holds every feature.",
+        "",
+        "| option OFF | what a build without it cannot do | library code | saved | steps 6-10 |",
+        "| --- | --- | ---: | ---: | ---: |",
+        *features,
+        "",
         "## Instruction counts (QEMU -icount shift=7; instructions, not cycles)",
         "",
         "Per step, for each map: instructions = SysTick (mtime on rv32) ticks x (1e9 / tick rate) / 128.",
@@ -201,4 +292,4 @@ def main():
 
 
 if __name__ == "__main__":
-    main()
+    sys.exit(main())

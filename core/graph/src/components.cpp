@@ -55,29 +55,30 @@ typename builder<T>::component builder<T>::flood(int32_t sx, int32_t sy, Neighbo
   return comp;
 }
 
-// Flood fill through 8-connected edge pixels lacking `bit`, setting it. With clear, the fill runs
-// through the pixels that have `bit` and clears it. The bit and the direction are template
-// arguments, so that the loop tests neither.
+// Flood fill through 8-connected edge pixels lacking the bit, setting it; with clear, through the
+// pixels that have it, clearing it (fill in internal.h passes them).
 template <typename T>
-template <uint8_t bit, bool clear>
-typename builder<T>::component builder<T>::fill(int32_t sx, int32_t sy) {
+template <typename Bits>
+typename builder<T>::component builder<T>::fill_cells(int32_t sx, int32_t sy, Bits bits) {
   const grid_view v = view();
-  // `bit` moved to bit 7 of each byte (see edge7 in internal.h).
-  constexpr uint32_t shift = bit == 0x80u ? 0 : bit == 0x40u ? 1 : bit == 0x20u ? 2 : bit == 0x10u ? 3 : 99;
-  static_assert(shift < 4, "fill takes one of the graph module's bits (4-7)");
+  const uint8_t bit = bits.bit;
+  const bool clear = bits.clear;
+  // The bit moved to bit 7 of each byte (see edge7 in internal.h): bit 7 - shift is the bit.
+  const uint32_t shift = bit == 0x80u ? 0u : bit == 0x40u ? 1u : bit == 0x20u ? 2u : 3u;
+  // Edge pixels without the bit (their bit 7 after the shift, flipped), or with it when clearing.
+  const uint32_t flip = clear ? 0u : 0xFFFFFFFFu;
+  const flags_t keep_bits = static_cast<flags_t>(clear ? ~uint32_t(bit) : ~uint32_t(0));
+  const flags_t set_bits = clear ? flags_t(0) : flags_t(bit);
   bool inner = false;
   cell<T>* here = nullptr;  // the pixel popped, when inner
   auto neighbours = [&](const graph_queue_item& it) {
     uint32_t lo = 0, hi = 0;
     inner = neighbour_words(v, it.x, it.y, lo, hi, here);
-    // Edge pixels without `bit`, or with it when clearing.
-    const uint32_t has_lo = lo << shift, has_hi = hi << shift;
-    return clear ? high_bits(edge7(lo) & has_lo, edge7(hi) & has_hi)
-                 : high_bits(edge7(lo) & ~has_lo, edge7(hi) & ~has_hi);
+    return high_bits(edge7(lo) & ((lo << shift) ^ flip), edge7(hi) & ((hi << shift) ^ flip));
   };
   auto take = [&](int32_t x, int32_t y, int k, const graph_queue_item&) {
     cell<T>& c = k >= 0 && inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(y) * v.width + x];
-    c.flags = clear ? static_cast<flags_t>(c.flags & static_cast<flags_t>(~bit)) : static_cast<flags_t>(c.flags | bit);
+    c.flags = static_cast<flags_t>((c.flags & keep_bits) | set_bits);
     return 0u;
   };
   return flood(sx, sy, neighbours, take);
@@ -266,7 +267,7 @@ void builder<T>::list_edge_pixels() {
   // The list's count and the box in locals while the scan runs: as the builder's fields they were
   // loaded and stored again for every edge pixel.
   graph_pixel* const list = list_;
-  const uint32_t capacity = list != nullptr ? list_capacity_ : 0u;
+  const uint32_t capacity = has_edge_list && list != nullptr ? list_capacity_ : 0u;
   uint32_t edges = 0;
   zone_box box = skeleton_box_;
   scan(ws_.box(), stale, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& cl) {

@@ -419,15 +419,17 @@ void builder<T>::finish_graph() {
   res_.vertices_used = res_.vertex_count;
   res_.edges_used = res_.edge_count;
   res_.pixels_used = res_.pixel_count;
-  prune_leaves();
+  if (has_robot_leaves) prune_leaves();
   count_degrees();
-  if (params_.merge_degree2) {
+  if (has_merge && params_.merge_degree2) {
     merge_degree2();
     count_degrees();
   }
-  drop_fragments();
+  if (has_robot_leaves) drop_fragments();
   count_degrees();
-  if (res_.pruned_leaves != 0 || res_.merged_vertices != 0 || res_.dropped_fragments != 0) compact_pixels();
+  if ((has_robot_leaves || has_merge) &&
+      (res_.pruned_leaves != 0 || res_.merged_vertices != 0 || res_.dropped_fragments != 0))
+    compact_pixels();
   count_components();
 }
 
@@ -448,6 +450,7 @@ status build_graph(workspace<T>& ws, const graph_params& params, const graph_poo
       params.max_touched < 2 || params.max_touched > graph_max_touched ||
       params.cluster_l1 > params.cluster_l1_off_axis || params.cluster_l1_off_axis > graph_max_cluster_l1)
     return status::bad_argument;  // loops shorter than 6 pixels could not be split into three edges
+  if (!graph_detail::features_held(params)) return status::unsupported;  // a left-out feature (features.h)
   if (ws.stage() < 5) return status::not_ready;
   if (ws.robot_radius_half_px() > max_half_px) return status::bad_robot_radius;  // a caller wrote it
   // The one lookup of the scans' variant: at the level step 3 resolved for this workspace.

@@ -11,6 +11,7 @@
 #include <stdint.h>
 
 #include "cluster_work.h"
+#include "features.h"
 #include "topogrid/graph.h"
 
 #include "scans/plain.h"
@@ -37,8 +38,9 @@ struct lowest_bit_table {
 };
 inline constexpr lowest_bit_table lowest_bits{};
 
-// The number of set bits of every byte (step 7 counts two per skeleton pixel: a loop over the
-// bits took a branch per bit, and some targets have no popcount instruction).
+// The number of set bits of every byte (step 7's test on the plane's blocks counts steps along its
+// contour: a loop over the bits took a branch per bit, and some targets have no popcount
+// instruction).
 struct bit_count_table {
   uint8_t n[256];
   constexpr bit_count_table() : n() {
@@ -75,6 +77,36 @@ struct scan_variant_slot {
 };
 template <>
 struct scan_variant_slot<false> {};
+
+// A flag of the builder that a build may hold as constant false: with `held` false it reads false
+// whatever is assigned to it, so the compiler leaves out the code it guards (the paths of a
+// build's left-out features, and the planes on the 32-bit targets) with no test at the guards.
+// fill_next (segments.cpp): inline into each of step 9's fills on 64-bit hosts, one function on the
+// 32-bit targets (builder::grow).
+#if UINTPTR_MAX > 0xFFFFFFFFu
+#define TOPOGRID_GRAPH_FILL_STEP __attribute__((always_inline)) inline
+#else
+#define TOPOGRID_GRAPH_FILL_STEP __attribute__((noinline))
+#endif
+
+template <bool held>
+class build_flag {
+ public:
+  build_flag& operator=(bool v) {
+    on_ = v;
+    return *this;
+  }
+  operator bool() const { return on_; }  // NOLINT(google-explicit-constructor): read as a bool
+
+ private:
+  bool on_ = false;
+};
+template <>
+class build_flag<false> {
+ public:
+  build_flag& operator=(bool) { return *this; }
+  constexpr operator bool() const { return false; }  // NOLINT(google-explicit-constructor)
+};
 
 struct touched_set;      // segments.cpp
 struct fragment_window;  // graph.cpp
@@ -117,8 +149,8 @@ class builder : private scan_variant_slot<scan_has_variants> {
   graph_pixel* list_ = nullptr;
   uint32_t list_capacity_ = 0;
   uint32_t edge_list_count_ = 0;     // entries of list_ step 6 wrote
-  bool list_in_pixel_pool_ = false;
-  bool edge_list_complete_ = false;  // every edge pixel is in it (and the list still holds them)
+  build_flag<has_edge_list> list_in_pixel_pool_;
+  build_flag<has_edge_list> edge_list_complete_;  // every edge pixel is in it (and still held)
   // The mark plane of steps 6 and 7 (plane() below), when plane_on_: one bit per pixel of the
   // skeleton box widened by plane_margin on every side, rows of plane_row_bits_ bits (one spare
   // word, for the windows), in the edges pool, which is free until step 9 writes the first
@@ -127,16 +159,17 @@ class builder : private scan_variant_slot<scan_has_variants> {
   // or 5 rows around a pixel: in the plane a row is an eighth of a grid row of 6-byte cells (on
   // large grids those rows miss every cache level). Packed beside the flags above: the builder
   // lives in build_graph's frame, the deepest stack of the module on the targets (tests/rules).
-  bool plane_on_ = false;
-  // A second plane of the same shape after it, when the pool holds both: the vertex pixels step
-  // 7 found, so that step 8 collects them without reading every kept pixel's cell again.
-  bool vertex_plane_on_ = false;
-  uint32_t plane_row_bits_ = 0;
-  static constexpr int32_t plane_margin = 2;  // step 7's contour reaches 2 px
   // Only where a miss costs: on 64-bit hosts, whose caches the planes are for. The 32-bit targets
   // (Cortex-M, rv32) read their SRAM at one speed anywhere, so a plane would only add the
-  // instructions that clear and fill it.
+  // instructions that clear and fill it (and their flags below are constant false: no plane code
+  // in their images).
   static constexpr bool use_planes = sizeof(void*) >= 8;
+  build_flag<use_planes> plane_on_;
+  // A second plane of the same shape after it, when the pool holds both: the vertex pixels step
+  // 7 found, so that step 8 collects them without reading every kept pixel's cell again.
+  build_flag<use_planes> vertex_plane_on_;
+  uint32_t plane_row_bits_ = 0;
+  static constexpr int32_t plane_margin = 2;  // step 7's contour reaches 2 px
   // Hosts prefetch the cells step 9's fill and the passes along the list will read (see
   // grow and prefetch_listed): on large grids those cells miss every cache level, and
   // a fill waits for each miss before it knows its next pixel. The targets' SRAM has no cache to
@@ -150,6 +183,9 @@ class builder : private scan_variant_slot<scan_has_variants> {
   // docs/graph.md: 5 px and 16 entries were no better; one cell instead of three rows was worse).
   static constexpr int32_t prefetch_step_px = 3;
   static constexpr uint32_t prefetch_list_entries = 32;
+  // The 32-bit targets, where flash is scarce and a call costs a few instructions: the floods
+  // have one instance there (fill, grow).
+  static constexpr bool one_fill_instance = sizeof(void*) < 8;
 
   // ---- pixel helpers ----
   uint8_t flags(int32_t x, int32_t y) const { return ws_.flags_at(x, y); }
@@ -446,8 +482,31 @@ class builder : private scan_variant_slot<scan_has_variants> {
 
   template <typename Neighbours, typename Take>
   component flood(int32_t sx, int32_t sy, Neighbours neighbours, Take take);
+  // Step 6's flood over the cells through edge pixels lacking `bit`, setting it (with clear:
+  // having it, clearing it). On hosts the bit and the direction are template arguments, so that
+  // the loop tests neither; on the 32-bit targets one instance takes them as values (three
+  // copies of the flood cost more flash there than the masks cost time).
+  template <uint8_t Bit, bool Clear>
+  struct fixed_fill_bits {
+    static constexpr uint8_t bit = Bit;
+    static constexpr bool clear = Clear;
+  };
+  struct fill_bits {
+    uint8_t bit;
+    bool clear;
+  };
+  template <typename Bits>
+  component fill_cells(int32_t sx, int32_t sy, Bits bits);
   template <uint8_t bit, bool clear>
-  component fill(int32_t sx, int32_t sy);
+  component fill(int32_t sx, int32_t sy) {
+    static_assert(bit == 0x80u || bit == 0x40u || bit == 0x20u || bit == 0x10u,
+                  "fill takes one of the graph module's bits (4-7)");
+    if constexpr (one_fill_instance) {
+      return fill_cells(sx, sy, fill_bits{bit, clear});
+    } else {
+      return fill_cells(sx, sy, fixed_fill_bits<bit, clear>{});
+    }
+  }
   component plane_fill(int32_t sx, int32_t sy);
   void keep_components();
   void list_edge_pixels();
@@ -460,7 +519,8 @@ class builder : private scan_variant_slot<scan_has_variants> {
   void read_around(int32_t x, int32_t y, const cell<T>& c, uint32_t& ring, uint32_t& n8) const;
   static uint64_t plane_block(const uint32_t* plane, ptrdiff_t stride, uint32_t bit);
   static bool block_vertex(uint64_t block, bool& wide);
-  static uint32_t popcount16(uint32_t v);
+  static bool two_bits(uint32_t v);
+  static bool seven_of_eight(uint32_t v);
   void detect_vertices();
 
   // ---- step 8 (clusters.cpp) ----
@@ -482,8 +542,32 @@ class builder : private scan_variant_slot<scan_has_variants> {
   template <typename F>
   void for_touched(int32_t x, int32_t y, uint32_t touching, F f) const;
   bool touches(int32_t x, int32_t y, uint32_t cluster) const;
+  // Breadth-first fill of one segment from the first `sources` items already in the queue
+  // (marked, parent = themselves): visit(i, touching) for each item popped whose neighbours lie
+  // in a vertex or zone (touching: which ones, touch_mask), or for every item popped with
+  // every_item. Returns the segment's size, or none_id if the queue is full. The fill itself is
+  // fill_next, which runs from one visit to the next: inline on hosts (the fills take a step per
+  // segment pixel), one function on the 32-bit targets (four inline copies cost more flash there
+  // than the calls, one per visit, cost time), with no call through a pointer (tests/rules
+  // bounds the stack).
+  struct fill_cursor {
+    graph_queue_item* queue;
+    uint32_t capacity;
+    grid_view view;  // in the cursor, not reloaded after each store to the queue
+    uint32_t head;
+    uint32_t tail;
+    bool every_item;
+    bool full;
+  };
+  uint32_t fill_next(fill_cursor& f);
   template <typename Visit>
-  uint32_t grow(uint32_t sources, Visit visit);
+  uint32_t grow(uint32_t sources, Visit visit, bool every_item = false) {
+    fill_cursor f = {pools_.queue, pools_.max_queue, view(), 0, sources, every_item, false};
+    for (uint32_t step = fill_next(f); step != 0; step = fill_next(f)) visit(f.head - 1u, step & 0xFFu);
+    if (f.full) return none_id;
+    note_queue(f.tail);
+    return f.tail;
+  }
   void extract_edges();
   void trace_segment(int32_t x, int32_t y);
   uint32_t fill_segment(int32_t x, int32_t y, touched_set& touched, bool parents_kept);

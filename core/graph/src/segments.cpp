@@ -80,29 +80,38 @@ bool builder<T>::touches(int32_t x, int32_t y, uint32_t cluster) const {
   return hit;
 }
 
-// Breadth-first fill of one segment from the first `sources` items already in the queue
-// (marked, parent = themselves). Returns the segment's size, or none_id if the queue is full.
+// Step 9's breadth-first fill (grow, internal.h) up to the next item to visit: pops the items in
+// order, marks and pushes the segment's free pixels among their neighbours, and stops after an
+// item with a neighbour in a vertex or zone (or after every item, with f.every_item), giving its
+// index (f.head - 1) and which neighbours those are (touch_mask) in the low byte, and bit 8 set.
+// 0 when the fill is done, or when the queue was full (f.full) while pushing the neighbours of an
+// item (given first if it is visited).
 template <typename T>
-template <typename Visit>
-uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
-  graph_queue_item* const q = pools_.queue;
-  const uint32_t cap = pools_.max_queue;
-  const grid_view v = view();
-  uint32_t tail = sources;
-  for (uint32_t head = 0; head < tail; ++head) {
+TOPOGRID_GRAPH_FILL_STEP uint32_t builder<T>::fill_next(fill_cursor& f) {
+  const grid_view v = f.view;
+  graph_queue_item* const q = f.queue;
+  uint32_t head = f.head, tail = f.tail;
+  uint32_t touched = 0;
+  bool full = f.full, stop = false;
+  while (!stop && !full && head < tail) {
     const graph_queue_item it = q[head];
     uint32_t lo = 0, hi = 0;
     cell<T>* here = nullptr;
     const bool inner = neighbour_words(v, it.x, it.y, lo, hi, here);
     const uint32_t masks = segment_masks(lo, hi);
-    visit(head, masks & 0xFFu);
+    touched = masks & 0xFFu;
+    stop = touched != 0 || f.every_item;
+    const uint32_t item = head++;
     for (uint32_t m = masks >> 8; m != 0; m &= m - 1u) {
       const int k = lowest_bit(m);
       const int32_t nx = it.x + n8_dx[k], ny = it.y + n8_dy[k];
-      if (tail == cap) return none_id;
+      if (tail == f.capacity) {
+        full = true;
+        break;
+      }
       cell<T>& c = inner ? here[n8_offset_[k]] : v.cells[ptrdiff_t(ny) * v.width + nx];
       c.flags = static_cast<flags_t>(c.flags | flag::graph_mark);
-      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), head};
+      q[tail++] = graph_queue_item{static_cast<uint16_t>(nx), static_cast<uint16_t>(ny), item};
       // On hosts: if the skeleton runs straight on, the fill will read the three rows around the
       // pixel prefetch_step_px further in k's direction, their cells one column past it (the
       // edge of the 3 x 3 window that is new when the step has an x part). The address is
@@ -122,8 +131,10 @@ uint32_t builder<T>::grow(uint32_t sources, Visit visit) {
       }
     }
   }
-  note_queue(tail);
-  return tail;
+  f.head = head;
+  f.tail = tail;
+  f.full = full;
+  return stop ? 0x100u | touched : 0u;
 }
 
 // Each segment once, from its first pixel in raster order.
@@ -215,14 +226,18 @@ uint32_t builder<T>::fill_segment(int32_t x, int32_t y, touched_set& touched, bo
   graph_queue_item* q = pools_.queue;
   set(x, y, flag::graph_mark);
   q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
-  return grow(1, [&](uint32_t i, uint32_t touching) {
-    bool near = false;
-    for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
-      touched.add(c);
-      near = true;
-    });
-    q[i].parent = (parents_kept ? q[i].parent : 0u) | (near ? near_bit : 0u);
-  });
+  // Every item is visited when its parent goes (an item touching nothing keeps it otherwise).
+  return grow(
+      1,
+      [&](uint32_t i, uint32_t touching) {
+        bool near = false;
+        for_touched(q[i].x, q[i].y, touching, [&](uint32_t c) {
+          touched.add(c);
+          near = true;
+        });
+        q[i].parent = (parents_kept ? q[i].parent : 0u) | (near ? near_bit : 0u);
+      },
+      !parents_kept);
 }
 
 // Pass 2's sources: the segment's pixels (q[0, size)) that touch cluster a, moved to the front of
@@ -262,9 +277,12 @@ uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, ui
   q[0] = graph_queue_item{q[start].x, q[start].y, 0};
   set(q[0].x, q[0].y, flag::graph_mark);
   far_end = 0;
-  grow(1, [&](uint32_t i, uint32_t) {
-    if (is_end(q[i].x, q[i].y)) far_end = i;
-  });
+  grow(
+      1,
+      [&](uint32_t i, uint32_t) {
+        if (is_end(q[i].x, q[i].y)) far_end = i;
+      },
+      true);
   uint32_t count = 1;
   for (uint32_t i = far_end; q[i].parent != i; i = q[i].parent) ++count;
   return count;
@@ -275,7 +293,7 @@ uint32_t builder<T>::loop_chain(uint32_t size, IsEnd is_end, Blocked blocked, ui
 // simple (no self-loop, no parallel edges). With new_a, vertex a is made first at that pixel.
 template <typename T>
 bool builder<T>::split_loop(uint32_t a, uint32_t far_end, uint32_t count, const graph_pixel* new_a) {
-  if (count < params_.loop_min_chain) return false;
+  if (!has_loops || count < params_.loop_min_chain) return false;  // without loops: graph_no_loops
   const uint32_t vertices = new_a ? 3u : 2u;
   if (pools_.max_vertices - res_.vertex_count < vertices || pools_.max_edges - res_.edge_count < 3u) {
     res_.truncated = true;  // a real loop, but no room for it: left out

@@ -77,9 +77,18 @@ bool builder<T>::block_vertex(uint64_t block, bool& wide) {
   return steps != 4u;
 }
 
+// Exactly two bits of v set: clearing the lowest set bit twice leaves none, once leaves one.
 template <typename T>
-uint32_t builder<T>::popcount16(uint32_t v) {
-  return uint32_t(bit_counts.n[v & 0xFFu]) + bit_counts.n[(v >> 8) & 0xFFu];
+bool builder<T>::two_bits(uint32_t v) {
+  const uint32_t rest = v & (v - 1u);
+  return rest != 0 && (rest & (rest - 1u)) == 0;
+}
+
+// At least 7 of the 8 low bits of v set: at most one of them clear.
+template <typename T>
+bool builder<T>::seven_of_eight(uint32_t v) {
+  const uint32_t clear = ~v & 0xFFu;
+  return (clear & (clear - 1u)) == 0;
 }
 
 template <typename T>
@@ -90,8 +99,8 @@ void builder<T>::detect_vertices() {
   auto detect = [&](int32_t x, int32_t y, uint32_t ring, uint32_t n8, auto mark) {
     // Runs of skeleton pixels along the contour = pixels on whose predecessor is off.
     const uint32_t pred = ((ring << 1) | (ring >> 15)) & 0xFFFFu;
-    if (popcount16(ring & ~pred) != 2) mark(x, y);
-    if (popcount16(n8) >= 7) {  // an edge locally wider than two pixels
+    if (!two_bits(ring & ~pred)) mark(x, y);
+    if (seven_of_eight(n8)) {  // an edge locally wider than two pixels
       mark(x, y);
       for (int k = 0; k < 8; ++k)
         if (n8 & (1u << k)) mark(x + n8_dx[k], y + n8_dy[k]);

@@ -202,6 +202,11 @@ enum class leaf_rule : uint8_t {
   paper,  // every dead end the paper's steps 5-9 leave stays (the paper's exact output)
 };
 
+// graph_params::loop_min_chain for no loop at all: every segment from a cluster back to itself and
+// every closed ring is pruned, as the paper does (the only value a build without the option
+// TOPOGRID_GRAPH_LOOPS accepts, docs/footprint.md).
+constexpr uint32_t graph_no_loops = 0xFFFFFFFFu;
+
 // Upper bounds of the tunable thresholds below (they size arrays and windows on the stack).
 constexpr uint32_t graph_max_touched = 8;
 constexpr uint32_t graph_max_cluster_l1 = 8;
@@ -218,6 +223,7 @@ struct graph_params {
   // Step 9: a segment from a cluster back to itself is a real loop (kept as a cycle) when its
   // chain has at least this many pixels (default 12: four clustering radii, about the smallest
   // ring a robot of D >= 2 px can drive around a pillar); shorter ones are pruned as spurs.
+  // graph_no_loops prunes them all.
   uint32_t loop_min_chain = 12;
   // Step 9: clusters one segment may touch before it counts as touching too many (2..8); the
   // segment then gives edges to the first max_touched only.

@@ -20,7 +20,8 @@
   X(buffer_too_small, BUFFER_TOO_SMALL, -6) /* the caller's storage is smaller than needed */           \
   X(zone_too_large, ZONE_TOO_LARGE, -7)     /* the reachable zone is too wide for int8 mode (128 px) */ \
   X(bad_argument, BAD_ARGUMENT, -8)         /* null pointer, misaligned storage, bad kernel size... */  \
-  X(not_ready, NOT_READY, -10)              /* a stage was called before the one it depends on */
+  X(not_ready, NOT_READY, -10)              /* a stage was called before the one it depends on */       \
+  X(unsupported, UNSUPPORTED, -11)          /* the parameters ask for a feature the build left out */
 /* -9 was `truncated` up to 0.1.x; it is not reused, so an old caller's -9 is never misread. */
 
 /* The variant levels of the hot loops (steps 3-5 and the graph module's scans; docs/design.md,
