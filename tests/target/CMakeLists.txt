@@ -95,6 +95,11 @@ if(TOPOGRID_LIBRARY_LIMIT_BYTES AND TARGET fw_int8_128)
   add_test(NAME target.library_footprint
     COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/footprint.py --check-library
             ${TOPOGRID_LIBRARY_LIMIT_BYTES} $<TARGET_FILE:fw_int8_128> ${nm_prefix})
+  # The negative control: the same image against a limit of 1 KiB must be refused.
+  add_test(NAME target.library_footprint_negative
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/footprint.py --check-library
+            1024 $<TARGET_FILE:fw_int8_128> ${nm_prefix})
+  set_tests_properties(target.library_footprint_negative PROPERTIES PASS_REGULAR_EXPRESSION "limit 1024: FAILED")
 elseif(TOPOGRID_TARGET STREQUAL "cortex-m0plus")
   add_test(NAME target.smallest_footprint
     COMMAND sh ${CMAKE_CURRENT_SOURCE_DIR}/check-smallest.sh ${PROJECT_SOURCE_DIR}

@@ -78,9 +78,6 @@ struct scan_variant_slot {
 template <>
 struct scan_variant_slot<false> {};
 
-// A flag of the builder that a build may hold as constant false: with `held` false it reads false
-// whatever is assigned to it, so the compiler leaves out the code it guards (the paths of a
-// build's left-out features, and the planes on the 32-bit targets) with no test at the guards.
 // fill_next (segments.cpp): inline into each of step 9's fills on 64-bit hosts, one function on the
 // 32-bit targets (builder::grow).
 #if UINTPTR_MAX > 0xFFFFFFFFu
@@ -89,6 +86,9 @@ struct scan_variant_slot<false> {};
 #define TOPOGRID_GRAPH_FILL_STEP __attribute__((noinline))
 #endif
 
+// A flag of the builder that a build may hold as constant false: with `held` false it reads false
+// whatever is assigned to it, so the compiler leaves out the code it guards (the paths of a
+// build's left-out features, and the planes on the 32-bit targets) with no test at the guards.
 template <bool held>
 class build_flag {
  public:

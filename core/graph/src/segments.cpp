@@ -226,7 +226,8 @@ uint32_t builder<T>::fill_segment(int32_t x, int32_t y, touched_set& touched, bo
   graph_queue_item* q = pools_.queue;
   set(x, y, flag::graph_mark);
   q[0] = graph_queue_item{static_cast<uint16_t>(x), static_cast<uint16_t>(y), 0};
-  // Every item is visited when its parent goes (an item touching nothing keeps it otherwise).
+  // Without parents_kept every item's parent is rewritten, so every item is visited; with it only
+  // those next to a cluster change.
   return grow(
       1,
       [&](uint32_t i, uint32_t touching) {
