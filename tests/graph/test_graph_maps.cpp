@@ -10,6 +10,7 @@
 #include <algorithm>
 
 #include "graph_fixture.h"
+#include "drawn_shapes.h"
 #include "pgm_fixture.h"
 
 using namespace topogrid_test;
@@ -47,21 +48,6 @@ timed_graph run_timed(const drawn_grid& map, int32_t ox, int32_t oy, const run_o
   t.g.edges.assign(pools.edges.begin(), pools.edges.begin() + t.g.result.edge_count);
   t.g.pixels.assign(pools.pixels.begin(), pools.pixels.begin() + t.g.result.pixel_count);
   return t;
-}
-
-// Each pixel takes the value of a pixel at a random offset of up to `max_offset` px on each axis.
-drawn_grid jittered(const drawn_grid& map, int32_t max_offset, uint32_t seed) {
-  std::mt19937 rng(seed);
-  std::uniform_int_distribution<int32_t> off(-max_offset, max_offset);
-  drawn_grid out(map.width, map.height);
-  for (int32_t y = 0; y < map.height; ++y)
-    for (int32_t x = 0; x < map.width; ++x) {
-      const int32_t sx = std::min(std::max(x + off(rng), 0), map.width - 1);
-      const int32_t sy = std::min(std::max(y + off(rng), 0), map.height - 1);
-      out.at(x, y) =
-          map.cells[static_cast<size_t>(sy) * static_cast<size_t>(map.width) + static_cast<size_t>(sx)];
-    }
-  return out;
 }
 
 }  // namespace
