@@ -1,5 +1,6 @@
 # Host tests run under CppUTest (found through pkg-config: Debian's CMake package for it is
-# broken). Cross builds add the QEMU-run target tests and the firmware consumers instead.
+# broken). Cross builds add the QEMU-run target tests, the variant suite's image and the firmware
+# consumers instead.
 if(NOT CMAKE_CROSSCOMPILING)
   find_package(PkgConfig REQUIRED)
   pkg_check_modules(CPPUTEST REQUIRED IMPORTED_TARGET cpputest)
@@ -7,7 +8,7 @@ endif()
 
 foreach(area core variants graph host rules hls integration fuzz)
   if(EXISTS ${CMAKE_CURRENT_SOURCE_DIR}/${area}/CMakeLists.txt)
-    if(NOT CMAKE_CROSSCOMPILING OR area STREQUAL "integration")
+    if(NOT CMAKE_CROSSCOMPILING OR area STREQUAL "integration" OR area STREQUAL "variants")
       add_subdirectory(${area})
     endif()
   endif()

@@ -10,7 +10,9 @@
 
 #include "drawn_grid.h"
 #include "levels.h"
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 #include "pgm_fixture.h"
+#endif
 #include "status_equal.h"
 #include "topogrid/detail/workspace_access.h"
 
@@ -18,18 +20,6 @@ using namespace topogrid;
 using namespace topogrid_test;
 
 namespace {
-
-// The levels at which step 5 has a variant of its own in mode T (core/skeleton/src/edge/edge.cpp):
-// SSE2 and AVX2 exist for int16 only, the portable one where the DSP one does not.
-template <typename T>
-std::vector<simd_level> edge_levels() {
-  std::vector<simd_level> has = {simd_level::plain};
-  if (TOPOGRID_VARIANT_PORTABLE && !TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::portable);
-  if (TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::arm_dsp);
-  if (sizeof(T) == 2 && TOPOGRID_VARIANT_SSE2) has.push_back(simd_level::sse2);
-  if (sizeof(T) == 2 && TOPOGRID_VARIANT_AVX2) has.push_back(simd_level::avx2);
-  return has;
-}
 
 // D and L (half pixels) of one run of step 5.
 struct edge_run {
@@ -87,7 +77,7 @@ void check_edge_levels(const step4_result<T>& base, int32_t width, int32_t heigh
                                 std::to_string(p.robot_radius_half_px) + " half px, L " +
                                 std::to_string(p.egvg_distance_half_px) + " half px";
       CHECK_TEXT(spec.ws.state().ran[2] == simd_level::plain, where.c_str());
-      CHECK_TEXT(other.ws.state().ran[2] == expected_variant(level, edge_levels<T>()), where.c_str());
+      CHECK_TEXT(other.ws.state().ran[2] == expected_variant(level, detail::edge_levels<T>()), where.c_str());
       const std::string difference = first_difference(spec, other);
       CHECK_TEXT(difference.empty(), (where + ": " + difference).c_str());
       UNSIGNED_LONGS_EQUAL_TEXT(spec.ws.edges(), other.ws.edges(), where.c_str());
@@ -156,7 +146,7 @@ TEST(EdgeVariants, EveryLevelGivesTheSpecificationsEdgesOnRandomGrids) {
   lcg rng{20261224u};
   for (int n = 0; n < 400; ++n) {
     // Mostly small grids (every path at the box's borders), some up to 300 px a side.
-    const int32_t side_max = n % 4 == 0 ? 300 : 40;
+    const int32_t side_max = side_at_most(n % 4 == 0 ? 300 : 40);
     const int32_t width = between(rng, 1, side_max), height = between(rng, 1, side_max);
     drawn_grid g = random_grid(rng, width, height);
     const int32_t ox = between(rng, 0, width - 1), oy = between(rng, 0, height - 1);
@@ -173,6 +163,7 @@ TEST(EdgeVariants, EveryLevelGivesTheSpecificationsEdgesOnRandomGrids) {
   }
 }
 
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 TEST(EdgeVariants, EveryLevelGivesTheSpecificationsEdgesOnTheBundledMaps) {
   const edge_run runs[] = {{10, 0}, {5, 0}, {10, 40}, {3, 0}};
   for (const char* name : kBundledMaps) {
@@ -190,6 +181,7 @@ TEST(EdgeVariants, EveryLevelGivesTheSpecificationsEdgesOnTheBundledMaps) {
     }
   }
 }
+#endif
 
 // Through the public path: the level asked for in skeleton_params reaches step 5.
 TEST(EdgeVariants, TheLevelAskedForIsTheOneThatRan) {
@@ -202,11 +194,12 @@ TEST(EdgeVariants, TheLevelAskedForIsTheOneThatRan) {
     p.simd = level;
     owned_workspace<int16_t> w16(g.width, g.height);
     STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, w16.ws));
-    CHECK_TEXT(w16.ws.state().ran[2] == level, simd_level_name(level));
+    CHECK_TEXT(w16.ws.state().ran[2] == expected_variant(level, detail::edge_levels<int16_t>()),
+               simd_level_name(level));
     p.range_px = 40;
     owned_workspace<int8_t> w8(g.width, g.height);
     STATUS_EQUAL(status::ok, extract_skeleton(g.view(), p, w8.ws));
-    CHECK_TEXT(w8.ws.state().ran[2] == expected_variant(level, edge_levels<int8_t>()),
+    CHECK_TEXT(w8.ws.state().ran[2] == expected_variant(level, detail::edge_levels<int8_t>()),
                simd_level_name(level));
   }
 }

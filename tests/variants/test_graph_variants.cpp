@@ -15,7 +15,10 @@
 
 #include "drawn_grid.h"
 #include "graph_fixture.h"
+#include "levels.h"
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 #include "pgm_fixture.h"
+#endif
 #include "topogrid/graph.h"
 #include "topogrid/simd.h"
 #include "topogrid/steps.h"
@@ -24,23 +27,6 @@ namespace {
 
 using topogrid::simd_level;
 using topogrid_test::drawn_grid;
-
-// The levels this build runs here, plain first.
-std::vector<simd_level> levels_available() {
-  std::vector<simd_level> out;
-  for (uint8_t l = static_cast<uint8_t>(simd_level::plain); l < topogrid::simd_level_count; ++l)
-    if (topogrid::simd_available(static_cast<simd_level>(l))) out.push_back(static_cast<simd_level>(l));
-  return out;
-}
-
-// The level the graph's scans run at for a workspace resolved to `level`: SSE2 (int16 only) at
-// SSE2 and above when the build holds it, the plain specification otherwise.
-template <typename T>
-simd_level expected_scans(simd_level level) {
-  const bool sse2 = sizeof(T) == 2 && topogrid::simd_available(simd_level::sse2) &&
-                    static_cast<uint8_t>(level) >= static_cast<uint8_t>(simd_level::sse2);
-  return sse2 ? simd_level::sse2 : simd_level::plain;
-}
 
 // The graph tests' copy of a run's output, plus bits 4-7 of every cell.
 struct graph_run : topogrid_test::built_graph {
@@ -107,13 +93,15 @@ int compare_levels(const drawn_grid& map, const run_setup& s, const char* what) 
   CHECK_TEXT(topogrid::succeeded(plain.skeleton_status), what);
   CHECK_TEXT(plain.result.scans_ran == simd_level::plain, what);
   int runs = 0;
-  for (simd_level level : levels_available()) {
+  for (simd_level level : topogrid_test::available_levels()) {
     const graph_run r = run_at<T>(map, s, level);
     char where[200];
     snprintf(where, sizeof where, "%s, level %s, %s, edge list %s", what, topogrid::simd_level_name(level),
              sizeof(T) == 2 ? "int16" : "int8", s.edge_list ? "on" : "off");
     CHECK_TEXT(r.skeleton_status == plain.skeleton_status && r.status == plain.status, where);
-    CHECK_TEXT(r.result.scans_ran == expected_scans<T>(level), where);
+    CHECK_TEXT(r.result.scans_ran ==
+                   topogrid_test::expected_variant(level, topogrid::detail::graph_scan_levels<T>()),
+               where);
     STRCMP_EQUAL_TEXT("", result_difference(plain.result, r.result).c_str(), where);
     CHECK_TEXT(same_bytes(plain.vertices, r.vertices), where);
     CHECK_TEXT(same_bytes(plain.edges, r.edges), where);
@@ -150,7 +138,10 @@ TEST(graph_variants, random_skeletons_give_the_plain_graph_at_every_level) {
   int runs = 0;
   for (int trial = 0; trial < 24; ++trial) {
     // Widths not a multiple of 8, so that rows end in every remainder of the eight-cell blocks.
-    const int32_t w = 40 + static_cast<int32_t>(rng.next() % 120u), h = 30 + static_cast<int32_t>(rng.next() % 90u);
+    const int32_t w =
+        40 + static_cast<int32_t>(rng.next() % static_cast<uint32_t>(topogrid_test::side_at_most(160) - 40));
+    const int32_t h =
+        30 + static_cast<int32_t>(rng.next() % static_cast<uint32_t>(topogrid_test::side_at_most(120) - 30));
     run_setup s;
     const drawn_grid g = random_room(rng, w, h, s.ox, s.oy);
     s.range = w > h ? w : h;
@@ -172,6 +163,7 @@ TEST(graph_variants, random_skeletons_give_the_plain_graph_at_every_level) {
   CHECK(runs > 0);
 }
 
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 TEST(graph_variants, the_bundled_maps_give_the_plain_graph_at_every_level) {
   for (const char* name : topogrid_test::kBundledMaps) {
     drawn_grid map(1, 1);
@@ -186,3 +178,4 @@ TEST(graph_variants, the_bundled_maps_give_the_plain_graph_at_every_level) {
     }
   }
 }
+#endif

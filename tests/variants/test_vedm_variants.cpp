@@ -8,26 +8,15 @@
 
 #include "drawn_grid.h"
 #include "levels.h"
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 #include "pgm_fixture.h"
+#endif
 #include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
 
 namespace {
-
-// The levels at which step 4 has a variant of its own in mode T (core/skeleton/src/vedm/vedm.cpp).
-template <typename T>
-std::vector<simd_level> vedm_levels() {
-  std::vector<simd_level> has = {simd_level::plain};
-  if (TOPOGRID_VARIANT_PORTABLE && (sizeof(T) == 1 || !TOPOGRID_VARIANT_ARM_DSP)) has.push_back(simd_level::portable);
-  if (sizeof(T) == 2) {
-    if (TOPOGRID_VARIANT_ARM_DSP) has.push_back(simd_level::arm_dsp);
-    if (TOPOGRID_VARIANT_SSE2) has.push_back(simd_level::sse2);
-    if (TOPOGRID_VARIANT_AVX2) has.push_back(simd_level::avx2);
-  }
-  return has;
-}
 
 // Steps 3 and 4 at one level; the workspace's cells afterwards.
 template <typename T>
@@ -58,10 +47,10 @@ void check_every_level(const drawn_grid& g, const skeleton_params& p, const char
     const int d = differences(spec, got);
     if (d != 0) printf("\n%s: level %s differs from plain at %d pixels\n", what, simd_level_name(level), d);
     LONGS_EQUAL(0, d);
-    if (ran != expected_variant(level, vedm_levels<T>())) {
+    if (ran != expected_variant(level, detail::vedm_levels<T>())) {
       printf("\n%s: asked %s, ran %s\n", what, simd_level_name(level), simd_level_name(ran));
     }
-    CHECK(ran == expected_variant(level, vedm_levels<T>()));
+    CHECK(ran == expected_variant(level, detail::vedm_levels<T>()));
   }
 }
 
@@ -104,11 +93,11 @@ void random_cases(uint32_t seed, int cases, int32_t max_side) {
 TEST_GROUP(VedmVariants){};
 
 TEST(VedmVariants, RandomGridsInt16) {
-  random_cases<int16_t>(11u, 150, 300);
+  random_cases<int16_t>(11u, 150, side_at_most(300));
 }
 
 TEST(VedmVariants, RandomGridsInt8) {
-  random_cases<int8_t>(12u, 150, 200);
+  random_cases<int8_t>(12u, 150, side_at_most(200));
 }
 
 // Thin grids: rows of one to three pixels and columns of one, where the runs prepared ahead are
@@ -125,6 +114,7 @@ TEST(VedmVariants, ThinGrids) {
   }
 }
 
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 TEST(VedmVariants, BundledMaps) {
   for (const char* name : kBundledMaps) {
     drawn_grid g(1, 1);
@@ -134,6 +124,7 @@ TEST(VedmVariants, BundledMaps) {
     check_every_level<int16_t>(g, params_at(ox, oy, g.width + g.height, 8), name);
   }
 }
+#endif
 
 // The levels a build holds are the ones it reports, and a level it lacks is refused, not
 // silently replaced.
@@ -148,4 +139,26 @@ TEST(VedmVariants, UnavailableLevelIsRefused) {
   }
   CHECK(simd_available(simd_level::plain));
   CHECK(simd_resolve(simd_level::automatic) != simd_level::automatic);
+}
+
+// The tables the suites iterate over (topogrid/detail/variant_levels.h) each end with the
+// specification, and every level this build offers is a variant of some step: a level whose
+// files are built but that no table lists would be held to nothing.
+TEST(VedmVariants, EveryLevelOfTheBuildIsInATable) {
+  const uint32_t tables[] = {detail::wavefront_levels<int16_t, int8_t>(),
+                             detail::wavefront_levels<int16_t, int16_t>(),
+                             detail::wavefront_levels<int8_t, int8_t>(),
+                             detail::wavefront_levels<int8_t, int16_t>(),
+                             detail::vedm_levels<int16_t>(),
+                             detail::vedm_levels<int8_t>(),
+                             detail::edge_levels<int16_t>(),
+                             detail::edge_levels<int8_t>(),
+                             detail::graph_scan_levels<int16_t>(),
+                             detail::graph_scan_levels<int8_t>()};
+  uint32_t any = 0;
+  for (const uint32_t levels : tables) {
+    CHECK(holds(levels, simd_level::plain));
+    any |= levels;
+  }
+  for (const simd_level level : available_levels()) CHECK_TEXT(holds(any, level), simd_level_name(level));
 }

@@ -10,21 +10,17 @@
 #include <string>
 #include <vector>
 
+#include "drawn_grid.h"
+#include "levels.h"
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 #include "pgm_fixture.h"
+#endif
 #include "status_equal.h"
 
 using namespace topogrid;
 using namespace topogrid_test;
 
 namespace {
-
-// The level step 3's variant has when `forced` is asked for: the best of step 3's variants
-// (sse2 when this build holds it, else the specification) at or below it.
-simd_level step3_ran(simd_level forced) {
-  const bool sse2 = static_cast<uint8_t>(forced) >= static_cast<uint8_t>(simd_level::sse2) ||
-                    forced == simd_level::automatic;
-  return sse2 && simd_available(simd_level::sse2) ? simd_level::sse2 : simd_level::plain;
-}
 
 // A grid of V cells with its own stride (cells past the width are never read as pixels).
 template <typename V>
@@ -94,7 +90,7 @@ void check_levels(const char* what, const grid_view<V>& grid, const skeleton_par
     UNSIGNED_LONGS_EQUAL_TEXT(a.edges, b.edges, name.c_str());
     LONGS_EQUAL_TEXT(a.stage, b.stage, name.c_str());
     if (got_status == status::ok || got_status == status::origin_occupied) {
-      CHECK_TEXT(b.ran[0] == step3_ran(level), name.c_str());
+      CHECK_TEXT(b.ran[0] == expected_variant(level, detail::wavefront_levels<T, V>()), name.c_str());
     }
     for (size_t i = 0; i < want.storage.size(); ++i) {
       const cell<T>&x = want.storage[i], &y = got.storage[i];
@@ -124,8 +120,9 @@ template <typename V>
 any_grid<V> random_grid(lcg& rng) {
   any_grid<V> g;
   const uint32_t shape = rng.next() >> 30;
-  g.width = 1 + static_cast<int32_t>((rng.next() >> 8) % (shape == 0 ? 8u : 300u));
-  g.height = 1 + static_cast<int32_t>((rng.next() >> 8) % (shape == 1 ? 8u : 300u));
+  const uint32_t side = static_cast<uint32_t>(side_at_most(300));
+  g.width = 1 + static_cast<int32_t>((rng.next() >> 8) % (shape == 0 ? 8u : side));
+  g.height = 1 + static_cast<int32_t>((rng.next() >> 8) % (shape == 1 ? 8u : side));
   g.stride = g.width + ((rng.next() >> 30) == 0 ? static_cast<int32_t>((rng.next() >> 8) % 40u) : 0);
   g.cells.assign(static_cast<size_t>(g.stride) * static_cast<size_t>(g.height), static_cast<V>(100));
   const uint32_t density = rng.next() >> 24;
@@ -184,6 +181,7 @@ void random_cases(uint32_t seed, int cases) {
   }
 }
 
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 template <typename V>
 any_grid<V> bundled_map(const char* name) {
   drawn_grid d(1, 1);
@@ -220,6 +218,7 @@ void bundled_cases() {
     }
   }
 }
+#endif
 
 }  // namespace
 
@@ -237,7 +236,8 @@ TEST(WavefrontVariants, TheLevelAskedForRuns) {
       continue;
     }
     STATUS_EQUAL(status::ok, wavefront(g.view(), p, w.ws));
-    CHECK_TEXT(w.ws.state().ran[0] == step3_ran(level), simd_level_name(level));
+    CHECK_TEXT(w.ws.state().ran[0] == expected_variant(level, detail::wavefront_levels<int16_t, int8_t>()),
+               simd_level_name(level));
   }
 }
 
@@ -257,6 +257,7 @@ TEST(WavefrontVariants, RandomGridsInt8WorkspaceInt16Cells) {
   random_cases<int8_t, int16_t>(0x5eed0004u, 300);
 }
 
+#if TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS
 TEST(WavefrontVariants, BundledMapsInt8Cells) {
   bundled_cases<int8_t>();
 }
@@ -264,3 +265,4 @@ TEST(WavefrontVariants, BundledMapsInt8Cells) {
 TEST(WavefrontVariants, BundledMapsInt16Cells) {
   bundled_cases<int16_t>();
 }
+#endif

@@ -28,6 +28,7 @@
 // Choices where the paper leaves room are explained at the top of each step's file (docs/graph.md
 // explains them for users).
 #include "internal.h"
+#include "topogrid/detail/variant_levels.h"
 #include "topogrid/params.h"
 
 namespace topogrid {
@@ -461,5 +462,13 @@ template status build_graph<int16_t>(workspace<int16_t>&, const graph_params&, c
                                      graph_result&);
 template status build_graph<int8_t>(workspace<int8_t>&, const graph_params&, const graph_pools&,
                                     graph_result&);
+
+template <typename T>
+uint32_t detail::graph_scan_levels() {
+  return detail::levels_of(graph_detail::scan_table<T>());
+}
+
+template uint32_t detail::graph_scan_levels<int16_t>();
+template uint32_t detail::graph_scan_levels<int8_t>();
 
 }  // namespace topogrid

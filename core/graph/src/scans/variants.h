@@ -47,16 +47,22 @@ inline constexpr detail::variant<chunk_scan_fn> scan_variants[] = {
 // compile to the plain loop alone (no test of the variant, no code for it).
 constexpr bool scan_has_variants = sizeof(scan_variants) / sizeof(scan_variants[0]) > 1;
 
+// The table of a workspace of T: int8 cells have the plain specification alone.
+inline constexpr detail::variant<chunk_scan_fn> scan_plain_only[] = {{simd_level::plain, nullptr}};
+
+template <typename T>
+constexpr const auto& scan_table() {
+  if constexpr (sizeof(T) == 2) {
+    return scan_variants;
+  } else {
+    return scan_plain_only;
+  }
+}
+
 // The variant the scans of a workspace of T run at `level`.
 template <typename T>
 const detail::variant<chunk_scan_fn>& scan_variant_for(simd_level level) {
-  static constexpr detail::variant<chunk_scan_fn> plain_only[] = {{simd_level::plain, nullptr}};
-  if constexpr (sizeof(T) == 2) {
-    return detail::variant_for(scan_variants, level);
-  } else {
-    (void)level;
-    return plain_only[0];
-  }
+  return detail::variant_for(scan_table<T>(), level);
 }
 
 }  // namespace graph_detail

@@ -1,6 +1,7 @@
 // Step 5: which reached pixels lie on an edge a robot of size D can traverse. The entry: checks
 // the arguments, picks the variant (edge_variants.h) for the level step 3 resolved, runs it.
 #include "edge/edge_variants.h"
+#include "topogrid/detail/variant_levels.h"
 #include "topogrid/detail/variants.h"
 #include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
@@ -65,5 +66,13 @@ status edge_test(workspace<T>& ws, const skeleton_params& p) {
 
 template status edge_test<int16_t>(workspace<int16_t>&, const skeleton_params&);
 template status edge_test<int8_t>(workspace<int8_t>&, const skeleton_params&);
+
+template <typename T>
+uint32_t detail::edge_levels() {
+  return sizeof(T) == 2 ? detail::levels_of(rows_int16) : detail::levels_of(rows_int8);
+}
+
+template uint32_t detail::edge_levels<int16_t>();
+template uint32_t detail::edge_levels<int8_t>();
 
 }  // namespace topogrid

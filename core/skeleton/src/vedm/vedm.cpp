@@ -1,5 +1,6 @@
 // Step 4's entry: the checks, then the variant the workspace's level selects (docs/design.md,
 // "How the core is organised"). The algorithm is vedm_passes.h and vedm_plain.cpp.
+#include "topogrid/detail/variant_levels.h"
 #include "topogrid/detail/variants.h"
 #include "topogrid/detail/workspace_access.h"
 #include "topogrid/steps.h"
@@ -60,5 +61,13 @@ status vector_distance_map(workspace<T>& ws) {
 
 template status vector_distance_map<int16_t>(workspace<int16_t>&);
 template status vector_distance_map<int8_t>(workspace<int8_t>&);
+
+template <typename T>
+uint32_t detail::vedm_levels() {
+  return sizeof(T) == 2 ? detail::levels_of(vedm_int16) : detail::levels_of(vedm_int8);
+}
+
+template uint32_t detail::vedm_levels<int16_t>();
+template uint32_t detail::vedm_levels<int8_t>();
 
 }  // namespace topogrid

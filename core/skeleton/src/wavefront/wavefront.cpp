@@ -1,6 +1,7 @@
 // Step 3 (wavefront) and step 3' (every occupied pixel a seed): the entry. It checks the
 // parameters, sets the box and the origin, resolves the variant level for steps 3-10, and runs
 // the variant of step 3 the level selects (span_fill.h; the specification is wavefront_plain.cpp).
+#include "topogrid/detail/variant_levels.h"
 #include "topogrid/detail/variants.h"
 #include "topogrid/steps.h"
 #include "wavefront/span_fill.h"
@@ -13,14 +14,16 @@ using step3::min32;
 
 // The variants of step 3 this build holds, best first, ending with the specification.
 template <typename T, typename V>
-const detail::variant<step3::variant_fns<T, V>>& step3_variant(simd_level level) {
-  static constexpr detail::variant<step3::variant_fns<T, V>> table[] = {
+constexpr detail::variant<step3::variant_fns<T, V>> step3_variants[] = {
 #if TOPOGRID_VARIANT_SSE2
     {simd_level::sse2, {step3::clear_box_sse2<T>, step3::fill_sse2<T, V>, step3::mark_all_occupied<T, V>}},
 #endif
     {simd_level::plain, {step3::clear_box<T>, step3::fill<T, V>, step3::mark_all_occupied<T, V>}},
-  };
-  return detail::variant_for(table, level);
+};
+
+template <typename T, typename V>
+const detail::variant<step3::variant_fns<T, V>>& step3_variant(simd_level level) {
+  return detail::variant_for(step3_variants<T, V>, level);
 }
 
 }  // namespace
@@ -84,5 +87,15 @@ template status wavefront<int8_t, int16_t>(const grid_view<int16_t>&, const skel
                                            workspace<int8_t>&);
 template status check_params<int16_t>(int32_t, int32_t, const skeleton_params&);
 template status check_params<int8_t>(int32_t, int32_t, const skeleton_params&);
+
+template <typename T, typename V>
+uint32_t detail::wavefront_levels() {
+  return detail::levels_of(step3_variants<T, V>);
+}
+
+template uint32_t detail::wavefront_levels<int16_t, int8_t>();
+template uint32_t detail::wavefront_levels<int16_t, int16_t>();
+template uint32_t detail::wavefront_levels<int8_t, int8_t>();
+template uint32_t detail::wavefront_levels<int8_t, int16_t>();
 
 }  // namespace topogrid

@@ -9,6 +9,7 @@
 // defines TOPOGRID_VARIANT_PORTABLE, _ARM_DSP, _SSE2 and _AVX2 to 0 or 1 and compiles each
 // variant file with its own flags; a table lists an entry under the same macro.
 #include <stddef.h>
+#include <stdint.h>
 
 #include "topogrid/simd.h"
 
@@ -29,6 +30,14 @@ const variant<Fn>& variant_for(const variant<Fn> (&table)[N], simd_level level) 
     if (static_cast<uint8_t>(table[i].level) <= static_cast<uint8_t>(level)) return table[i];
   }
   return table[N - 1];
+}
+
+// Bit 1 << level of every entry of a table: the levels it has a variant at (variant_levels.h).
+template <typename Fn, size_t N>
+constexpr uint32_t levels_of(const variant<Fn> (&table)[N]) {
+  uint32_t levels = 0;
+  for (size_t i = 0; i < N; ++i) levels |= 1u << static_cast<uint8_t>(table[i].level);
+  return levels;
 }
 
 }  // namespace detail
