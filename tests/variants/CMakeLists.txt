@@ -26,8 +26,8 @@ endif()
 # variants meet the specification. CppUTest is built for the host only, so the image takes the
 # runner of tests/target/harness (the suite's macros over the port's console), and the C and
 # C++ libraries with a heap that only this image has. The bundled maps stay on the host. Arm
-# boards only (the RISC-V toolchain has no C++ library), and those whose run was checked.
-if(NOT TOPOGRID_TARGET MATCHES "^cortex-m(4|0plus)$" OR NOT TARGET topogrid_graph)
+# boards only (the RISC-V toolchain has no C++ library), and those whose run was checked (cortex-m0plus, cortex-m4, cortex-m7).
+if(NOT TOPOGRID_TARGET MATCHES "^cortex-m(0plus|4|7)$" OR NOT TARGET topogrid_graph)
   return()
 endif()
 # The random grids' largest side: the host's, whose cases peak at 1.7 MB of heap, which the
