@@ -15,7 +15,7 @@ if(NOT CMAKE_CROSSCOMPILING)
   add_executable(variant_tests main.cpp ${variant_test_sources})
   target_include_directories(variant_tests PRIVATE ${variant_test_includes})
   target_compile_definitions(variant_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data"
-    ${topogrid_variant_definitions})
+    ${topogrid_variant_definitions} ${topogrid_graph_feature_definitions})
   target_link_libraries(variant_tests PRIVATE topogrid_graph topogrid_core topogrid_core_internal topogrid_host
                         PkgConfig::CPPUTEST)
   add_test(NAME variant_tests COMMAND variant_tests -v)
@@ -41,7 +41,7 @@ topogrid_add_firmware(fw_variant_tests
   LIBRARIES topogrid_graph topogrid_core topogrid_core_internal)
 # The harness's CppUTest/TestHarness.h first, in place of CppUTest's.
 target_include_directories(fw_variant_tests PRIVATE ${harness} ${variant_test_includes})
-target_compile_definitions(fw_variant_tests PRIVATE ${topogrid_variant_definitions}
+target_compile_definitions(fw_variant_tests PRIVATE ${topogrid_variant_definitions} ${topogrid_graph_feature_definitions}
   TOPOGRID_VARIANT_TESTS_MAX_SIDE=${TOPOGRID_VARIANT_TESTS_MAX_SIDE} TOPOGRID_VARIANT_TESTS_BUNDLED_MAPS=0
   TOPOGRID_HARNESS_HEAP_BYTES=${variant_tests_heap})
 target_link_libraries(fw_variant_tests PRIVATE -Wl,--start-group stdc++_nano supc++_nano c_nano gcc

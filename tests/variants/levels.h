@@ -2,7 +2,7 @@
 #define TOPOGRID_TESTS_LEVELS_H
 // Test support for the variant suites: the levels this build and CPU run, which variant a step
 // runs at a level (docs/design.md, "How the core is organised": a step without a variant at a
-// level runs its best one below it), and the suite's size.
+// level runs its best one below it), the graph parameters the build accepts, and the suite's size.
 //
 // Which levels a step has a variant at comes from the core's own dispatch tables
 // (topogrid/detail/variant_levels.h), never from a list here: a variant added to a table is
@@ -12,6 +12,7 @@
 #include <vector>
 
 #include "topogrid/detail/variant_levels.h"
+#include "topogrid/graph.h"
 #include "topogrid/simd.h"
 
 // The largest side of the random grids, in pixels. A host runs them up to 300 px; a board's
@@ -43,6 +44,23 @@ inline std::vector<topogrid::simd_level> available_levels() {
     }
   }
   return levels;
+}
+
+// `p` as the graph module of this build takes it: what a feature the build leaves out asked for
+// (TOPOGRID_GRAPH_* OFF, cmake/topogrid_graph_features.cmake, passed here by
+// tests/variants/CMakeLists.txt) replaced by what every build holds, which such a build would
+// otherwise refuse with unsupported.
+inline topogrid::graph_params held_graph_params(topogrid::graph_params p) {
+#if defined(TOPOGRID_GRAPH_ROBOT_LEAVES) && !TOPOGRID_GRAPH_ROBOT_LEAVES
+  p.leaves = topogrid::leaf_rule::paper;
+#endif
+#if defined(TOPOGRID_GRAPH_MERGE) && !TOPOGRID_GRAPH_MERGE
+  p.merge_degree2 = false;
+#endif
+#if defined(TOPOGRID_GRAPH_LOOPS) && !TOPOGRID_GRAPH_LOOPS
+  p.loop_min_chain = topogrid::graph_no_loops;
+#endif
+  return p;
 }
 
 inline bool holds(uint32_t levels, topogrid::simd_level level) {

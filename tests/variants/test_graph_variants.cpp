@@ -55,7 +55,7 @@ graph_run run_at(const drawn_grid& map, const run_setup& s, simd_level level) {
   std::vector<topogrid::graph_pixel> list(s.edge_list ? w.ws.edges() + 1u : 0u);
   pools.edge_list = list.empty() ? nullptr : list.data();
   pools.max_edge_list = static_cast<uint32_t>(list.size());
-  r.status = topogrid::build_graph(w.ws, s.graph, pools, r.result);
+  r.status = topogrid::build_graph(w.ws, topogrid_test::held_graph_params(s.graph), pools, r.result);
   r.vertices.assign(pools.vertices, pools.vertices + r.result.vertex_count);
   r.edges.assign(pools.edges, pools.edges + r.result.edge_count);
   r.pixels.assign(pools.pixels, pools.pixels + r.result.pixel_count);
