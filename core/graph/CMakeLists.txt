@@ -6,6 +6,7 @@ add_library(topogrid_graph STATIC
   src/clusters.cpp    # step 8: clusters, centres, zones
   src/segments.cpp    # step 9: edges between clusters
   src/graph.cpp       # step 10 and build_graph
+  src/passages.cpp    # robot mode, before step 6: passages step 5's M' test cut
   src/pools.cpp)      # the pools carved from one buffer
 # The scans' variants (src/scans/variants.h): the plain specification is a header of the steps;
 # the SSE2 variant is its own file, in the builds that hold that level.

@@ -314,6 +314,7 @@ py::dict counts(const run_state& s) {
   d["pruned_leaves"] = g.pruned_leaves;
   d["dropped_fragments"] = g.dropped_fragments;
   d["merged_vertices"] = g.merged_vertices;
+  d["joined_passages"] = g.joined_passages;
   d["components"] = g.components;
   d["cycles"] = g.cycles;
   d["vertices"] = g.vertex_count;

@@ -3,7 +3,8 @@ add_executable(graph_tests
   test_graph_synthetic.cpp
   test_graph_pools.cpp
   test_graph_maps.cpp
-  test_graph_leaves.cpp)
+  test_graph_leaves.cpp
+  test_graph_passages.cpp)
 target_include_directories(graph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(graph_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 target_link_libraries(graph_tests PRIVATE topogrid_graph topogrid_core topogrid_core_internal topogrid_host PkgConfig::CPPUTEST)

@@ -213,7 +213,11 @@ TEST(graph_leaves, cycles_never_change_on_random_maps) {
     const built_graph r = run_pipeline(g, 75, 60, keep_all);
     const built_graph p = run_pipeline(g, 75, 60, paper_all);
     check_sound(r);
-    LONGS_EQUAL(p.result.cycles, r.result.cycles);
+    // Only dead ends go, so the rule takes no cycle. The passages robot mode joins before step 6
+    // (passages.cpp) bring back loops step 5's M' cut, one at most each.
+    CHECK(r.result.cycles >= p.result.cycles);
+    CHECK(r.result.cycles <= p.result.cycles + r.result.joined_passages);
+    if (r.result.joined_passages == 0) LONGS_EQUAL(p.result.cycles, r.result.cycles);
     CHECK(r.vertices.size() <= p.vertices.size());
   }
 }

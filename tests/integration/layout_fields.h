@@ -85,6 +85,7 @@
   F(topogrid_graph, pruned_leaves) \
   F(topogrid_graph, dropped_fragments) \
   F(topogrid_graph, merged_vertices) \
+  F(topogrid_graph, joined_passages) \
   F(topogrid_graph, vertices_used) \
   F(topogrid_graph, edges_used) \
   F(topogrid_graph, pixels_used) \

@@ -95,6 +95,7 @@ void same_counts(const topogrid::graph_result& cpp, const topogrid_graph& c) {
   LONGS_EQUAL(cpp.pruned_multi, c.pruned_multi);
   LONGS_EQUAL(cpp.pruned_leaves, c.pruned_leaves);
   LONGS_EQUAL(cpp.dropped_fragments, c.dropped_fragments);
+  LONGS_EQUAL(cpp.joined_passages, c.joined_passages);
   LONGS_EQUAL(cpp.merged_vertices, c.merged_vertices);
   LONGS_EQUAL(cpp.vertices_used, c.vertices_used);
   LONGS_EQUAL(cpp.edges_used, c.edges_used);

@@ -91,11 +91,11 @@ std::string result_difference(const topogrid::graph_result& a, const topogrid::g
   TOPOGRID_SAME(cycles) TOPOGRID_SAME(skeleton_components) TOPOGRID_SAME(kept_pixels)
   TOPOGRID_SAME(vertex_pixels) TOPOGRID_SAME(segments) TOPOGRID_SAME(pruned_dangling)
   TOPOGRID_SAME(pruned_self_loops) TOPOGRID_SAME(loops_kept) TOPOGRID_SAME(pruned_multi)
-  TOPOGRID_SAME(pruned_leaves) TOPOGRID_SAME(dropped_fragments) TOPOGRID_SAME(merged_vertices)
+  TOPOGRID_SAME(pruned_leaves) TOPOGRID_SAME(dropped_fragments) TOPOGRID_SAME(merged_vertices) TOPOGRID_SAME(joined_passages)
   TOPOGRID_SAME(vertices_used) TOPOGRID_SAME(edges_used) TOPOGRID_SAME(pixels_used)
   TOPOGRID_SAME(vertex_pixels_used) TOPOGRID_SAME(queue_used) TOPOGRID_SAME(truncated)
 #undef TOPOGRID_SAME
-  static_assert(sizeof(topogrid::graph_result) == 22 * sizeof(uint32_t),
+  static_assert(sizeof(topogrid::graph_result) == 23 * sizeof(uint32_t),
                 "graph_result gained a field: compare it here");
   return "";
 }

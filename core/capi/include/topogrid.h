@@ -246,6 +246,7 @@ typedef struct topogrid_graph {
   uint32_t pruned_leaves;       /* step 10: dead ends dropped by TOPOGRID_LEAVES_ROBOT */
   uint32_t dropped_fragments;   /* step 10, LEAVES_ROBOT: components shorter than 2D dropped */
   uint32_t merged_vertices;     /* step 10: degree-2 vertices removed by merge_degree2 */
+  uint32_t joined_passages;     /* LEAVES_ROBOT, before step 6: cuts of step 5's M' joined again */
   uint32_t vertices_used;       /* peak use of the vertex, edge and pixel pools (the counts */
   uint32_t edges_used;          /* above are what step 10's dead ends, fragments and merging */
   uint32_t pixels_used;         /* left of them) */

@@ -88,12 +88,12 @@ static_assert(sizeof(topogrid_params::loop_min_chain) == sizeof(topogrid::graph_
                   sizeof(topogrid_params::cluster_l1_off_axis) ==
                       sizeof(topogrid::graph_params::cluster_l1_off_axis),
               "graph params copy");
-// fill_graph copies every graph_result count: 21 uint32_t, `truncated` and `scans_ran` (one byte
+// fill_graph copies every graph_result count: 22 uint32_t, `truncated` and `scans_ran` (one byte
 // each, in the last word). A field added to graph_result changes its size or the offsets below and
 // stops the build here until topogrid_graph has it too.
-static_assert(sizeof(topogrid::graph_result) == 21 * sizeof(uint32_t) + sizeof(uint32_t) &&
-                  offsetof(topogrid::graph_result, truncated) == 21 * sizeof(uint32_t) &&
-                  offsetof(topogrid::graph_result, scans_ran) == 21 * sizeof(uint32_t) + 1u,
+static_assert(sizeof(topogrid::graph_result) == 22 * sizeof(uint32_t) + sizeof(uint32_t) &&
+                  offsetof(topogrid::graph_result, truncated) == 22 * sizeof(uint32_t) &&
+                  offsetof(topogrid::graph_result, scans_ran) == 22 * sizeof(uint32_t) + 1u,
               "graph_result gained a field: add it to topogrid_graph and fill_graph");
 static_assert(sizeof(topogrid::graph_result::scans_ran) == sizeof(topogrid_graph::scans_ran),
               "the scans' level is one byte in both");
@@ -259,6 +259,7 @@ void fill_graph(const topogrid::graph_pools& p, const topogrid::graph_result& r,
   g.pruned_leaves = r.pruned_leaves;
   g.dropped_fragments = r.dropped_fragments;
   g.merged_vertices = r.merged_vertices;
+  g.joined_passages = r.joined_passages;
   g.vertices_used = r.vertices_used;
   g.edges_used = r.edges_used;
   g.pixels_used = r.pixels_used;

@@ -36,12 +36,14 @@ namespace graph_detail {
 // Runs the steps in order (the bits each step leaves are described in internal.h).
 template <typename T>
 void builder<T>::run() {
+  join_passages();     // robot mode: the passages step 5's M' cut (passages.cpp)
   keep_components();   // step 6
   detect_vertices();   // step 7
   cluster_vertices();  // step 8
   extract_edges();     // step 9
   finish_graph();      // step 10
   clear_bits(flag::graph_mark);
+  unjoin_passages();   // the core's bits as step 5 left them
 }
 
 template <typename T>

@@ -3,8 +3,8 @@
 // Shared by the graph module's sources, not installed: the builder that runs steps 6-10 over one
 // workspace, its pixel helpers and the constants more than one step uses. Each step's member
 // functions live in their own file (components.cpp: step 6, vertices.cpp: step 7, clusters.cpp:
-// step 8, segments.cpp: step 9, graph.cpp: step 10 and build_graph), each of which instantiates
-// them for int16_t and int8_t cells.
+// step 8, segments.cpp: step 9, graph.cpp: step 10 and build_graph; passages.cpp: robot mode's
+// passages before step 6), each of which instantiates them for int16_t and int8_t cells.
 //
 // "Skeleton pixel" = an edge pixel (flag::edge) of the kept component(s) (flag::graph_keep).
 #include <stddef.h>
@@ -17,6 +17,10 @@
 #include "scans/variants.h"
 
 namespace topogrid {
+
+struct edge_limits;  // step 5's rule (topogrid/edge_rule.h), read by passages.cpp
+struct edge_vector;
+
 namespace graph_detail {
 
 constexpr uint32_t none_id = 0xFFFFFFFFu;
@@ -437,6 +441,17 @@ class builder : private scan_variant_slot<scan_has_variants> {
   void reload_plane();
   // Flips the bits of the listed pixels.
   void toggle_plane();
+
+  // ---- robot mode, before step 6: passages step 5's M' cut (passages.cpp) ----
+  static constexpr uint32_t passage_min_px = 2;  // the longest path joined is max(2D, this) px
+  void join_passages();
+  void unjoin_passages();
+  void join_from_tip(int32_t x, int32_t y, const edge_limits& lim);
+  bool search_cut(int32_t x, int32_t y, const edge_limits& lim, uint32_t& tail);
+  bool mark_near_tip(uint32_t tip, uint32_t& tail);
+  bool cut_by_midpoint(int32_t x, int32_t y, const edge_limits& lim) const;
+  edge_vector rule_vector(int32_t x, int32_t y) const;
+  bool push_passage_item(uint32_t& tail, int32_t x, int32_t y, uint32_t from);
 
   // ---- step 6 (components.cpp) ----
   struct component {

@@ -68,7 +68,10 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
   // The optional list of edge pixels (graph.h): steps 7-9 visit them instead of scanning a box.
   // Both in huge pages (big_buffer.h): at 4000x4000 the pools are 8-22 MB, which in 4 KiB pages
   // cost a few thousand page faults while build_graph first writes them.
-  big_buffer<topogrid::graph_pixel> edge_list(out.ws.edges() + 1u);
+  // Room for the pixels robot mode joins before step 6 too (docs/graph.md, "Passages the midpoint
+  // test cut"): a few per thousand edge pixels on the maps measured.
+  const uint32_t listed = out.ws.edges() + out.ws.edges() / 64u + 256u;
+  big_buffer<topogrid::graph_pixel> edge_list(listed + 1u);
   big_buffer<uint64_t> buffer;
   topogrid::graph_pools pools;
   int64_t build_us = 0;
@@ -82,7 +85,7 @@ int64_t run_graph(pipeline_output& out, uint64_t budget) {
     if (carved != topogrid::status::ok)
       throw graph_problem{carved};
     pools.edge_list = edge_list.data();
-    pools.max_edge_list = out.ws.edges();
+    pools.max_edge_list = listed;
     out.pool_bytes = bytes;
     const auto t = clock_type::now();
     s = topogrid::build_graph(out.ws, out.graph_params, pools, out.graph);

@@ -198,7 +198,9 @@ enum class keep_mode : uint8_t {
 // Step 10: which dead ends (vertices of degree 1 and the chains leading to them) stay.
 enum class leaf_rule : uint8_t {
   robot,  // judged by the robot's size (docs/graph.md, "Dead ends"): a dead end whose tip lies
-          // less than 2D beyond its junction's clearance disk is dropped, repeatedly
+          // less than 2D beyond its junction's clearance disk is dropped, repeatedly; and before
+          // step 6 the passages step 5's M' test cut are joined again ("Passages the midpoint
+          // test cut")
   paper,  // every dead end the paper's steps 5-9 leave stays (the paper's exact output)
 };
 
@@ -253,6 +255,8 @@ struct graph_result {
                                      // (a lone vertex, a short piece) dropped because the robot
                                      // drives from them straight to a longer component
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
+  uint32_t joined_passages = 0;      // leaf_rule::robot, before step 6: cuts of step 5's M' test
+                                     // joined again (docs/graph.md, "Passages the midpoint test cut")
   uint32_t vertices_used = 0;        // peak use of pools.vertices, pools.edges and pools.pixels:
   uint32_t edges_used = 0;           // the counts above are what is left after step 10's
   uint32_t pixels_used = 0;          // dead ends, fragments and merging

@@ -35,7 +35,8 @@
   X(sse2, SSE2, 4)        /* x86-64 baseline */                                                 \
   X(avx2, AVX2, 5)        /* x86-64 with AVX2, checked at run time */
 
-/* Bits of the per-pixel flags word. The core owns bits 0-3 (bit 3 is unused), the graph
+/* Bits of the per-pixel flags word. The core owns bits 0-3 (bit 3 is unused by the core:
+ * build_graph marks the passages it joins with it during a run and clears it again), the graph
  * module bits 4-7. graph_mark is the graph module's scratch bit: clear whenever a stage has
  * returned. */
 #define TOPOGRID_FLAG_LIST(X)                                                            \

@@ -37,7 +37,8 @@ struct coord_traits<int8_t> {
 constexpr int32_t max_side = 32767;
 
 // Bits of the flags word (the list is in topogrid/codes.h, shared with the C API). The core
-// owns bits 0-3 (bit 3 is unused); the graph module owns 4-7.
+// owns bits 0-3 (bit 3 is unused by it: build_graph's passage pass marks its pixels with it
+// during a run and clears it again); the graph module owns 4-7.
 namespace flag {
 #define TOPOGRID_CPP_FLAG(name, NAME, value) constexpr uint8_t name = value;
 TOPOGRID_FLAG_LIST(TOPOGRID_CPP_FLAG)
