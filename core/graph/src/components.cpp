@@ -240,6 +240,7 @@ struct builder<T>::cell_marks {
 template <typename T>
 void builder<T>::keep_components() {
   list_edge_pixels();
+  if (join_passages()) list_edge_pixels();  // robot mode (passages.cpp), when it could not list its pixels
   // With the plane, the floods leave its bits set exactly on the kept pixels, and step 7 sets
   // their keep bits in the cells as it visits them (one pass over those cells, not two).
   if (make_plane()) {

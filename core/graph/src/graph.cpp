@@ -36,8 +36,7 @@ namespace graph_detail {
 // Runs the steps in order (the bits each step leaves are described in internal.h).
 template <typename T>
 void builder<T>::run() {
-  join_passages();     // robot mode: the passages step 5's M' cut (passages.cpp)
-  keep_components();   // step 6
+  keep_components();   // step 6 (in robot mode after the passages step 5's M' cut: passages.cpp)
   detect_vertices();   // step 7
   cluster_vertices();  // step 8
   extract_edges();     // step 9

@@ -444,14 +444,16 @@ class builder : private scan_variant_slot<scan_has_variants> {
 
   // ---- robot mode, before step 6: passages step 5's M' cut (passages.cpp) ----
   static constexpr uint32_t passage_min_px = 2;  // the longest path joined is max(2D, this) px
-  void join_passages();
+  bool join_passages();
   void unjoin_passages();
-  void join_from_tip(int32_t x, int32_t y, const edge_limits& lim);
+  void join_from_tip(int32_t x, int32_t y, const edge_limits& lim, uint32_t& joined);
+  bool add_joined_pixels(uint32_t joined);
   bool search_cut(int32_t x, int32_t y, const edge_limits& lim, uint32_t& tail);
   bool mark_near_tip(uint32_t tip, uint32_t& tail);
   bool cut_by_midpoint(int32_t x, int32_t y, const edge_limits& lim) const;
   edge_vector rule_vector(int32_t x, int32_t y) const;
   bool push_passage_item(uint32_t& tail, int32_t x, int32_t y, uint32_t from);
+  bool passage_tip(const grid_view& v, int32_t x, int32_t y) const;
 
   // ---- step 6 (components.cpp) ----
   struct component {

@@ -28,10 +28,11 @@
 // build_graph leaves the core's bits as it found them. A queue too small for a search gives
 // status::truncated, never a wrong join.
 //
-// The tips are found by a scan of the zone box for edge pixels. A pixel the pass joins can lie
-// further along the row the scan is in, after its chunk's hits were found (scans/variants.h):
-// that never matters, because a joined pixel is never a tip (it has two neighbours that are not
-// next to each other: the path before it and after it), so visiting it or not finds nothing.
+// The tips are found along step 6's list of the edge pixels (step 6 lists them again when a
+// passage was joined), or by a scan of the zone box when the list does not hold them all. A pixel
+// the pass joins is never a tip (it has two neighbours that are not next to each other: the path
+// before it and after it), so that the list misses it, or a scan meets it or not (it can lie
+// further along the row, after its chunk's hits were found: scans/variants.h), finds nothing.
 #include "internal.h"
 #include "topogrid/edge_rule.h"
 
@@ -159,7 +160,7 @@ TOPOGRID_NOINLINE bool builder<T>::mark_near_tip(uint32_t tip, uint32_t& tail) {
 // pixel next to them, and most cuts (corner spurs M' shortened) touch no other edge pixel. Leaves
 // graph_mark clear.
 template <typename T>
-TOPOGRID_NOINLINE void builder<T>::join_from_tip(int32_t x, int32_t y, const edge_limits& lim) {
+TOPOGRID_NOINLINE void builder<T>::join_from_tip(int32_t x, int32_t y, const edge_limits& lim, uint32_t& joined) {
   bool any = false;
   for (int k = 0; k < 8 && !any; ++k) any = cut_by_midpoint(x + n8_dx[k], y + n8_dy[k], lim);
   if (!any) return;
@@ -184,32 +185,89 @@ TOPOGRID_NOINLINE void builder<T>::join_from_tip(int32_t x, int32_t y, const edg
       }
   }
   if (found == none_id) return;
-  for (uint32_t i = found; i != 0; i = q[i].parent) set(q[i].x, q[i].y, static_cast<uint8_t>(flag::edge | passage_bit));
+  for (uint32_t i = found; i != 0; i = q[i].parent) {
+    set(q[i].x, q[i].y, static_cast<uint8_t>(flag::edge | passage_bit));
+    // for add_joined_pixels, in the vertex-pixel pool (free until step 8; too small, step 6
+    // lists the edge pixels again)
+    if (joined < pools_.max_vertex_pixels) pools_.vertex_pixels[joined] = graph_vertex_pixel{key(q[i].x, q[i].y), 0};
+    ++joined;
+  }
   ++res_.joined_passages;
 }
 
+// Whether the edge pixel at (x, y) is a tip: a tip's neighbours lie within three places of the
+// ring, so two opposite ones are never both edge pixels, and along a line the first pair or two
+// read rule the pixel out; the others take the table.
 template <typename T>
-void builder<T>::join_passages() {
-  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return;
+bool builder<T>::passage_tip(const grid_view& v, int32_t x, int32_t y) const {
+  const zone_box& b = ws_.box();
+  cell<T>* here = v.cells + (ptrdiff_t(y) * v.width + x);
+  if (x > b.x0 && x < b.x1 && y > b.y0 && y < b.y1) {
+    auto edge = [](const cell<T>& c) { return (c.flags & flag::edge) != 0; };
+    const cell<T>* const p = here;
+    if (edge(p[-1]) && edge(p[1])) return false;
+    if (edge(p[-v.width]) && edge(p[v.width])) return false;
+    if (edge(p[-v.width - 1]) && edge(p[v.width + 1])) return false;
+    if (edge(p[-v.width + 1]) && edge(p[v.width - 1])) return false;
+  }
+  uint32_t lo = 0, hi = 0;
+  neighbour_words(v, x, y, lo, hi, here);
+  return tips.tip(high_bits(edge7(lo), edge7(hi)));
+}
+
+// Step 6 calls it after listing the edge pixels: the tips are found along that list when it holds
+// them all (in raster order, as a scan of the box would meet them), else by a scan of the zone
+// box. True when step 6 must list the edge pixels again (joined pixels that add_joined_pixels
+// could not add).
+template <typename T>
+bool builder<T>::join_passages() {
+  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return false;
   const edge_limits lim = edge_limits_for(ws_.robot_radius_half_px(), 0);
   const grid_view v = view();
-  const zone_box inner = {ws_.box().x0 + 1, ws_.box().y0 + 1, ws_.box().x1 - 1, ws_.box().y1 - 1};
-  auto edge = [](const cell<T>& c) { return (c.flags & flag::edge) != 0; };
-  scan(ws_.box(), 0, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>& c) {
-    // A tip's neighbours lie within three places of the ring, so two opposite ones are never both
-    // edge pixels: along a line, the first pair or two read rule the pixel out.
-    if (inner.contains(x, y)) {
-      const cell<T>* const p = &c;
-      if (edge(p[-1]) && edge(p[1])) return;
-      if (edge(p[-v.width]) && edge(p[v.width])) return;
-      if (edge(p[-v.width - 1]) && edge(p[v.width + 1])) return;
-      if (edge(p[-v.width + 1]) && edge(p[v.width - 1])) return;
+  uint32_t joined = 0;
+  if (edge_list_complete_) {
+    for (uint32_t i = 0, n = edge_list_count_; i < n; ++i) {
+      const int32_t x = list_[i].x, y = list_[i].y;
+      if (passage_tip(v, x, y)) join_from_tip(x, y, lim, joined);
     }
-    uint32_t lo = 0, hi = 0;
-    cell<T>* here = nullptr;
-    neighbour_words(v, x, y, lo, hi, here);
-    if (tips.tip(high_bits(edge7(lo), edge7(hi)))) join_from_tip(x, y, lim);
-  });
+  } else {
+    scan(ws_.box(), 0, flag::edge, flag::edge, [&](int32_t x, int32_t y, cell<T>&) {
+      if (passage_tip(v, x, y)) join_from_tip(x, y, lim, joined);
+    });
+  }
+  return joined != 0 && !add_joined_pixels(joined);
+}
+
+// What step 6's listing would have made of the joined pixels (vertex_pixels[0, joined), by key):
+// the list with them in raster order, the skeleton's box around them, with keep all their keep
+// bits. False when they do not fit (the pool, the list): step 6 lists the edge pixels again.
+template <typename T>
+bool builder<T>::add_joined_pixels(uint32_t joined) {
+  if (joined > pools_.max_vertex_pixels || (edge_list_complete_ && edge_list_count_ + joined > list_capacity_))
+    return false;
+  graph_vertex_pixel* const j = pools_.vertex_pixels;
+  sort_by_key(j, joined);
+  if (edge_list_complete_) {  // merged from the back: the list's free end takes the shift
+    uint32_t a = edge_list_count_, b = joined, w = a + joined;
+    while (b > 0) {
+      if (a > 0 && key(list_[a - 1].x, list_[a - 1].y) > j[b - 1].key) {
+        list_[--w] = list_[--a];
+      } else {
+        --b;
+        list_[--w] = graph_pixel{static_cast<uint16_t>(key_x(j[b].key)), static_cast<uint16_t>(key_y(j[b].key))};
+      }
+    }
+    edge_list_count_ += joined;
+  }
+  const bool all = params_.keep == keep_mode::all;
+  for (uint32_t i = 0; i < joined; ++i) {
+    const int32_t x = key_x(j[i].key), y = key_y(j[i].key);
+    skeleton_box_ = zone_box{x < skeleton_box_.x0 ? x : skeleton_box_.x0, y < skeleton_box_.y0 ? y : skeleton_box_.y0,
+                             x > skeleton_box_.x1 ? x : skeleton_box_.x1, y > skeleton_box_.y1 ? y : skeleton_box_.y1};
+    if (all) set(x, y, flag::graph_keep);
+  }
+  if (all) res_.kept_pixels += joined;
+  return true;
 }
 
 // The joined pixels become what step 5 left them: not edge pixels (their graph bits stay, like
@@ -222,8 +280,8 @@ void builder<T>::unjoin_passages() {
   });
 }
 
-template void builder<int16_t>::join_passages();
-template void builder<int8_t>::join_passages();
+template bool builder<int16_t>::join_passages();
+template bool builder<int8_t>::join_passages();
 template void builder<int16_t>::unjoin_passages();
 template void builder<int8_t>::unjoin_passages();
 
