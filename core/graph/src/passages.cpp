@@ -22,8 +22,9 @@
 // spur that M' shortened: its pixels run into the corner, where clearance falls under D) is left
 // out as before, and a path back to the tip's own branch would only close a loop around nothing.
 //
-// Storage: the queue pool (free before step 6) holds both searches; graph_mark marks what they
-// visited and is cleared after each tip. The joined pixels carry flag::edge and bit 3 of the
+// Storage: the queue pool (free until step 6's floods) holds both searches; graph_mark marks what
+// they visited and is cleared after each tip; the joined pixels wait in the vertex-pixel pool (free
+// until step 8) to be merged into step 6's list. The joined pixels carry flag::edge and bit 3 of the
 // flags (unused by the core), and the end of the run takes both away again (unjoin_passages), so
 // build_graph leaves the core's bits as it found them. A queue too small for a search gives
 // status::truncated, never a wrong join.
