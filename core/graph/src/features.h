@@ -23,7 +23,8 @@
 namespace topogrid {
 namespace graph_detail {
 
-// leaf_rule::robot: step 10's dead-end rule and its fragment rule (graph.cpp).
+// leaf_rule::robot: step 10's dead-end rule and its fragment rule (graph.cpp), and the passages
+// joined before step 6 (passages.cpp).
 constexpr bool has_robot_leaves = TOPOGRID_GRAPH_ROBOT_LEAVES != 0;
 // graph_params::merge_degree2 (graph.cpp).
 constexpr bool has_merge = TOPOGRID_GRAPH_MERGE != 0;

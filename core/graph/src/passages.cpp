@@ -222,7 +222,8 @@ bool builder<T>::passage_tip(const grid_view& v, int32_t x, int32_t y) const {
 // could not add).
 template <typename T>
 bool builder<T>::join_passages() {
-  if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return false;
+  // Part of the robot rule: a build without it (features.h) holds none of this file's code.
+  if (!has_robot_leaves || params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return false;
   const edge_limits lim = edge_limits_for(ws_.robot_radius_half_px(), 0);
   const grid_view v = view();
   uint32_t joined = 0;
@@ -275,7 +276,7 @@ bool builder<T>::add_joined_pixels(uint32_t joined) {
 // every skeleton pixel's).
 template <typename T>
 void builder<T>::unjoin_passages() {
-  if (res_.joined_passages == 0) return;
+  if (!has_robot_leaves || res_.joined_passages == 0) return;
   scan_skeleton(0, passage_bit, passage_bit, [](int32_t, int32_t, cell<T>& c) {
     c.flags = static_cast<flags_t>(c.flags & static_cast<flags_t>(~(flag::edge | passage_bit)));
   });
