@@ -845,6 +845,20 @@ TEST(capi, graph_parameters_out_of_range_are_refused) {
   }
 }
 
+namespace {
+// The same vertices in the same order: places, clearances, cluster sizes and degrees.
+bool same_vertices(const both_graphs& a, const both_graphs& b) {
+  if (a.c_vertices.size() != b.c_vertices.size()) return false;
+  for (size_t i = 0; i < a.c_vertices.size(); ++i) {
+    const topogrid_vertex &u = a.c_vertices[i], &v = b.c_vertices[i];
+    if (u.x_q4 != v.x_q4 || u.y_q4 != v.y_q4 || u.clearance2 != v.clearance2 || u.pixel_count != v.pixel_count ||
+        u.degree != v.degree)
+      return false;
+  }
+  return true;
+}
+}  // namespace
+
 TEST(capi, every_graph_threshold_reaches_the_core) {
   const drawn_grid g = two_rooms();
   const topogrid_params base = c_params();
@@ -857,13 +871,13 @@ TEST(capi, every_graph_threshold_reaches_the_core) {
   p.cluster_l1 = gp.cluster_l1 = 1;
   p.cluster_l1_off_axis = gp.cluster_l1_off_axis = 1;
   const both_graphs tight = same_graph(g, p, gp);
-  CHECK(tight.c.vertex_count != plain.c.vertex_count);
+  CHECK(!same_vertices(tight, plain));
   CHECK(tight.c.dropped_fragments > 0);  // the pieces the tighter clusters leave
   p = base;
   gp = cpp_base;
   p.cluster_l1_off_axis = gp.cluster_l1_off_axis = 8;
   const both_graphs wide = same_graph(g, p, gp);
-  CHECK(wide.c.vertex_count != plain.c.vertex_count);
+  CHECK(!same_vertices(wide, plain));
   CHECK(wide.c.pruned_self_loops > 0);
   // max_touched matters only for a segment touching three clusters, which none of the drawn
   // maps has; this random grid with pools too small for it does (both sides truncate alike).

@@ -35,6 +35,13 @@ struct first_edges {
   uint32_t edge1;
 };
 
+// Step 10's fragment rule, at a component's root: the largest clearance of the component's
+// vertices, its rank among the fragments a fragment can reach.
+struct component_peak {
+  uint32_t clearance2;
+  uint32_t unused;
+};
+
 struct cluster_work {
   union {
     coordinate_sums sums;
@@ -43,6 +50,7 @@ struct cluster_work {
   union {
     nearest_pixel nearest;
     first_edges edges;
+    component_peak peak;
   };
   // The vertex's id while it is kept, none_id once step 10 removed it; step 10's last count,
   // count_components, then takes it as the union-find parent.

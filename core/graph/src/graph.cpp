@@ -18,13 +18,20 @@
 //   that repeats until no dead end goes. Only dead ends go, so cycles never change; a junction
 //   all of whose edges go stays as a lone vertex; a path with two tips is judged from the tip
 //   with less clearance, the other end standing for the junction, so one vertex always stays.
+//   When nothing more goes, each tip moves along its own chain to its place, where the branch it
+//   ends (a corner branch cut off from its junction) leaves the corridor's axis (place_tip), and
+//   the passes start again.
 // - Fragments (leaf_rule::robot): a graph component whose edges add up to less than 2D (a lone
 //   vertex, a piece of a pruned branch) is dropped when the robot can drive from one of its
-//   vertices to a pixel of a longer component: a flood through 8-connected pixels of clearance
-//   >= D from the vertex's centre pixel, within a window of radius clearance + 8D around it. A
-//   room behind a gap narrower than 2D keeps its own component: the gap's pixels have clearance
-//   < D. The window's two bitmaps (visited, targets) live in the vertex-pixel pool and the flood
-//   in the queue, both free in step 10; when they are too small the fragment stays.
+//   vertices to a component above it (longer, or a fragment with a bigger disk): a flood through
+//   8-connected pixels of clearance above D from the vertex's centre pixel, within a window of
+//   radius clearance + 8D around it, to a chain pixel of such a component or the disk around one
+//   of its vertices from which the robot drives straight to it. A room behind a gap narrower than
+//   2D keeps its own component: the gap's pixels have clearance D or less. A fragment with no
+//   vertex of clearance above D is dropped too (when a longer component exists): the robot would
+//   touch an obstacle wherever it stood on it. The window's two bitmaps (visited, targets) live
+//   in the vertex-pixel pool and the flood in the queue, both free in step 10; when they are too
+//   small the fragment stays.
 // Choices where the paper leaves room are explained at the top of each step's file (docs/graph.md
 // explains them for users).
 #include "internal.h"
@@ -90,6 +97,34 @@ uint32_t builder<T>::walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remov
   return v;
 }
 
+namespace {
+
+// prune_leaves's verdict bits: the dead end goes in this pass; its tip's place is settled (the
+// walk of place_tip stopped on the score before the junction, so its chain up to there, and the
+// answer, stay as long as the tip does).
+constexpr uint32_t verdict_goes = 1u, verdict_placed = 2u;
+
+// A clearance (squared px) as a distance in 1/16 px: the floor of sqrt(256 c2). place_tip takes
+// one per chain pixel it walks, so below 4096 px (c2 < 2^24: 256 c2 fits 32 bits) the root is
+// taken in 32-bit words from 2^30 down, not in isqrt64's 64-bit ones from 2^62: on the 32-bit
+// targets each step of that loop is one instruction, not two to four. The same root either way.
+uint64_t clearance_q4(uint32_t c2) {
+  if (c2 >= (1u << 24)) return isqrt64(uint64_t(c2) * graph_q4_one * graph_q4_one);
+  uint32_t v = c2 << 8, r = 0, bit = 1u << 30;
+  while (bit > v) bit >>= 2;
+  for (; bit != 0; bit >>= 2) {
+    if (v >= r + bit) {
+      v -= r + bit;
+      r = (r >> 1) + bit;
+    } else {
+      r >>= 1;
+    }
+  }
+  return r;
+}
+
+}  // namespace
+
 // True when the dead end from `tip` goes (the rule above), on the graph count_degrees saw.
 template <typename T>
 bool builder<T>::judge_dead_end(uint32_t tip) {
@@ -104,9 +139,6 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
   // A path with two tips: judged once, from the end with less clearance (ties: the later id).
   if (jv.degree == 1 && (jv.clearance2 < t.clearance2 || (jv.clearance2 == t.clearance2 && j > tip)))
     return false;
-  auto clearance_q4 = [](uint32_t c2) {
-    return uint64_t(isqrt64(uint64_t(c2) * graph_q4_one * graph_q4_one));
-  };
   // 2D in 1/16 px: D is robot_radius_half_px / 2 px.
   const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
   const uint64_t out = distance_q4 + clearance_q4(t.clearance2), junction = clearance_q4(jv.clearance2);
@@ -114,25 +146,152 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
   return 2u * (out - junction) < junction;     // ... or by less than half the junction's clearance
 }
 
+// The place of a kept dead end (docs/graph.md "Dead ends on the axis"): the pixel p of its chain,
+// from the tip t to the pixel before its junction, with the largest 3 c(p) - |t - p| (c: clearance)
+// among those whose disk t's sticks out of by less than the rule's bounds (less than 2D, or less
+// than c(p) / 2: the robot at p sees t's place). Along a corridor's axis c is constant and the
+// score falls by 1 per pixel; along a corner branch, towards the axis, c grows by sin(theta / 2)
+// per pixel at a corner of angle theta (0.71 at a right one) and the score rises: its top is where
+// the branch leaves the axis, the place a robot would turn around. The walk stops 2D of score
+// below the top seen (2D past the top along an axis), at the junction, or at the other tip.
+// Returns true when the tip moved: the edges and degree-2 vertices between the tip and p are
+// removed (link none_id, for drop_removed) and the tip becomes p, a vertex of one pixel whose
+// edge starts at p.
+template <typename T>
+bool builder<T>::place_tip(uint32_t tip) {
+  const graph_vertex t = pools_.vertices[tip];
+  const int64_t tip_q4 = int64_t(clearance_q4(t.clearance2));
+  const int64_t two_d_q4 = int64_t(ws_.robot_radius_half_px()) * graph_q4_one;
+  const int64_t stop_q4 = two_d_q4;
+  int64_t best = 3 * tip_q4, peak = best;
+  uint32_t best_edge = none_id, best_k = 0, best_from = none_id;
+  bool stopped = false;
+  uint32_t v = tip, e = work()[tip].edges.edge0;
+  for (uint32_t steps = 0; steps < res_.edge_count; ++steps) {
+    const graph_edge& ed = pools_.edges[e];
+    const uint32_t next = other_end(e, v);
+    const bool forward = ed.a == v;
+    bool last = pools_.vertices[next].degree != 2;
+    // The last edge's final pixel lies next to the junction: the rule judged that place already.
+    const uint32_t n = last && ed.pixel_count != 0 ? ed.pixel_count - 1u : ed.pixel_count;
+    for (uint32_t i = 0; i < n; ++i) {
+      const uint32_t k = forward ? i : ed.pixel_count - 1u - i;
+      const graph_pixel& p = pools_.pixels[ed.first_pixel + k];
+      const int64_t c = int64_t(clearance_q4(clearance2(p.x, p.y)));
+      const int64_t dx = int64_t(p.x) * graph_q4_one - t.x_q4, dy = int64_t(p.y) * graph_q4_one - t.y_q4;
+      const uint64_t d2 = static_cast<uint64_t>(dx * dx + dy * dy);
+      // d = floor(sqrt(d2)) only where a test needs it: past the top the score falls, and most
+      // pixels take the stop test alone, score + stop < peak <=> d >= 3c + stop - peak + 1.
+      const int64_t stop_at = 3 * c + stop_q4 - peak + 1;
+      if (stop_at <= 0 || d2 >= static_cast<uint64_t>(stop_at) * static_cast<uint64_t>(stop_at)) {
+        last = stopped = true;
+        break;
+      }
+      // The score beats the best (best <= peak, so it may beat the peak too) <=> d < 3c - best.
+      const int64_t beat = 3 * c - best;
+      if (beat <= 0 || d2 >= static_cast<uint64_t>(beat) * static_cast<uint64_t>(beat)) continue;
+      const int64_t d = int64_t(isqrt64(d2));
+      const int64_t score = 3 * c - d;
+      if (score > peak) peak = score;
+      const int64_t sticks = d + tip_q4 - c;
+      if (sticks < two_d_q4 || 2 * sticks < c) {
+        best = score;
+        best_edge = e;
+        best_k = k;
+        best_from = v;
+      }
+    }
+    if (last) break;
+    const first_edges& w = work()[next].edges;
+    e = w.edge0 == e ? w.edge1 : w.edge0;
+    v = next;
+  }
+  if (best_edge == none_id) {
+    if (stopped) work()[tip].verdict |= verdict_placed;
+    return false;
+  }
+  // The edges before best_edge go, with the degree-2 vertices between them.
+  v = tip;
+  e = work()[tip].edges.edge0;
+  while (e != best_edge) {
+    const uint32_t next = other_end(e, v);
+    pools_.edges[e].a = pools_.edges[e].b = none_id;
+    pools_.edges[e].pixel_count = 0;
+    if (v != tip) work()[v].link = none_id;
+    const first_edges& w = work()[next].edges;
+    e = w.edge0 == e ? w.edge1 : w.edge0;
+    v = next;
+  }
+  if (v != tip) work()[v].link = none_id;
+  graph_edge& ed = pools_.edges[best_edge];
+  if (ed.a == best_from) {
+    ed.a = tip;
+    ed.first_pixel += best_k;
+    ed.pixel_count -= best_k;
+  } else {
+    ed.b = tip;
+    ed.pixel_count = best_k + 1u;
+  }
+  const graph_pixel p = pools_.pixels[ed.first_pixel + (ed.a == tip ? 0u : ed.pixel_count - 1u)];
+  pools_.vertices[tip] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one), int32_t(p.y) * int32_t(graph_q4_one),
+                                      clearance2(p.x, p.y), 1, 1};
+  work()[tip].edges = first_edges{best_edge, none_id};
+  // What is left of the chain: its length (the steps and the far end's gap to its centre) and its
+  // narrowest pixel, never below the segment's (the far join is not counted, as in step 9).
+  uint32_t diagonal = 0, min2 = 0xFFFFFFFFu;
+  for (uint32_t k = 0; k < ed.pixel_count; ++k) {
+    const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
+    const uint32_t c2 = clearance2(q.x, q.y);
+    if (c2 < min2) min2 = c2;
+    if (k != 0 && q.x != pools_.pixels[ed.first_pixel + k - 1u].x && q.y != pools_.pixels[ed.first_pixel + k - 1u].y)
+      ++diagonal;
+  }
+  if (min2 > ed.min_clearance2) ed.min_clearance2 = min2;
+  const uint32_t straight = ed.pixel_count - 1u - diagonal;
+  const uint32_t far = ed.a == tip ? ed.b : ed.a;
+  const graph_pixel& far_end = pools_.pixels[ed.first_pixel + (ed.a == tip ? ed.pixel_count - 1u : 0u)];
+  const int64_t gx = int64_t(far_end.x) * graph_q4_one - pools_.vertices[far].x_q4;
+  const int64_t gy = int64_t(far_end.y) * graph_q4_one - pools_.vertices[far].y_q4;
+  const uint64_t len = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u +
+                       isqrt64(static_cast<uint64_t>(gx * gx + gy * gy));
+  ed.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+  // The other tip of a path walks this chain too: its place is judged again.
+  uint32_t length_q4 = 0;
+  const uint32_t j = walk_dead_end(tip, length_q4, false);
+  if (pools_.vertices[j].degree == 1) work()[j].verdict &= ~verdict_placed;
+  return true;
+}
+
 template <typename T>
 void builder<T>::prune_leaves() {
   if (params_.leaves != leaf_rule::robot || ws_.robot_radius_half_px() == 0) return;
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) work()[v].verdict = 0;
   for (;;) {
     count_degrees();
     uint32_t dropped = 0;
     for (uint32_t v = 0; v < res_.vertex_count; ++v) {
       const bool go = pools_.vertices[v].degree == 1 && judge_dead_end(v);
-      work()[v].verdict = go ? 1u : 0u;
+      work()[v].verdict = (work()[v].verdict & verdict_placed) | (go ? verdict_goes : 0u);
     }
     for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-      if (work()[v].verdict == 0) continue;
+      if ((work()[v].verdict & verdict_goes) == 0) continue;
       work()[v].verdict = 0;
       uint32_t length_q4 = 0;
       walk_dead_end(v, length_q4, true);
       ++dropped;
     }
-    if (dropped == 0) return;
-    res_.pruned_leaves += dropped;
+    if (dropped != 0) {
+      res_.pruned_leaves += dropped;
+      drop_removed();
+      continue;
+    }
+    // Nothing left to drop: each dead end to its place; a moved tip is judged again.
+    uint32_t moved = 0;
+    for (uint32_t v = 0; v < res_.vertex_count; ++v)
+      if (pools_.vertices[v].degree == 1 && work()[v].link != none_id && (work()[v].verdict & verdict_placed) == 0 &&
+          place_tip(v))
+        ++moved;
+    if (moved == 0) return;
     drop_removed();
   }
 }
@@ -154,24 +313,36 @@ void builder<T>::drop_fragments() {
   cluster_work* w = work();
   const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
   // component: parent, then root, and the root's total edge length (q4); verdict: drop the root.
+  // peak: at the root, the largest clearance of the component's vertices.
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
     w[v].component = component_length{v, 0};
-    w[v].edges = first_edges{none_id, none_id};
+    w[v].peak = component_peak{0, 0};
     w[v].verdict = 0;
   }
   for (uint32_t i = 0; i < res_.edge_count; ++i) {
     const uint32_t ra = component_root(pools_.edges[i].a), rb = component_root(pools_.edges[i].b);
     if (ra != rb) w[ra < rb ? rb : ra].component.parent = ra < rb ? ra : rb;
   }
-  for (uint32_t v = 0; v < res_.vertex_count; ++v) w[v].component.parent = component_root(v);
+  for (uint32_t v = 0; v < res_.vertex_count; ++v) {
+    const uint32_t root = component_root(v);
+    w[v].component.parent = root;
+    if (pools_.vertices[v].clearance2 > w[root].peak.clearance2) w[root].peak.clearance2 = pools_.vertices[v].clearance2;
+  }
   for (uint32_t i = 0; i < res_.edge_count; ++i)
     w[w[pools_.edges[i].a].component.parent].component.length_q4 += pools_.edges[i].length_q4;
   auto fragment = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 < two_d_q4; };
+  // A fragment none of whose vertices has a clearance above D is no place for the robot, which
+  // would touch an obstacle wherever it stood on it (the flood below crosses no such pixel): it
+  // goes when the graph has a longer component, so that the graph never ends empty.
+  const uint64_t half2 = uint64_t(ws_.robot_radius_half_px()) * ws_.robot_radius_half_px();
+  bool longer = false;
+  for (uint32_t v = 0; v < res_.vertex_count && !longer; ++v) longer = !fragment(v);
+  auto touching = [&](uint32_t root) { return 4u * uint64_t(w[root].peak.clearance2) <= half2; };
   bool any = false;
   for (uint32_t p = 0; p < res_.vertex_count; ++p) {
     const uint32_t root = static_cast<uint32_t>(w[p].component.parent);
     if (!fragment(p) || w[root].verdict != 0) continue;
-    if (reaches_longer_component(p)) {
+    if ((longer && touching(root)) || reaches_longer_component(p, root)) {
       w[root].verdict = 1;
       ++res_.dropped_fragments;
       any = true;
@@ -211,17 +382,23 @@ struct fragment_window {
   bool has(uint32_t first_word, uint32_t i) const { return ((word(first_word + i / 32u) >> (i % 32u)) & 1u) != 0; }
 };
 
-// The flood of drop_fragments from vertex p (component: roots and their lengths, as set there).
+// The flood of drop_fragments from vertex p of the fragment `root` (component: roots, lengths and
+// peaks, as set there).
 template <typename T>
-bool builder<T>::reaches_longer_component(uint32_t p) {
+bool builder<T>::reaches_longer_component(uint32_t p, uint32_t root) {
   const graph_pixel c = centre_pixel(p);
-  // D^2 <= clearance2, in half pixels: half_px^2 <= 4 clearance2.
+  // The flood crosses pixels of clearance above D: D^2 < clearance2, in half pixels half_px^2 <
+  // 4 clearance2. At a clearance of exactly D the robot touches the obstacle: the middle of a door
+  // whose jambs are 2D apart, which step 5 blocks (M = 2D - 1), and the flood does not pass there
+  // either. It starts at the vertex, where the robot may touch (clearance D or more).
   const uint64_t half2 = uint64_t(ws_.robot_radius_half_px()) * ws_.robot_radius_half_px();
   auto occupiable = [&](int32_t x, int32_t y) {
     return ws_.box().contains(x, y) && (flags(x, y) & flag::reached) &&
-           half2 <= 4u * uint64_t(clearance2(x, y));
+           half2 < 4u * uint64_t(clearance2(x, y));
   };
-  if (!occupiable(c.x, c.y)) return false;
+  if (!ws_.box().contains(c.x, c.y) || !(flags(c.x, c.y) & flag::reached) ||
+      half2 > 4u * uint64_t(clearance2(c.x, c.y)))
+    return false;
   const int32_t radius =
       static_cast<int32_t>(isqrt64(pools_.vertices[p].clearance2) + 4u * ws_.robot_radius_half_px() + 1u);
   const int32_t side = 2 * radius + 1;
@@ -232,7 +409,7 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   const int32_t x0 = int32_t(c.x) - radius, y0 = int32_t(c.y) - radius;
   const fragment_window win = {pools_.vertex_pixels, words, x0, y0, side};
   for (uint32_t k = 0; k < 2u * words; ++k) win.word(k) = 0;
-  if (!mark_fragment_targets(win, c, radius)) return false;
+  if (!mark_fragment_targets(win, c, radius, root)) return false;
   graph_queue_item* q = pools_.queue;
   uint32_t tail = 0;
   uint32_t i0 = 0;
@@ -257,25 +434,48 @@ bool builder<T>::reaches_longer_component(uint32_t p) {
   return false;
 }
 
-// The targets of the flood from centre pixel c: the centres and the chain pixels of the longer
-// components inside the window; false when there is none.
+// The targets of the flood from centre pixel c of a vertex of the fragment `root`: inside the
+// window, the chain pixels of the components above the fragment (longer ones; among fragments,
+// the larger peak clearance, then the smaller root) and, around each of their vertices, the
+// disk of radius c(v) - D - 1 px (rounded down): from any pixel of it the robot drives straight
+// to v touching nothing (every point within c(v) - D - 1 of v has clearance above D). Along a jagged wall a piece of a corner branch
+// can lie far from what is left of its room's graph (the room's centre vertex, say, clearance
+// 10D, with the branches that led to it dropped as dead ends), but never far from that vertex's
+// disk. False when there is no target.
 template <typename T>
-bool builder<T>::mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius) {
+bool builder<T>::mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius,
+                                       uint32_t root) {
   const cluster_work* w = work();
   const uint64_t two_d_q4 = uint64_t(ws_.robot_radius_half_px()) * graph_q4_one;
-  auto longer = [&](uint32_t v) { return w[w[v].component.parent].component.length_q4 >= two_d_q4; };
+  const uint32_t d_px = (ws_.robot_radius_half_px() + 1u) / 2u + 1u;  // D + 1 px, rounded up
+  auto above = [&](uint32_t v) {
+    const uint32_t r = static_cast<uint32_t>(w[v].component.parent);
+    if (w[r].component.length_q4 >= two_d_q4) return true;
+    if (r == root) return false;
+    return w[r].peak.clearance2 > w[root].peak.clearance2 ||
+           (w[r].peak.clearance2 == w[root].peak.clearance2 && r < root);
+  };
   bool any_target = false;
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
-    uint32_t i = 0;
+    if (!above(v)) continue;
     const graph_pixel q = centre_pixel(v);
-    if (longer(v) && win.index(q.x, q.y, i)) {
-      win.set(win.words, i);
-      any_target = true;
+    const uint32_t c_px = isqrt64(pools_.vertices[v].clearance2);
+    const int32_t r = c_px > d_px ? static_cast<int32_t>(c_px - d_px) : 0;
+    const int32_t dx0 = int32_t(q.x) - int32_t(c.x), dy0 = int32_t(q.y) - int32_t(c.y);
+    if (dx0 > radius + r || -dx0 > radius + r || dy0 > radius + r || -dy0 > radius + r) continue;
+    for (int32_t dy = -r; dy <= r; ++dy) {
+      const int32_t half = static_cast<int32_t>(isqrt64(uint64_t(int64_t(r) * r - int64_t(dy) * dy)));
+      for (int32_t dx = -half; dx <= half; ++dx) {
+        uint32_t i = 0;
+        if (!win.index(int32_t(q.x) + dx, int32_t(q.y) + dy, i)) continue;
+        win.set(win.words, i);
+        any_target = true;
+      }
     }
   }
   for (uint32_t e = 0; e < res_.edge_count; ++e) {
     const graph_edge& ed = pools_.edges[e];
-    if (!longer(ed.a)) continue;
+    if (!above(ed.a)) continue;
     // Its pixels lie within its length of a's centre: skip an edge that cannot reach the window.
     const int64_t ax = pools_.vertices[ed.a].x_q4 - int64_t(c.x) * graph_q4_one;
     const int64_t ay = pools_.vertices[ed.a].y_q4 - int64_t(c.y) * graph_q4_one;
@@ -301,6 +501,7 @@ void builder<T>::drop_removed() {
     if (work()[v].link == none_id) continue;
     work()[v].link = nv;
     pools_.vertices[nv] = pools_.vertices[v];
+    work()[nv].verdict = work()[v].verdict;  // prune_leaves's settled places follow their tips
     ++nv;
   }
   uint32_t ne = 0;

@@ -516,11 +516,12 @@ class builder : private scan_variant_slot<scan_has_variants> {
   }
   uint32_t walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove);
   bool judge_dead_end(uint32_t tip);
+  bool place_tip(uint32_t tip);
   void prune_leaves();
   uint32_t component_root(uint32_t v);
   void drop_fragments();
-  bool reaches_longer_component(uint32_t p);
-  bool mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius);
+  bool reaches_longer_component(uint32_t p, uint32_t root);
+  bool mark_fragment_targets(const fragment_window& win, const graph_pixel& c, int32_t radius, uint32_t root);
   void drop_removed();
   void append_chain(const graph_edge& e, uint32_t from);
   bool merge_at(uint32_t v);

@@ -251,7 +251,8 @@ struct graph_result {
                                      // is the chain from a degree-1 vertex to its junction)
   uint32_t dropped_fragments = 0;    // step 10, leaf_rule::robot: graph components shorter than 2D
                                      // (a lone vertex, a short piece) dropped because the robot
-                                     // drives from them straight to a longer component
+                                     // drives from them to a longer component (or to a fragment
+                                     // with a bigger disk), or cannot stand on them untouched
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
   uint32_t vertices_used = 0;        // peak use of pools.vertices, pools.edges and pools.pixels:
   uint32_t edges_used = 0;           // the counts above are what is left after step 10's
