@@ -452,8 +452,8 @@ bool builder<T>::mark_fragment_targets(const fragment_window& win, const graph_p
     const uint32_t r = static_cast<uint32_t>(w[v].component.parent);
     if (w[r].component.length_q4 >= two_d_q4) return true;
     if (r == root) return false;
-    return w[r].peak.clearance2 > w[root].peak.clearance2 ||
-           (w[r].peak.clearance2 == w[root].peak.clearance2 && r < root);
+    const uint32_t peak = w[r].peak.clearance2, own = w[root].peak.clearance2;
+    return peak > own || (peak == own && r < root);
   };
   bool any_target = false;
   for (uint32_t v = 0; v < res_.vertex_count; ++v) {
