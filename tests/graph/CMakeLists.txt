@@ -4,7 +4,8 @@ add_executable(graph_tests
   test_graph_pools.cpp
   test_graph_maps.cpp
   test_graph_leaves.cpp
-  test_graph_passages.cpp)
+  test_graph_passages.cpp
+  test_graph_drawn.cpp)
 target_include_directories(graph_tests PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
 target_compile_definitions(graph_tests PRIVATE TOPOGRID_TEST_DATA_DIR="${CMAKE_CURRENT_SOURCE_DIR}/../data")
 target_link_libraries(graph_tests PRIVATE topogrid_graph topogrid_core topogrid_core_internal topogrid_host PkgConfig::CPPUTEST)
@@ -26,3 +27,8 @@ target_compile_definitions(graph_feature_tests PRIVATE ${no_features} TOPOGRID_V
 target_compile_options(graph_feature_tests PRIVATE $<TARGET_PROPERTY:topogrid_rules,INTERFACE_COMPILE_OPTIONS>)
 target_link_libraries(graph_feature_tests PRIVATE topogrid_core topogrid_core_internal PkgConfig::CPPUTEST)
 add_test(NAME graph_feature_tests COMMAND graph_feature_tests -v)
+
+# The rotation tests' building as a PGM, for docs/pictures.md (not a test).
+add_executable(drawn_building_pgm drawn_building_pgm.cpp)
+target_include_directories(drawn_building_pgm PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support)
+target_link_libraries(drawn_building_pgm PRIVATE topogrid_core topogrid_core_internal)

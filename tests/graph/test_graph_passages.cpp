@@ -148,7 +148,10 @@ TEST(graph_passages, a_hall_is_one_passage_through_a_door_across_it_from_2d_px) 
           CHECK_TEXT(passes == (edge_pixels_in(r, wx, 10, wx + t - 1, 10 + hw - 1) > 0), text.c_str());
           if (passes) {
             LONGS_EQUAL_TEXT(1, r.result.components, text.c_str());
-            LONGS_EQUAL_TEXT(0, leaves_in(r, 10 + 3 * d, 0, g.width - 11 - 3 * d, g.height), text.c_str());
+            // A closed end's dead end sits on the axis about hw/2 from the end wall (docs/graph.md,
+            // dead ends on the axis), within max(3, D): none closer to the door.
+            const int32_t end_zone = hw / 2 + (d > 3 ? d : 3) + 1;
+            LONGS_EQUAL_TEXT(0, leaves_in(r, 10 + end_zone, 0, g.width - 11 - end_zone, g.height), text.c_str());
           }
           joined += r.result.joined_passages;
         }

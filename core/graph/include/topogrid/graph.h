@@ -259,7 +259,8 @@ struct graph_result {
                                      // is the chain from a degree-1 vertex to its junction)
   uint32_t dropped_fragments = 0;    // step 10, leaf_rule::robot: graph components shorter than 2D
                                      // (a lone vertex, a short piece) dropped because the robot
-                                     // drives from them straight to a longer component
+                                     // drives from them to a longer component (or to a fragment
+                                     // with a bigger disk), or cannot stand on them untouched
   uint32_t merged_vertices = 0;      // step 10: degree-2 vertices removed by merging
   uint32_t joined_passages = 0;      // leaf_rule::robot, before step 6: cuts of step 5's M' test
                                      // joined again (docs/graph.md, "Passages the midpoint test cut")
