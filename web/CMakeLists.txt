@@ -27,11 +27,14 @@ if(graph_links)
 endif()
 
 set(host_src ${PROJECT_SOURCE_DIR}/port/host/src)
+# Not linked: file_bytes.cpp (src/page_file.cpp reads the page's bytes instead) and
+# machine_memory.cpp (src/topogrid_web.cpp has the heap's own), whose system calls would bring
+# emscripten's file system into the loader.
 add_executable(topogrid_web
   src/topogrid_web.cpp
+  src/page_file.cpp
   ${host_src}/numbers.cpp
   ${host_src}/big_buffer.cpp
-  ${host_src}/file_bytes.cpp
   ${host_src}/pgm.cpp
   ${host_src}/occupancy.cpp
   ${host_src}/pipeline.cpp
@@ -42,6 +45,9 @@ add_executable(topogrid_web
   ${host_src}/workspace_ahead.cpp
   ${host_src}/graph_json.cpp
   ${host_src}/graph_formats.cpp
+  ${host_src}/route_graph.cpp
+  ${host_src}/route_geojson.cpp
+  ${host_src}/route_output.cpp
   ${host_src}/run_notes.cpp)
 target_include_directories(topogrid_web PRIVATE ${PROJECT_SOURCE_DIR}/port/host/include)
 target_link_libraries(topogrid_web PRIVATE topogrid_graph topogrid_core topogrid_core_internal)
@@ -57,7 +63,7 @@ string(REPLACE ";" "," web_exports "${web_exports}")
 target_link_options(topogrid_web PRIVATE -fwasm-exceptions
   -sMODULARIZE=1 -sEXPORT_NAME=createTopogrid -sENVIRONMENT=web,worker,node
   -sALLOW_MEMORY_GROWTH=1 -sINITIAL_MEMORY=64MB -sMAXIMUM_MEMORY=4GB -sTOTAL_STACK=1MB
-  -sEXPORTED_FUNCTIONS=${web_exports} -sEXPORTED_RUNTIME_METHODS=FS,UTF8ToString,stringToUTF8,lengthBytesUTF8)
+  -sEXPORTED_FUNCTIONS=${web_exports} -sEXPORTED_RUNTIME_METHODS=UTF8ToString,stringToUTF8,lengthBytesUTF8)
 set_target_properties(topogrid_web PROPERTIES OUTPUT_NAME topogrid SUFFIX .js
   RUNTIME_OUTPUT_DIRECTORY ${CMAKE_BINARY_DIR}/site)
 

@@ -16,6 +16,12 @@ const str = (s) => {
   m.stringToUTF8(s, p, n);
   return p;
 };
+// A file's bytes in the module's memory, as the page's worker hands a PGM over.
+const bytesOf = (file) => {
+  const b = fs.readFileSync(file), p = m._malloc(b.length);
+  m.HEAPU8.set(b, p);
+  return [p, b.length];
+};
 const timed = (f) => {
   const c = process.cpuUsage(), t = performance.now();
   const rc = f();
@@ -23,17 +29,17 @@ const timed = (f) => {
   return {rc, wall: performance.now() - t, cpu: (d.user + d.system) / 1000};
 };
 if (warmPath) {
-  m.FS.writeFile("warm-up.pgm", fs.readFileSync(warmPath));
+  const [p, n] = bytesOf(warmPath);
   const w = timed(() => {
-    m._tgw_load_pgm(str("warm-up.pgm"), 0, 0, 0.65, 0.196);
+    m._tgw_load_pgm(str("warm-up.pgm"), p, n, 0, 0, 0.65, 0.196);
     for (let i = 0; i < 2; ++i) m._tgw_run(str("warm-up"), 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0);
     return 0;
   });
   console.log(`node warm-up ${path.basename(warmPath)} x 2: wall ${w.wall.toFixed(0)} ms cpu ${w.cpu.toFixed(0)} ms`);
 }
 const name = path.basename(mapPath);
-m.FS.writeFile(name, fs.readFileSync(mapPath));
-const open = timed(() => m._tgw_load_pgm(str(name), 0, 0, 0.65, 0.196));
+const [p, n] = bytesOf(mapPath);
+const open = timed(() => m._tgw_load_pgm(str(name), p, n, 0, 0, 0.65, 0.196));
 console.log(`node ${name} open: wall ${open.wall.toFixed(0)} ms cpu ${open.cpu.toFixed(0)} ms`);
 for (let i = 0; i < 4; ++i) {
   const r = timed(() => m._tgw_run(str(name), Number(radius), NaN, NaN, 0, -1, -1, 0, -1, -1, 0));

@@ -36,6 +36,7 @@ add_library(topogrid_cli STATIC
   src/workspace_ahead.cpp
   src/graph_pools.cpp
   src/memory_budget.cpp
+  src/machine_memory.cpp
   src/graph_json.cpp
   src/run_notes.cpp
   src/graph_formats.cpp

@@ -8,6 +8,9 @@
 //   - D changed while a run is going: the page ends with the new D's JSON, not the stale run's;
 //   - a click on a second origin, with a short range: the JSON equals the command line's with
 //     that --origin, and the reached zone differs from the first origin's;
+//   - the Nav2 route GeoJSON (#download-geojson, with and without #geojson-cost): the downloaded
+//     file equals what `topogrid MAP -r D --geojson FILE` writes, byte for byte; a graph without
+//     edges gives the command line's error line, and a plain image offers no GeoJSON;
 //   - the legend's swatches and the map's layers hold the command line's picture colours;
 //   - broken inputs (a malformed YAML, a YAML without its origin, an image that does not
 //     decode): the page's error line is the command line's stderr line.
@@ -146,12 +149,37 @@ async function waitForRun(runsBefore) {
                                errorText: document.getElementById("error").textContent}));
 }
 
+// The route GeoJSON as the page downloads it (#download-geojson), or the error line it shows.
+async function pageGeojson(cost) {
+  await page.setChecked("#geojson-cost", cost);
+  const errorsBefore = await page.evaluate(() => window.topogrid.lastError);
+  const download = page.waitForEvent("download", {timeout: 60000});
+  await page.click("#download-geojson");
+  const outcome = await Promise.race([
+    download.then(async (d) => ({name: d.suggestedFilename(), text: fs.readFileSync(await d.path(), "utf8")})),
+    page.waitForFunction((e) => window.topogrid.lastError && window.topogrid.lastError !== e, errorsBefore,
+                         {timeout: 60000}).then(() => null)]);
+  if (outcome) return outcome;
+  download.catch(() => {});
+  return {error: await page.evaluate(() => window.topogrid.lastError)};
+}
+
+// What `topogrid ... --geojson FILE` writes in `dir` (with the rest of argv), or its last stderr line.
+function cliGeojson(dir, argv) {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "topogrid-geojson-"));
+  const out = path.join(tmp, "route.geojson");
+  const r = runCli(dir, [...argv, "--geojson", out]);
+  const text = fs.existsSync(out) ? fs.readFileSync(out, "utf8") : null;
+  fs.rmSync(tmp, {recursive: true, force: true});
+  return {text, status: r.status, error: r.stderr.trim().split("\n").pop().replace(/^topogrid: /, "")};
+}
+
 const maps = path.resolve(args.maps);
 async function runChecks() {
   const cases = [
-    {map: "aws_small_house", radius: "0.2", extra: {}, cli: []},
+    {map: "aws_small_house", radius: "0.2", extra: {}, cli: [], geojson: [false, true]},
     {map: "nav2_depot", radius: "0.25", extra: {}, cli: []},
-    {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"]},
+    {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"], geojson: [true]},
   ];
   for (const c of cases) {
     const r = await openAndRun([path.join(maps, c.map + ".yaml"), path.join(maps, c.map + ".pgm")],
@@ -161,6 +189,31 @@ async function runChecks() {
     check(r.state === "done" && same, `${c.map}.yaml -r ${c.radius} ${c.cli.join(" ")}: the page's JSON is the command line's`,
           r.error || (r.json ? firstDifference(r.json, ref.stdout) : "no JSON"));
     if (c.map === "aws_small_house") console.log(`     opening to the first drawn graph: ${r.timings.firstDraw.toFixed(0)} ms`);
+    for (const cost of c.geojson || []) {
+      const argv = [c.map + ".yaml", "-r", c.radius, ...c.cli, ...(cost ? ["--geojson-cost"] : [])];
+      const got = await pageGeojson(cost), want = cliGeojson(maps, argv);
+      check(want.status === 0 && got.text === want.text && got.name === c.map + ".geojson",
+            `${argv.join(" ")} --geojson: the page's download ${got.name} is the command line's file ` +
+            `(${want.text ? want.text.length : 0} bytes)`,
+            got.text ? firstDifference(got.text, want.text || "") : got.error);
+    }
+  }
+
+  // No route to write: a robot that fits nowhere leaves no edges (the command line's error),
+  // and a plain image has no metres (the page offers no GeoJSON).
+  {
+    const argv = ["aws_small_house.yaml", "-r", "5"];
+    const r = await openAndRun([path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")],
+                               {"robot-radius": "5", leaves: "0"});
+    const got = r.state === "done" ? await pageGeojson(false) : {error: r.error};
+    const want = cliGeojson(maps, argv);
+    check(want.status === 1 && got.error === want.error, `${argv.join(" ")} --geojson: the page says "${got.error}"`,
+          `the command line says "${want.error}"`);
+    await openAndRun([path.join(maps, "nav2_depot.pgm")], {"robot-radius": "5"});
+    const disabled = await page.evaluate(() => document.getElementById("download-geojson").disabled);
+    const plain = cliGeojson(maps, ["nav2_depot.pgm", "-r", "5"]);
+    check(disabled && plain.status === 1 && /needs a map with a resolution/.test(plain.error),
+          "a plain image: no GeoJSON offered, as the command line refuses one", plain.error);
   }
 
   // A new setting while a run is going: the page ends with the new setting's graph, never the

@@ -26,6 +26,7 @@ const hooks = {
   timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph),
                       //     cycle (the last setting's run request -> its graph drawn)
   steps: null,        // the last run's per-step times, microseconds (origin, wavefront, vedm, ...)
+  lastGeojson: null,  // the last route GeoJSON downloaded (#download-geojson), the command line's bytes
   legend: [],         // legend swatches: {label, colour [r, g, b], x, y} in #legend's pixels
   view: null,         // {scale, tx, ty}: screen = map * scale + t
 };
@@ -64,6 +65,10 @@ function startWorker(warmUp) {
 
 function onWorkerMessage(msg) {
   if (msg.id !== requestId) return;  // a reply to a request since replaced
+  if (msg.type === "geojson") {
+    onGeojson(msg);
+    return;
+  }
   if (msg.type === "opened") {
     mapInfo = msg.map;
     hooks.timings.open = msg.map.openMs;
@@ -165,6 +170,7 @@ function runNow(fresh) {
   if (!workerHasMap) worker.postMessage({type: "open", id: requestId, files});
   worker.postMessage(Object.assign({type: "run", id: requestId}, s));
   workerBusy = true;
+  $("download-geojson").disabled = true;  // until this run's route can be asked for
   runStartedAt = performance.now();
   hooks.state = "running";
   setStatus("Running...");
@@ -203,6 +209,10 @@ function onResult(msg) {
   draw();
   showTimes(msg);
   for (const id of ["download-json", "download-nodelink", "download-graphml", "download-png"]) $(id).disabled = false;
+  // The route needs metres (docs/ros.md): a map with a resolution.
+  const world = mapInfo && mapInfo.resolution !== undefined;
+  $("download-geojson").disabled = !world;
+  $("download-geojson").title = world ? "" : "needs a map with a resolution (a map_server YAML)";
   const o = result.graph.origin_px;
   $("origin-text").textContent = `(${o[0]}, ${o[1]})` + (result.graph.origin_default ? " default" : "");
   if (firstDrawPending) {
@@ -645,6 +655,22 @@ function download(name, data, type) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+// The worker makes the route of its last run, which is the one shown (requests are answered in
+// order, and a newer run changes requestId, so a stale answer is dropped).
+function requestGeojson() {
+  if (!result || workerBusy) return;
+  worker.postMessage({type: "geojson", id: requestId, cost: $("geojson-cost").checked});
+}
+
+function onGeojson(msg) {
+  if (msg.error) {
+    showError(msg.error);
+    return;
+  }
+  hooks.lastGeojson = msg.geojson;
+  download(baseName() + ".geojson", msg.geojson, "application/geo+json");
+}
+
 function baseName() {
   return mapInfo ? mapInfo.name.replace(/\.[^.]*$/, "") : "map";
 }
@@ -691,6 +717,7 @@ function setup() {
   $("download-nodelink").onclick = () => download(baseName() + ".nodelink.json", result.nodelink, "application/json");
   $("download-graphml").onclick = () => download(baseName() + ".graphml", result.graphml, "application/xml");
   $("download-png").onclick = async () => download(baseName() + ".png", await viewPng(), "image/png");
+  $("download-geojson").onclick = requestGeojson;
   setupViewport();
   startWorker(true);  // the module compiles and warms up while the visitor picks a map
   draw();

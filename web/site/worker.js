@@ -17,9 +17,8 @@ const warmedUp = modulePromise.then(async (m) => {
   try {
     const response = await fetch("examples/aws_small_house.pgm");
     if (!response.ok) return;
-    m.FS.writeFile("/warm-up.pgm", new Uint8Array(await response.arrayBuffer()));
-    withString(m, "/warm-up.pgm", (s) => m._tgw_load_pgm(s, 0, 0, 0.65, 0.196));
-    m.FS.unlink("/warm-up.pgm");
+    const bytes = new Uint8Array(await response.arrayBuffer());
+    withBytes(m, bytes, (p, n) => withString(m, "warm-up.pgm", (s) => m._tgw_load_pgm(s, p, n, 0, 0, 0.65, 0.196)));
     for (let i = 0; i < 2; ++i) withString(m, "warm-up", (s) => m._tgw_run(s, 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0));
   } catch (e) {
     // nothing to do: the runs that follow load their own map
@@ -48,6 +47,8 @@ async function handle(request) {
       self.postMessage({type: "opened", id: request.id, map});
     } else if (request.type === "run" && request.id !== failedOpen) {
       run(m, request);
+    } else if (request.type === "geojson") {
+      geojson(m, request);
     }
   } catch (e) {
     self.postMessage({type: "error", id: request.id, error: e && e.message ? e.message : String(e)});
@@ -64,6 +65,17 @@ function withString(m, s, f) {
   m.stringToUTF8(s, p, n);
   try {
     return f(p);
+  } finally {
+    m._free(p);
+  }
+}
+
+// `bytes` in the module's memory for the call f(pointer, length).
+function withBytes(m, bytes, f) {
+  const p = m._malloc(Math.max(bytes.length, 1));
+  m.HEAPU8.set(bytes, p);
+  try {
+    return f(p, bytes.length);
   } finally {
     m._free(p);
   }
@@ -104,11 +116,8 @@ async function loadImage(m, path, file, how, prefix) {
                                                       how.mode, how.negate, how.occupied, how.free));
     m._free(p);
   } else {
-    const dir = path.slice(0, path.lastIndexOf("/"));
-    if (dir && dir !== "." && !m.FS.analyzePath(dir).exists) m.FS.mkdirTree(dir);
-    m.FS.writeFile(path, bytes);
-    rc = withString(m, path, (s) => m._tgw_load_pgm(s, how.mode, how.negate, how.occupied, how.free));
-    m.FS.unlink(path);
+    rc = withBytes(m, bytes, (p, n) => withString(m, path, (s) => m._tgw_load_pgm(s, p, n, how.mode, how.negate,
+                                                                                  how.occupied, how.free)));
   }
   if (rc !== 0) throw new MapError(prefix + text(m, 0));
 }
@@ -284,4 +293,12 @@ function run(m, r) {
                   notes: text(m, 4), times: JSON.parse(text(m, 5)), runMs, width: map.width, height: map.height,
                   rgba: rgba.buffer};
   self.postMessage(result, [rgba.buffer]);
+}
+
+// The last run's Nav2 route graph, as `--geojson` writes it (made on demand: docs/web.md).
+function geojson(m, r) {
+  if (!map) throw new MapError("no map opened");
+  const rc = withString(m, map.name, (s) => m._tgw_geojson(s, r.cost ? 1 : 0));
+  if (rc !== 0) self.postMessage({type: "geojson", id: r.id, error: text(m, 0)});
+  else self.postMessage({type: "geojson", id: r.id, geojson: text(m, 6)});
 }

@@ -1,10 +1,12 @@
 // The web page's binding (docs/web.md): the command line's run, by value, for the page's Web
-// Worker (web/src/worker.js). The map's image arrives as a file in emscripten's memory file
-// system (a PGM, decoded by the host's own decoder) or as samples the page decoded (a PNG,
-// web/site/png.js); the options arrive as the command line's (cli_options, by value); the run is the host's run_pipeline; the outputs are the host's writers. What the
-// binding adds is the YAML's fields, checked by the worker (js-yaml), and one layer per pixel
-// for drawing.
+// Worker (web/site/worker.js). The map's image arrives as bytes in the module's memory (a PGM,
+// decoded by the host's own decoder through page_file.h) or as samples the page decoded (a PNG,
+// web/site/png.js); the options arrive as the command line's (cli_options, by value); the run
+// is the host's run_pipeline; the outputs are the host's writers, the Nav2 route's GeoJSON
+// among them. What the binding adds is the YAML's fields, checked by the worker (js-yaml), and
+// one layer per pixel for drawing.
 #include <emscripten/emscripten.h>
+#include <emscripten/heap.h>
 #include <stdint.h>
 
 #include <chrono>
@@ -15,6 +17,7 @@
 #include <vector>
 
 #include "../../port/host/src/image_decode.h"
+#include "page_file.h"
 #include "topogrid_host/graph_formats.h"
 #include "topogrid_host/map.h"
 #include "topogrid_host/outputs.h"
@@ -36,6 +39,12 @@ std::string decode_png(input_file& file, image_sink&) {
 }
 std::string decode_image(input_file& file, image_sink& sink) {
   return decode_pgm(file, sink);
+}
+
+// --max-memory's default as port/host/src/machine_memory.cpp takes it where emscripten's sysconf
+// answers (the RAM is the heap's maximum; there is no cgroup file), without reading the system.
+uint64_t default_max_memory_bytes() {
+  return uint64_t(emscripten_get_heap_max()) / 2;
 }
 
 }  // namespace topogrid_host
@@ -63,18 +72,27 @@ class cells_sink : public image_sink {
   std::unique_ptr<occupancy_table> table_;
 };
 
+enum text_kind {
+  text_error,
+  text_json,
+  text_nodelink,
+  text_graphml,
+  text_notes,
+  text_times,
+  text_geojson,
+  text_count
+};
+
 struct web_state {
   occupancy_map map;
   pipeline_output run;
   bool have_run = false;
-  std::string texts[6];  // error, json, node-link, graphml, notes, times
+  std::string texts[text_count];
   std::vector<uint8_t> layer;
 };
 web_state g;
 // image_sink keeps a reference to its header check: one that outlives every sink.
 const header_check no_check;
-
-enum text_kind { text_error, text_json, text_nodelink, text_graphml, text_notes, text_times };
 
 int fail(std::string message) {
   g.texts[text_error] = std::move(message);
@@ -119,9 +137,11 @@ std::string times_json(const step_times_us& t, int64_t writing_us) {
 
 extern "C" {
 
-// The map's image as a PGM file in the memory file system (the host's decoder and messages).
-EMSCRIPTEN_KEEPALIVE int tgw_load_pgm(const char* path, int mode, int negate, double occupied, double free_thresh) {
+// The map's image as the bytes of a PGM file named `path` (the host's decoder and messages).
+EMSCRIPTEN_KEEPALIVE int tgw_load_pgm(const char* path, const uint8_t* bytes, int size, int mode, int negate,
+                                      double occupied, double free_thresh) {
   reset_map(path, mode, negate, occupied, free_thresh);
+  const topogrid_web::page_file_scope page_file(path, bytes, static_cast<size_t>(size));
   input_file file;
   std::string err = file.open(path);
   if (!err.empty()) return fail(err);
@@ -211,13 +231,30 @@ EMSCRIPTEN_KEEPALIVE int tgw_run(const char* map_name, double robot_radius, doub
   return 0;
 }
 
+// The last run's Nav2 route graph as `--geojson` writes it (`--geojson-cost` when cost is not
+// 0), into tgw_text(6): made on demand, since the route costs about as much as the graph. 0, or
+// 1 with the command line's error in tgw_text(0) (`map_name` as tgw_run's).
+EMSCRIPTEN_KEEPALIVE int tgw_geojson(const char* map_name, int cost) {
+  g.texts[text_geojson].clear();
+  if (!g.have_run) return fail(std::string(map_name) + ": no run to make a route of");
+  std::string problem = geojson_map_problem(g.map);
+  route_graph route;
+  if (problem.empty()) {
+    route = run_route(g.run);
+    problem = geojson_route_problem(route);
+  }
+  if (!problem.empty()) return fail(std::string(map_name) + ": " + problem);
+  g.texts[text_geojson] = run_route_geojson(g.map, route, cost != 0);
+  return 0;
+}
+
 // 0 the error line, 1 the graph JSON, 2 node-link JSON, 3 GraphML, 4 the notes (stderr lines),
-// 5 the per-step times (JSON, microseconds).
+// 5 the per-step times (JSON, microseconds), 6 the route GeoJSON (tgw_geojson).
 EMSCRIPTEN_KEEPALIVE const char* tgw_text(int which) {
-  return which >= 0 && which < 6 ? g.texts[which].c_str() : "";
+  return which >= 0 && which < text_count ? g.texts[which].c_str() : "";
 }
 EMSCRIPTEN_KEEPALIVE int tgw_text_length(int which) {
-  return which >= 0 && which < 6 ? static_cast<int>(g.texts[which].size()) : 0;
+  return which >= 0 && which < text_count ? static_cast<int>(g.texts[which].size()) : 0;
 }
 
 // The loaded map: its size and cells (-1, 0..100), for drawing.

@@ -150,10 +150,8 @@ int run(int argc, char** argv) {
   add("--graphml", o.graphml_path, [&] { return graph_graphml(map, r); });
   add("--geojson", o.geojson_path, [&]() -> std::string {
     const route_graph& g = *route_of_run();
-    // The Route Server refuses a file without nodes or without edges (docs/ros.md).
-    if (g.segments.empty())
-      throw std::runtime_error("--geojson: the graph has no edges, and the Nav2 Route Server refuses a route "
-                               "graph without edges (nothing written)");
+    const std::string problem = geojson_route_problem(g);
+    if (!problem.empty()) throw std::runtime_error(problem);
     return run_route_geojson(map, g, o.geojson_cost);
   });
   add("--json", o.json_path, [&] {
@@ -192,10 +190,8 @@ int run(int argc, char** argv) {
   const int64_t reading_us = micros_since(t_read);
   if (!read.ok()) return fail(read.error, exit_failure);
   map = std::move(read.value);
-  if (!o.geojson_path.empty() && !map.has_world())
-    return fail(o.map_path + ": --geojson needs a map with a resolution (a map_server YAML): a plain image has "
-                "no metres (see docs/ros.md)",
-                exit_failure);
+  if (!o.geojson_path.empty() && !geojson_map_problem(map).empty())
+    return fail(o.map_path + ": " + geojson_map_problem(map), exit_failure);
   for (planned_output& out : outputs)
     for (const source_file& in : map.sources)
       if (out.file.same_as(in))

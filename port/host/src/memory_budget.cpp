@@ -1,8 +1,6 @@
-// The memory a run holds and the --max-memory default (pipeline.h).
+// The memory a run holds and the --max-memory budget (pipeline.h); the default budget, read
+// from the machine, is machine_memory.cpp's.
 #include <stdint.h>
-#include <stdio.h>
-
-#include <unistd.h>
 
 #include "topogrid_host/pipeline.h"
 
@@ -39,19 +37,6 @@ uint64_t output_memory_bytes(int32_t width, int32_t height, const cli_options& o
 
 uint64_t run_memory_bytes(int32_t width, int32_t height, const cli_options& o) {
   return pipeline_memory_bytes(width, height, o) + output_memory_bytes(width, height, o);
-}
-
-uint64_t default_max_memory_bytes() {
-  const long pages = sysconf(_SC_PHYS_PAGES), page = sysconf(_SC_PAGESIZE);
-  uint64_t ram =
-      pages > 0 && page > 0 ? uint64_t(pages) * uint64_t(page) : uint64_t(8) << 30;  // no answer: 8 GiB
-  // In a container the cgroup's limit (v2) is the machine's RAM as far as this process goes.
-  if (FILE* f = fopen("/sys/fs/cgroup/memory.max", "r")) {
-    unsigned long long limit = 0;
-    if (fscanf(f, "%llu", &limit) == 1 && limit > 0 && limit < ram) ram = limit;
-    fclose(f);
-  }
-  return ram / 2;
 }
 
 uint64_t max_memory_bytes(const run_settings& o) {

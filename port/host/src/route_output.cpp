@@ -20,4 +20,17 @@ std::string run_route_geojson(const occupancy_map& map, const route_graph& route
   return route_geojson(route, o);
 }
 
+std::string geojson_map_problem(const occupancy_map& map) {
+  if (map.has_world()) return "";
+  return "--geojson needs a map with a resolution (a map_server YAML): a plain image has no metres "
+         "(see docs/ros.md)";
+}
+
+std::string geojson_route_problem(const route_graph& route) {
+  // The Route Server refuses a file without nodes or without edges (docs/ros.md).
+  if (!route.segments.empty()) return "";
+  return "--geojson: the graph has no edges, and the Nav2 Route Server refuses a route graph without edges "
+         "(nothing written)";
+}
+
 }  // namespace topogrid_host

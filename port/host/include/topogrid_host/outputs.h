@@ -49,6 +49,11 @@ std::string svg_picture(const occupancy_map& map, const pipeline_output& run, co
 // with a resolution: the frame is the map's, the generator the command line's.
 route_graph run_route(const pipeline_output& run);
 std::string run_route_geojson(const occupancy_map& map, const route_graph& route, bool cost);
+// Why there is no GeoJSON to write, in the command line's words after "MAP: " ("" when there is
+// one): a map without a resolution has no metres (known before the run); a route without
+// segments is refused by the Route Server (known after it). The web page says the same.
+std::string geojson_map_problem(const occupancy_map& map);
+std::string geojson_route_problem(const route_graph& route);
 
 // The colour of a vertex of a given degree (the dots and the legend).
 struct rgb8 {
