@@ -58,6 +58,8 @@ target_compile_definitions(topogrid_web PRIVATE TOPOGRID_VERSION="${PROJECT_VERS
 # <math.h> declares and emscripten's does not.
 target_compile_options(topogrid_web PRIVATE -Os -Wall -Wextra -Wshadow -Werror -fwasm-exceptions
   -include ${CMAKE_CURRENT_SOURCE_DIR}/src/to_chars_double.h)
+# The binding's per-pixel layer runs on every cell of the map: built for speed.
+set_source_files_properties(src/topogrid_web.cpp PROPERTIES COMPILE_OPTIONS -O2)
 set(web_exports _malloc _free)
 string(REPLACE ";" "," web_exports "${web_exports}")
 target_link_options(topogrid_web PRIVATE -fwasm-exceptions

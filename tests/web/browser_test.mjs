@@ -16,7 +16,7 @@
 //     decode): the page's error line is the command line's stderr line.
 //
 //   node tests/web/browser_test.mjs --site DIR --cli TOPOGRID --maps DIR --npm DIR [--chromium PATH]
-//        [--bench MAP.pgm ...]   (instead of the checks: times of those maps, docs/benchmarks.md)
+//        [--bench MAP.pgm ... [--rounds N]]   (instead of the checks: times of those maps, docs/benchmarks.md)
 import {execFileSync, spawnSync} from "node:child_process";
 import fs from "node:fs";
 import http from "node:http";
@@ -214,6 +214,10 @@ async function runChecks() {
     const plain = cliGeojson(maps, ["nav2_depot.pgm", "-r", "5"]);
     check(disabled && plain.status === 1 && /needs a map with a resolution/.test(plain.error),
           "a plain image: no GeoJSON offered, as the command line refuses one", plain.error);
+    // Back to a YAML map: a change of kind resets D (app.js, adaptRadius), which would race
+    // with the setting of the next check.
+    await openAndRun([path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")],
+                     {"robot-radius": "0.2"});
   }
 
   // A new setting while a run is going: the page ends with the new setting's graph, never the
@@ -332,8 +336,84 @@ async function runChecks() {
 }
 
 // Timings (docs/benchmarks.md), printed, never asserted: opening aws_small_house to its first
-// drawn graph, three times; then each --bench map opened once in a fresh page (3 s after it
-// loads) and run three more times.
+// drawn graph, three times; then, for each --bench map and each of --rounds rounds (3), in
+// fresh pages:
+//   - "at once": the map opened as soon as the page is ready (its worker's warm-up still going);
+//   - "warm": three more runs of that page (D rewritten, the same value);
+//   - "new worker": a run cancelled by a newer setting, whose fresh worker opens the map again;
+//   - "after 3 s": a page given the few seconds a visitor takes to pick a file.
+// Each with the worker's run (tgw_run: the steps and the three writers), the time from the
+// files or the setting to the drawn graph, and the CPU time over that time (/proc; waiting for
+// a core does not inflate it) of the worker's thread (opening the map, the run, the picture's
+// pixels, sending the outputs) and of the whole renderer (the page's drawing and V8's compiler
+// threads too).
+function rendererTicks() {
+  const root = process.pid;  // the browser is this script's child
+  const parent = new Map();
+  const renderers = [];
+  const read = (file) => {
+    const stat = fs.readFileSync(file, "utf8");
+    return stat.slice(stat.lastIndexOf(")") + 2).split(" ");
+  };
+  for (const name of fs.readdirSync("/proc")) {
+    if (!/^\d+$/.test(name)) continue;
+    try {
+      const f = read(`/proc/${name}/stat`);
+      parent.set(Number(name), {ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12])});
+      if (fs.readFileSync(`/proc/${name}/cmdline`, "utf8").includes("--type=renderer")) renderers.push(Number(name));
+    } catch (e) {
+      // a process that ended meanwhile
+    }
+  }
+  const under = (pid) => {
+    for (let p = pid; p > 1 && parent.has(p); p = parent.get(p).ppid) if (p === root) return true;
+    return false;
+  };
+  const ticks = {total: 0, workers: new Map()};
+  for (const pid of renderers.filter(under)) {
+    ticks.total += parent.get(pid).ticks;
+    for (const tid of fs.readdirSync(`/proc/${pid}/task`)) {
+      try {
+        if (!fs.readFileSync(`/proc/${pid}/task/${tid}/comm`, "utf8").startsWith("DedicatedWorker")) continue;
+        const f = read(`/proc/${pid}/task/${tid}/stat`);
+        ticks.workers.set(tid, Number(f[11]) + Number(f[12]));
+      } catch (e) {
+        // a thread that ended meanwhile
+      }
+    }
+  }
+  return ticks;
+}
+
+// CPU ms since `start` (rendererTicks()): the renderers' (a process that ended is not counted),
+// and the workers' threads alive now (a worker that ended, a cancelled one, is not counted).
+function cpuSince(start) {
+  const now = rendererTicks();
+  let worker = 0;
+  for (const [tid, t] of now.workers) worker += t - (start.workers.get(tid) || 0);
+  return {cpu: (now.total - start.total) * 10, workerCpu: worker * 10};  // 100 ticks a second
+}
+
+async function freshPage() {
+  if (page) await page.close();
+  page = await browser.newPage({viewport: {width: 1280, height: 900}});
+  page.on("pageerror", (e) => consoleErrors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.topogrid && window.topogrid.state === "idle");
+}
+
+// One run started by `start` (files given, `opening`, or a setting changed; after `prepare`,
+// untimed): {run, draw, cpu} in ms, draw from the page's files or setting to its drawn graph.
+async function timedRun(start, prepare, opening) {
+  const before = await page.evaluate(() => window.topogrid.runs);
+  if (prepare) await prepare();
+  const ticks = rendererTicks();
+  await start();
+  const r = await waitForRun(before);
+  if (r.state !== "done") throw new Error("bench run failed: " + r.error);
+  return Object.assign({run: r.timings.run, draw: opening ? r.timings.firstDraw : r.timings.cycle}, cpuSince(ticks));
+}
+
 async function runBench() {
   const draws = [];
   for (let i = 0; i < 3; ++i) {
@@ -342,32 +422,40 @@ async function runBench() {
     draws.push(r.timings.firstDraw);
   }
   console.log(`bench aws_small_house.yaml -r 0.2: open to first drawn graph ${draws.map((x) => x.toFixed(0)).join(", ")} ms`);
+  const rounds = Number(args.rounds || 3);
+  const median = (v) => {
+    const s = v.slice().sort((x, y) => x - y);
+    return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+  };
+  const show = (x) => x.toFixed(0);
   for (const map of args.bench) {
-    // A fresh page, given the few seconds a visitor takes to pick a file (its worker warms up).
-    page = await browser.newPage({viewport: {width: 1280, height: 900}});
-    page.on("pageerror", (e) => consoleErrors.push(String(e)));
-    await page.goto(url);
-    await page.waitForFunction(() => window.topogrid && window.topogrid.state === "idle");
-    await page.waitForTimeout(3000);
-    await openAndRun([path.resolve(map)], {"robot-radius": "5"});
-    const first = await page.evaluate(() => window.topogrid.timings);
-    const runs = [], cycles = [];
-    for (const text of ["5.0", "5", "5.0"]) {
-      const before = await page.evaluate(() => window.topogrid.runs);
-      await page.fill("#robot-radius", text);
-      const r = await waitForRun(before);
-      runs.push(r.timings.run);
-      cycles.push(r.timings.cycle);
+    const name = path.basename(map);
+    const samples = {"at once": [], "warm": [], "new worker": [], "after 3 s": []};
+    const setRadius = (text) => () => page.fill("#robot-radius", text);
+    for (let round = 0; round < rounds; ++round) {
+      await freshPage();
+      await page.fill("#robot-radius", "5");
+      const open = () => page.setInputFiles("#map-files", [path.resolve(map)]);
+      samples["at once"].push(await timedRun(open, null, true));
+      for (const text of ["5.0", "5", "5.0"]) samples.warm.push(await timedRun(setRadius(text)));
+      samples["new worker"].push(await timedRun(setRadius("5.0"), async () => {
+        await page.fill("#robot-radius", "5");
+        await page.waitForFunction(() => window.topogrid.state === "running");
+        await page.waitForTimeout(300);  // the run has begun in the worker, and is cancelled
+      }));
+      await freshPage();
+      await page.fill("#robot-radius", "5");
+      await page.waitForTimeout(3000);
+      samples["after 3 s"].push(await timedRun(open, null, true));
     }
-    const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
-    console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, first run ${first.run.toFixed(0)} ms, ` +
-                `open to first drawn graph ${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
-                `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
-                `${median(cycles)} ms`);
+    for (const [kind, list] of Object.entries(samples)) {
+      const field = (key) => `${show(median(list.map((x) => x[key])))} (${list.map((x) => show(x[key])).join(", ")})`;
+      console.log(`bench ${name} ${kind} (ms, median and all): run in the worker ${field("run")}; to the drawn graph ` +
+                  `${field("draw")}; worker CPU ${field("workerCpu")}; renderer CPU ${field("cpu")}`);
+    }
     const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));
-    console.log(`bench ${path.basename(map)}: last run's steps (us) ${steps}`);
+    console.log(`bench ${name}: last run's steps (us) ${steps}`);
   }
-
 }
 
 if (args.bench.length) await runBench();

@@ -23,8 +23,9 @@ const hooks = {
   runs: 0,            // completed runs (results or errors)
   cancelled: 0,       // runs cancelled by a newer setting (their worker replaced)
   command: "",        // the equivalent command line
-  timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph),
-                      //     cycle (the last setting's run request -> its graph drawn)
+  timings: {},        // ms: open (decode), run (in the worker), picture (its pixels, in the worker),
+                      //     firstDraw (open -> first drawn graph), cycle (the last setting's run
+                      //     request -> its graph drawn)
   steps: null,        // the last run's per-step times, microseconds (origin, wavefront, vedm, ...)
   lastGeojson: null,  // the last route GeoJSON downloaded (#download-geojson), the command line's bytes
   legend: [],         // legend swatches: {label, colour [r, g, b], x, y} in #legend's pixels
@@ -50,10 +51,24 @@ function showError(line) {
 
 // ---- the worker ----
 
-// The first worker warms its module up while the visitor picks a map (worker.js).
+// The module, compiled once for every worker the page starts: V8 keeps one copy of its code
+// for all of them, so the optimised code that the first worker's warm-up (worker.js) and runs
+// made also serves a worker that replaces a cancelled run. A server that does not send
+// application/wasm only costs the streaming compile.
+const compiledModule = (async () => {
+  try {
+    return await WebAssembly.compileStreaming(fetch("topogrid.wasm"));
+  } catch (e) {
+    return WebAssembly.compile(await (await fetch("topogrid.wasm")).arrayBuffer());
+  }
+})();
+
+// The first worker warms the module up while the visitor picks a map (worker.js).
 function startWorker(warmUp) {
   if (worker) worker.terminate();
   worker = new Worker(warmUp ? "worker.js?warm-up" : "worker.js");
+  const w = worker;
+  compiledModule.then((module) => w.postMessage({type: "module", module}), () => w.postMessage({type: "module"}));
   workerBusy = false;
   workerHasMap = false;
   worker.onmessage = (e) => onWorkerMessage(e.data);
@@ -192,12 +207,14 @@ function onResult(msg) {
   hooks.lastResult = msg.json;
   hooks.notes = msg.notes;
   hooks.timings.run = msg.runMs;
+  hooks.timings.picture = msg.pictureMs;
   showError("");
   $("notes").textContent = msg.notes;
   const canvas = document.createElement("canvas");
   canvas.width = msg.width;
   canvas.height = msg.height;
   canvas.getContext("2d").putImageData(new ImageData(new Uint8ClampedArray(msg.rgba), msg.width, msg.height), 0, 0);
+  worker.postMessage({type: "spare", rgba: msg.rgba}, [msg.rgba]);  // drawn: the worker's for the next picture
   const fitNeeded = !mapCanvas || mapCanvas.width !== msg.width || mapCanvas.height !== msg.height;
   mapCanvas = canvas;
   buildHoverIndex();
@@ -241,6 +258,7 @@ function showTimes(msg) {
   if (hooks.timings.open !== undefined) add("opening the map", hooks.timings.open);
   for (const [label, us] of rows) if (us) add(label, us / 1000);
   add("whole run in the worker", msg.runMs);
+  add("the picture's pixels (worker)", msg.pictureMs);
 }
 
 // ---- drawing ----

@@ -4,7 +4,25 @@
 "use strict";
 importScripts("topogrid.js", "js-yaml.min.js", "png.js");
 
-const modulePromise = createTopogrid();
+// The page compiles the module once and sends it to each worker ({type: "module"}, the first
+// message; app.js), so a new worker instantiates the code the page already has. Without one
+// (the page could not compile it), the loader fetches and compiles its own.
+let receiveModule;
+const modulePromise = new Promise((resolve) => {
+  receiveModule = resolve;
+}).then((compiled) => {
+  if (!compiled) return createTopogrid();
+  return createTopogrid({
+    instantiateWasm(imports, receiveInstance) {
+      WebAssembly.instantiate(compiled, imports).then((instance) => receiveInstance(instance, compiled), (e) => {
+        setTimeout(() => {
+          throw e;  // the page's worker.onerror shows it
+        });
+      });
+      return {};
+    },
+  });
+});
 
 // V8 runs WebAssembly in baseline code until it has compiled the hot functions again,
 // optimised, and a long run started in baseline code stays there: two runs of the bundled
@@ -30,7 +48,9 @@ let failedOpen = -1;  // the request whose open failed: its run has nothing to r
 // One request at a time, in order: an open's PNG decoding awaits, and the run after it must wait.
 let queue = Promise.resolve();
 self.onmessage = (event) => {
-  queue = queue.then(() => handle(event.data));
+  if (event.data.type === "module") receiveModule(event.data.module);
+  else if (event.data.type === "spare") spare = event.data.rgba;
+  else queue = queue.then(() => handle(event.data));
 };
 
 async function handle(request) {
@@ -257,23 +277,43 @@ function mapGrey(v) {
 }
 const LAYER_COLOURS = [null, null, [235, 130, 30], [250, 165, 200], [225, 70, 150]];
 
-function picture(m, width, height) {
-  const n = width * height;
-  const cells = new Int8Array(m.HEAP8.buffer, m._tgw_cells(), n);
-  const layer = new Uint8Array(m.HEAPU8.buffer, m._tgw_layer(), n);
-  const rgba = new Uint8ClampedArray(n * 4);
-  const words = new Uint32Array(rgba.buffer);  // little-endian: 0xAABBGGRR
-  const grey = new Uint32Array(256), tinted = new Uint32Array(256);
+// The palette of tgw_picture (web/src/topogrid_web.cpp): the map's grey by cell value (as a
+// byte), the same tinted for the reached zone, then seeds, skeleton, kept skeleton; RGBA words,
+// little-endian (0xAABBGGRR).
+let palette = 0;
+function paletteIn(m) {
+  if (palette) return palette;
+  const words = new Uint32Array(512 + 3);
   for (let v = -128; v < 128; ++v) {
     const g = mapGrey(v);
-    grey[v & 255] = 0xff000000 | (g << 16) | (g << 8) | g;
-    tinted[v & 255] = 0xff000000 | (((g + 255) >> 1) << 16) | (((g + 205) >> 1) << 8) | ((g + 165) >> 1);
+    words[v & 255] = 0xff000000 | (g << 16) | (g << 8) | g;
+    words[256 + (v & 255)] = 0xff000000 | (((g + 255) >> 1) << 16) | (((g + 205) >> 1) << 8) | ((g + 165) >> 1);
   }
-  const special = LAYER_COLOURS.map((c) => (c ? 0xff000000 | (c[2] << 16) | (c[1] << 8) | c[0] : 0));
-  for (let i = 0; i < n; ++i) {
-    const code = layer[i];
-    const v = cells[i] & 255;
-    words[i] = code === 0 ? grey[v] : code === 1 ? tinted[v] : special[code];
+  LAYER_COLOURS.slice(2).forEach((c, i) => (words[512 + i] = 0xff000000 | (c[2] << 16) | (c[1] << 8) | c[0]));
+  palette = m._malloc(words.byteLength);
+  m.HEAPU32.set(words, palette >> 2);
+  return palette;
+}
+
+// The last run's picture, in a buffer of its own (which goes to the page without a copy), made
+// a band of rows at a time in a small buffer of the module's. The page gives the buffer back
+// once drawn ({type: "spare"}): the next picture of the same size reuses it rather than
+// touching a fresh 64 MB on a 4000 x 4000 map.
+let band = {p: 0, words: 0};
+let spare = null;
+function picture(m, width, height) {
+  const rows = Math.max(1, Math.min(height, Math.floor((1 << 20) / width)));
+  if (band.words < rows * width) {
+    if (band.p) m._free(band.p);
+    band = {p: m._malloc(rows * width * 4), words: rows * width};
+  }
+  const bytes = width * height * 4;
+  const rgba = spare && spare.byteLength === bytes ? new Uint8Array(spare) : new Uint8Array(bytes);
+  spare = null;
+  for (let y = 0; y < height; y += rows) {
+    const y1 = Math.min(height, y + rows);
+    if (m._tgw_picture_rows(paletteIn(m), y, y1, band.p) !== 0) throw new Error("no run to draw");
+    rgba.set(m.HEAPU8.subarray(band.p, band.p + (y1 - y) * width * 4), y * width * 4);
   }
   return rgba;
 }
@@ -288,10 +328,12 @@ function run(m, r) {
     self.postMessage({type: "error", id: r.id, error: text(m, 0)});
     return;
   }
+  const t1 = performance.now();
   const rgba = picture(m, map.width, map.height);
+  const pictureMs = performance.now() - t1;
   const result = {type: "result", id: r.id, json: text(m, 1), nodelink: text(m, 2), graphml: text(m, 3),
-                  notes: text(m, 4), times: JSON.parse(text(m, 5)), runMs, width: map.width, height: map.height,
-                  rgba: rgba.buffer};
+                  notes: text(m, 4), times: JSON.parse(text(m, 5)), runMs, pictureMs, width: map.width,
+                  height: map.height, rgba: rgba.buffer};
   self.postMessage(result, [rgba.buffer]);
 }
 

@@ -4,7 +4,7 @@
 // web/site/png.js); the options arrive as the command line's (cli_options, by value); the run
 // is the host's run_pipeline; the outputs are the host's writers, the Nav2 route's GeoJSON
 // among them. What the binding adds is the YAML's fields, checked by the worker (js-yaml), and
-// one layer per pixel for drawing.
+// the picture's pixels for drawing.
 #include <emscripten/emscripten.h>
 #include <emscripten/heap.h>
 #include <stdint.h>
@@ -53,7 +53,8 @@ namespace {
 
 using namespace topogrid_host;
 
-// Rows of samples -> occupancy values, as the host's map reader converts them.
+// Rows of samples -> occupancy values, as the host's map reader converts them (map_files.cpp's
+// occupancy_sink, which is tied to yaml-cpp there).
 class cells_sink : public image_sink {
  public:
   cells_sink(occupancy_map& m, const header_check& check) : image_sink(check), map_(m) {}
@@ -64,7 +65,13 @@ class cells_sink : public image_sink {
     map_.cells.assign(static_cast<size_t>(h.width) * static_cast<size_t>(h.height), 0);
   }
   void row(int32_t y, const uint16_t* samples) override {
-    table_->convert_row(samples, map_.width, &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
+    table_->convert_row(samples, map_.width,
+                        &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
+  }
+  void row8(int32_t y, const uint8_t* samples, size_t count) override {
+    if (!table_->convert_grey8(samples, map_.width,
+                               &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]))
+      image_sink::row8(y, samples, count);
   }
 
  private:
@@ -88,7 +95,6 @@ struct web_state {
   pipeline_output run;
   bool have_run = false;
   std::string texts[text_count];
-  std::vector<uint8_t> layer;
 };
 web_state g;
 // image_sink keeps a reference to its header check: one that outlives every sink.
@@ -109,28 +115,13 @@ void reset_map(const char* image_path, int mode, int negate, double occupied, do
   g.map.interpretation.free_thresh = free_thresh;
 }
 
-// One code a pixel for the page's picture, with the precedence of the command line's
-// (pictures.cpp): 0 map only, 1 reached, 2 seed, 3 skeleton, 4 kept skeleton.
-void make_layer() {
-  const topogrid::workspace<int16_t>& ws = g.run.ws;
-  g.layer.assign(static_cast<size_t>(g.map.width) * static_cast<size_t>(g.map.height), 0);
-  for (int32_t y = ws.box().y0; y <= ws.box().y1; ++y) {
-    for (int32_t x = ws.box().x0; x <= ws.box().x1; ++x) {
-      const uint8_t f = ws.flags_at(x, y);
-      uint8_t code = 0;
-      if (f & topogrid::flag::reached) code = 1;
-      if (f & topogrid::flag::seed) code = 2;
-      if (f & topogrid::flag::edge) code = (f & topogrid::flag::graph_keep) ? 4 : 3;
-      g.layer[static_cast<size_t>(y) * static_cast<size_t>(g.map.width) + static_cast<size_t>(x)] = code;
-    }
-  }
-}
-
 std::string times_json(const step_times_us& t, int64_t writing_us) {
-  auto item = [](const char* name, int64_t us) { return std::string("\"") + name + "\":" + std::to_string(us); };
-  return "{" + item("origin", t.origin) + "," + item("filter", t.filter) + "," + item("wavefront", t.wavefront) +
-         "," + item("vedm", t.vedm) + "," + item("edges", t.edges) + "," + item("graph", t.graph) + "," +
-         item("writing", writing_us) + "}";
+  auto item = [](const char* name, int64_t us) {
+    return std::string("\"") + name + "\":" + std::to_string(us);
+  };
+  return "{" + item("origin", t.origin) + "," + item("filter", t.filter) + "," +
+         item("wavefront", t.wavefront) + "," + item("vedm", t.vedm) + "," + item("edges", t.edges) + "," +
+         item("graph", t.graph) + "," + item("writing", writing_us) + "}";
 }
 
 }  // namespace
@@ -177,7 +168,8 @@ EMSCRIPTEN_KEEPALIVE const char* tgw_check_image_size(int width, int height) {
 }
 
 // A YAML map's world frame (after a load).
-EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, double origin_y, double origin_yaw) {
+EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, double origin_y,
+                                        double origin_yaw) {
   g.map.resolution = resolution;
   g.map.origin_x = origin_x;
   g.map.origin_y = origin_y;
@@ -190,10 +182,14 @@ EMSCRIPTEN_KEEPALIVE void tgw_set_world(double resolution, double origin_x, doub
 // < 0 for the default origin; merge and unknown -1 for their defaults by input kind. 0, or 1
 // with the error in tgw_text(0), in the command line's words.
 EMSCRIPTEN_KEEPALIVE int tgw_run(const char* map_name, double robot_radius, double range, double egvg, int px,
-                                 int origin_x, int origin_y, int leaves, int merge, int unknown, int all_occupied) {
+                                 int origin_x, int origin_y, int leaves, int merge, int unknown,
+                                 int all_occupied) {
   using clock_type = std::chrono::steady_clock;
+  // The last run's workspace, graph and texts go before the new run's come, so that a run holds
+  // one of each at a time (the heap only grows for the largest run).
   g.have_run = false;
-  for (std::string& t : g.texts) t.clear();
+  g.run = pipeline_output();
+  for (std::string& t : g.texts) std::string().swap(t);
   cli_options o;
   o.map_path = map_name;
   o.json_path = "-";  // the page shows and offers every output: no "nothing written" note
@@ -202,7 +198,9 @@ EMSCRIPTEN_KEEPALIVE int tgw_run(const char* map_name, double robot_radius, doub
     const char* option;
     double value;
     std::optional<double>& into;
-  } lengths[] = {{"--robot-radius", robot_radius, o.robot_radius}, {"--range", range, o.range}, {"--egvg", egvg, o.egvg}};
+  } lengths[] = {{"--robot-radius", robot_radius, o.robot_radius},
+                 {"--range", range, o.range},
+                 {"--egvg", egvg, o.egvg}};
   for (const auto& l : lengths) {
     if (std::isnan(l.value)) continue;
     if (l.value < 0) return fail(std::string(l.option) + ": negative length " + std::to_string(l.value));
@@ -225,9 +223,9 @@ EMSCRIPTEN_KEEPALIVE int tgw_run(const char* map_name, double robot_radius, doub
   g.texts[text_graphml] = graph_graphml(g.map, g.run);
   const int64_t writing =
       std::chrono::duration_cast<std::chrono::microseconds>(clock_type::now() - t).count();
-  for (const std::string& note : run_notes(g.map, o, g.run)) g.texts[text_notes] += "topogrid: " + note + "\n";
+  for (const std::string& note : run_notes(g.map, o, g.run))
+    g.texts[text_notes] += "topogrid: " + note + "\n";
   g.texts[text_times] = times_json(g.run.times, writing);
-  make_layer();
   return 0;
 }
 
@@ -267,9 +265,49 @@ EMSCRIPTEN_KEEPALIVE int tgw_height() {
 EMSCRIPTEN_KEEPALIVE const int8_t* tgw_cells() {
   return g.map.cells.data();
 }
-// The last run's layer (make_layer's codes), width * height bytes; null before a run.
-EMSCRIPTEN_KEEPALIVE const uint8_t* tgw_layer() {
-  return g.have_run ? g.layer.data() : nullptr;
+// The last run's picture, for the page to draw: rows [y0, y1) as RGBA words into `rgba`
+// (width words a row), a few rows at a time into a buffer the page reuses, so that no
+// map-sized buffer is added to the module's memory. 1 before a run. Each pixel takes its word
+// from `palette`, with the precedence of the command line's pictures (pictures.cpp): the kept
+// skeleton (palette[514]) over the skeleton (513) over seeds (512) over the reached zone (the
+// cell's tinted grey, 256 + cell value as a byte) over the map (its grey, the cell value as a
+// byte). The colours are the page's (web/site/worker.js); this loop, over 16 M pixels on a
+// 4000 x 4000 map, is the binding's.
+EMSCRIPTEN_KEEPALIVE int tgw_picture_rows(const uint32_t* palette, int y0, int y1, uint32_t* rgba) {
+  if (!g.have_run || y0 < 0 || y1 > g.map.height) return 1;
+  const size_t width = static_cast<size_t>(g.map.width);
+  // The word of each flag byte inside the zone box: 0 the map's grey, 1 tinted, 2.. the others.
+  uint8_t kind_of[256];
+  for (int f = 0; f < 256; ++f) {
+    uint8_t kind = 0;
+    if (f & topogrid::flag::reached) kind = 1;
+    if (f & topogrid::flag::seed) kind = 2;
+    if (f & topogrid::flag::edge) kind = (f & topogrid::flag::graph_keep) ? 4 : 3;
+    kind_of[f] = kind;
+  }
+  const uint32_t* grey = palette;
+  const uint32_t* tinted = palette + 256;
+  const uint32_t* special = palette + 512 - 2;
+  const topogrid::workspace<int16_t>& ws = g.run.ws;
+  const topogrid::zone_box& box = ws.box();
+  for (int32_t yy = y0; yy < y1; ++yy) {
+    const size_t y = static_cast<size_t>(yy);
+    const uint8_t* cells = reinterpret_cast<const uint8_t*>(g.map.cells.data()) + y * width;
+    uint32_t* out = rgba + static_cast<size_t>(yy - y0) * width;
+    const bool in_rows = yy >= box.y0 && yy <= box.y1 && box.x0 <= box.x1;
+    const size_t x0 = in_rows ? static_cast<size_t>(box.x0) : width;
+    const size_t x1 = in_rows ? static_cast<size_t>(box.x1) + 1 : width;
+    for (size_t x = 0; x < x0; ++x) out[x] = grey[cells[x]];
+    if (in_rows) {
+      const topogrid::cell<int16_t>* c = &ws.at(0, yy);
+      for (size_t x = x0; x < x1; ++x) {
+        const uint8_t kind = kind_of[static_cast<uint8_t>(c[x].flags)];
+        out[x] = kind == 0 ? grey[cells[x]] : kind == 1 ? tinted[cells[x]] : special[kind];
+      }
+    }
+    for (size_t x = x1; x < width; ++x) out[x] = grey[cells[x]];
+  }
+  return 0;
 }
 
 }  // extern "C"
