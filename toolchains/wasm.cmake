@@ -15,6 +15,8 @@ set(CMAKE_CXX_LINKER_LAUNCHER ${CMAKE_COMMAND} -E env NODE_PATH=${TOPOGRID_NODE_
 # WebAssembly SIMD (128-bit; Chrome 91, Firefox 89, Safari 16.4 and later): the core's SSE2
 # paths compile to it through emscripten's <emmintrin.h>, which on real-4000 halves step 4's time
 # against the plain loops (docs/benchmarks.md). TOPOGRID_SIMD=OFF takes the plain loops, as
-# elsewhere; the wasm tests check whichever was built against the host.
-set(CMAKE_C_FLAGS_INIT "-msimd128 -msse2")
-set(CMAKE_CXX_FLAGS_INIT "-msimd128 -msse2")
+# elsewhere; the wasm tests check whichever was built against the host. Sign extension and
+# non-trapping float-to-int conversions (every browser with SIMD has them) spare the code their
+# emulation (docs/benchmarks.md, "The web page").
+set(CMAKE_C_FLAGS_INIT "-msimd128 -msse2 -msign-ext -mnontrapping-fptoint")
+set(CMAKE_CXX_FLAGS_INIT "-msimd128 -msse2 -msign-ext -mnontrapping-fptoint")
