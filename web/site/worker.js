@@ -25,11 +25,12 @@ const modulePromise = new Promise((resolve) => {
 });
 
 // V8 runs WebAssembly in baseline code until it has compiled the hot functions again,
-// optimised, and a long run started in baseline code stays there: two runs of the bundled
-// example while the visitor picks a map make the first real run as fast as the later ones
-// (docs/benchmarks.md). Only the worker the page starts with warms up (worker.js?warm-up); one
-// that replaces a cancelled run goes straight to work. A warm-up that fails changes nothing
-// but the speed.
+// optimised, and a long call begun in baseline code stays there (step 4 on a 4000 x 4000 map
+// takes twice as long): two runs of the bundled example, each with its picture, while the
+// visitor picks a map give the first real run the optimised code (docs/benchmarks.md). Only the
+// worker the page starts with warms up (worker.js?warm-up); one that replaces a cancelled run
+// instantiates the same compiled module, whose optimised code V8 shares. A warm-up that fails
+// changes nothing but the speed.
 const warmedUp = modulePromise.then(async (m) => {
   if (!self.location.search.includes("warm-up")) return;
   try {
@@ -37,7 +38,10 @@ const warmedUp = modulePromise.then(async (m) => {
     if (!response.ok) return;
     const bytes = new Uint8Array(await response.arrayBuffer());
     withBytes(m, bytes, (p, n) => withString(m, "warm-up.pgm", (s) => m._tgw_load_pgm(s, p, n, 0, 0, 0.65, 0.196)));
-    for (let i = 0; i < 2; ++i) withString(m, "warm-up", (s) => m._tgw_run(s, 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0));
+    for (let i = 0; i < 2; ++i) {
+      withString(m, "warm-up", (s) => m._tgw_run(s, 4, NaN, NaN, 1, -1, -1, 0, -1, -1, 0));
+      picture(m, m._tgw_width(), m._tgw_height());
+    }
   } catch (e) {
     // nothing to do: the runs that follow load their own map
   }
