@@ -8,12 +8,15 @@
 //   - D changed while a run is going: the page ends with the new D's JSON, not the stale run's;
 //   - a click on a second origin, with a short range: the JSON equals the command line's with
 //     that --origin, and the reached zone differs from the first origin's;
+//   - the Nav2 route GeoJSON (#download-geojson, with and without #geojson-cost): the downloaded
+//     file equals what `topogrid MAP -r D --geojson FILE` writes, byte for byte; a graph without
+//     edges gives the command line's error line, and a plain image offers no GeoJSON;
 //   - the legend's swatches and the map's layers hold the command line's picture colours;
 //   - broken inputs (a malformed YAML, a YAML without its origin, an image that does not
 //     decode): the page's error line is the command line's stderr line.
 //
 //   node tests/web/browser_test.mjs --site DIR --cli TOPOGRID --maps DIR --npm DIR [--chromium PATH]
-//        [--bench MAP.pgm ...]   (instead of the checks: times of those maps, docs/benchmarks.md)
+//        [--bench MAP.pgm ... [--rounds N]]   (instead of the checks: times of those maps, docs/benchmarks.md)
 import {execFileSync, spawnSync} from "node:child_process";
 import fs from "node:fs";
 import http from "node:http";
@@ -146,12 +149,37 @@ async function waitForRun(runsBefore) {
                                errorText: document.getElementById("error").textContent}));
 }
 
+// The route GeoJSON as the page downloads it (#download-geojson), or the error line it shows.
+async function pageGeojson(cost) {
+  await page.setChecked("#geojson-cost", cost);
+  const errorsBefore = await page.evaluate(() => window.topogrid.lastError);
+  const download = page.waitForEvent("download", {timeout: 60000});
+  await page.click("#download-geojson");
+  const outcome = await Promise.race([
+    download.then(async (d) => ({name: d.suggestedFilename(), text: fs.readFileSync(await d.path(), "utf8")})),
+    page.waitForFunction((e) => window.topogrid.lastError && window.topogrid.lastError !== e, errorsBefore,
+                         {timeout: 60000}).then(() => null)]);
+  if (outcome) return outcome;
+  download.catch(() => {});
+  return {error: await page.evaluate(() => window.topogrid.lastError)};
+}
+
+// What `topogrid ... --geojson FILE` writes in `dir` (with the rest of argv), or its last stderr line.
+function cliGeojson(dir, argv) {
+  const tmp = fs.mkdtempSync(path.join(os.tmpdir(), "topogrid-geojson-"));
+  const out = path.join(tmp, "route.geojson");
+  const r = runCli(dir, [...argv, "--geojson", out]);
+  const text = fs.existsSync(out) ? fs.readFileSync(out, "utf8") : null;
+  fs.rmSync(tmp, {recursive: true, force: true});
+  return {text, status: r.status, error: r.stderr.trim().split("\n").pop().replace(/^topogrid: /, "")};
+}
+
 const maps = path.resolve(args.maps);
 async function runChecks() {
   const cases = [
-    {map: "aws_small_house", radius: "0.2", extra: {}, cli: []},
+    {map: "aws_small_house", radius: "0.2", extra: {}, cli: [], geojson: [false, true]},
     {map: "nav2_depot", radius: "0.25", extra: {}, cli: []},
-    {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"]},
+    {map: "intel_lab", radius: "0.3", extra: {leaves: "1"}, cli: ["--leaves", "paper"], geojson: [true]},
   ];
   for (const c of cases) {
     const r = await openAndRun([path.join(maps, c.map + ".yaml"), path.join(maps, c.map + ".pgm")],
@@ -161,6 +189,35 @@ async function runChecks() {
     check(r.state === "done" && same, `${c.map}.yaml -r ${c.radius} ${c.cli.join(" ")}: the page's JSON is the command line's`,
           r.error || (r.json ? firstDifference(r.json, ref.stdout) : "no JSON"));
     if (c.map === "aws_small_house") console.log(`     opening to the first drawn graph: ${r.timings.firstDraw.toFixed(0)} ms`);
+    for (const cost of c.geojson || []) {
+      const argv = [c.map + ".yaml", "-r", c.radius, ...c.cli, ...(cost ? ["--geojson-cost"] : [])];
+      const got = await pageGeojson(cost), want = cliGeojson(maps, argv);
+      check(want.status === 0 && got.text === want.text && got.name === c.map + ".geojson",
+            `${argv.join(" ")} --geojson: the page's download ${got.name} is the command line's file ` +
+            `(${want.text ? want.text.length : 0} bytes)`,
+            got.text ? firstDifference(got.text, want.text || "") : got.error);
+    }
+  }
+
+  // No route to write: a robot that fits nowhere leaves no edges (the command line's error),
+  // and a plain image has no metres (the page offers no GeoJSON).
+  {
+    const argv = ["aws_small_house.yaml", "-r", "5"];
+    const r = await openAndRun([path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")],
+                               {"robot-radius": "5", leaves: "0"});
+    const got = r.state === "done" ? await pageGeojson(false) : {error: r.error};
+    const want = cliGeojson(maps, argv);
+    check(want.status === 1 && got.error === want.error, `${argv.join(" ")} --geojson: the page says "${got.error}"`,
+          `the command line says "${want.error}"`);
+    await openAndRun([path.join(maps, "nav2_depot.pgm")], {"robot-radius": "5"});
+    const disabled = await page.evaluate(() => document.getElementById("download-geojson").disabled);
+    const plain = cliGeojson(maps, ["nav2_depot.pgm", "-r", "5"]);
+    check(disabled && plain.status === 1 && /needs a map with a resolution/.test(plain.error),
+          "a plain image: no GeoJSON offered, as the command line refuses one", plain.error);
+    // Back to a YAML map: a change of kind resets D (app.js, adaptRadius), which would race
+    // with the setting of the next check.
+    await openAndRun([path.join(maps, "aws_small_house.yaml"), path.join(maps, "aws_small_house.pgm")],
+                     {"robot-radius": "0.2"});
   }
 
   // A new setting while a run is going: the page ends with the new setting's graph, never the
@@ -279,8 +336,84 @@ async function runChecks() {
 }
 
 // Timings (docs/benchmarks.md), printed, never asserted: opening aws_small_house to its first
-// drawn graph, three times; then each --bench map opened once in a fresh page (3 s after it
-// loads) and run three more times.
+// drawn graph, three times; then, for each --bench map and each of --rounds rounds (3), in
+// fresh pages:
+//   - "at once": the map opened as soon as the page is ready (its worker's warm-up still going);
+//   - "warm": three more runs of that page (D rewritten, the same value);
+//   - "new worker": a run cancelled by a newer setting, whose fresh worker opens the map again;
+//   - "after 3 s": a page given the few seconds a visitor takes to pick a file.
+// Each with the worker's run (tgw_run: the steps and the three writers), the time from the
+// files or the setting to the drawn graph, and the CPU time over that time (/proc; waiting for
+// a core does not inflate it) of the worker's thread (opening the map, the run, the picture's
+// pixels, sending the outputs) and of the whole renderer (the page's drawing and V8's compiler
+// threads too).
+function rendererTicks() {
+  const root = process.pid;  // the browser is this script's child
+  const parent = new Map();
+  const renderers = [];
+  const read = (file) => {
+    const stat = fs.readFileSync(file, "utf8");
+    return stat.slice(stat.lastIndexOf(")") + 2).split(" ");
+  };
+  for (const name of fs.readdirSync("/proc")) {
+    if (!/^\d+$/.test(name)) continue;
+    try {
+      const f = read(`/proc/${name}/stat`);
+      parent.set(Number(name), {ppid: Number(f[1]), ticks: Number(f[11]) + Number(f[12])});
+      if (fs.readFileSync(`/proc/${name}/cmdline`, "utf8").includes("--type=renderer")) renderers.push(Number(name));
+    } catch (e) {
+      // a process that ended meanwhile
+    }
+  }
+  const under = (pid) => {
+    for (let p = pid; p > 1 && parent.has(p); p = parent.get(p).ppid) if (p === root) return true;
+    return false;
+  };
+  const ticks = {total: 0, workers: new Map()};
+  for (const pid of renderers.filter(under)) {
+    ticks.total += parent.get(pid).ticks;
+    for (const tid of fs.readdirSync(`/proc/${pid}/task`)) {
+      try {
+        if (!fs.readFileSync(`/proc/${pid}/task/${tid}/comm`, "utf8").startsWith("DedicatedWorker")) continue;
+        const f = read(`/proc/${pid}/task/${tid}/stat`);
+        ticks.workers.set(tid, Number(f[11]) + Number(f[12]));
+      } catch (e) {
+        // a thread that ended meanwhile
+      }
+    }
+  }
+  return ticks;
+}
+
+// CPU ms since `start` (rendererTicks()): the renderers' (a process that ended is not counted),
+// and the workers' threads alive now (a worker that ended, a cancelled one, is not counted).
+function cpuSince(start) {
+  const now = rendererTicks();
+  let worker = 0;
+  for (const [tid, t] of now.workers) worker += t - (start.workers.get(tid) || 0);
+  return {cpu: (now.total - start.total) * 10, workerCpu: worker * 10};  // 100 ticks a second
+}
+
+async function freshPage() {
+  if (page) await page.close();
+  page = await browser.newPage({viewport: {width: 1280, height: 900}});
+  page.on("pageerror", (e) => consoleErrors.push(String(e)));
+  await page.goto(url);
+  await page.waitForFunction(() => window.topogrid && window.topogrid.state === "idle");
+}
+
+// One run started by `start` (files given, `opening`, or a setting changed; after `prepare`,
+// untimed): {run, draw, cpu} in ms, draw from the page's files or setting to its drawn graph.
+async function timedRun(start, prepare, opening) {
+  const before = await page.evaluate(() => window.topogrid.runs);
+  if (prepare) await prepare();
+  const ticks = rendererTicks();
+  await start();
+  const r = await waitForRun(before);
+  if (r.state !== "done") throw new Error("bench run failed: " + r.error);
+  return Object.assign({run: r.timings.run, draw: opening ? r.timings.firstDraw : r.timings.cycle}, cpuSince(ticks));
+}
+
 async function runBench() {
   const draws = [];
   for (let i = 0; i < 3; ++i) {
@@ -289,32 +422,40 @@ async function runBench() {
     draws.push(r.timings.firstDraw);
   }
   console.log(`bench aws_small_house.yaml -r 0.2: open to first drawn graph ${draws.map((x) => x.toFixed(0)).join(", ")} ms`);
+  const rounds = Number(args.rounds || 3);
+  const median = (v) => {
+    const s = v.slice().sort((x, y) => x - y);
+    return s.length % 2 ? s[(s.length - 1) / 2] : (s[s.length / 2 - 1] + s[s.length / 2]) / 2;
+  };
+  const show = (x) => x.toFixed(0);
   for (const map of args.bench) {
-    // A fresh page, given the few seconds a visitor takes to pick a file (its worker warms up).
-    page = await browser.newPage({viewport: {width: 1280, height: 900}});
-    page.on("pageerror", (e) => consoleErrors.push(String(e)));
-    await page.goto(url);
-    await page.waitForFunction(() => window.topogrid && window.topogrid.state === "idle");
-    await page.waitForTimeout(3000);
-    await openAndRun([path.resolve(map)], {"robot-radius": "5"});
-    const first = await page.evaluate(() => window.topogrid.timings);
-    const runs = [], cycles = [];
-    for (const text of ["5.0", "5", "5.0"]) {
-      const before = await page.evaluate(() => window.topogrid.runs);
-      await page.fill("#robot-radius", text);
-      const r = await waitForRun(before);
-      runs.push(r.timings.run);
-      cycles.push(r.timings.cycle);
+    const name = path.basename(map);
+    const samples = {"at once": [], "warm": [], "new worker": [], "after 3 s": []};
+    const setRadius = (text) => () => page.fill("#robot-radius", text);
+    for (let round = 0; round < rounds; ++round) {
+      await freshPage();
+      await page.fill("#robot-radius", "5");
+      const open = () => page.setInputFiles("#map-files", [path.resolve(map)]);
+      samples["at once"].push(await timedRun(open, null, true));
+      for (const text of ["5.0", "5", "5.0"]) samples.warm.push(await timedRun(setRadius(text)));
+      samples["new worker"].push(await timedRun(setRadius("5.0"), async () => {
+        await page.fill("#robot-radius", "5");
+        await page.waitForFunction(() => window.topogrid.state === "running");
+        await page.waitForTimeout(300);  // the run has begun in the worker, and is cancelled
+      }));
+      await freshPage();
+      await page.fill("#robot-radius", "5");
+      await page.waitForTimeout(3000);
+      samples["after 3 s"].push(await timedRun(open, null, true));
     }
-    const median = (v) => v.slice().sort((x, y) => x - y)[1].toFixed(0);
-    console.log(`bench ${path.basename(map)}: opening ${first.open.toFixed(0)} ms, first run ${first.run.toFixed(0)} ms, ` +
-                `open to first drawn graph ${first.firstDraw.toFixed(0)} ms; run in the worker (steps and the three writers) median ` +
-                `${median(runs)} ms (${runs.map((x) => x.toFixed(0)).join(", ")}), setting to drawn graph median ` +
-                `${median(cycles)} ms`);
+    for (const [kind, list] of Object.entries(samples)) {
+      const field = (key) => `${show(median(list.map((x) => x[key])))} (${list.map((x) => show(x[key])).join(", ")})`;
+      console.log(`bench ${name} ${kind} (ms, median and all): run in the worker ${field("run")}; to the drawn graph ` +
+                  `${field("draw")}; worker CPU ${field("workerCpu")}; renderer CPU ${field("cpu")}`);
+    }
     const steps = await page.evaluate(() => JSON.stringify(window.topogrid.steps));
-    console.log(`bench ${path.basename(map)}: last run's steps (us) ${steps}`);
+    console.log(`bench ${name}: last run's steps (us) ${steps}`);
   }
-
 }
 
 if (args.bench.length) await runBench();

@@ -23,9 +23,11 @@ const hooks = {
   runs: 0,            // completed runs (results or errors)
   cancelled: 0,       // runs cancelled by a newer setting (their worker replaced)
   command: "",        // the equivalent command line
-  timings: {},        // ms: open (decode), run (in the worker), firstDraw (open -> first drawn graph),
-                      //     cycle (the last setting's run request -> its graph drawn)
+  timings: {},        // ms: open (decode), run (in the worker), picture (its pixels, in the worker),
+                      //     firstDraw (open -> first drawn graph), cycle (the last setting's run
+                      //     request -> its graph drawn)
   steps: null,        // the last run's per-step times, microseconds (origin, wavefront, vedm, ...)
+  lastGeojson: null,  // the last route GeoJSON downloaded (#download-geojson), the command line's bytes
   legend: [],         // legend swatches: {label, colour [r, g, b], x, y} in #legend's pixels
   view: null,         // {scale, tx, ty}: screen = map * scale + t
 };
@@ -49,10 +51,24 @@ function showError(line) {
 
 // ---- the worker ----
 
-// The first worker warms its module up while the visitor picks a map (worker.js).
+// The module, compiled once for every worker the page starts: V8 keeps one copy of its code
+// for all of them, so the optimised code that the first worker's warm-up (worker.js) and runs
+// made also serves a worker that replaces a cancelled run. A server that does not send
+// application/wasm only costs the streaming compile.
+const compiledModule = (async () => {
+  try {
+    return await WebAssembly.compileStreaming(fetch("topogrid.wasm"));
+  } catch (e) {
+    return WebAssembly.compile(await (await fetch("topogrid.wasm")).arrayBuffer());
+  }
+})();
+
+// The first worker warms the module up while the visitor picks a map (worker.js).
 function startWorker(warmUp) {
   if (worker) worker.terminate();
   worker = new Worker(warmUp ? "worker.js?warm-up" : "worker.js");
+  const w = worker;
+  compiledModule.then((module) => w.postMessage({type: "module", module}), () => w.postMessage({type: "module"}));
   workerBusy = false;
   workerHasMap = false;
   worker.onmessage = (e) => onWorkerMessage(e.data);
@@ -64,6 +80,10 @@ function startWorker(warmUp) {
 
 function onWorkerMessage(msg) {
   if (msg.id !== requestId) return;  // a reply to a request since replaced
+  if (msg.type === "geojson") {
+    onGeojson(msg);
+    return;
+  }
   if (msg.type === "opened") {
     mapInfo = msg.map;
     hooks.timings.open = msg.map.openMs;
@@ -165,6 +185,7 @@ function runNow(fresh) {
   if (!workerHasMap) worker.postMessage({type: "open", id: requestId, files});
   worker.postMessage(Object.assign({type: "run", id: requestId}, s));
   workerBusy = true;
+  $("download-geojson").disabled = true;  // until this run's route can be asked for
   runStartedAt = performance.now();
   hooks.state = "running";
   setStatus("Running...");
@@ -186,12 +207,14 @@ function onResult(msg) {
   hooks.lastResult = msg.json;
   hooks.notes = msg.notes;
   hooks.timings.run = msg.runMs;
+  hooks.timings.picture = msg.pictureMs;
   showError("");
   $("notes").textContent = msg.notes;
   const canvas = document.createElement("canvas");
   canvas.width = msg.width;
   canvas.height = msg.height;
   canvas.getContext("2d").putImageData(new ImageData(new Uint8ClampedArray(msg.rgba), msg.width, msg.height), 0, 0);
+  worker.postMessage({type: "spare", rgba: msg.rgba}, [msg.rgba]);  // drawn: the worker's for the next picture
   const fitNeeded = !mapCanvas || mapCanvas.width !== msg.width || mapCanvas.height !== msg.height;
   mapCanvas = canvas;
   buildHoverIndex();
@@ -203,6 +226,10 @@ function onResult(msg) {
   draw();
   showTimes(msg);
   for (const id of ["download-json", "download-nodelink", "download-graphml", "download-png"]) $(id).disabled = false;
+  // The route needs metres (docs/ros.md): a map with a resolution.
+  const world = mapInfo && mapInfo.resolution !== undefined;
+  $("download-geojson").disabled = !world;
+  $("download-geojson").title = world ? "" : "needs a map with a resolution (a map_server YAML)";
   const o = result.graph.origin_px;
   $("origin-text").textContent = `(${o[0]}, ${o[1]})` + (result.graph.origin_default ? " default" : "");
   if (firstDrawPending) {
@@ -231,6 +258,7 @@ function showTimes(msg) {
   if (hooks.timings.open !== undefined) add("opening the map", hooks.timings.open);
   for (const [label, us] of rows) if (us) add(label, us / 1000);
   add("whole run in the worker", msg.runMs);
+  add("the picture's pixels (worker)", msg.pictureMs);
 }
 
 // ---- drawing ----
@@ -645,6 +673,22 @@ function download(name, data, type) {
   setTimeout(() => URL.revokeObjectURL(url), 1000);
 }
 
+// The worker makes the route of its last run, which is the one shown (requests are answered in
+// order, and a newer run changes requestId, so a stale answer is dropped).
+function requestGeojson() {
+  if (!result || workerBusy) return;
+  worker.postMessage({type: "geojson", id: requestId, cost: $("geojson-cost").checked});
+}
+
+function onGeojson(msg) {
+  if (msg.error) {
+    showError(msg.error);
+    return;
+  }
+  hooks.lastGeojson = msg.geojson;
+  download(baseName() + ".geojson", msg.geojson, "application/geo+json");
+}
+
 function baseName() {
   return mapInfo ? mapInfo.name.replace(/\.[^.]*$/, "") : "map";
 }
@@ -691,6 +735,7 @@ function setup() {
   $("download-nodelink").onclick = () => download(baseName() + ".nodelink.json", result.nodelink, "application/json");
   $("download-graphml").onclick = () => download(baseName() + ".graphml", result.graphml, "application/xml");
   $("download-png").onclick = async () => download(baseName() + ".png", await viewPng(), "image/png");
+  $("download-geojson").onclick = requestGeojson;
   setupViewport();
   startWorker(true);  // the module compiles and warms up while the visitor picks a map
   draw();
