@@ -49,8 +49,12 @@ def test_the_robot_rule_drops_dead_ends_only(runs):
     assert len(robot.vertices) < len(paper.vertices) and len(robot.edges) < len(paper.edges)
     # Only dead ends go, so the cycles stay (docs/graph.md).
     assert robot.counts["cycles"] == paper.counts["cycles"] > 0
-    # The pools are sized by the run before step 10 dropped anything.
-    assert robot.counts["vertices_used"] == paper.counts["vertices_used"] >= len(paper.vertices)
+    # The pools are sized by the run before step 10 dropped anything; in robot mode that run also
+    # holds the passages joined before step 6 (docs/graph.md), which the paper's never has.
+    assert paper.counts["joined_passages"] == 0
+    if robot.counts["joined_passages"] == 0:
+        assert robot.counts["vertices_used"] == paper.counts["vertices_used"]
+    assert paper.counts["vertices_used"] >= len(paper.vertices)
     for g in runs.values():
         assert g.counts["vertices_used"] >= g.counts["vertices"] == len(g.vertices)
         assert g.counts["edges_used"] >= g.counts["edges"] == len(g.edges)

@@ -52,7 +52,11 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
   FUZZ_CHECK(r.vertex_count <= pools.max_vertices && r.edge_count <= pools.max_edges);
   FUZZ_CHECK(r.pixel_count <= pools.max_pixels);
   FUZZ_CHECK(r.vertex_pixels_used <= pools.max_vertex_pixels && r.queue_used <= pools.max_queue);
-  FUZZ_CHECK(r.kept_pixels <= ws.edges());
+  // Step 5's edge pixels, and in robot mode the passages joined before step 6 (passages.cpp):
+  // each at most max(2D, 2) px long, 2D px being robot_radius_half_px.
+  const uint32_t longest_join = ws.robot_radius_half_px() > 2u ? ws.robot_radius_half_px() : 2u;
+  FUZZ_CHECK(uint64_t(r.kept_pixels) <= uint64_t(ws.edges()) + uint64_t(r.joined_passages) * longest_join);
+  if (gp.leaves == leaf_rule::paper) FUZZ_CHECK(r.joined_passages == 0);
   if (!gp.merge_degree2) FUZZ_CHECK(r.merged_vertices == 0);
   std::vector<uint32_t> degree(r.vertex_count, 0);
   for (uint32_t i = 0; i < r.edge_count; ++i) {
@@ -63,18 +67,24 @@ void check_graph(const workspace<T>& ws, const graph_pools& pools, const graph_p
     FUZZ_CHECK(e.pixel_count > 0);
     FUZZ_CHECK(uint64_t(e.first_pixel) + e.pixel_count <= r.pixel_count);
     // A pixel off the skeleton belongs to a straight join from a vertex's centre pixel (graph.h):
-    // the k-th pixel of a join lies at Chebyshev distance k + 1 from that centre pixel.
+    // the k-th pixel of a join lies at Chebyshev distance k + 1 from that centre pixel, or k when
+    // the chain starts on the centre pixel itself (within 1 px of it, as graph.h allows: a dead
+    // end placed on its corridor's axis has its centre on its chain).
     auto on_join = [&](const graph_pixel& q, uint32_t v, uint32_t k) {
       const int32_t cx = (pools.vertices[v].x_q4 + 8) / 16, cy = (pools.vertices[v].y_q4 + 8) / 16;
       const int32_t dx = std::abs(int32_t(q.x) - cx), dy = std::abs(int32_t(q.y) - cy);
-      return uint32_t(dx > dy ? dx : dy) == k + 1u;
+      const uint32_t chebyshev = uint32_t(dx > dy ? dx : dy);
+      return chebyshev == k + 1u || chebyshev == k;
     };
     for (uint32_t k = 0; k < e.pixel_count; ++k) {
       const graph_pixel& q = pools.pixels[e.first_pixel + k];
       FUZZ_CHECK(q.x < ws.width() && q.y < ws.height());
+      // In robot mode a chain may also cross a joined passage's pixels: reached pixels that
+      // step 5 left out for M' alone, off the skeleton again once build_graph is done.
+      const uint8_t f = ws.flags_at(q.x, q.y);
+      const bool passage = r.joined_passages > 0 && (f & flag::reached);
       if (!r.merged_vertices)
-        FUZZ_CHECK((ws.flags_at(q.x, q.y) & flag::edge) || on_join(q, e.a, k) ||
-                   on_join(q, e.b, e.pixel_count - 1u - k));
+        FUZZ_CHECK((f & flag::edge) || passage || on_join(q, e.a, k) || on_join(q, e.b, e.pixel_count - 1u - k));
       if (k == 0) continue;
       const graph_pixel& prev = pools.pixels[e.first_pixel + k - 1];
       const int32_t dx = int32_t(q.x) - prev.x, dy = int32_t(q.y) - prev.y;

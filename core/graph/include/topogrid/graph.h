@@ -55,7 +55,9 @@ struct graph_edge {
                             // the narrowest point of the passage (the joins to the vertices,
                             // which cross the vertex clusters, are not counted)
   uint32_t first_pixel;     // the chain: pixels[first_pixel .. first_pixel + pixel_count),
-  uint32_t pixel_count;     // ordered from a to b, 8-connected; its first pixel lies within
+  uint32_t pixel_count;     // ordered from a to b, 8-connected, through skeleton pixels (in robot
+                            // mode also a joined passage's, which the workspace's flags do not
+                            // mark as skeleton after the run); its first pixel lies within
                             // 1 px (Chebyshev) of a's centre pixel, its last within 1 px of b's,
                             // so within 1.5 px of the centres themselves
 };
