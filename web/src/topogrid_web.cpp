@@ -17,6 +17,7 @@
 #include <vector>
 
 #include "../../port/host/src/image_decode.h"
+#include "../../port/host/src/occupancy_sink.h"
 #include "page_file.h"
 #include "topogrid_host/graph_formats.h"
 #include "topogrid_host/map.h"
@@ -52,32 +53,6 @@ uint64_t default_max_memory_bytes() {
 namespace {
 
 using namespace topogrid_host;
-
-// Rows of samples -> occupancy values, as the host's map reader converts them (map_files.cpp's
-// occupancy_sink, which is tied to yaml-cpp there).
-class cells_sink : public image_sink {
- public:
-  cells_sink(occupancy_map& m, const header_check& check) : image_sink(check), map_(m) {}
-  void start(const image_header& h) override {
-    map_.width = h.width;
-    map_.height = h.height;
-    table_.reset(new occupancy_table(h.channels, h.maxval, map_.interpretation));
-    map_.cells.assign(static_cast<size_t>(h.width) * static_cast<size_t>(h.height), 0);
-  }
-  void row(int32_t y, const uint16_t* samples) override {
-    table_->convert_row(samples, map_.width,
-                        &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]);
-  }
-  void row8(int32_t y, const uint8_t* samples, size_t count) override {
-    if (!table_->convert_grey8(samples, map_.width,
-                               &map_.cells[static_cast<size_t>(y) * static_cast<size_t>(map_.width)]))
-      image_sink::row8(y, samples, count);
-  }
-
- private:
-  occupancy_map& map_;
-  std::unique_ptr<occupancy_table> table_;
-};
 
 enum text_kind {
   text_error,
@@ -136,7 +111,7 @@ EMSCRIPTEN_KEEPALIVE int tgw_load_pgm(const char* path, const uint8_t* bytes, in
   input_file file;
   std::string err = file.open(path);
   if (!err.empty()) return fail(err);
-  cells_sink sink(g.map, no_check);
+  occupancy_sink sink(g.map, no_check);
   err = decode_pgm(file, sink);
   return err.empty() ? 0 : fail(err);
 }
@@ -149,7 +124,7 @@ EMSCRIPTEN_KEEPALIVE int tgw_load_samples(const char* path, int width, int heigh
   reset_map(path, mode, negate, occupied, free_thresh);
   const std::string size_problem = check_image_size(width, height);
   if (!size_problem.empty()) return fail(file_error(path, size_problem));
-  cells_sink sink(g.map, no_check);
+  occupancy_sink sink(g.map, no_check);
   image_header h;
   h.width = width;
   h.height = height;
