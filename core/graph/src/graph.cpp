@@ -148,6 +148,47 @@ bool builder<T>::judge_dead_end(uint32_t tip) {
   return 2u * (out - junction) < junction;     // ... or by less than half the junction's clearance
 }
 
+// place_tip's cut: the edges from the tip up to best_edge go (link none_id, for drop_removed),
+// with the degree-2 vertices between them.
+template <typename T>
+void builder<T>::drop_chain_before(uint32_t tip, uint32_t best_edge) {
+  uint32_t v = tip, e = work()[tip].edges.edge0;
+  while (e != best_edge) {
+    const uint32_t next = other_end(e, v);
+    pools_.edges[e].a = pools_.edges[e].b = none_id;
+    pools_.edges[e].pixel_count = 0;
+    if (v != tip) work()[v].link = none_id;
+    const first_edges& w = work()[next].edges;
+    e = w.edge0 == e ? w.edge1 : w.edge0;
+    v = next;
+  }
+  if (v != tip) work()[v].link = none_id;
+}
+
+// place_tip's edge `ed` after its cut at the new tip `tip`: the length of what is left of the
+// chain (the steps and the far end's gap to its centre) and its narrowest pixel, never below the
+// segment's (the far join is not counted, as in step 9).
+template <typename T>
+void builder<T>::measure_cut_chain(graph_edge& ed, uint32_t tip) {
+  uint32_t diagonal = 0, min2 = 0xFFFFFFFFu;
+  for (uint32_t k = 0; k < ed.pixel_count; ++k) {
+    const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
+    const uint32_t c2 = clearance2(q.x, q.y);
+    if (c2 < min2) min2 = c2;
+    if (k != 0 && q.x != pools_.pixels[ed.first_pixel + k - 1u].x && q.y != pools_.pixels[ed.first_pixel + k - 1u].y)
+      ++diagonal;
+  }
+  if (min2 > ed.min_clearance2) ed.min_clearance2 = min2;
+  const uint32_t straight = ed.pixel_count - 1u - diagonal;
+  const uint32_t far = ed.a == tip ? ed.b : ed.a;
+  const graph_pixel& far_end = pools_.pixels[ed.first_pixel + (ed.a == tip ? ed.pixel_count - 1u : 0u)];
+  const int64_t gx = int64_t(far_end.x) * graph_q4_one - pools_.vertices[far].x_q4;
+  const int64_t gy = int64_t(far_end.y) * graph_q4_one - pools_.vertices[far].y_q4;
+  const uint64_t len = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u +
+                       isqrt64(static_cast<uint64_t>(gx * gx + gy * gy));
+  ed.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+}
+
 // The place of a kept dead end (docs/graph.md "Dead ends on the axis"): the pixel p of its chain,
 // from the tip t to the pixel before its junction, with the largest 3 c(p) - |t - p| (c: clearance)
 // among those whose disk t's sticks out of by less than the rule's bounds (less than 2D, or less
@@ -212,19 +253,7 @@ bool builder<T>::place_tip(uint32_t tip) {
     if (stopped) work()[tip].verdict |= verdict_placed;
     return false;
   }
-  // The edges before best_edge go, with the degree-2 vertices between them.
-  v = tip;
-  e = work()[tip].edges.edge0;
-  while (e != best_edge) {
-    const uint32_t next = other_end(e, v);
-    pools_.edges[e].a = pools_.edges[e].b = none_id;
-    pools_.edges[e].pixel_count = 0;
-    if (v != tip) work()[v].link = none_id;
-    const first_edges& w = work()[next].edges;
-    e = w.edge0 == e ? w.edge1 : w.edge0;
-    v = next;
-  }
-  if (v != tip) work()[v].link = none_id;
+  drop_chain_before(tip, best_edge);
   graph_edge& ed = pools_.edges[best_edge];
   if (ed.a == best_from) {
     ed.a = tip;
@@ -238,25 +267,7 @@ bool builder<T>::place_tip(uint32_t tip) {
   pools_.vertices[tip] = graph_vertex{int32_t(p.x) * int32_t(graph_q4_one), int32_t(p.y) * int32_t(graph_q4_one),
                                       clearance2(p.x, p.y), 1, 1};
   work()[tip].edges = first_edges{best_edge, none_id};
-  // What is left of the chain: its length (the steps and the far end's gap to its centre) and its
-  // narrowest pixel, never below the segment's (the far join is not counted, as in step 9).
-  uint32_t diagonal = 0, min2 = 0xFFFFFFFFu;
-  for (uint32_t k = 0; k < ed.pixel_count; ++k) {
-    const graph_pixel& q = pools_.pixels[ed.first_pixel + k];
-    const uint32_t c2 = clearance2(q.x, q.y);
-    if (c2 < min2) min2 = c2;
-    if (k != 0 && q.x != pools_.pixels[ed.first_pixel + k - 1u].x && q.y != pools_.pixels[ed.first_pixel + k - 1u].y)
-      ++diagonal;
-  }
-  if (min2 > ed.min_clearance2) ed.min_clearance2 = min2;
-  const uint32_t straight = ed.pixel_count - 1u - diagonal;
-  const uint32_t far = ed.a == tip ? ed.b : ed.a;
-  const graph_pixel& far_end = pools_.pixels[ed.first_pixel + (ed.a == tip ? ed.pixel_count - 1u : 0u)];
-  const int64_t gx = int64_t(far_end.x) * graph_q4_one - pools_.vertices[far].x_q4;
-  const int64_t gy = int64_t(far_end.y) * graph_q4_one - pools_.vertices[far].y_q4;
-  const uint64_t len = uint64_t(straight) * 16u + (uint64_t(diagonal) * 2896u + 64u) / 128u +
-                       isqrt64(static_cast<uint64_t>(gx * gx + gy * gy));
-  ed.length_q4 = len > 0xFFFFFFFFu ? 0xFFFFFFFFu : static_cast<uint32_t>(len);
+  measure_cut_chain(ed, tip);
   // The other tip of a path walks this chain too: its place is judged again.
   uint32_t length_q4 = 0;
   const uint32_t j = walk_dead_end(tip, length_q4, false);

@@ -618,6 +618,8 @@ class builder : private scan_variant_slot<scan_has_variants> {
   uint32_t walk_dead_end(uint32_t tip, uint32_t& length_q4, bool remove);
   bool judge_dead_end(uint32_t tip);
   bool place_tip(uint32_t tip);
+  void drop_chain_before(uint32_t tip, uint32_t best_edge);
+  void measure_cut_chain(graph_edge& ed, uint32_t tip);
   void prune_leaves();
   uint32_t component_root(uint32_t v);
   void drop_fragments();
